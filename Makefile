@@ -1,0 +1,85 @@
+# unifsi — top-level build.  `make help` lists the targets.
+#
+# Every target that compiles or runs something depends on `deps`, which
+# installs missing Debian packages (and does nothing when all are present).
+
+CXX      ?= g++
+CXXFLAGS ?= -O2 -g0
+CXXFLAGS += -std=c++17 -Wall -Wextra -MMD -MP -I/usr/include/eigen3 -Isolver -Ianalytic
+LDLIBS   := -lgsl -lgslcblas -lm
+
+BUILD    := build
+PACKAGES := g++ make libeigen3-dev libgsl-dev nlohmann-json3-dev catch2 gnuplot-nox
+
+LIB_SRC  := $(wildcard solver/*.cpp) $(wildcard analytic/*.cpp)
+LIB_SRC  := $(filter-out solver/main.cpp,$(LIB_SRC))
+LIB_OBJ  := $(LIB_SRC:%.cpp=$(BUILD)/obj/%.o) $(BUILD)/obj/version.o
+TEST_SRC := $(wildcard tests/*.cpp)
+TEST_OBJ := $(TEST_SRC:%.cpp=$(BUILD)/obj/%.o)
+STUDY_SRC:= $(wildcard studies/*.cpp)
+STUDY_BIN:= $(STUDY_SRC:studies/%.cpp=$(BUILD)/%)
+
+.PHONY: all deps test help clean clean-reports study-beam FORCE
+
+all: deps $(BUILD)/unifsi $(STUDY_BIN)
+
+help:
+	@echo "make              build build/unifsi and the study drivers"
+	@echo "make test         build and run the Catch2 tests"
+	@echo "make study-beam   run the paper's three beams (Table 2) into reports/beam/"
+	@echo "make deps         install missing Debian packages ($(PACKAGES))"
+	@echo "make clean        remove build/;  make clean-reports  remove generated reports"
+
+# Install only what dpkg says is missing; `apt-get update` once, first, because
+# the package lists of a new machine are empty.
+deps:
+	@missing=""; for p in $(PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "deps: installing$$missing"; \
+	  apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y $$missing; \
+	fi
+
+# The program version (git describe) lives in one generated file, rewritten
+# only when it changes, so that a new commit does not rebuild everything.
+$(BUILD)/version.cpp: FORCE
+	@mkdir -p $(BUILD)
+	@v=$$(git describe --always --dirty 2>/dev/null || echo unknown); \
+	line="const char* unifsiVersion() { return \"$$v\"; }"; \
+	[ -f $@ ] && [ "$$(cat $@)" = "$$line" ] || echo "$$line" > $@
+
+$(BUILD)/obj/version.o: $(BUILD)/version.cpp
+	@mkdir -p $(dir $@)
+	$(CXX) $(CXXFLAGS) -c $< -o $@
+
+$(BUILD)/obj/%.o: %.cpp | deps
+	@mkdir -p $(dir $@)
+	$(CXX) $(CXXFLAGS) -c $< -o $@
+
+$(BUILD)/libunifsi.a: $(LIB_OBJ)
+	ar rcs $@ $^
+
+$(BUILD)/unifsi: $(BUILD)/obj/solver/main.o $(BUILD)/libunifsi.a
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+
+$(BUILD)/tests: $(TEST_OBJ) $(BUILD)/libunifsi.a
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+
+$(BUILD)/%: $(BUILD)/obj/studies/%.o $(BUILD)/libunifsi.a
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+
+# The test binary prints "N passed, N failed" as its last line.
+test: deps $(BUILD)/tests $(BUILD)/unifsi
+	cd $(BUILD) && ./tests
+
+study-beam: all
+	$(BUILD)/study_beam
+
+clean:
+	rm -rf $(BUILD)
+
+clean-reports:
+	rm -rf reports/beam reports/index.md
+
+-include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)

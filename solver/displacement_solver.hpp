@@ -1,0 +1,60 @@
+// The standard displacement formulation of linear elastodynamics (the
+// "standard stress analysis" of the paper's Figure 4):
+//
+//     rho d2D/dt2 = div(sigma),   sigma = mu (grad D + grad D^T) + lambda tr(grad D) I
+//
+// solved segregated, component by component, in the usual finite-volume way
+// (Jasak & Weller 2000; OpenFOAM's solidDisplacementFoam):
+//
+//     rho d2D/dt2 - laplacian(2mu+lambda, D)  =  div(sigma - (2mu+lambda) grad D)  + f
+//                   \____ implicit ______/       \__________ explicit __________/
+//
+// with outer iterations on the explicit part until the normalised residual
+// falls below the tolerance.
+#pragma once
+#include "displacement_bc.hpp"
+#include "formulation.hpp"
+#include "operators.hpp"
+
+namespace unifsi {
+
+struct SolverControls {
+    double tolerance = 1e-6;  // on the normalised initial residual of the outer loop
+    int maxOuter = 100;
+    LinearMethod linear = LinearMethod::direct;
+};
+
+class DisplacementSolver : public Formulation {
+public:
+    DisplacementSolver(const Mesh& mesh, const Elasticity& mat, DisplacementBCs bcs, TimeScheme scheme,
+                       SolverControls controls, VectorOfPoint bodyForce = nullptr);
+    const char* name() const override { return "displacement"; }
+    StepInfo advance() override;
+    StepInfo solveSteady() override;
+    Vec2 displacementAt(int cell, const Vec2& x) const override;
+
+    const VectorField& D() const { return D_; }
+    const std::vector<Tensor2>& gradD() const { return gradD_; }
+    const std::vector<Tensor2>& boundaryGradD() const { return gradDb_; }
+    std::vector<Tensor2> stress() const;  // per cell
+
+private:
+    const Mesh& mesh_;
+    Elasticity mat_;
+    DisplacementBCs bcs_;
+    TimeScheme scheme_;
+    SolverControls controls_;
+    VectorField D_;
+    std::vector<Tensor2> gradD_, gradDb_;
+    History<Vec2> Dhist_, Vhist_;  // D and dD/dt at t^n, t^{n-1}
+    std::vector<Vec2> f_;          // body force per unit volume, per cell
+    std::vector<double> implicitStiffness_;  // 2mu+lambda on every face
+    std::vector<LinearSolver> solvers_;
+
+    void updateGradientAndBoundary();
+    std::vector<Vec2> divSigmaExplicit() const;
+    FvMatrix<Vec2> stiffness() const;  // laplacian(2mu+lambda, D) + div(explicit) + f
+    StepInfo iterate(bool transient, int maxOuter);
+};
+
+}  // namespace unifsi

@@ -1,0 +1,34 @@
+// What the time loop needs from a solid formulation (the standard
+// displacement one, or the paper's velocity-pressure one).
+#pragma once
+#include "mesh.hpp"
+#include <stdexcept>
+
+namespace unifsi {
+
+struct StepInfo {
+    int outer = 0;          // outer (segregated) iterations used
+    double residual = 0.0;  // normalised initial residual of the last one
+    bool converged = false;
+};
+
+// Thrown when a run blows up (NaN, unbounded growth).
+struct DivergenceError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+class Formulation {
+public:
+    virtual ~Formulation() = default;
+    virtual const char* name() const = 0;
+    virtual StepInfo advance() = 0;      // one time step
+    virtual StepInfo solveSteady() = 0;  // the static problem (no inertia)
+    // Displacement at point x inside cell `cell` (linear reconstruction).
+    virtual Vec2 displacementAt(int cell, const Vec2& x) const = 0;
+    double time() const { return time_; }
+
+protected:
+    double time_ = 0.0;
+};
+
+}  // namespace unifsi

@@ -1,0 +1,62 @@
+#include "fvmatrix.hpp"
+#include <cmath>
+
+namespace unifsi {
+
+template <class T>
+std::vector<T> FvMatrix<T>::residual(const std::vector<T>& phi) const {
+    const Mesh& m = *mesh_;
+    std::vector<T> r(source);
+    for (size_t i = 0; i < r.size(); ++i) {
+        if constexpr (std::is_same<T, double>::value) r[i] -= diag[i] * phi[i];
+        else r[i] -= diag[i].cwiseProduct(phi[i]);
+    }
+    for (int f = 0; f < m.nInternalFaces(); ++f) {
+        int P = m.owner[f], N = m.neighbour[f];
+        r[P] -= off[f] * phi[N];
+        r[N] -= off[f] * phi[P];
+    }
+    return r;
+}
+
+template <class T>
+double FvMatrix<T>::solve(std::vector<T>& phi, std::vector<LinearSolver>& solvers) const {
+    const Mesh& m = *mesh_;
+    const int n = m.nCells();
+    constexpr int nc = nComponents<T>();
+    if (static_cast<int>(solvers.size()) != nc) throw std::logic_error("FvMatrix::solve: one solver per component");
+
+    // Normalised initial residual, per component.
+    std::vector<T> r = residual(phi);
+    double worst = 0.0;
+    for (int c = 0; c < nc; ++c) {
+        double mean = 0.0;
+        for (int i = 0; i < n; ++i) mean += comp(phi[i], c);
+        mean /= n;
+        // A * mean: the row sums times the mean
+        std::vector<double> rowSum(n);
+        for (int i = 0; i < n; ++i) rowSum[i] = comp(diag[i], c);
+        for (int f = 0; f < m.nInternalFaces(); ++f) { rowSum[m.owner[f]] += off[f]; rowSum[m.neighbour[f]] += off[f]; }
+        double res = 0.0, norm = 0.0;
+        for (int i = 0; i < n; ++i) {
+            double Ax = comp(source[i], c) - comp(r[i], c), Am = rowSum[i] * mean;
+            res += std::abs(comp(r[i], c));
+            norm += std::abs(Ax - Am) + std::abs(comp(source[i], c) - Am);
+        }
+        worst = std::max(worst, norm > 1e-300 ? res / norm : (res > 0 ? 1.0 : 0.0));
+    }
+
+    std::vector<double> d(n);
+    Eigen::VectorXd b(n), x(n);
+    for (int c = 0; c < nc; ++c) {
+        for (int i = 0; i < n; ++i) { d[i] = comp(diag[i], c); b[i] = comp(source[i], c); x[i] = comp(phi[i], c); }
+        solvers[c].solve(d, off, m.owner, m.neighbour, b, x);
+        for (int i = 0; i < n; ++i) comp(phi[i], c) = x[i];
+    }
+    return worst;
+}
+
+template class FvMatrix<double>;
+template class FvMatrix<Vec2>;
+
+}  // namespace unifsi

@@ -1,0 +1,79 @@
+// The finite-volume matrix of one (scalar or vector) equation, in integrated
+// form: a term T is stored as the affine map  T(phi) = A phi - b, with A
+// symmetric and its off-diagonal shared by all components (one coefficient
+// per internal face), so that a vector equation is solved component by
+// component -- the segregated approach of the paper.  `lhs == rhs` gives the
+// matrix of lhs - rhs, whose solution is A phi = b.
+#pragma once
+#include "linear_solver.hpp"
+#include "mesh.hpp"
+
+namespace unifsi {
+
+// Component access for double and Vec2, so that one template serves both.
+inline double& comp(double& x, int) { return x; }
+inline double comp(const double& x, int) { return x; }
+inline double& comp(Vec2& x, int c) { return x[c]; }
+inline double comp(const Vec2& x, int c) { return x[c]; }
+template <class T> constexpr int nComponents() { return std::is_same<T, double>::value ? 1 : 2; }
+template <class T> T ones() { if constexpr (std::is_same<T, double>::value) return 1.0; else return Vec2(1.0, 1.0); }
+template <class T> T zero() { if constexpr (std::is_same<T, double>::value) return 0.0; else return Vec2::Zero(); }
+
+template <class T>
+class FvMatrix {
+    const Mesh* mesh_;
+
+public:
+    explicit FvMatrix(const Mesh& mesh)
+        : mesh_(&mesh), diag(mesh.nCells(), zero<T>()), off(mesh.nInternalFaces(), 0.0),
+          source(mesh.nCells(), zero<T>()) {}
+
+    const Mesh& mesh() const { return *mesh_; }
+    std::vector<T> diag;      // per cell and component
+    std::vector<double> off;  // per internal face: coefficient of phi_N in row P and of phi_P in row N
+    std::vector<T> source;    // b
+
+    FvMatrix& operator+=(const FvMatrix& o) {
+        for (size_t i = 0; i < diag.size(); ++i) { diag[i] += o.diag[i]; source[i] += o.source[i]; }
+        for (size_t f = 0; f < off.size(); ++f) off[f] += o.off[f];
+        return *this;
+    }
+    FvMatrix& operator-=(const FvMatrix& o) {
+        for (size_t i = 0; i < diag.size(); ++i) { diag[i] -= o.diag[i]; source[i] -= o.source[i]; }
+        for (size_t f = 0; f < off.size(); ++f) off[f] -= o.off[f];
+        return *this;
+    }
+    FvMatrix& operator*=(double s) {
+        for (size_t i = 0; i < diag.size(); ++i) { diag[i] *= s; source[i] *= s; }
+        for (double& a : off) a *= s;
+        return *this;
+    }
+    // Adding an explicit volume-averaged field f: the term becomes A phi - b + V f.
+    FvMatrix& operator+=(const std::vector<T>& f) {
+        for (size_t i = 0; i < source.size(); ++i) source[i] -= f[i] * mesh_->V[i];
+        return *this;
+    }
+    FvMatrix& operator-=(const std::vector<T>& f) {
+        for (size_t i = 0; i < source.size(); ++i) source[i] += f[i] * mesh_->V[i];
+        return *this;
+    }
+
+    std::vector<T> residual(const std::vector<T>& phi) const;  // b - A phi
+
+    // Solve A phi = b for every component, each with its own solver (whose
+    // factorisation is reused while that component's matrix is unchanged).
+    // Returns the largest normalised initial residual (OpenFOAM's definition:
+    // sum|b - A phi| / sum(|A phi - A mean| + |b - A mean|)).
+    double solve(std::vector<T>& phi, std::vector<LinearSolver>& solvers) const;
+};
+
+template <class T> FvMatrix<T> operator+(FvMatrix<T> a, const FvMatrix<T>& b) { return a += b; }
+template <class T> FvMatrix<T> operator-(FvMatrix<T> a, const FvMatrix<T>& b) { return a -= b; }
+template <class T> FvMatrix<T> operator*(double s, FvMatrix<T> a) { return a *= s; }
+template <class T> FvMatrix<T> operator+(FvMatrix<T> a, const std::vector<T>& f) { return a += f; }
+template <class T> FvMatrix<T> operator-(FvMatrix<T> a, const std::vector<T>& f) { return a -= f; }
+// The equation  lhs == rhs
+template <class T> FvMatrix<T> operator==(FvMatrix<T> a, const FvMatrix<T>& b) { return a -= b; }
+template <class T> FvMatrix<T> operator==(FvMatrix<T> a, const std::vector<T>& f) { return a -= f; }
+
+}  // namespace unifsi

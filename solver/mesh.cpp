@@ -1,0 +1,132 @@
+#include "mesh.hpp"
+#include <cmath>
+#include <limits>
+
+namespace unifsi {
+
+const char* sideName(Side s) {
+    static const char* names[] = {"left", "right", "bottom", "top"};
+    return names[static_cast<int>(s)];
+}
+
+namespace {
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+}  // namespace
+
+Mesh::Mesh(int nx, int ny, std::vector<Vec2> nodes, double depth)
+    : nx_(nx), ny_(ny), nInternal_(0), depth_(depth), nodes_(std::move(nodes)) {
+    if (nx < 1 || ny < 1) throw InputError("mesh: nx and ny must be at least 1");
+    if (static_cast<int>(nodes_.size()) != (nx + 1) * (ny + 1))
+        throw InputError("mesh: expected (nx+1)*(ny+1) nodes");
+    if (!(depth > 0)) throw InputError("mesh: depth must be > 0");
+
+    // Cells: centroid and area of the quad as two triangles.
+    C.resize(nCells());
+    V.resize(nCells());
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+            const Vec2 &a = node(i, j), &b = node(i + 1, j), &c = node(i + 1, j + 1),
+                       &e = node(i, j + 1);
+            double A1 = 0.5 * cross(b - a, c - a), A2 = 0.5 * cross(c - a, e - a);
+            if (!(A1 > 0 && A2 > 0))
+                throw InputError("mesh: cell (" + std::to_string(i) + "," + std::to_string(j) +
+                                 ") is inverted or degenerate");
+            C[cell(i, j)] = (A1 * (a + b + c) + A2 * (a + c + e)) / (3.0 * (A1 + A2));
+            V[cell(i, j)] = (A1 + A2) * depth;
+        }
+
+    // Internal faces: i-faces (between (i-1,j) and (i,j)), then j-faces.
+    for (int j = 0; j < ny; ++j)
+        for (int i = 1; i < nx; ++i) addFace(node(i, j), node(i, j + 1), cell(i - 1, j), cell(i, j));
+    for (int j = 1; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) addFace(node(i + 1, j), node(i, j), cell(i, j - 1), cell(i, j));
+    nInternal_ = nFaces();
+
+    // Boundary patches, each with outward area vectors.
+    auto begin = [&](Side s) { patches_[static_cast<int>(s)] = {s, nFaces(), 0}; };
+    auto end = [&](Side s) { auto& p = patches_[static_cast<int>(s)]; p.size = nFaces() - p.start; };
+    begin(Side::left);
+    for (int j = 0; j < ny; ++j) addFace(node(0, j + 1), node(0, j), cell(0, j), -1);
+    end(Side::left);
+    begin(Side::right);
+    for (int j = 0; j < ny; ++j) addFace(node(nx, j), node(nx, j + 1), cell(nx - 1, j), -1);
+    end(Side::right);
+    begin(Side::bottom);
+    for (int i = 0; i < nx; ++i) addFace(node(i, 0), node(i + 1, 0), cell(i, 0), -1);
+    end(Side::bottom);
+    begin(Side::top);
+    for (int i = 0; i < nx; ++i) addFace(node(i + 1, ny), node(i, ny), cell(i, ny - 1), -1);
+    end(Side::top);
+}
+
+// A face from node a to node b; its area vector is the edge turned clockwise
+// (so it points to the right of a->b), times the depth.
+void Mesh::addFace(const Vec2& a, const Vec2& b, int P, int N) {
+    Vec2 e = b - a;
+    Vec2 S(e.y() * depth_, -e.x() * depth_);
+    Vec2 cf = 0.5 * (a + b);
+    Cf.push_back(cf);
+    Sf.push_back(S);
+    magSf.push_back(S.norm());
+    owner.push_back(P);
+    neighbour.push_back(N);
+    if (N >= 0) {
+        // Weight from the distances along the face normal (exact for linear
+        // fields on orthogonal grids, second order on smooth skewed ones).
+        Vec2 n = S / S.norm();
+        double dP = std::abs(n.dot(cf - C[P])), dN = std::abs(n.dot(C[N] - cf));
+        w.push_back(dN / (dP + dN));
+        d.push_back(C[N] - C[P]);
+        skew.push_back(cf - (C[P] + (1.0 - w.back()) * d.back()));
+    } else {
+        w.push_back(1.0);
+        d.push_back(cf - C[P]);
+        skew.push_back(Vec2::Zero());
+    }
+}
+
+Side Mesh::sideOfFace(int f) const {
+    for (const auto& p : patches_)
+        if (f >= p.start && f < p.start + p.size) return p.side;
+    throw std::logic_error("sideOfFace: not a boundary face");
+}
+
+int Mesh::findCell(const Vec2& x) const {
+    const double tol = 1e-9 * std::sqrt(V[0] / depth_);
+    for (int j = 0; j < ny_; ++j)
+        for (int i = 0; i < nx_; ++i) {
+            const Vec2* q[4] = {&node(i, j), &node(i + 1, j), &node(i + 1, j + 1), &node(i, j + 1)};
+            bool inside = true;
+            for (int k = 0; k < 4 && inside; ++k) {
+                Vec2 e = *q[(k + 1) % 4] - *q[k];
+                inside = cross(e, x - *q[k]) >= -tol * e.norm();
+            }
+            if (inside) return cell(i, j);
+        }
+    return -1;
+}
+
+double Mesh::minCellSize() const {
+    double h = std::numeric_limits<double>::max();
+    for (int f = 0; f < nFaces(); ++f) h = std::min(h, magSf[f] / depth_);
+    return h;
+}
+
+Mesh rectangleMesh(double x0, double y0, double lx, double ly, int nx, int ny, double depth,
+                   double skew) {
+    if (nx < 1 || ny < 1) throw InputError("mesh: nx and ny must be at least 1");
+    std::vector<Vec2> nodes;
+    nodes.reserve((nx + 1) * (ny + 1));
+    const double pi = M_PI;
+    for (int j = 0; j <= ny; ++j)
+        for (int i = 0; i <= nx; ++i) {
+            double s = double(i) / nx, t = double(j) / ny;
+            // The perturbation vanishes on the boundary, so the sides stay straight.
+            double dx = skew * lx * std::sin(pi * s) * std::sin(2 * pi * t);
+            double dy = skew * ly * std::sin(2 * pi * s) * std::sin(pi * t);
+            nodes.emplace_back(x0 + s * lx + dx, y0 + t * ly + dy);
+        }
+    return Mesh(nx, ny, std::move(nodes), depth);
+}
+
+}  // namespace unifsi

@@ -1,0 +1,73 @@
+// A structured block of nx x ny quadrilateral cells, built from node
+// coordinates so that one representation holds a rectangle or a curvilinear
+// block.  Faces carry what the finite-volume operators need: centre, area
+// vector (with the out-of-plane depth), owner/neighbour, interpolation weight.
+#pragma once
+#include "types.hpp"
+#include <array>
+
+namespace unifsi {
+
+enum class Side { left = 0, right = 1, bottom = 2, top = 3 };
+const char* sideName(Side s);
+
+struct Patch {
+    Side side;
+    int start;  // first face index
+    int size;   // number of faces
+};
+
+class Mesh {
+public:
+    // nodes: (nx+1)*(ny+1) points, node (i,j) at index i + (nx+1)*j, with i
+    // running along the "left-right" direction and j along "bottom-top", and
+    // the block counter-clockwise (positive cell areas).
+    Mesh(int nx, int ny, std::vector<Vec2> nodes, double depth);
+
+    int nx() const { return nx_; }
+    int ny() const { return ny_; }
+    int nCells() const { return nx_ * ny_; }
+    int nFaces() const { return static_cast<int>(Sf.size()); }
+    int nInternalFaces() const { return nInternal_; }
+    int nBoundaryFaces() const { return nFaces() - nInternal_; }
+    double depth() const { return depth_; }
+    int cell(int i, int j) const { return i + nx_ * j; }
+    const Vec2& node(int i, int j) const { return nodes_[i + (nx_ + 1) * j]; }
+    const std::array<Patch, 4>& patches() const { return patches_; }
+    const Patch& patch(Side s) const { return patches_[static_cast<int>(s)]; }
+    Side sideOfFace(int f) const;  // f must be a boundary face
+
+    // Index of the cell that contains point x (boundary included), or -1.
+    int findCell(const Vec2& x) const;
+    double minCellSize() const;
+
+    // Cell data
+    std::vector<Vec2> C;    // centroids
+    std::vector<double> V;  // volumes (area x depth)
+    // Face data
+    std::vector<Vec2> Cf;      // face centres
+    std::vector<Vec2> Sf;      // area vectors, owner -> neighbour (outward on boundary)
+    std::vector<double> magSf;
+    std::vector<int> owner, neighbour;  // neighbour = -1 on boundary faces
+    std::vector<double> w;  // owner weight of linear interpolation (1 on boundary)
+    std::vector<Vec2> d;    // C_N - C_P, or Cf - C_P on the boundary
+    // Skewness vector: face centre minus the point where the line P-N crosses
+    // the face (zero on boundary faces and on orthogonal, uniform grids).
+    std::vector<Vec2> skew;
+
+private:
+    int nx_, ny_, nInternal_;
+    double depth_;
+    std::vector<Vec2> nodes_;
+    std::array<Patch, 4> patches_;
+    void addFace(const Vec2& a, const Vec2& b, int P, int N);
+};
+
+// Mesh generators.  A rectangle [x0, x0+lx] x [y0, y0+ly]; `skew` > 0 moves
+// interior nodes by a smooth mapping of amplitude skew * (lx, ly), the same
+// at every resolution, so that the cells stay non-orthogonal (and the grid
+// smooth) as it is refined: the case that tests non-orthogonal corrections.
+Mesh rectangleMesh(double x0, double y0, double lx, double ly, int nx, int ny,
+                   double depth, double skew = 0.0);
+
+}  // namespace unifsi

@@ -1,0 +1,164 @@
+#include "operators.hpp"
+
+namespace unifsi {
+
+const char* schemeName(Scheme s) { return s == Scheme::euler ? "euler" : "bdf2"; }
+
+namespace {
+// phi_f (x) S_f: a vector for a scalar phi, a tensor (U S^T) for a vector.
+inline Vec2 outer(double phi, const Vec2& S) { return phi * S; }
+inline Tensor2 outer(const Vec2& U, const Vec2& S) { return U * S.transpose(); }
+}  // namespace
+
+namespace fvc {
+
+template <class T>
+std::vector<T> interpolate(const Mesh& m, const Field<T>& phi) {
+    std::vector<T> f(m.nFaces());
+    for (int i = 0; i < m.nInternalFaces(); ++i)
+        f[i] = m.w[i] * phi.cells[m.owner[i]] + (1.0 - m.w[i]) * phi.cells[m.neighbour[i]];
+    for (int i = m.nInternalFaces(); i < m.nFaces(); ++i) f[i] = phi.boundary[i - m.nInternalFaces()];
+    return f;
+}
+
+template <class T>
+std::vector<GradType<T>> interpolate(const Mesh& m, const std::vector<GradType<T>>& g,
+                                     const std::vector<GradType<T>>& boundary) {
+    std::vector<GradType<T>> f(m.nFaces());
+    for (int i = 0; i < m.nInternalFaces(); ++i)
+        f[i] = m.w[i] * g[m.owner[i]] + (1.0 - m.w[i]) * g[m.neighbour[i]];
+    for (int i = m.nInternalFaces(); i < m.nFaces(); ++i) f[i] = boundary[i - m.nInternalFaces()];
+    return f;
+}
+
+namespace {
+template <class T>
+std::vector<GradType<T>> gaussGrad(const Mesh& m, const std::vector<T>& phiF) {
+    std::vector<GradType<T>> g(m.nCells(), GradType<T>::Zero());
+    for (int f = 0; f < m.nInternalFaces(); ++f) {
+        GradType<T> flux = outer(phiF[f], m.Sf[f]);
+        g[m.owner[f]] += flux;
+        g[m.neighbour[f]] -= flux;
+    }
+    for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) g[m.owner[f]] += outer(phiF[f], m.Sf[f]);
+    for (int i = 0; i < m.nCells(); ++i) g[i] /= m.V[i];
+    return g;
+}
+}  // namespace
+
+// Gauss gradient with a skewness correction: the linear interpolate lies on
+// the line P-N, not at the face centre; moving it there with the first
+// gradient, phi_f += grad(phi)_f . skew, and summing again keeps the
+// gradient consistent (and the scheme second order) on skewed grids.
+template <class T>
+std::vector<GradType<T>> grad(const Mesh& m, const Field<T>& phi) {
+    std::vector<T> phiF = interpolate(m, phi);
+    std::vector<GradType<T>> g = gaussGrad(m, phiF);
+    bool skewed = false;
+    for (int f = 0; f < m.nInternalFaces() && !skewed; ++f) skewed = m.skew[f].squaredNorm() > 1e-20 * m.magSf[f] * m.magSf[f];
+    if (!skewed) return g;
+    for (int f = 0; f < m.nInternalFaces(); ++f) {
+        GradType<T> gf = m.w[f] * g[m.owner[f]] + (1.0 - m.w[f]) * g[m.neighbour[f]];
+        if constexpr (std::is_same<T, double>::value) phiF[f] += gf.dot(m.skew[f]);
+        else phiF[f] += gf * m.skew[f];
+    }
+    return gaussGrad(m, phiF);
+}
+
+template <class T>
+std::vector<T> div(const Mesh& m, const std::vector<T>& F) {
+    std::vector<T> d(m.nCells(), zero<T>());
+    for (int f = 0; f < m.nInternalFaces(); ++f) {
+        d[m.owner[f]] += F[f];
+        d[m.neighbour[f]] -= F[f];
+    }
+    for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) d[m.owner[f]] += F[f];
+    for (int i = 0; i < m.nCells(); ++i) d[i] /= m.V[i];
+    return d;
+}
+
+}  // namespace fvc
+
+namespace fvm {
+
+template <class T>
+FvMatrix<T> laplacian(const Mesh& m, const std::vector<double>& Gamma,
+                      const std::vector<GradType<T>>& gradPhi, const BoundaryCoeffs<T>& bc) {
+    FvMatrix<T> M(m);
+    const T one = ones<T>();
+    for (int f = 0; f < m.nInternalFaces(); ++f) {
+        const Vec2& S = m.Sf[f];
+        const Vec2& d = m.d[f];
+        double SdotD = S.dot(d);
+        double a = Gamma[f] * S.squaredNorm() / SdotD;  // orthogonal part, over-relaxed
+        int P = m.owner[f], N = m.neighbour[f];
+        M.off[f] += a;
+        M.diag[P] -= a * one;
+        M.diag[N] -= a * one;
+        // Deferred non-orthogonal correction: Gamma k.grad(phi)_f, explicit.
+        Vec2 k = S - d * (S.squaredNorm() / SdotD);
+        if (k.squaredNorm() > 1e-24 * S.squaredNorm()) {
+            GradType<T> gf = m.w[f] * gradPhi[P] + (1.0 - m.w[f]) * gradPhi[N];
+            T corr;
+            if constexpr (std::is_same<T, double>::value) corr = Gamma[f] * gf.dot(k);
+            else corr = Gamma[f] * (gf * k);
+            M.source[P] -= corr;
+            M.source[N] += corr;
+        }
+    }
+    // Boundary faces: Gamma |S| snGrad, with snGrad linearised by the condition.
+    for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) {
+        int b = f - m.nInternalFaces(), P = m.owner[f];
+        double a = Gamma[f] * m.magSf[f];
+        M.diag[P] += a * bc.internal[b];
+        M.source[P] -= a * bc.boundary[b];
+    }
+    return M;
+}
+
+template <class T>
+FvMatrix<T> ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi) {
+    FvMatrix<T> M(m);
+    const T one = ones<T>();
+    for (int i = 0; i < m.nCells(); ++i) {
+        M.diag[i] = rho * m.V[i] * s.c0() * one;
+        M.source[i] = -rho * m.V[i] * phi.explicitPart(s, i);
+    }
+    return M;
+}
+
+template <class T>
+FvMatrix<T> d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi,
+                  const History<T>& rate) {
+    // d2phi/dt2 = c0 [c0 phi + (c1 phi^n + c2 phi^{n-1})] + (c1 rate^n + c2 rate^{n-1})
+    FvMatrix<T> M(m);
+    const T one = ones<T>();
+    for (int i = 0; i < m.nCells(); ++i) {
+        M.diag[i] = rho * m.V[i] * s.c0() * s.c0() * one;
+        M.source[i] = -rho * m.V[i] * (s.c0() * phi.explicitPart(s, i) + rate.explicitPart(s, i));
+    }
+    return M;
+}
+
+template FvMatrix<double> laplacian(const Mesh&, const std::vector<double>&,
+                                    const std::vector<Vec2>&, const BoundaryCoeffs<double>&);
+template FvMatrix<Vec2> laplacian(const Mesh&, const std::vector<double>&,
+                                  const std::vector<Tensor2>&, const BoundaryCoeffs<Vec2>&);
+template FvMatrix<double> ddt(const Mesh&, double, const TimeScheme&, const History<double>&);
+template FvMatrix<Vec2> ddt(const Mesh&, double, const TimeScheme&, const History<Vec2>&);
+template FvMatrix<Vec2> d2dt2(const Mesh&, double, const TimeScheme&, const History<Vec2>&, const History<Vec2>&);
+
+}  // namespace fvm
+
+namespace fvc {
+template std::vector<double> interpolate(const Mesh&, const ScalarField&);
+template std::vector<Vec2> interpolate(const Mesh&, const VectorField&);
+template std::vector<Vec2> interpolate<double>(const Mesh&, const std::vector<Vec2>&, const std::vector<Vec2>&);
+template std::vector<Tensor2> interpolate<Vec2>(const Mesh&, const std::vector<Tensor2>&, const std::vector<Tensor2>&);
+template std::vector<Vec2> grad(const Mesh&, const ScalarField&);
+template std::vector<Tensor2> grad(const Mesh&, const VectorField&);
+template std::vector<double> div(const Mesh&, const std::vector<double>&);
+template std::vector<Vec2> div(const Mesh&, const std::vector<Vec2>&);
+}  // namespace fvc
+
+}  // namespace unifsi

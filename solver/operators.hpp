@@ -1,0 +1,57 @@
+// Finite-volume operators, each written once.  As in OpenFOAM, `fvc::`
+// (calculus) evaluates a term explicitly from the current field, and `fvm::`
+// (matrix) returns the implicit FvMatrix of the term.
+//
+//   fvc::interpolate  linear face interpolation (boundary faces: boundary value)
+//   fvc::grad         Gauss gradient, (1/V) sum_f phi_f S_f, using boundary values
+//   fvc::div          (1/V) sum_f F_f of a face flux F (the divergence theorem)
+//   fvm::laplacian    div(Gamma grad phi): compact two-point normal gradient,
+//                     over-relaxed, with the non-orthogonal part deferred
+//   fvm::ddt/d2dt2    the time derivatives of time_scheme.hpp
+#pragma once
+#include "fvmatrix.hpp"
+#include "time_scheme.hpp"
+
+namespace unifsi {
+
+// How a boundary condition enters the compact normal gradient on a boundary
+// face: snGrad(phi)_c = internal_c * phi_P,c + boundary_c (per component c).
+// A value condition has internal = -1/dn; a gradient condition internal = 0.
+template <class T>
+struct BoundaryCoeffs {
+    std::vector<T> internal, boundary;  // indexed by face - nInternalFaces
+};
+
+template <class T> using GradType = std::conditional_t<std::is_same<T, double>::value, Vec2, Tensor2>;
+
+namespace fvc {
+
+template <class T> std::vector<T> interpolate(const Mesh& m, const Field<T>& phi);
+template <class T> std::vector<GradType<T>> interpolate(const Mesh& m, const std::vector<GradType<T>>& g,
+                                                        const std::vector<GradType<T>>& boundary);
+template <class T> std::vector<GradType<T>> grad(const Mesh& m, const Field<T>& phi);
+// Divergence of a face flux (one value per face, area already included).
+template <class T> std::vector<T> div(const Mesh& m, const std::vector<T>& faceFlux);
+
+}  // namespace fvc
+
+namespace fvm {
+
+// div(Gamma grad phi) with Gamma given per face.  The non-orthogonal part
+// k.grad(phi)_f (k = S - Delta, Delta = d |S|^2 / (d.S)) is explicit, from
+// the interpolated gradient `gradPhi` (deferred correction).
+template <class T>
+FvMatrix<T> laplacian(const Mesh& m, const std::vector<double>& GammaFace,
+                      const std::vector<GradType<T>>& gradPhi, const BoundaryCoeffs<T>& bc);
+
+// rho * d(phi)/dt with the scheme's coefficients and the field's history.
+template <class T>
+FvMatrix<T> ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi);
+// rho * d2(phi)/dt2, as the time derivative of the time derivative.
+template <class T>
+FvMatrix<T> d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi,
+                  const History<T>& dphidt);
+
+}  // namespace fvm
+
+}  // namespace unifsi

@@ -1,0 +1,36 @@
+// "symmetry": no normal displacement and no shear traction.  The tangential
+// displacement has zero normal gradient, so D_b = (I - n n^T) D_P', D_P' being
+// D_P moved to the foot of the face normal.  In the compact normal gradient
+// snGrad_i = -n_i (n . D_P')/dn, the part in D_P,i is implicit and the
+// coupling to the other component is explicit (it vanishes on faces normal to
+// an axis, the usual case).
+#include "displacement_bc.hpp"
+
+namespace unifsi {
+namespace {
+
+class SymmetryBC : public DisplacementBC {
+public:
+    const char* type() const override { return "symmetry"; }
+    void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Elasticity&, Vec2& Db,
+                  Tensor2& Gb) const override {
+        Vec2 foot = DP + GP * (g.d - g.dn * g.n);
+        Db = foot - g.n * g.n.dot(foot);
+        Gb = gradientWithNormalDerivative(g, DP, GP, Db);
+    }
+    void snGrad(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Vec2&, const Tensor2&,
+                Vec2& internal, Vec2& boundary) const override {
+        Vec2 c = GP * (g.d - g.dn * g.n);
+        for (int i = 0; i < 2; ++i) {
+            int j = 1 - i;
+            internal[i] = -g.n[i] * g.n[i] / g.dn;
+            boundary[i] = -g.n[i] * (g.n[j] * DP[j] + g.n.dot(c)) / g.dn;
+        }
+    }
+};
+
+}  // namespace
+
+std::unique_ptr<DisplacementBC> symmetryBC() { return std::make_unique<SymmetryBC>(); }
+
+}  // namespace unifsi

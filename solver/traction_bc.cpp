@@ -1,0 +1,43 @@
+// "traction": a prescribed traction t = sigma n on the face (t = 0: free).
+//
+// The boundary gradient keeps the owner cell's tangential derivatives and
+// takes the normal derivative g = G_b n that makes sigma(G_b) n = t exactly:
+// with G_b = G_t + g n^T (G_t n = 0),
+//   sigma n = mu g + mu G_t^T n + (mu+lambda)(n.g) n + lambda tr(G_t) n = t,
+// so [mu I + (mu+lambda) n n^T] g = t - mu G_t^T n - lambda tr(G_t) n, whose
+// inverse is (I - n n^T)/mu + n n^T/(2mu+lambda).  The face force is then t|S|.
+#include "displacement_bc.hpp"
+
+namespace unifsi {
+namespace {
+
+class TractionBC : public DisplacementBC {
+public:
+    explicit TractionBC(TractionOfPoint t) : t_(std::move(t)) {}
+    const char* type() const override { return "traction"; }
+    void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Elasticity& mat, Vec2& Db,
+                  Tensor2& Gb) const override {
+        const Tensor2 nn = g.n * g.n.transpose();
+        const Tensor2 Gt = GP * (Tensor2::Identity() - nn);
+        const double mu = mat.mu(), lambda = mat.lambda();
+        Vec2 rhs = t_(g.x, g.n) - mu * Gt.transpose() * g.n - lambda * Gt.trace() * g.n;
+        Vec2 gn = (Tensor2::Identity() - nn) * rhs / mu + nn * rhs / (2.0 * mu + lambda);
+        Gb = Gt + gn * g.n.transpose();
+        Db = DP + Gb * g.d;
+    }
+    // A gradient condition: nothing implicit, the normal gradient is G_b n.
+    void snGrad(const FaceGeometry& g, const Vec2&, const Tensor2&, const Vec2&, const Tensor2& Gb,
+                Vec2& internal, Vec2& boundary) const override {
+        internal = Vec2::Zero();
+        boundary = Gb * g.n;
+    }
+
+private:
+    TractionOfPoint t_;
+};
+
+}  // namespace
+
+std::unique_ptr<DisplacementBC> tractionBC(TractionOfPoint t) { return std::make_unique<TractionBC>(std::move(t)); }
+
+}  // namespace unifsi

@@ -1,0 +1,36 @@
+// A manufactured displacement field for the elasticity tests:
+//   u = s sin(x + 2y),  v = s cos(2x - y)
+// with the body force f = -div(sigma(D)) and the exact stress, so that a
+// solver's discretisation error can be measured on any grid.
+#pragma once
+#include "material.hpp"
+#include <cmath>
+
+namespace unifsi::test {
+
+struct Manufactured {
+    Elasticity mat;
+    double s = 1e-3;
+
+    Vec2 D(const Vec2& p) const { return s * Vec2(std::sin(p.x() + 2 * p.y()), std::cos(2 * p.x() - p.y())); }
+    Tensor2 gradD(const Vec2& p) const {
+        double a = std::cos(p.x() + 2 * p.y()), b = std::sin(2 * p.x() - p.y());
+        Tensor2 G;
+        G << a, 2 * a, -2 * b, b;  // G(i,j) = dD_i/dx_j
+        return s * G;
+    }
+    Tensor2 sigma(const Vec2& p) const { return mat.stress(gradD(p)); }
+    // f = -div(sigma):  div(sigma)_x = (2mu+lambda) u_xx + mu u_yy + (lambda+mu) v_xy,
+    //                   div(sigma)_y = mu v_xx + (2mu+lambda) v_yy + (lambda+mu) u_xy
+    Vec2 bodyForce(const Vec2& p) const {
+        double mu = mat.mu(), lambda = mat.lambda();
+        double su = std::sin(p.x() + 2 * p.y()), cv = std::cos(2 * p.x() - p.y());
+        double uxx = -su, uyy = -4 * su, uxy = -2 * su;
+        double vxx = -4 * cv, vyy = -cv, vxy = 2 * cv;
+        Vec2 div((2 * mu + lambda) * uxx + mu * uyy + (lambda + mu) * vxy,
+                 mu * vxx + (2 * mu + lambda) * vyy + (lambda + mu) * uxy);
+        return -s * div;
+    }
+};
+
+}  // namespace unifsi::test
