@@ -1,0 +1,181 @@
+#include "run.hpp"
+#include "displacement_solver.hpp"
+#include "output.hpp"
+#include "signal.hpp"
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <unistd.h>
+
+const char* unifsiVersion();
+
+namespace unifsi {
+
+namespace {
+
+DisplacementBCs displacementBCs(const Scene& s) {
+    DisplacementBCs bcs;
+    for (int side = 0; side < 4; ++side) {
+        const BoundarySpec& b = s.boundaries[side];
+        if (b.type == "fixed") {
+            Vec2 D = b.displacement;
+            bcs[side] = fixedBC([D](const Vec2&) { return D; });
+        } else if (b.type == "traction") {
+            Vec2 t = b.traction;
+            double p = b.pressure;
+            bcs[side] = tractionBC([t, p](const Vec2&, const Vec2& n) { return Vec2(t - p * n); });
+        } else {
+            bcs[side] = symmetryBC();
+        }
+    }
+    return bcs;
+}
+
+class Progress {
+public:
+    Progress(bool enabled, long total) : enabled_(enabled && ::isatty(2)), total_(total), start_(clock::now()), last_(start_) {}
+    void update(long step, double t) {
+        if (!enabled_) return;
+        auto now = clock::now();
+        if (now - last_ < std::chrono::milliseconds(500)) return;
+        last_ = now;
+        double el = std::chrono::duration<double>(now - start_).count();
+        if (el < 2.0) return;
+        double left = el * (total_ - step) / std::max(1L, step);
+        std::fprintf(stderr, "\r  step %ld/%ld  t = %.6g s  %5.1f%%  about %.0f s left   ", step, total_,
+                     t, 100.0 * step / total_, left);
+        shown_ = true;
+    }
+    ~Progress() {
+        if (shown_) std::fprintf(stderr, "\n");
+    }
+
+private:
+    using clock = std::chrono::steady_clock;
+    bool enabled_, shown_ = false;
+    long total_;
+    clock::time_point start_, last_;
+};
+
+std::string fieldsCsv(const Mesh& mesh, const Elasticity& mat, const DisplacementSolver& solver) {
+    std::ostringstream o;
+    o.precision(10);
+    o << "x,y,Dx,Dy,sxx,syy,sxy,szz,p\n";
+    std::vector<Tensor2> sig = solver.stress();
+    for (int i = 0; i < mesh.nCells(); ++i) {
+        const Tensor2& s = sig[i];
+        // out of plane: plane strain sigma_zz = lambda tr(eps) = nu (sxx + syy); plane stress 0
+        double szz = mat.plane == Plane::strain ? mat.nu * (s(0, 0) + s(1, 1)) : 0.0;
+        double p = -(s(0, 0) + s(1, 1) + szz) / 3.0;
+        o << mesh.C[i].x() << ',' << mesh.C[i].y() << ',' << solver.D().cells[i].x() << ','
+          << solver.D().cells[i].y() << ',' << s(0, 0) << ',' << s(1, 1) << ',' << s(0, 1) << ',' << szz << ','
+          << p << '\n';
+    }
+    return o.str();
+}
+
+}  // namespace
+
+std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
+    SolverControls c;
+    c.tolerance = s.tolerance;
+    c.maxOuter = s.maxOuter;
+    c.linear = s.linearSolver;
+    TimeScheme ts{s.time.scheme, s.time.steady ? 1.0 : s.time.dt};
+    return std::make_unique<DisplacementSolver>(mesh, s.material, displacementBCs(s), ts, c);
+}
+
+RunResult runScene(const Scene& s, bool progress) {
+    const Mesh mesh = buildMesh(s.mesh);
+    auto form = makeFormulation(s, mesh);
+    RunResult r;
+    for (const auto& p : s.probes) r.probes.push_back({p.name, p.point, mesh.findCell(p.point), {}});
+    auto record = [&] {
+        r.t.push_back(form->time());
+        for (auto& p : r.probes) p.values.push_back(form->displacementAt(p.cell, p.point));
+    };
+    const double size = std::max(s.mesh.length, s.mesh.height);
+    auto start = std::chrono::steady_clock::now();
+    long outerSum = 0;
+    auto account = [&](const StepInfo& info) {
+        outerSum += info.outer;
+        r.maxOuter = std::max(r.maxOuter, info.outer);
+        r.worstResidual = std::max(r.worstResidual, info.residual);
+        if (!info.converged) ++r.unconvergedSteps;
+    };
+    if (s.time.steady) {
+        account(form->solveSteady());
+        r.steps = 0;
+        record();
+    } else {
+        record();  // t = 0, at rest
+        Progress bar(progress, s.time.steps);
+        for (long n = 1; n <= s.time.steps; ++n) {
+            account(form->advance());
+            if (n % s.probeEvery == 0 || n == s.time.steps) {
+                record();
+                for (const auto& p : r.probes)
+                    if (!(p.values.back().norm() < 1e3 * size))
+                        throw DivergenceError("the run diverged: probe \"" + p.name + "\" moved more than 1000 times the domain size at t = " +
+                                              std::to_string(form->time()) + " s");
+            }
+            bar.update(n, form->time());
+        }
+        r.steps = s.time.steps;
+    }
+    r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.meanOuter = double(outerSum) / std::max(1L, s.time.steady ? 1L : r.steps);
+    if (auto* d = dynamic_cast<const DisplacementSolver*>(form.get())) r.fieldsCsv = fieldsCsv(mesh, s.material, *d);
+    return r;
+}
+
+nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
+    json j;
+    j["program"] = "unifsi";
+    j["version"] = unifsiVersion();
+    j["scene"] = s.resolved;
+    j["cells"] = s.mesh.nx * s.mesh.ny;
+    j["steps"] = r.steps;
+    j["wall_time_s"] = r.wallSeconds;
+    if (r.steps > 0) j["wall_time_per_step_us"] = 1e6 * r.wallSeconds / r.steps;
+    j["outer_iterations"] = {{"mean", r.meanOuter}, {"max", r.maxOuter}, {"unconverged", r.unconvergedSteps},
+                             {"worst_residual", r.worstResidual}};
+    json probes = json::object();
+    for (const auto& p : r.probes) {
+        json pj;
+        pj["point"] = {p.point.x(), p.point.y()};
+        for (int c = 0; c < 2; ++c) {
+            std::vector<double> x(p.values.size());
+            for (size_t i = 0; i < x.size(); ++i) x[i] = p.values[i][c];
+            SignalStats st = analyseSignal(r.t, x);
+            json cj = {{"min", st.min}, {"max", st.max}, {"mean", st.mean}, {"final", x.back()},
+                       {"periods", st.periods}};
+            cj["frequency_hz"] = std::isfinite(st.frequency) ? json(st.frequency) : json(nullptr);
+            pj[c == 0 ? "x" : "y"] = cj;
+        }
+        probes[p.name] = pj;
+    }
+    j["probes"] = probes;
+    return j;
+}
+
+void writeResults(const std::string& dir, const Scene& s, const RunResult& r) {
+    makeDirectories(dir);
+    std::ostringstream csv;
+    csv.precision(12);
+    csv << "t";
+    for (const auto& p : r.probes) csv << ',' << p.name << "_x," << p.name << "_y";
+    csv << '\n';
+    for (size_t i = 0; i < r.t.size(); ++i) {
+        csv << r.t[i];
+        for (const auto& p : r.probes) csv << ',' << p.values[i].x() << ',' << p.values[i].y();
+        csv << '\n';
+    }
+    writeFileAtomically(dir + "/probes.csv", csv.str());
+    if (!r.fieldsCsv.empty()) writeFileAtomically(dir + "/fields.csv", r.fieldsCsv);
+    // The summary last: its presence means the run finished and the rest is whole.
+    writeFileAtomically(dir + "/summary.json", summaryOf(s, r).dump(2) + "\n");
+}
+
+}  // namespace unifsi

@@ -1,0 +1,36 @@
+// Running a scene: build the mesh, the formulation and its boundary
+// conditions from the scene, march in time (or solve the static problem),
+// record the probes, and write summary.json, probes.csv and fields.csv.
+#pragma once
+#include "formulation.hpp"
+#include "scene.hpp"
+#include <memory>
+
+namespace unifsi {
+
+struct ProbeSeries {
+    std::string name;
+    Vec2 point;
+    int cell;
+    std::vector<Vec2> values;
+};
+
+struct RunResult {
+    std::vector<double> t;
+    std::vector<ProbeSeries> probes;
+    long steps = 0;
+    double wallSeconds = 0;
+    double meanOuter = 0;
+    int maxOuter = 0;
+    long unconvergedSteps = 0;
+    double worstResidual = 0;
+    std::string fieldsCsv;  // final cell fields
+};
+
+std::unique_ptr<Formulation> makeFormulation(const Scene& scene, const Mesh& mesh);
+// progress: print step, time, % and time left on stderr (when it is a terminal).
+RunResult runScene(const Scene& scene, bool progress);
+nlohmann::json summaryOf(const Scene& scene, const RunResult& r);
+void writeResults(const std::string& dir, const Scene& scene, const RunResult& r);
+
+}  // namespace unifsi

@@ -1,0 +1,69 @@
+// A scene: everything a run needs, read from JSON and validated in one
+// place (scene.cpp).  Every key is documented in README.md ("Scene keys");
+// an unknown key, a wrong type, a value out of range or an inconsistent
+// combination is an InputError naming the key.
+#pragma once
+#include "linear_solver.hpp"
+#include "material.hpp"
+#include "mesh.hpp"
+#include "time_scheme.hpp"
+#include <nlohmann/json.hpp>
+#include <optional>
+
+namespace unifsi {
+
+using json = nlohmann::json;
+
+enum class FormulationKind { displacement, velocityPressure };
+
+struct MeshSpec {
+    std::string type;  // "rectangle"
+    Vec2 origin{0, 0};
+    double length = 0, height = 0, depth = 1;
+    int nx = 0, ny = 0;
+    double skew = 0;
+};
+
+struct BoundarySpec {
+    std::string type;  // fixed | traction | symmetry
+    Vec2 displacement{0, 0};  // fixed
+    Vec2 traction{0, 0};      // traction: t = traction - pressure n
+    double pressure = 0;
+};
+
+struct TimeSpec {
+    bool steady = false;  // scheme "static"
+    Scheme scheme = Scheme::euler;
+    double dt = 0, end = 0;
+    long steps = 0;  // end / dt
+};
+
+struct ProbeSpec {
+    std::string name;
+    Vec2 point;
+};
+
+struct Scene {
+    json input;      // the scene as given (after --set)
+    json resolved;   // the scene as run: input with every default filled in
+    std::string title;
+    FormulationKind formulation;
+    MeshSpec mesh;
+    Elasticity material;
+    std::array<BoundarySpec, 4> boundaries;  // by Side
+    TimeSpec time;
+    double tolerance;
+    int maxOuter;
+    LinearMethod linearSolver;
+    std::vector<ProbeSpec> probes;
+    int probeEvery;
+};
+
+// Parse and validate; throws InputError naming the offending key.
+Scene parseScene(const json& j);
+Scene loadScene(const std::string& path, const std::vector<std::string>& overrides = {});
+// Apply "dotted.key=value" (value read as JSON, or as a string if it is not JSON).
+void applyOverride(json& j, const std::string& assignment);
+Mesh buildMesh(const MeshSpec& spec);
+
+}  // namespace unifsi
