@@ -36,6 +36,7 @@ public:
 
 using VectorOfPoint = std::function<Vec2(const Vec2& x)>;
 using TractionOfPoint = std::function<Vec2(const Vec2& x, const Vec2& n)>;
+using BodyForce = std::function<Vec2(const Vec2& x, double t)>;  // per unit volume
 
 std::unique_ptr<DisplacementBC> fixedBC(VectorOfPoint displacement);
 std::unique_ptr<DisplacementBC> tractionBC(TractionOfPoint traction);

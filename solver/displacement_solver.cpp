@@ -4,8 +4,9 @@
 namespace unifsi {
 
 DisplacementSolver::DisplacementSolver(const Mesh& mesh, const Elasticity& mat, DisplacementBCs bcs,
-                                       TimeScheme scheme, SolverControls controls, VectorOfPoint bodyForce)
-    : mesh_(mesh), mat_(mat), bcs_(std::move(bcs)), scheme_(scheme), controls_(controls) {
+                                       TimeScheme scheme, SolverControls controls, BodyForce bodyForce)
+    : mesh_(mesh), mat_(mat), bcs_(std::move(bcs)), scheme_(scheme), controls_(controls),
+      bodyForce_(std::move(bodyForce)) {
     const int n = mesh.nCells(), nb = mesh.nBoundaryFaces();
     D_.cells.assign(n, Vec2::Zero());
     D_.boundary.assign(nb, Vec2::Zero());
@@ -14,8 +15,7 @@ DisplacementSolver::DisplacementSolver(const Mesh& mesh, const Elasticity& mat, 
     Dhist_.old = Dhist_.oldOld = D_.cells;  // at rest before t = 0
     Vhist_.old = Vhist_.oldOld = D_.cells;
     f_.assign(n, Vec2::Zero());
-    if (bodyForce)
-        for (int i = 0; i < n; ++i) f_[i] = bodyForce(mesh.C[i]);
+    updateBodyForce();
     implicitStiffness_.assign(mesh.nFaces(), 2.0 * mat.mu() + mat.lambda());
     solvers_.clear();
     for (int c = 0; c < 2; ++c) solvers_.emplace_back(controls.linear);
@@ -84,12 +84,21 @@ StepInfo DisplacementSolver::iterate(bool transient, int maxOuter) {
     return info;
 }
 
+void DisplacementSolver::updateBodyForce() {
+    if (bodyForce_)
+        for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(mesh_.C[i], time_);
+}
+
 StepInfo DisplacementSolver::advance() {
+    scheme_.start = time_ == 0.0;
     time_ += scheme_.dt;
+    updateBodyForce();  // implicit: the force at t^{n+1}
     StepInfo info = iterate(true, controls_.maxOuter);
     // dD/dt at t^{n+1}, with the same scheme as the second derivative.
+    const SecondDerivative k = SecondDerivative::of(scheme_);
     std::vector<Vec2> V(mesh_.nCells());
-    for (int i = 0; i < mesh_.nCells(); ++i) V[i] = scheme_.c0() * D_.cells[i] + Dhist_.explicitPart(scheme_, i);
+    for (int i = 0; i < mesh_.nCells(); ++i)
+        V[i] = k.rateCoeff * D_.cells[i] + SecondDerivative::rateExplicit(scheme_, Dhist_, Vhist_, i);
     Dhist_.push(D_.cells);
     Vhist_.push(V);
     return info;

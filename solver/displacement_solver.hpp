@@ -27,7 +27,7 @@ struct SolverControls {
 class DisplacementSolver : public Formulation {
 public:
     DisplacementSolver(const Mesh& mesh, const Elasticity& mat, DisplacementBCs bcs, TimeScheme scheme,
-                       SolverControls controls, VectorOfPoint bodyForce = nullptr);
+                       SolverControls controls, BodyForce bodyForce = nullptr);
     const char* name() const override { return "displacement"; }
     StepInfo advance() override;
     StepInfo solveSteady() override;
@@ -47,11 +47,13 @@ private:
     VectorField D_;
     std::vector<Tensor2> gradD_, gradDb_;
     History<Vec2> Dhist_, Vhist_;  // D and dD/dt at t^n, t^{n-1}
-    std::vector<Vec2> f_;          // body force per unit volume, per cell
+    BodyForce bodyForce_;
+    std::vector<Vec2> f_;          // body force per unit volume, per cell, at the current time
     std::vector<double> implicitStiffness_;  // 2mu+lambda on every face
     std::vector<LinearSolver> solvers_;
 
     void updateGradientAndBoundary();
+    void updateBodyForce();
     std::vector<Vec2> divSigmaExplicit() const;
     FvMatrix<Vec2> stiffness() const;  // laplacian(2mu+lambda, D) + div(explicit) + f
     StepInfo iterate(bool transient, int maxOuter);

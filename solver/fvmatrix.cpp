@@ -43,7 +43,9 @@ double FvMatrix<T>::solve(std::vector<T>& phi, std::vector<LinearSolver>& solver
             res += std::abs(comp(r[i], c));
             norm += std::abs(Ax - Am) + std::abs(comp(source[i], c) - Am);
         }
-        worst = std::max(worst, norm > 1e-300 ? res / norm : (res > 0 ? 1.0 : 0.0));
+        double ratio = norm > 1e-300 ? res / norm : (res > 0 ? 1.0 : 0.0);
+        if (!std::isfinite(ratio)) return ratio;  // the caller stops the run
+        worst = std::max(worst, ratio);
     }
 
     std::vector<double> d(n);

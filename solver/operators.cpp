@@ -130,12 +130,14 @@ FvMatrix<T> ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>
 template <class T>
 FvMatrix<T> d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi,
                   const History<T>& rate) {
-    // d2phi/dt2 = c0 [c0 phi + (c1 phi^n + c2 phi^{n-1})] + (c1 rate^n + c2 rate^{n-1})
+    // a = accelCoeff (rateCoeff phi + rateExplicit) + accelExplicit
     FvMatrix<T> M(m);
     const T one = ones<T>();
+    const SecondDerivative k = SecondDerivative::of(s);
     for (int i = 0; i < m.nCells(); ++i) {
-        M.diag[i] = rho * m.V[i] * s.c0() * s.c0() * one;
-        M.source[i] = -rho * m.V[i] * (s.c0() * phi.explicitPart(s, i) + rate.explicitPart(s, i));
+        M.diag[i] = rho * m.V[i] * k.accelCoeff * k.rateCoeff * one;
+        M.source[i] = -rho * m.V[i] *
+                      (k.accelCoeff * SecondDerivative::rateExplicit(s, phi, rate, i) + SecondDerivative::accelExplicit(s, rate, i));
     }
     return M;
 }

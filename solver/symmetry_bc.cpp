@@ -16,7 +16,11 @@ public:
                   Tensor2& Gb) const override {
         Vec2 foot = DP + GP * (g.d - g.dn * g.n);
         Db = foot - g.n * g.n.dot(foot);
-        Gb = gradientWithNormalDerivative(g, DP, GP, Db);
+        // The gradient of a field symmetric about the plane: the tangential
+        // component varies only along it, the normal one only across it
+        // (it is zero on the plane).  Then sigma n is normal: no shear.
+        const Tensor2 T = Tensor2::Identity() - g.n * g.n.transpose();
+        Gb = T * GP * T - (g.n.dot(foot) / g.dn) * g.n * g.n.transpose();
     }
     void snGrad(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Vec2&, const Tensor2&,
                 Vec2& internal, Vec2& boundary) const override {

@@ -1,0 +1,89 @@
+// Bad input: each malformed scene gets one clear message that names the key
+// and the reason, and the program exits non-zero.
+#include "scene.hpp"
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <fstream>
+
+using namespace unifsi;
+
+namespace {
+json validScene() {
+    return json::parse(R"({
+      "formulation": "displacement",
+      "mesh": {"type": "rectangle", "origin": [0, -2.5], "length": 20, "height": 5, "nx": 8, "ny": 2},
+      "material": {"E": 4e9, "nu": 0.3, "rho": 1450},
+      "plane": "stress",
+      "boundaries": {"left": {"type": "fixed"}, "right": {"type": "traction", "traction": [0, 1e6]},
+                     "bottom": {"type": "traction"}, "top": {"type": "traction"}},
+      "time": {"scheme": "euler", "dt": 1e-4, "end": 0.01},
+      "probes": [{"name": "tip", "point": [20, 0]}]
+    })");
+}
+
+// The message of the InputError thrown by parsing the mutated scene.
+std::string errorOf(const std::vector<std::string>& sets, const std::vector<std::string>& removes = {}) {
+    json j = validScene();
+    for (const auto& s : sets) applyOverride(j, s);
+    for (const auto& r : removes) {
+        auto dot = r.find('.');
+        if (dot == std::string::npos) j.erase(r);
+        else j[r.substr(0, dot)].erase(r.substr(dot + 1));
+    }
+    try {
+        parseScene(j);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+}  // namespace
+
+TEST_CASE("the valid scene parses, with defaults filled into the resolved scene", "[scene]") {
+    Scene s = parseScene(validScene());
+    CHECK(s.time.steps == 100);
+    CHECK(s.resolved["solver"]["tolerance"] == 1e-6);
+    CHECK(s.resolved["mesh"]["depth"] == 1.0);
+    CHECK(s.material.plane == Plane::stress);
+}
+
+TEST_CASE("malformed scenes: each message names the key and the reason", "[scene][input]") {
+    using Catch::Matchers::Contains;
+    CHECK_THAT(errorOf({"colour=\"red\""}), Contains("colour: unknown key"));
+    CHECK_THAT(errorOf({"material.Young=1"}), Contains("material.Young: unknown key"));
+    CHECK_THAT(errorOf({"material.E=\"4e9\""}), Contains("material.E: must be a number"));
+    CHECK_THAT(errorOf({"material.E=-4e9"}), Contains("material.E: must be > 0"));
+    CHECK_THAT(errorOf({"material.nu=0.7"}), Contains("material.nu: must be in (-1, 0.5]"));
+    CHECK_THAT(errorOf({"material.nu=-1"}), Contains("material.nu: must be in (-1, 0.5]"));
+    CHECK_THAT(errorOf({"material.rho=0"}), Contains("material.rho: must be > 0"));
+    CHECK_THAT(errorOf({"time.dt=0"}), Contains("time.dt: must be > 0"));
+    CHECK_THAT(errorOf({"time.dt=3e-3"}), Contains("time.dt: does not fit"));
+    CHECK_THAT(errorOf({"time.scheme=\"rk4\""}), Contains("time.scheme: must be one of"));
+    CHECK_THAT(errorOf({"mesh.nx=0"}), Contains("mesh.nx: must be at least 1 cell"));
+    CHECK_THAT(errorOf({"mesh.ny=2.5"}), Contains("mesh.ny: must be an integer"));
+    CHECK_THAT(errorOf({"probes=[{\"name\":\"p\",\"point\":[25,0]}]"}), Contains("probes[0].point"));
+    CHECK_THAT(errorOf({"probes=[{\"name\":\"p\",\"point\":[25,0]}]"}), Contains("outside the domain"));
+    CHECK_THAT(errorOf({}, {"plane"}), Contains("plane: is required"));
+    CHECK_THAT(errorOf({"plane=\"strain\"", "material.nu=0.5"}), Contains("material.nu: nu = 0.5 in plane strain"));
+    CHECK_THAT(errorOf({"boundaries.left.type=\"clamped\""}), Contains("boundaries.left.type: must be one of"));
+    CHECK_THAT(errorOf({}, {"boundaries.top"}), Contains("boundaries.top: is required"));
+    CHECK_THAT(errorOf({"boundaries.left.traction=[0,0]"}), Contains("boundaries.left.traction: unknown key"));
+    CHECK_THAT(errorOf({"boundaries.left.type=\"traction\"", "time={\"scheme\":\"static\"}"}),
+               Contains("a static solve needs at least one \"fixed\" boundary"));
+    CHECK_THAT(errorOf({"time={\"scheme\":\"static\",\"dt\":1e-4}"}), Contains("time.dt: has no meaning"));
+    CHECK_THAT(errorOf({"mesh.length=[20]"}), Contains("mesh.length: must be a number"));
+    CHECK_THAT(errorOf({"solver.max_outer=0"}), Contains("solver.max_outer: must be at least 1"));
+}
+
+TEST_CASE("the program exits 2 with the message on bad input, 0 on a valid scene", "[scene][input][cli]") {
+    // The tests run from build/, beside the program.
+    {
+        std::ofstream("bad_scene.json") << "{ \"formulation\": \"displacement\", ";
+        std::ofstream("good_scene.json") << validScene().dump();
+    }
+    CHECK(WEXITSTATUS(std::system("./unifsi check bad_scene.json 2>/dev/null")) == 2);  // not JSON
+    CHECK(WEXITSTATUS(std::system("./unifsi check missing_file.json 2>/dev/null")) == 2);
+    CHECK(WEXITSTATUS(std::system("./unifsi check good_scene.json --set material.E=-1 2>/dev/null")) == 2);
+    CHECK(WEXITSTATUS(std::system("./unifsi check good_scene.json --bogus 2>/dev/null")) == 2);
+    CHECK(WEXITSTATUS(std::system("./unifsi check good_scene.json >/dev/null")) == 0);
+}
