@@ -5,7 +5,9 @@
 // Each condition answers two questions for a boundary face, from the owner
 // cell's value D_P and gradient G_P:
 //  - evaluate():  the boundary value D_b and the boundary gradient G_b (used
-//    by the Gauss gradient and by the explicit stress on the face);
+//    by the Gauss gradient and by the explicit stress on the face), for the
+//    Hooke-type stress `law` and an extra normal stress -pb I on the face
+//    (the pressure of the velocity-pressure formulation; 0 otherwise);
 //  - snGrad():    how the compact normal gradient of the implicit Laplacian
 //    depends on D_P (see BoundaryCoeffs in operators.hpp).
 #pragma once
@@ -28,7 +30,7 @@ class DisplacementBC {
 public:
     virtual ~DisplacementBC() = default;
     virtual const char* type() const = 0;
-    virtual void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Elasticity& mat,
+    virtual void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke& law, double pb,
                           Vec2& Db, Tensor2& Gb) const = 0;
     virtual void snGrad(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Vec2& Db,
                         const Tensor2& Gb, Vec2& internal, Vec2& boundary) const = 0;

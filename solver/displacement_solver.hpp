@@ -12,9 +12,8 @@
 // with outer iterations on the explicit part until the normalised residual
 // falls below the tolerance.
 #pragma once
-#include "displacement_bc.hpp"
 #include "formulation.hpp"
-#include "operators.hpp"
+#include "hooke_operator.hpp"
 
 namespace unifsi {
 
@@ -34,8 +33,7 @@ public:
     Vec2 displacementAt(int cell, const Vec2& x) const override;
 
     const VectorField& D() const { return D_; }
-    const std::vector<Tensor2>& gradD() const { return gradD_; }
-    const std::vector<Tensor2>& boundaryGradD() const { return gradDb_; }
+    const std::vector<Tensor2>& gradD() const { return divSigma_.grad(); }
     std::vector<Tensor2> stress() const;  // per cell
 
 private:
@@ -44,18 +42,14 @@ private:
     DisplacementBCs bcs_;
     TimeScheme scheme_;
     SolverControls controls_;
-    VectorField D_;
-    std::vector<Tensor2> gradD_, gradDb_;
-    History<Vec2> Dhist_, Vhist_;  // D and dD/dt at t^n, t^{n-1}
     BodyForce bodyForce_;
+    HookeOperator divSigma_;
+    VectorField D_;
+    History<Vec2> Dhist_, Vhist_;  // D and dD/dt at t^n, t^{n-1}
     std::vector<Vec2> f_;          // body force per unit volume, per cell, at the current time
-    std::vector<double> implicitStiffness_;  // 2mu+lambda on every face
     std::vector<LinearSolver> solvers_;
 
-    void updateGradientAndBoundary();
     void updateBodyForce();
-    std::vector<Vec2> divSigmaExplicit() const;
-    FvMatrix<Vec2> stiffness() const;  // laplacian(2mu+lambda, D) + div(explicit) + f
     StepInfo iterate(bool transient, int maxOuter);
 };
 

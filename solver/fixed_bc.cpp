@@ -8,7 +8,7 @@ class FixedBC : public DisplacementBC {
 public:
     explicit FixedBC(VectorOfPoint D) : D_(std::move(D)) {}
     const char* type() const override { return "fixed"; }
-    void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Elasticity&, Vec2& Db,
+    void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke&, double, Vec2& Db,
                   Tensor2& Gb) const override {
         Db = D_(g.x);
         Gb = gradientWithNormalDerivative(g, DP, GP, Db);

@@ -12,7 +12,7 @@ namespace {
 class SymmetryBC : public DisplacementBC {
 public:
     const char* type() const override { return "symmetry"; }
-    void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Elasticity&, Vec2& Db,
+    void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke&, double, Vec2& Db,
                   Tensor2& Gb) const override {
         Vec2 foot = DP + GP * (g.d - g.dn * g.n);
         Db = foot - g.n * g.n.dot(foot);

@@ -1,4 +1,6 @@
 // "traction": a prescribed traction t = sigma n on the face (t = 0: free).
+// With the velocity-pressure split the Hooke-type law is the deviatoric part
+// and the pressure pb on the face is added to the target: dev(sigma) n = t + pb n.
 //
 // The boundary gradient keeps the owner cell's tangential derivatives and
 // takes the normal derivative g = G_b n that makes sigma(G_b) n = t exactly:
@@ -15,12 +17,12 @@ class TractionBC : public DisplacementBC {
 public:
     explicit TractionBC(TractionOfPoint t) : t_(std::move(t)) {}
     const char* type() const override { return "traction"; }
-    void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Elasticity& mat, Vec2& Db,
+    void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke& law, double pb, Vec2& Db,
                   Tensor2& Gb) const override {
         const Tensor2 nn = g.n * g.n.transpose();
         const Tensor2 Gt = GP * (Tensor2::Identity() - nn);
-        const double mu = mat.mu(), lambda = mat.lambda();
-        Vec2 rhs = t_(g.x, g.n) - mu * Gt.transpose() * g.n - lambda * Gt.trace() * g.n;
+        const double mu = law.mu, lambda = law.lambda;
+        Vec2 rhs = t_(g.x, g.n) + pb * g.n - mu * Gt.transpose() * g.n - lambda * Gt.trace() * g.n;
         Vec2 gn = (Tensor2::Identity() - nn) * rhs / mu + nn * rhs / (2.0 * mu + lambda);
         Gb = Gt + gn * g.n.transpose();
         Db = DP + Gb * g.d;
