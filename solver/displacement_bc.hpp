@@ -30,6 +30,8 @@ class DisplacementBC {
 public:
     virtual ~DisplacementBC() = default;
     virtual const char* type() const = 0;
+    // The prescribed traction on a traction face (zero vector elsewhere).
+    virtual Vec2 traction(const FaceGeometry&) const { return Vec2::Zero(); }
     virtual void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke& law, double pb,
                           Vec2& Db, Tensor2& Gb) const = 0;
     virtual void snGrad(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Vec2& Db,

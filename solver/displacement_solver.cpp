@@ -63,6 +63,10 @@ StepInfo DisplacementSolver::advance() {
     return info;
 }
 
+// The static problem: the same segregated loop without inertia.  (Anderson
+// acceleration, which the velocity-pressure static solve needs, stagnates
+// on this loop: measured on the 40x10 beam, no convergence in 300 loops
+// where the plain loop converges steadily in ~5000.)
 StepInfo DisplacementSolver::solveSteady() { return iterate(false, controls_.maxOuter); }
 
 Vec2 DisplacementSolver::displacementAt(int cell, const Vec2& x) const {
@@ -73,6 +77,18 @@ std::vector<Tensor2> DisplacementSolver::stress() const {
     std::vector<Tensor2> s(mesh_.nCells());
     for (int i = 0; i < mesh_.nCells(); ++i) s[i] = mat_.stress(gradD()[i]);
     return s;
+}
+
+std::vector<double> DisplacementSolver::pressure() const {
+    // Out of plane: plane strain sigma_zz = lambda tr(eps) = nu (sxx + syy); plane stress 0.
+    std::vector<double> p(mesh_.nCells());
+    std::vector<Tensor2> s = stress();
+    for (int i = 0; i < mesh_.nCells(); ++i) {
+        double tr = s[i].trace();
+        double szz = mat_.plane == Plane::strain ? mat_.nu * tr : 0.0;
+        p[i] = -(tr + szz) / 3.0;
+    }
+    return p;
 }
 
 }  // namespace unifsi

@@ -34,7 +34,9 @@ public:
 
     const VectorField& D() const { return D_; }
     const std::vector<Tensor2>& gradD() const { return divSigma_.grad(); }
-    std::vector<Tensor2> stress() const;  // per cell
+    std::vector<Tensor2> stress() const override;
+    const VectorField& displacement() const override { return D_; }
+    std::vector<double> pressure() const override;
 
 private:
     const Mesh& mesh_;

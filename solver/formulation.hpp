@@ -25,6 +25,11 @@ public:
     virtual StepInfo solveSteady() = 0;  // the static problem (no inertia)
     // Displacement at point x inside cell `cell` (linear reconstruction).
     virtual Vec2 displacementAt(int cell, const Vec2& x) const = 0;
+    virtual const VectorField& displacement() const = 0;
+    virtual std::vector<Tensor2> stress() const = 0;  // in-plane, per cell
+    // The solid pressure p = -tr(sigma)/3 (3D trace) per cell: the unknown of
+    // the velocity-pressure formulation, derived from the stress otherwise.
+    virtual std::vector<double> pressure() const = 0;
     double time() const { return time_; }
 
 protected:

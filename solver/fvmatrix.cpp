@@ -20,6 +20,26 @@ std::vector<T> FvMatrix<T>::residual(const std::vector<T>& phi) const {
 }
 
 template <class T>
+std::vector<T> FvMatrix<T>::H(const std::vector<T>& phi) const {
+    std::vector<T> h = residual(phi);
+    for (size_t i = 0; i < h.size(); ++i) {
+        if constexpr (std::is_same<T, double>::value) h[i] += diag[i] * phi[i];
+        else h[i] += diag[i].cwiseProduct(phi[i]);
+    }
+    return h;
+}
+
+template <class T>
+FvMatrix<T> FvMatrix<T>::substitute(const std::vector<T>& phi0, double s) const {
+    // A (phi0 + s psi) - b = (s A) psi - (b - A phi0)
+    FvMatrix M(*this);
+    M.source = residual(phi0);
+    for (auto& d : M.diag) d *= s;
+    for (auto& a : M.off) a *= s;
+    return M;
+}
+
+template <class T>
 double FvMatrix<T>::solve(std::vector<T>& phi, std::vector<LinearSolver>& solvers) const {
     const Mesh& m = *mesh_;
     const int n = m.nCells();

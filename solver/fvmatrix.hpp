@@ -59,6 +59,11 @@ public:
     }
 
     std::vector<T> residual(const std::vector<T>& phi) const;  // b - A phi
+    // H(phi) = b - (A - diag) phi: the neighbour and source part of the
+    // equation a_P phi_P = H (Eq. 15 of the paper)
+    std::vector<T> H(const std::vector<T>& phi) const;
+    // The matrix of this term for phi = phi0 + s*psi, as a term in psi.
+    FvMatrix substitute(const std::vector<T>& phi0, double s) const;
 
     // Solve A phi = b for every component, each with its own solver (whose
     // factorisation is reused while that component's matrix is unchanged).

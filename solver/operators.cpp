@@ -77,9 +77,37 @@ std::vector<T> div(const Mesh& m, const std::vector<T>& F) {
     return d;
 }
 
+std::vector<double> laplacianFlux(const Mesh& m, const std::vector<double>& Gamma, const std::vector<double>& phi,
+                                  const std::vector<Vec2>& gradPhi, const BoundaryCoeffs<double>& bc) {
+    std::vector<double> F(m.nFaces());
+    for (int f = 0; f < m.nInternalFaces(); ++f) {
+        const Vec2& S = m.Sf[f];
+        const Vec2& d = m.d[f];
+        double SdotD = S.dot(d);
+        int P = m.owner[f], N = m.neighbour[f];
+        Vec2 k = S - d * (S.squaredNorm() / SdotD);
+        Vec2 gf = m.w[f] * gradPhi[P] + (1.0 - m.w[f]) * gradPhi[N];
+        F[f] = Gamma[f] * (S.squaredNorm() / SdotD * (phi[N] - phi[P]) + gf.dot(k));
+    }
+    for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) {
+        int b = f - m.nInternalFaces();
+        F[f] = Gamma[f] * m.magSf[f] * (bc.internal[b] * phi[m.owner[f]] + bc.boundary[b]);
+    }
+    return F;
+}
+
 }  // namespace fvc
 
 namespace fvm {
+
+template <class T>
+FvMatrix<T> Sp(const Mesh& m, double coeff) {
+    FvMatrix<T> M(m);
+    for (int i = 0; i < m.nCells(); ++i) M.diag[i] = coeff * m.V[i] * ones<T>();
+    return M;
+}
+template FvMatrix<double> Sp(const Mesh&, double);
+template FvMatrix<Vec2> Sp(const Mesh&, double);
 
 template <class T>
 FvMatrix<T> laplacian(const Mesh& m, const std::vector<double>& Gamma,

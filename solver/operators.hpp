@@ -32,6 +32,9 @@ template <class T> std::vector<GradType<T>> interpolate(const Mesh& m, const std
 template <class T> std::vector<GradType<T>> grad(const Mesh& m, const Field<T>& phi);
 // Divergence of a face flux (one value per face, area already included).
 template <class T> std::vector<T> div(const Mesh& m, const std::vector<T>& faceFlux);
+// The face fluxes Gamma grad(phi).S of fvm::laplacian below, evaluated for phi.
+std::vector<double> laplacianFlux(const Mesh& m, const std::vector<double>& GammaFace, const std::vector<double>& phi,
+                                  const std::vector<Vec2>& gradPhi, const BoundaryCoeffs<double>& bc);
 
 }  // namespace fvc
 
@@ -43,6 +46,10 @@ namespace fvm {
 template <class T>
 FvMatrix<T> laplacian(const Mesh& m, const std::vector<double>& GammaFace,
                       const std::vector<GradType<T>>& gradPhi, const BoundaryCoeffs<T>& bc);
+
+// An implicit source coeff * phi (per unit volume).
+template <class T>
+FvMatrix<T> Sp(const Mesh& m, double coeff);
 
 // rho * d(phi)/dt with the scheme's coefficients and the field's history.
 template <class T>

@@ -1,5 +1,6 @@
 #include "run.hpp"
 #include "displacement_solver.hpp"
+#include "velocity_pressure_solver.hpp"
 #include "output.hpp"
 #include "signal.hpp"
 #include <chrono>
@@ -58,19 +59,20 @@ private:
     clock::time_point start_, last_;
 };
 
-std::string fieldsCsv(const Mesh& mesh, const Elasticity& mat, const DisplacementSolver& solver) {
+// Final cell fields.  szz: plane strain nu (sxx + syy) for a compressible solid
+// (then -tr/3 with it is p), recovered from p otherwise; plane stress 0.
+std::string fieldsCsv(const Mesh& mesh, const Elasticity& mat, const Formulation& form) {
     std::ostringstream o;
     o.precision(10);
     o << "x,y,Dx,Dy,sxx,syy,sxy,szz,p\n";
-    std::vector<Tensor2> sig = solver.stress();
+    const std::vector<Tensor2> sig = form.stress();
+    const std::vector<double> p = form.pressure();
+    const VectorField& D = form.displacement();
     for (int i = 0; i < mesh.nCells(); ++i) {
         const Tensor2& s = sig[i];
-        // out of plane: plane strain sigma_zz = lambda tr(eps) = nu (sxx + syy); plane stress 0
-        double szz = mat.plane == Plane::strain ? mat.nu * (s(0, 0) + s(1, 1)) : 0.0;
-        double p = -(s(0, 0) + s(1, 1) + szz) / 3.0;
-        o << mesh.C[i].x() << ',' << mesh.C[i].y() << ',' << solver.D().cells[i].x() << ','
-          << solver.D().cells[i].y() << ',' << s(0, 0) << ',' << s(1, 1) << ',' << s(0, 1) << ',' << szz << ','
-          << p << '\n';
+        double szz = mat.plane == Plane::strain ? -3.0 * p[i] - s.trace() : 0.0;
+        o << mesh.C[i].x() << ',' << mesh.C[i].y() << ',' << D.cells[i].x() << ',' << D.cells[i].y() << ','
+          << s(0, 0) << ',' << s(1, 1) << ',' << s(0, 1) << ',' << szz << ',' << p[i] << '\n';
     }
     return o.str();
 }
@@ -78,11 +80,17 @@ std::string fieldsCsv(const Mesh& mesh, const Elasticity& mat, const Displacemen
 }  // namespace
 
 std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
+    TimeScheme ts{s.time.scheme, s.time.steady ? 1.0 : s.time.dt};
+    if (s.formulation == FormulationKind::velocityPressure) {
+        auto vp = std::make_unique<VelocityPressureSolver>(mesh, s.material, displacementBCs(s), ts, s.linearSolver,
+                                                           s.piso, s.pressureBC);
+        vp->setSteadyControls(s.tolerance, s.maxOuter);
+        return vp;
+    }
     SolverControls c;
     c.tolerance = s.tolerance;
     c.maxOuter = s.maxOuter;
     c.linear = s.linearSolver;
-    TimeScheme ts{s.time.scheme, s.time.steady ? 1.0 : s.time.dt};
     return std::make_unique<DisplacementSolver>(mesh, s.material, displacementBCs(s), ts, c);
 }
 
@@ -126,7 +134,7 @@ RunResult runScene(const Scene& s, bool progress) {
     }
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.meanOuter = double(outerSum) / std::max(1L, s.time.steady ? 1L : r.steps);
-    if (auto* d = dynamic_cast<const DisplacementSolver*>(form.get())) r.fieldsCsv = fieldsCsv(mesh, s.material, *d);
+    r.fieldsCsv = fieldsCsv(mesh, s.material, *form);
     return r;
 }
 

@@ -129,8 +129,7 @@ Scene parseScene(const json& j) {
 
     std::string form = top.choice("formulation", {"displacement", "velocity-pressure"});
     s.formulation = form == "displacement" ? FormulationKind::displacement : FormulationKind::velocityPressure;
-    if (s.formulation == FormulationKind::velocityPressure)
-        top.fail("formulation", "\"velocity-pressure\" is not available in this version yet (issue 3)");
+    const bool vp = s.formulation == FormulationKind::velocityPressure;
 
     {  // mesh
         Reader m = top.object("mesh");
@@ -212,11 +211,39 @@ Scene parseScene(const json& j) {
         t.finish();
     }
 
+    {  // the velocity-pressure formulation's own keys; refused for the other
+        if (vp) {
+            bool anyTraction = false;
+            for (const auto& b : s.boundaries) anyTraction = anyTraction || b.type == "traction";
+            if (anyTraction || top.has("pressure_bc")) {
+                std::string pb = top.choice("pressure_bc", {"normal-momentum", "traction-balance"});
+                s.pressureBC = pb == "normal-momentum" ? PressureBC::normalMomentum : PressureBC::tractionBalance;
+            } else {
+                top.markUsed("pressure_bc");
+            }
+            Reader c = top.has("piso") ? top.object("piso") : Reader(emptyObject(), "piso", top.out()["piso"]);
+            if (!top.has("piso")) top.markUsed("piso");
+            s.piso.correctors = static_cast<int>(c.integer("correctors", 2));
+            if (s.piso.correctors < 1 || s.piso.correctors > 100) c.fail("correctors", "must be in [1, 100]");
+            s.piso.outer = static_cast<int>(c.integer("outer", 4));
+            if (s.piso.outer < 1 || s.piso.outer > 100000) c.fail("outer", "must be in [1, 100000]");
+            s.piso.tolerance = c.number("tolerance", 0.0);
+            if (s.piso.tolerance < 0 || s.piso.tolerance >= 1) c.fail("tolerance", "must be in [0, 1) (0: run every outer loop)");
+            c.finish();
+        } else {
+            for (const char* k : {"piso", "pressure_bc"})
+                if (top.has(k)) top.fail(k, "belongs to the \"velocity-pressure\" formulation only");
+        }
+    }
+
     {  // solver controls (numerical, with documented defaults)
         Reader c = top.has("solver") ? top.object("solver") : Reader(emptyObject(), "solver", top.out()["solver"]);
         if (!top.has("solver")) top.markUsed("solver");
         // The static segregated loop converges slowly (bending): its residual
         // must go lower for the same accuracy in displacement.
+        if (vp && !s.time.steady)
+            for (const char* k : {"tolerance", "max_outer"})
+                if (c.has(k)) c.fail(k, "a transient velocity-pressure run uses piso.outer and piso.tolerance");
         s.tolerance = c.number("tolerance", s.time.steady ? 1e-9 : 1e-6);
         if (!(s.tolerance > 0 && s.tolerance < 1)) c.fail("tolerance", "must be in (0, 1), got " + show(s.tolerance));
         s.maxOuter = static_cast<int>(c.integer("max_outer", s.time.steady ? 20000 : 100));

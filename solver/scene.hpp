@@ -7,6 +7,7 @@
 #include "material.hpp"
 #include "mesh.hpp"
 #include "time_scheme.hpp"
+#include "velocity_pressure_solver.hpp"
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -55,6 +56,9 @@ struct Scene {
     double tolerance;
     int maxOuter;
     LinearMethod linearSolver;
+    // velocity-pressure formulation only
+    PisoControls piso;
+    PressureBC pressureBC = PressureBC::normalMomentum;
     std::vector<ProbeSpec> probes;
     int probeEvery;
 };

@@ -17,6 +17,7 @@ class TractionBC : public DisplacementBC {
 public:
     explicit TractionBC(TractionOfPoint t) : t_(std::move(t)) {}
     const char* type() const override { return "traction"; }
+    Vec2 traction(const FaceGeometry& g) const override { return t_(g.x, g.n); }
     void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke& law, double pb, Vec2& Db,
                   Tensor2& Gb) const override {
         const Tensor2 nn = g.n * g.n.transpose();

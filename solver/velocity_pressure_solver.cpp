@@ -1,0 +1,280 @@
+#include "velocity_pressure_solver.hpp"
+#include "anderson.hpp"
+#include <cmath>
+#include <cstring>
+
+namespace unifsi {
+
+const char* pressureBCName(PressureBC b) {
+    return b == PressureBC::normalMomentum ? "normal-momentum" : "traction-balance";
+}
+
+namespace {
+bool isTraction(const DisplacementBC& bc) { return std::strcmp(bc.type(), "traction") == 0; }
+bool isFixed(const DisplacementBC& bc) { return std::strcmp(bc.type(), "fixed") == 0; }
+}  // namespace
+
+VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Elasticity& mat, DisplacementBCs bcs,
+                                               TimeScheme scheme, LinearMethod linear, PisoControls piso,
+                                               PressureBC pressureBC, BodyForce bodyForce)
+    : mesh_(mesh), mat_(mat), bcs_(std::move(bcs)), scheme_(scheme), piso_(piso), pressureBC_(pressureBC),
+      bodyForce_(std::move(bodyForce)), devSigma_(mesh, mat.deviatoric(), bcs_), psi_(mat.compressibility()) {
+    const int n = mesh.nCells(), nb = mesh.nBoundaryFaces(), nf = mesh.nFaces();
+    D_.cells.assign(n, Vec2::Zero());
+    D_.boundary.assign(nb, Vec2::Zero());
+    U_ = D_;
+    Dstar_ = D_;
+    p_.cells.assign(n, 0.0);
+    p_.boundary.assign(nb, 0.0);
+    Uhist_.old = Uhist_.oldOld = U_.cells;
+    PhiStar_.assign(nf, 0.0);
+    f_.assign(n, Vec2::Zero());
+    pTraction_.assign(nb, 0.0);
+    pSnGrad_.assign(nb, 0.0);
+    for (int c = 0; c < 2; ++c) Usolvers_.emplace_back(linear);
+    pSolver_.emplace_back(linear);
+    // With psi = 0 and no face where p is given, the pressure equation fixes p
+    // only up to a constant: its level is then pinned in cell 0.
+    bool anyDirichlet = false;
+    for (const auto& bc : bcs_) anyDirichlet = anyDirichlet || (isTraction(*bc) && pressureBC == PressureBC::tractionBalance);
+    pressureLevelFree_ = psi_ == 0.0 && !anyDirichlet;
+}
+
+// D^{n+1} = D* + h U (Eq. 8, h = dt/2), and its boundary values from the
+// conditions, the face pressure entering the traction target.
+void VelocityPressureSolver::updateD() {
+    for (int i = 0; i < mesh_.nCells(); ++i) D_.cells[i] = Dstar_.cells[i] + half_ * U_.cells[i];
+    devSigma_.correctBoundary(D_, &p_.boundary);
+}
+
+// Boundary values of p for the Gauss gradient: given on traction faces;
+// on fixed and symmetry faces (where the flux is prescribed and p needs no
+// condition) linearly extrapolated from the owner cell.
+void VelocityPressureSolver::updateBoundaryPressure(const std::vector<Vec2>& gradp) {
+    for (int f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
+        int b = f - mesh_.nInternalFaces(), P = mesh_.owner[f];
+        const auto& bc = *bcs_[static_cast<int>(mesh_.sideOfFace(f))];
+        FaceGeometry g = FaceGeometry::of(mesh_, f);
+        if (!isTraction(bc)) p_.boundary[b] = p_.cells[P] + gradp[P].dot(g.d);
+        else if (pressureBC_ == PressureBC::tractionBalance) p_.boundary[b] = pTraction_[b];
+        else p_.boundary[b] = p_.cells[P] + g.dn * pSnGrad_[b];
+    }
+}
+
+// The pressure equation's boundary conditions (BoundaryCoeffs of its
+// Laplacian) and the boundary displacement fluxes where they are prescribed.
+void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<double>& rAU, const std::vector<Vec2>& gradp,
+                                                        const std::vector<Vec2>& dUdt, BoundaryCoeffs<double>& bc,
+                                                        std::vector<double>& flux) {
+    const int nb = mesh_.nBoundaryFaces();
+    bc.internal.assign(nb, 0.0);
+    bc.boundary.assign(nb, 0.0);
+    std::vector<Vec2> divDev;
+    if (pressureBC_ == PressureBC::normalMomentum) divDev = devSigma_.divSigmaValue(D_);
+    const double mu = mat_.mu(), a = mat_.devTraceCoefficient(), lambda = mat_.lambda();
+    // (lambda + a)/(lambda + 2mu): 1 in the incompressible limit
+    const double ratio = std::isinf(lambda) ? 1.0 : (lambda + a) / (lambda + 2 * mu);
+    for (int f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
+        int b = f - mesh_.nInternalFaces(), P = mesh_.owner[f];
+        const auto& cond = *bcs_[static_cast<int>(mesh_.sideOfFace(f))];
+        FaceGeometry g = FaceGeometry::of(mesh_, f);
+        if (!isTraction(cond)) {
+            // Prescribed displacement: the flux is known and p needs no condition.
+            flux[f] = isFixed(cond) ? D_.boundary[b].dot(mesh_.Sf[f]) : 0.0;
+            continue;
+        }
+        // Through a traction face: the boundary displacement of the momentum
+        // condition (lagged), with the Rhie-Chow smoothing of the owner cell,
+        // h rAU_P (grad(p)_P . S - snGrad(p)|S|), whose snGrad is the
+        // condition's (in the Laplacian's coefficients).
+        flux[f] = D_.boundary[b].dot(mesh_.Sf[f]) + half_ * rAU[P] * gradp[P].dot(mesh_.Sf[f]);
+        if (pressureBC_ == PressureBC::normalMomentum) {
+            // n . (div dev(sigma) + f - rho dU/dt), from the boundary cell
+            pSnGrad_[b] = g.n.dot(divDev[P] + f_[P] - mat_.rho * dUdt[P]);
+            bc.boundary[b] = pSnGrad_[b];
+        } else {
+            // p = n.dev(sigma).n - t.n with the gradient that satisfies sigma n = t:
+            // its normal strain follows from the tangential one, tr(G_t), and
+            // p = -K tr(G) = -(lambda + a)/(lambda + 2mu) (t.n + 2 mu tr(G_t)).
+            const Tensor2 Gt = devSigma_.grad()[P] * (Tensor2::Identity() - g.n * g.n.transpose());
+            pTraction_[b] = -ratio * (cond.traction(g).dot(g.n) + 2 * mu * Gt.trace());
+            bc.internal[b] = -1.0 / g.dn;
+            bc.boundary[b] = pTraction_[b] / g.dn;
+        }
+    }
+}
+
+// One pressure-velocity loop: the momentum predictor and the PISO pressure
+// corrections.  Returns the normalised initial residual of the momentum equation.
+double VelocityPressureSolver::outerLoop(bool inertia) {
+    const Mesh& m = mesh_;
+    const int n = m.nCells();
+    std::vector<Vec2> gradp = fvc::grad(m, p_);
+    std::vector<double> rAU(n), rAUf(m.nFaces()), flux(m.nFaces());
+    std::vector<Vec2> HbyA(n), dUdt(n, Vec2::Zero());
+    BoundaryCoeffs<double> pbc;
+    updateD();
+    // Momentum (Eq. 12) as an equation in U: rho dU/dt = div(dev sigma(D* + h U)) + f - grad p
+    FvMatrix<Vec2> UEqn = devSigma_.divSigma(D_).substitute(Dstar_.cells, half_) + f_;
+    UEqn *= -1.0;
+    if (inertia) UEqn += fvm::ddt(m, mat_.rho, scheme_, Uhist_);
+    const double residual = (UEqn + gradp).solve(U_.cells, Usolvers_);  // predictor
+    if (!std::isfinite(residual))
+        throw DivergenceError("velocity-pressure formulation: the momentum residual is not finite at t = " +
+                              std::to_string(time_) + " s");
+    for (int corr = 0; corr < piso_.correctors; ++corr) {
+        // U = H/a - (V/a) grad p  (Eq. 15)
+        std::vector<Vec2> H = UEqn.H(U_.cells);
+        for (int i = 0; i < n; ++i) {
+            HbyA[i] = H[i].cwiseQuotient(UEqn.diag[i]);
+            rAU[i] = m.V[i] / (0.5 * (UEqn.diag[i].x() + UEqn.diag[i].y()));
+            if (inertia) dUdt[i] = scheme_.c0() * U_.cells[i] + Uhist_.explicitPart(scheme_, i);
+        }
+        for (int f = 0; f < m.nInternalFaces(); ++f)
+            rAUf[f] = m.w[f] * rAU[m.owner[f]] + (1 - m.w[f]) * rAU[m.neighbour[f]];
+        for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) rAUf[f] = rAU[m.owner[f]];
+        pressureBoundaryConditions(rAU, gradp, dUdt, pbc, flux);
+        // Continuity (Eqs. 13-16), trapezoidal in time:
+        //   psi p V + sum_f (Phi*_f + h phi_f) = 0,  phi_f = HbyA_f.S - rAU_f snGrad(p)|S|
+        // (phi: the Rhie-Chow face velocity flux; Phi* = D*_f . S)
+        for (int f = 0; f < m.nInternalFaces(); ++f) {
+            Vec2 HbyAf = m.w[f] * HbyA[m.owner[f]] + (1 - m.w[f]) * HbyA[m.neighbour[f]];
+            flux[f] = PhiStar_[f] + half_ * HbyAf.dot(m.Sf[f]);
+        }
+        FvMatrix<double> pEqn = fvm::Sp<double>(m, psi_) - half_ * fvm::laplacian(m, rAUf, gradp, pbc) +
+                                fvc::div(m, flux);
+        if (pressureLevelFree_) pEqn.diag[0] += pEqn.diag[0];  // OpenFOAM's setReference: p = 0 in cell 0
+        pEqn.solve(p_.cells, pSolver_);
+        // The boundary pressure and the corrected velocity.
+        updateBoundaryPressure(gradp);
+        gradp = fvc::grad(m, p_);
+        for (int i = 0; i < n; ++i) U_.cells[i] = HbyA[i] - (m.V[i] * gradp[i]).cwiseQuotient(UEqn.diag[i]);
+    }
+    return residual;
+}
+
+void VelocityPressureSolver::finishStep() {
+    updateD();
+    for (const Vec2& d : D_.cells)
+        if (!std::isfinite(d.x()) || !std::isfinite(d.y()))
+            throw DivergenceError("velocity-pressure formulation: the displacement is not finite at t = " +
+                                  std::to_string(time_) + " s");
+}
+
+// The displacement flux of D* through each internal face, D*_f . S, with D*_f
+// the linear interpolate (boundary faces take D_b of the conditions).  Formed anew each step from D* rather than accumulated
+// from the Rhie-Chow fluxes: their pressure-smoothing part is not a
+// displacement, and summed over steps it would drift the solid pressure away
+// from -K div(D) (it does not vanish at rest when p is curved).
+void VelocityPressureSolver::updateDisplacementFluxStar() {
+    for (int f = 0; f < mesh_.nInternalFaces(); ++f) {
+        Vec2 Df = mesh_.w[f] * Dstar_.cells[mesh_.owner[f]] + (1 - mesh_.w[f]) * Dstar_.cells[mesh_.neighbour[f]];
+        PhiStar_[f] = Df.dot(mesh_.Sf[f]);
+    }
+}
+
+StepInfo VelocityPressureSolver::iterate(bool inertia, double tolerance, int maxOuter) {
+    StepInfo info;
+    for (info.outer = 1; info.outer <= maxOuter; ++info.outer) {
+        info.residual = outerLoop(inertia);
+        if (tolerance > 0 && info.residual < tolerance) {
+            info.converged = true;
+            break;
+        }
+    }
+    info.outer = std::min(info.outer, maxOuter);
+    if (tolerance <= 0) info.converged = true;  // a fixed number of loops, as the paper
+    finishStep();
+    return info;
+}
+
+StepInfo VelocityPressureSolver::advance() {
+    scheme_.start = time_ == 0.0;
+    time_ += scheme_.dt;
+    if (bodyForce_)
+        for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(mesh_.C[i], time_);
+    half_ = 0.5 * scheme_.dt;
+    // D* = D^n + h U^n
+    for (int i = 0; i < mesh_.nCells(); ++i) Dstar_.cells[i] = D_.cells[i] + half_ * U_.cells[i];
+    updateDisplacementFluxStar();
+    StepInfo info = iterate(true, piso_.tolerance, piso_.outer);
+    Uhist_.push(U_.cells);
+    return info;
+}
+
+StepInfo VelocityPressureSolver::solveSteady() {
+    // Without inertia, D = D^n + U (h = 1) and U is the displacement increment.
+    if (bodyForce_)
+        for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(mesh_.C[i], time_);
+    half_ = 1.0;
+    Dstar_ = D_;
+    updateDisplacementFluxStar();
+    std::fill(U_.cells.begin(), U_.cells.end(), Vec2::Zero());
+    // The loop's state: U and p in the cells, p and D on the boundary (lagged),
+    // scaled to strains so that the least squares weigh them alike.
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    const double Uscale = 1.0 / std::sqrt(mesh_.V[0] / mesh_.depth()), pscale = 1.0 / mat_.E;
+    auto pack = [&] {
+        Eigen::VectorXd x(3 * n + 3 * nb);
+        for (int i = 0; i < n; ++i) {
+            x[2 * i] = U_.cells[i].x() * Uscale;
+            x[2 * i + 1] = U_.cells[i].y() * Uscale;
+            x[2 * n + i] = p_.cells[i] * pscale;
+        }
+        for (int b = 0; b < nb; ++b) {
+            x[3 * n + b] = p_.boundary[b] * pscale;
+            x[3 * n + nb + 2 * b] = D_.boundary[b].x() * Uscale;
+            x[3 * n + nb + 2 * b + 1] = D_.boundary[b].y() * Uscale;
+        }
+        return x;
+    };
+    auto unpack = [&](const Eigen::VectorXd& x) {
+        for (int i = 0; i < n; ++i) {
+            U_.cells[i] = Vec2(x[2 * i], x[2 * i + 1]) / Uscale;
+            p_.cells[i] = x[2 * n + i] / pscale;
+        }
+        for (int b = 0; b < nb; ++b) {
+            p_.boundary[b] = x[3 * n + b] / pscale;
+            D_.boundary[b] = Vec2(x[3 * n + nb + 2 * b], x[3 * n + nb + 2 * b + 1]) / Uscale;
+        }
+    };
+    AndersonAccelerator anderson(50);
+    StepInfo info;
+    for (info.outer = 1; info.outer <= steadyMaxOuter_; ++info.outer) {
+        Eigen::VectorXd x = pack();
+        outerLoop(false);
+        Eigen::VectorXd g = pack();
+        // The fixed-point residual: what one more loop would change.
+        info.residual = (g - x).norm() / std::max(g.norm(), 1e-300);
+        if (info.residual < steadyTolerance_) {
+            info.converged = true;
+            break;
+        }
+        unpack(anderson.next(x, g));
+    }
+    info.outer = std::min(info.outer, steadyMaxOuter_);
+    finishStep();
+    Dstar_ = D_;  // the next transient step starts from rest in this state
+    std::fill(U_.cells.begin(), U_.cells.end(), Vec2::Zero());
+    return info;
+}
+
+Vec2 VelocityPressureSolver::displacementAt(int cell, const Vec2& x) const {
+    return D_.cells[cell] + gradD()[cell] * (x - mesh_.C[cell]);
+}
+
+std::vector<Tensor2> VelocityPressureSolver::stress() const {
+    std::vector<Tensor2> s(mesh_.nCells());
+    const Hooke dev = mat_.deviatoric();
+    for (int i = 0; i < mesh_.nCells(); ++i) s[i] = dev.stress(gradD()[i]) - p_.cells[i] * Tensor2::Identity();
+    return s;
+}
+
+std::vector<double> VelocityPressureSolver::constitutivePressure() const {
+    std::vector<double> p(mesh_.nCells());
+    const double K = mat_.pressureModulus();
+    for (int i = 0; i < mesh_.nCells(); ++i) p[i] = -K * gradD()[i].trace();
+    return p;
+}
+
+}  // namespace unifsi

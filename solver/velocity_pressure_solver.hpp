@@ -1,0 +1,108 @@
+// The paper's velocity-pressure formulation for solids (Eqs. 7-16), solved
+// with the same finite-volume core as the displacement formulation:
+//
+//   D^{n+1} = D^n + dt/2 (U^{n+1} + U^n)                               (Eq. 8)
+//   rho dU/dt = div(dev sigma(D^{n+1})) - grad p + f                   (Eq. 12)
+//   p^{n+1}/K + div(D^{n+1}) = 0,  div(D) from face displacement fluxes (Eqs. 13-16)
+//
+// with dev(sigma) = mu (grad D + grad D^T) - a tr(grad D) I and K, a of the plane
+// (Elasticity::devTraceCoefficient, pressureModulus); see solver/README.md for the
+// derivation of Eq. 12 and the sign of its trace term.
+//
+// The continuity equation, integrated in time with the same trapezoidal rule as
+// Eq. 8, is psi (p^{n+1} - p^n)/dt + (div U^{n+1} + div U^n)/2 = 0 (psi = 1/K per
+// unit rho0); summed over the steps it is the relation above, which is what is
+// solved, with div(D^{n+1}) = div(D*) + h div(U^{n+1}): the pressure stays equal to
+// -K div(D) (plus the Rhie-Chow smoothing of that step), with no drift, and psi = 0
+// (nu = 0.5, plane strain) is the incompressible constraint div(D) = 0.
+//
+// PISO (Issa 1986): per time step `outer` pressure-velocity loops, each a momentum
+// predictor and `correctors` pressure corrections with Rhie-Chow face fluxes
+//   phi_f = (H/a)_f . S - (V/a)_f snGrad(p) |S|.
+#pragma once
+#include "formulation.hpp"
+#include "hooke_operator.hpp"
+
+namespace unifsi {
+
+// The pressure condition on traction boundaries.
+enum class PressureBC {
+    normalMomentum,   // the paper's: the momentum equation projected on the boundary
+                      // normal gives dp/dn = n.(div dev(sigma) + f - rho dU/dt)
+    tractionBalance,  // ours: p = n.dev(sigma).n - t.n on the face, with the boundary
+                      // gradient that satisfies sigma n = t (Dirichlet)
+};
+const char* pressureBCName(PressureBC b);
+
+struct PisoControls {
+    int correctors = 2;      // pressure corrections per outer loop
+    int outer = 4;           // pressure-velocity loops per time step (at most)
+    double tolerance = 0.0;  // stop the outer loops when the momentum residual is below (0: never)
+};
+
+class VelocityPressureSolver : public Formulation {
+public:
+    VelocityPressureSolver(const Mesh& mesh, const Elasticity& mat, DisplacementBCs bcs, TimeScheme scheme,
+                           LinearMethod linear, PisoControls piso, PressureBC pressureBC,
+                           BodyForce bodyForce = nullptr);
+    const char* name() const override { return "velocity-pressure"; }
+    StepInfo advance() override;
+    // The static problem with the same equations: inertia dropped, one step
+    // whose outer loops run until one more loop would change the state (U, p
+    // and the lagged boundary values) by less than `tolerance` relative, at
+    // most maxOuter.  Without inertia the plain loop diverges (an unrelaxed
+    // SIMPLE); Anderson acceleration of the loop converges in ~50-300 loops.
+    // (Under-relaxation would too, but more slowly, and the Rhie-Chow flux
+    // would then depend on the relaxation factor.)
+    StepInfo solveSteady() override;
+    void setSteadyControls(double tolerance, int maxOuter) { steadyTolerance_ = tolerance; steadyMaxOuter_ = maxOuter; }
+    Vec2 displacementAt(int cell, const Vec2& x) const override;
+
+    const VectorField& D() const { return D_; }
+    const VectorField& U() const { return U_; }
+    const ScalarField& p() const { return p_; }
+    const std::vector<Tensor2>& gradD() const { return devSigma_.grad(); }
+    std::vector<Tensor2> stress() const override;  // dev(sigma) - p I, per cell (in plane)
+    const VectorField& displacement() const override { return D_; }
+    std::vector<double> pressure() const override { return p_.cells; }
+    // -K div(D) from the cell displacement gradient: what p should be for a
+    // compressible solid (its difference from p is the drift reported by studies).
+    std::vector<double> constitutivePressure() const;
+
+private:
+    const Mesh& mesh_;
+    Elasticity mat_;
+    DisplacementBCs bcs_;
+    TimeScheme scheme_;
+    PisoControls piso_;
+    PressureBC pressureBC_;
+    BodyForce bodyForce_;
+    HookeOperator devSigma_;  // div(dev sigma) with the deviatoric Hooke-type law
+    double psi_;              // 1/K (0: incompressible)
+    double half_ = 0.0;       // dt/2 of Eq. 8 (1 in the static solve: D = D* + U)
+    VectorField D_, U_;       // D and U at t^{n+1} (current iterate)
+    ScalarField p_;
+    VectorField Dstar_;       // D^n + dt/2 U^n: the old part of Eq. 8
+    History<Vec2> Uhist_;
+    std::vector<double> PhiStar_;        // face displacement fluxes D*_f . S
+    std::vector<Vec2> f_;
+    std::vector<double> pTraction_;      // Dirichlet pressure (traction balance) per boundary face
+    std::vector<double> pSnGrad_;        // normal pressure gradient (normal momentum) per boundary face
+    std::vector<LinearSolver> Usolvers_, pSolver_;
+    double steadyTolerance_ = 1e-9;
+    int steadyMaxOuter_ = 20000;
+    bool pressureLevelFree_ = false;     // psi = 0 and no Dirichlet pressure: fix the level
+
+    double outerLoop(bool inertia);
+    void finishStep();
+    void updateDisplacementFluxStar();
+    StepInfo iterate(bool inertia, double tolerance, int maxOuter);
+    void updateD();
+    void updateBoundaryPressure(const std::vector<Vec2>& gradp);
+    void pressureBoundaryConditions(const std::vector<double>& rAU, const std::vector<Vec2>& gradp,
+                                    const std::vector<Vec2>& dUdt,
+                                    BoundaryCoeffs<double>& bc,
+                                    std::vector<double>& boundaryFlux);
+};
+
+}  // namespace unifsi
