@@ -28,6 +28,13 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Elasticit
     p_.boundary.assign(nb, 0.0);
     Uhist_.old = Uhist_.oldOld = U_.cells;
     PhiStar_.assign(nf, 0.0);
+    PhiB_.assign(nb, 0.0);
+    PhiStarB_ = phiB_ = PhiB_;
+    neighbours_.resize(n);
+    for (int f = 0; f < mesh.nInternalFaces(); ++f) {
+        neighbours_[mesh.owner[f]].push_back(mesh.neighbour[f]);
+        neighbours_[mesh.neighbour[f]].push_back(mesh.owner[f]);
+    }
     f_.assign(n, Vec2::Zero());
     pTraction_.assign(nb, 0.0);
     pSnGrad_.assign(nb, 0.0);
@@ -63,8 +70,7 @@ void VelocityPressureSolver::updateBoundaryPressure(const std::vector<Vec2>& gra
 
 // The pressure equation's boundary conditions (BoundaryCoeffs of its
 // Laplacian) and the boundary displacement fluxes where they are prescribed.
-void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<double>& rAU, const std::vector<Vec2>& gradp,
-                                                        const std::vector<Vec2>& dUdt, BoundaryCoeffs<double>& bc,
+void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>& HbyA, const std::vector<Vec2>& dUdt, BoundaryCoeffs<double>& bc,
                                                         std::vector<double>& flux) {
     const int nb = mesh_.nBoundaryFaces();
     bc.internal.assign(nb, 0.0);
@@ -83,11 +89,22 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<double
             flux[f] = isFixed(cond) ? D_.boundary[b].dot(mesh_.Sf[f]) : 0.0;
             continue;
         }
-        // Through a traction face: the boundary displacement of the momentum
-        // condition (lagged), with the Rhie-Chow smoothing of the owner cell,
-        // h rAU_P (grad(p)_P . S - snGrad(p)|S|), whose snGrad is the
+        // The boundary displacement (lagged), with the Rhie-Chow smoothing
+        // h (HbyA_P - U_P - rAU_P snGrad(p) n) . S, whose snGrad is the
         // condition's (in the Laplacian's coefficients).
-        flux[f] = D_.boundary[b].dot(mesh_.Sf[f]) + half_ * rAU[P] * gradp[P].dot(mesh_.Sf[f]);
+        if (pressureBC_ == PressureBC::tractionBalance) {
+            flux[f] = D_.boundary[b].dot(mesh_.Sf[f]) + half_ * (HbyA[P] - U_.cells[P]).dot(mesh_.Sf[f]);
+        } else {
+            // With p_b not given, D_b of the momentum condition cannot enter: it
+            // grows with p_b (dev(sigma) n = t + p_b n), p_P falls with it through
+            // continuity, and that loop has a gain of about K/(2mu - a) > 1
+            // (measured: divergence within 20 steps; still within 60 with D_b at
+            // half weight).  The boundary displacement flux is instead integrated
+            // in time from the owner's velocity, extrapolated to the face with a
+            // least-squares gradient of the cell velocities (exact for linear fields):
+            //   Phi_b = Phi*_b + h ((HbyA_P + G_U d) . S - rAU_P snGrad(p)|S|)
+            flux[f] = PhiStarB_[b] + half_ * (HbyA[P] + cellGradient(U_.cells, P) * g.d).dot(mesh_.Sf[f]);
+        }
         if (pressureBC_ == PressureBC::normalMomentum) {
             // n . (div dev(sigma) + f - rho dU/dt), from the boundary cell
             pSnGrad_[b] = g.n.dot(divDev[P] + f_[P] - mat_.rho * dUdt[P]);
@@ -133,7 +150,7 @@ double VelocityPressureSolver::outerLoop(bool inertia) {
         for (int f = 0; f < m.nInternalFaces(); ++f)
             rAUf[f] = m.w[f] * rAU[m.owner[f]] + (1 - m.w[f]) * rAU[m.neighbour[f]];
         for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) rAUf[f] = rAU[m.owner[f]];
-        pressureBoundaryConditions(rAU, gradp, dUdt, pbc, flux);
+        pressureBoundaryConditions(HbyA, dUdt, pbc, flux);
         // Continuity (Eqs. 13-16), trapezoidal in time:
         //   psi p V + sum_f (Phi*_f + h phi_f) = 0,  phi_f = HbyA_f.S - rAU_f snGrad(p)|S|
         // (phi: the Rhie-Chow face velocity flux; Phi* = D*_f . S)
@@ -145,7 +162,13 @@ double VelocityPressureSolver::outerLoop(bool inertia) {
                                 fvc::div(m, flux);
         if (pressureLevelFree_) pEqn.diag[0] += pEqn.diag[0];  // OpenFOAM's setReference: p = 0 in cell 0
         pEqn.solve(p_.cells, pSolver_);
-        // The boundary pressure and the corrected velocity.
+        // The boundary velocity fluxes (normal-momentum faces), the boundary
+        // pressure and the corrected velocity.
+        if (pressureBC_ == PressureBC::normalMomentum)
+            for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) {
+                int b = f - m.nInternalFaces(), P = m.owner[f];
+                phiB_[b] = (flux[f] - PhiStarB_[b]) / half_ - rAUf[f] * m.magSf[f] * pbc.boundary[b];
+            }
         updateBoundaryPressure(gradp);
         gradp = fvc::grad(m, p_);
         for (int i = 0; i < n; ++i) U_.cells[i] = HbyA[i] - (m.V[i] * gradp[i]).cwiseQuotient(UEqn.diag[i]);
@@ -155,10 +178,24 @@ double VelocityPressureSolver::outerLoop(bool inertia) {
 
 void VelocityPressureSolver::finishStep() {
     updateD();
+    for (int b = 0; b < mesh_.nBoundaryFaces(); ++b) PhiB_[b] = PhiStarB_[b] + half_ * phiB_[b];
     for (const Vec2& d : D_.cells)
         if (!std::isfinite(d.x()) || !std::isfinite(d.y()))
             throw DivergenceError("velocity-pressure formulation: the displacement is not finite at t = " +
                                   std::to_string(time_) + " s");
+}
+
+// Least-squares gradient of a cell field at cell P from its cell neighbours
+// only (no boundary values): sum (d d^T) G^T = sum d (phi_N - phi_P)^T.
+Tensor2 VelocityPressureSolver::cellGradient(const std::vector<Vec2>& phi, int P) const {
+    Tensor2 A = Tensor2::Zero(), B = Tensor2::Zero();
+    for (int N : neighbours_[P]) {
+        Vec2 d = mesh_.C[N] - mesh_.C[P];
+        double w = 1.0 / d.squaredNorm();
+        A += w * d * d.transpose();
+        B += w * d * (phi[N] - phi[P]).transpose();
+    }
+    return A.ldlt().solve(B).transpose();
 }
 
 // The displacement flux of D* through each internal face, D*_f . S, with D*_f
@@ -196,6 +233,7 @@ StepInfo VelocityPressureSolver::advance() {
     half_ = 0.5 * scheme_.dt;
     // D* = D^n + h U^n
     for (int i = 0; i < mesh_.nCells(); ++i) Dstar_.cells[i] = D_.cells[i] + half_ * U_.cells[i];
+    for (int b = 0; b < mesh_.nBoundaryFaces(); ++b) PhiStarB_[b] = PhiB_[b] + half_ * phiB_[b];
     updateDisplacementFluxStar();
     StepInfo info = iterate(true, piso_.tolerance, piso_.outer);
     Uhist_.push(U_.cells);
@@ -208,6 +246,8 @@ StepInfo VelocityPressureSolver::solveSteady() {
         for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(mesh_.C[i], time_);
     half_ = 1.0;
     Dstar_ = D_;
+    PhiStarB_ = PhiB_;
+    std::fill(phiB_.begin(), phiB_.end(), 0.0);
     updateDisplacementFluxStar();
     std::fill(U_.cells.begin(), U_.cells.end(), Vec2::Zero());
     // The loop's state: U and p in the cells, p and D on the boundary (lagged),
@@ -256,6 +296,7 @@ StepInfo VelocityPressureSolver::solveSteady() {
     finishStep();
     Dstar_ = D_;  // the next transient step starts from rest in this state
     std::fill(U_.cells.begin(), U_.cells.end(), Vec2::Zero());
+    std::fill(phiB_.begin(), phiB_.end(), 0.0);
     return info;
 }
 

@@ -85,6 +85,9 @@ private:
     VectorField Dstar_;       // D^n + dt/2 U^n: the old part of Eq. 8
     History<Vec2> Uhist_;
     std::vector<double> PhiStar_;        // face displacement fluxes D*_f . S
+    // Normal-momentum traction faces: the displacement flux, its old part, the velocity flux
+    std::vector<double> PhiB_, PhiStarB_, phiB_;
+    std::vector<std::vector<int>> neighbours_;  // cell neighbours of each cell
     std::vector<Vec2> f_;
     std::vector<double> pTraction_;      // Dirichlet pressure (traction balance) per boundary face
     std::vector<double> pSnGrad_;        // normal pressure gradient (normal momentum) per boundary face
@@ -96,11 +99,11 @@ private:
     double outerLoop(bool inertia);
     void finishStep();
     void updateDisplacementFluxStar();
+    Tensor2 cellGradient(const std::vector<Vec2>& phi, int P) const;
     StepInfo iterate(bool inertia, double tolerance, int maxOuter);
     void updateD();
     void updateBoundaryPressure(const std::vector<Vec2>& gradp);
-    void pressureBoundaryConditions(const std::vector<double>& rAU, const std::vector<Vec2>& gradp,
-                                    const std::vector<Vec2>& dUdt,
+    void pressureBoundaryConditions(const std::vector<Vec2>& HbyA, const std::vector<Vec2>& dUdt,
                                     BoundaryCoeffs<double>& bc,
                                     std::vector<double>& boundaryFlux);
 };
