@@ -73,6 +73,28 @@ TEST_CASE("malformed scenes: each message names the key and the reason", "[scene
     CHECK_THAT(errorOf({"time={\"scheme\":\"static\",\"dt\":1e-4}"}), Contains("time.dt: has no meaning"));
     CHECK_THAT(errorOf({"mesh.length=[20]"}), Contains("mesh.length: must be a number"));
     CHECK_THAT(errorOf({"solver.max_outer=0"}), Contains("solver.max_outer: must be at least 1"));
+    // the velocity-pressure formulation's keys
+    CHECK_THAT(errorOf({"formulation=\"velocity-pressure\""}), Contains("pressure_bc: is required"));
+    CHECK_THAT(errorOf({"formulation=\"velocity-pressure\"", "pressure_bc=\"zero\""}), Contains("pressure_bc: must be one of"));
+    CHECK_THAT(errorOf({"piso.outer=4"}), Contains("piso: belongs to the \"velocity-pressure\" formulation only"));
+    CHECK_THAT(errorOf({"formulation=\"velocity-pressure\"", "pressure_bc=\"normal-momentum\"", "piso.correctors=0"}),
+               Contains("piso.correctors: must be in [1, 100]"));
+    CHECK_THAT(errorOf({"formulation=\"velocity-pressure\"", "pressure_bc=\"normal-momentum\"", "solver.tolerance=1e-6"}),
+               Contains("solver.tolerance: a transient velocity-pressure run uses piso.outer and piso.tolerance"));
+    CHECK_THAT(errorOf({"formulation=\"velocity-pressure\"", "pressure_bc=\"normal-momentum\"", "piso.typo=1"}),
+               Contains("piso.typo: unknown key"));
+}
+
+TEST_CASE("a velocity-pressure scene accepts nu = 0.5 in plane strain", "[scene]") {
+    json j = validScene();
+    applyOverride(j, "formulation=\"velocity-pressure\"");
+    applyOverride(j, "pressure_bc=\"traction-balance\"");
+    applyOverride(j, "plane=\"strain\"");
+    applyOverride(j, "material.nu=0.5");
+    Scene s = parseScene(j);
+    CHECK(s.material.compressibility() == 0.0);
+    CHECK(s.piso.correctors == 2);
+    CHECK(s.piso.outer == 4);
 }
 
 TEST_CASE("the program exits 2 with the message on bad input, 0 on a valid scene", "[scene][input][cli]") {

@@ -1,0 +1,45 @@
+// The velocity-pressure formulation in time: the 20x5 beam at the paper's
+// settings (40x10, Euler, dt = 1e-4 s, 2 PISO correctors, 4 outer loops)
+// against the displacement formulation on the same mesh.
+#include "run.hpp"
+#include <catch2/catch.hpp>
+#include <cmath>
+
+using namespace unifsi;
+
+namespace {
+json beam(const std::string& formulation, const std::string& pressureBC) {
+    json j = json::parse(R"({
+      "formulation": "displacement",
+      "mesh": {"type": "rectangle", "origin": [0, -2.5], "length": 20, "height": 5, "nx": 40, "ny": 10},
+      "material": {"E": 4e9, "nu": 0.3, "rho": 1450},
+      "plane": "strain",
+      "boundaries": {"left": {"type": "fixed"}, "right": {"type": "traction", "traction": [0, 1e6]},
+                     "bottom": {"type": "traction"}, "top": {"type": "traction"}},
+      "time": {"scheme": "euler", "dt": 1e-4, "end": 0.7},
+      "probes": [{"name": "tip", "point": [20, 0]}]
+    })");
+    j["formulation"] = formulation;
+    if (formulation == "velocity-pressure") j["pressure_bc"] = pressureBC;
+    return j;
+}
+double frequency(const json& scene) {
+    RunResult r = runScene(parseScene(scene), false);
+    return summaryOf(parseScene(scene), r)["probes"]["tip"]["y"]["frequency_hz"].get<double>();
+}
+}  // namespace
+
+TEST_CASE("20x5 beam, 40x10: the velocity-pressure frequency is the displacement one within 2%", "[vp][transient][beam]") {
+    // Measured: displacement 3.319 Hz; velocity-pressure 3.285 Hz (traction
+    // balance, -1.0%) and 3.381 Hz (normal momentum, +1.9%).  The gap is the
+    // spatial discretisation (the static deflections differ by 2.0% on 40x10,
+    // 0.6% on 80x20, 0.2% on 160x40) plus, for traction balance, the splitting
+    // error of 4 outer loops; so 2%, not the 1% the issue hoped for.
+    double fDisp = frequency(beam("displacement", ""));
+    CHECK(fDisp == Approx(3.319).epsilon(0.002));  // a regression guard on the reference itself
+    for (const char* pbc : {"traction-balance", "normal-momentum"}) {
+        double fVP = frequency(beam("velocity-pressure", pbc));
+        INFO(pbc << ": velocity-pressure " << fVP << " Hz, displacement " << fDisp << " Hz");
+        CHECK(std::abs(fVP / fDisp - 1) < 0.02);
+    }
+}
