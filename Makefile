@@ -70,7 +70,7 @@ $(BUILD)/%: $(BUILD)/obj/studies/%.o $(BUILD)/libunifsi.a
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
 # The test binary prints "N passed, N failed" as its last line.
-test: deps $(BUILD)/tests $(BUILD)/unifsi
+test: deps $(BUILD)/tests $(BUILD)/unifsi $(STUDY_BIN)
 	cd $(BUILD) && ./tests
 
 study-beam: all

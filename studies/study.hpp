@@ -1,0 +1,151 @@
+// What every study driver needs: run a scene with a cache keyed on the
+// scene's content and the program version, report progress, read the
+// results back from summary.json / probes.csv, write outputs whole.
+#pragma once
+#include "output.hpp"
+#include "run.hpp"
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+const char* unifsiVersion();
+
+namespace unifsi::study {
+
+inline std::string readFile(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+inline json loadJson(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError("cannot read " + path);
+    return json::parse(in);
+}
+
+// A probe series read back from probes.csv.
+struct Series {
+    std::vector<double> t;
+    std::vector<std::vector<double>> columns;  // one per header column after t
+    std::vector<std::string> names;
+    const std::vector<double>& column(const std::string& name) const {
+        for (size_t i = 0; i < names.size(); ++i)
+            if (names[i] == name) return columns[i];
+        throw InputError("probes.csv: no column " + name);
+    }
+};
+
+inline Series readProbes(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError("cannot read " + path);
+    Series s;
+    std::string line;
+    std::getline(in, line);
+    std::stringstream hs(line);
+    std::string name;
+    std::getline(hs, name, ',');  // t
+    while (std::getline(hs, name, ',')) s.names.push_back(name);
+    s.columns.resize(s.names.size());
+    while (std::getline(in, line)) {
+        std::stringstream ls(line);
+        std::string v;
+        std::getline(ls, v, ',');
+        s.t.push_back(std::stod(v));
+        for (size_t i = 0; i < s.names.size() && std::getline(ls, v, ','); ++i) s.columns[i].push_back(std::stod(v));
+    }
+    return s;
+}
+
+// A planned run: a name (its folder), and the scene to run.
+struct Run {
+    std::string name;
+    json scene;
+};
+
+// Runs each scene into dir/<name>/ unless that folder already holds the
+// results of the same scene and program version (the cache key), printing
+// "run i/N" with the time left, estimated from the runs done so far.
+class Runner {
+public:
+    explicit Runner(std::string dir) : dir_(std::move(dir)) {}
+    std::string folder(const std::string& name) const { return dir_ + "/" + name; }
+
+    void runAll(const std::vector<Run>& runs) {
+        auto start = std::chrono::steady_clock::now();
+        double done = 0;  // seconds spent in runs that were executed
+        int executed = 0, pending = 0;
+        for (const auto& r : runs) pending += cached(r) ? 0 : 1;
+        for (size_t i = 0; i < runs.size(); ++i) {
+            const Run& r = runs[i];
+            if (cached(r)) {
+                std::fprintf(stderr, "[%zu/%zu] %s: up to date (cached)\n", i + 1, runs.size(), r.name.c_str());
+                continue;
+            }
+            std::string eta = executed > 0 ? ", about " + std::to_string(int(done / executed * (pending - executed))) + " s left" : "";
+            std::fprintf(stderr, "[%zu/%zu] %s: running%s\n", i + 1, runs.size(), r.name.c_str(), eta.c_str());
+            auto t0 = std::chrono::steady_clock::now();
+            Scene scene = parseScene(r.scene);
+            RunResult result = runScene(scene, true);
+            writeResults(folder(r.name), scene, result);
+            writeFileAtomically(folder(r.name) + "/cache-key", key(r));
+            done += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            ++executed;
+        }
+        double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::fprintf(stderr, "%d runs executed, %zu cached, %.1f s\n", executed, runs.size() - executed, total);
+    }
+    json summary(const std::string& name) const { return loadJson(folder(name) + "/summary.json"); }
+    Series probes(const std::string& name) const { return readProbes(folder(name) + "/probes.csv"); }
+
+private:
+    std::string dir_;
+    static std::string key(const Run& r) { return std::string(unifsiVersion()) + "\n" + r.scene.dump() + "\n"; }
+    bool cached(const Run& r) const {
+        return readFile(folder(r.name) + "/cache-key") == key(r) &&
+               std::ifstream(folder(r.name) + "/summary.json").good();
+    }
+};
+
+inline std::string fmt(double x, int digits = 4) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+    return buf;
+}
+
+// Run gnuplot on a script with variables set; a missing gnuplot is reported, not fatal.
+inline bool gnuplot(const std::string& script, const std::vector<std::pair<std::string, std::string>>& vars) {
+    std::string cmd = "gnuplot";
+    for (const auto& [k, v] : vars) cmd += " -e \"" + k + "='" + v + "'\"";
+    cmd += " " + script;
+    int rc = std::system(cmd.c_str());
+    if (rc != 0) std::fprintf(stderr, "warning: gnuplot failed (%d) on %s\n", rc, script.c_str());
+    return rc == 0;
+}
+
+// reports/index.md lists every table and figure: each study writes its own
+// captions (reports/<study>/CAPTIONS.md, one "- `file`: caption" line each)
+// and the index is rebuilt from all of them.
+inline void writeIndex(const std::string& reports, const std::string& study, const std::string& command,
+                       const std::vector<std::pair<std::string, std::string>>& captions) {
+    std::ostringstream c;
+    c << "## " << study << "\n\nMade by `" << command << "`.\n\n";
+    for (const auto& [file, caption] : captions) c << "- [`" << study << "/" << file << "`](" << study << "/" << file << "): " << caption << "\n";
+    c << "\n";
+    writeFileAtomically(reports + "/" + study + "/CAPTIONS.md", c.str());
+    std::ostringstream index;
+    index << "# Reports\n\nGenerated by the studies (`make study-...`); regenerate rather than edit.\n\n";
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(reports))
+        if (e.is_directory() && std::filesystem::exists(e.path() / "CAPTIONS.md")) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    for (const auto& n : names) index << readFile(reports + "/" + n + "/CAPTIONS.md");
+    writeFileAtomically(reports + "/index.md", index.str());
+}
+
+}  // namespace unifsi::study
