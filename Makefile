@@ -20,6 +20,8 @@ STUDY_SRC:= $(wildcard studies/*.cpp)
 STUDY_BIN:= $(STUDY_SRC:studies/%.cpp=$(BUILD)/%)
 
 .PHONY: all deps test help clean clean-reports study-beam FORCE
+# Keep the object files of the study programs (make would delete them as intermediates).
+.SECONDARY:
 
 all: deps $(BUILD)/unifsi $(STUDY_BIN)
 

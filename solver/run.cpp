@@ -160,6 +160,12 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
             json cj = {{"min", st.min}, {"max", st.max}, {"mean", st.mean}, {"final", x.back()},
                        {"periods", st.periods}};
             cj["frequency_hz"] = std::isfinite(st.frequency) ? json(st.frequency) : json(nullptr);
+            // The envelope (the peak of each period): its first and last values
+            // measure the numerical dissipation of a run.
+            Envelope e = envelope(r.t, x, st.mean);
+            if (e.peak.size() >= 2)
+                cj["envelope"] = {{"peaks", e.peak.size()}, {"first_t", e.t.front()}, {"first", e.peak.front()},
+                                  {"last_t", e.t.back()}, {"last", e.peak.back()}};
             pj[c == 0 ? "x" : "y"] = cj;
         }
         probes[p.name] = pj;
