@@ -172,11 +172,9 @@ double VelocityPressureSolver::outerLoop(bool inertia) {
         updateBoundaryPressure(gradp);
         gradp = fvc::grad(m, p_);
         for (int i = 0; i < n; ++i) U_.cells[i] = HbyA[i] - (m.V[i] * gradp[i]).cwiseQuotient(UEqn.diag[i]);
-        // D = D* + hU follows the corrected velocity at once, and with it the
-        // boundary values and the traction-balance pressure: with 4 outer loops
-        // this halves the splitting error of the beam's tip (t = 0.05 s: -9.5%
-        // from the converged value without it, +1.0% with it).
-        updateD();
+        // (D = D* + hU and its boundary values are refreshed at the next loop's
+        // start, not here: refreshing them after each correction made the
+        // traction-balance beam grow at 4 outer loops, +67% amplitude in 3 s.)
     }
     return residual;
 }

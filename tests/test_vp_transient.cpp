@@ -30,11 +30,12 @@ double frequency(const json& scene) {
 }  // namespace
 
 TEST_CASE("20x5 beam, 40x10: the velocity-pressure frequency is the displacement one within 2%", "[vp][transient][beam]") {
-    // Measured: displacement 3.319 Hz; velocity-pressure 3.352 Hz (traction
-    // balance, +1.0%) and 3.381 Hz (normal momentum, +1.9%).  The gap is the
-    // spatial discretisation: the static deflections differ by 2.0% (traction
-    // balance) and 4.2% (normal momentum) on 40x10, 0.6% and 1.3% on 80x20,
-    // 0.2% and 0.35% on 160x40; so 2%, not the 1% the issue hoped for.
+    // Measured: displacement 3.319 Hz; velocity-pressure 3.285 Hz (traction
+    // balance, -1.0%) and 3.381 Hz (normal momentum, +1.9%).  The gap is the
+    // spatial discretisation -- the static deflections differ by 2.0% (traction
+    // balance) and 4.2% (normal momentum) on 40x10, 0.6% and 1.3% on 80x20, 0.2%
+    // and 0.35% on 160x40 -- and, for traction balance, the splitting error of 4
+    // outer loops; so 2%, not the 1% the issue hoped for.
     double fDisp = frequency(beam("displacement", ""));
     CHECK(fDisp == Approx(3.319).epsilon(0.002));  // a regression guard on the reference itself
     for (const char* pbc : {"traction-balance", "normal-momentum"}) {
