@@ -1,6 +1,5 @@
 #include "mesh.hpp"
 #include <cmath>
-#include <limits>
 
 namespace unifsi {
 
@@ -104,12 +103,6 @@ int Mesh::findCell(const Vec2& x) const {
             if (inside) return cell(i, j);
         }
     return -1;
-}
-
-double Mesh::minCellSize() const {
-    double h = std::numeric_limits<double>::max();
-    for (int f = 0; f < nFaces(); ++f) h = std::min(h, magSf[f] / depth_);
-    return h;
 }
 
 Mesh rectangleMesh(double x0, double y0, double lx, double ly, int nx, int ny, double depth,

@@ -39,7 +39,6 @@ public:
 
     // Index of the cell that contains point x (boundary included), or -1.
     int findCell(const Vec2& x) const;
-    double minCellSize() const;
 
     // Cell data
     std::vector<Vec2> C;    // centroids

@@ -135,6 +135,16 @@ RunResult runScene(const Scene& s, bool progress) {
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.meanOuter = double(outerSum) / std::max(1L, s.time.steady ? 1L : r.steps);
     r.fieldsCsv = fieldsCsv(mesh, s.material, *form);
+    if (auto* vp = dynamic_cast<const VelocityPressureSolver*>(form.get()); vp && s.material.compressibility() > 0) {
+        std::vector<double> pc = vp->constitutivePressure();
+        double drift = 0, scale = 0;
+        for (size_t i = 0; i < pc.size(); ++i) {
+            drift = std::max(drift, std::abs(vp->p().cells[i] - pc[i]));
+            scale = std::max(scale, std::abs(vp->p().cells[i]));
+        }
+        r.pressureDrift = drift;
+        r.pressureDriftRelative = scale > 0 ? drift / scale : 0.0;
+    }
     return r;
 }
 
@@ -149,6 +159,8 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
     if (r.steps > 0) j["wall_time_per_step_us"] = 1e6 * r.wallSeconds / r.steps;
     j["outer_iterations"] = {{"mean", r.meanOuter}, {"max", r.maxOuter}, {"unconverged", r.unconvergedSteps},
                              {"worst_residual", r.worstResidual}};
+    if (std::isfinite(r.pressureDrift))
+        j["pressure_drift"] = {{"max_abs_pa", r.pressureDrift}, {"relative", r.pressureDriftRelative}};
     json probes = json::object();
     for (const auto& p : r.probes) {
         json pj;

@@ -4,6 +4,7 @@
 #pragma once
 #include "formulation.hpp"
 #include "scene.hpp"
+#include <cmath>
 #include <memory>
 
 namespace unifsi {
@@ -25,6 +26,10 @@ struct RunResult {
     long unconvergedSteps = 0;
     double worstResidual = 0;
     std::string fieldsCsv;  // final cell fields
+    // velocity-pressure only: max |p + K tr(grad D)| over the cells at the end,
+    // and that over max |p|: how far the solved pressure is from the
+    // constitutive one (NaN for the displacement formulation, where p is derived)
+    double pressureDrift = std::nan(""), pressureDriftRelative = std::nan("");
 };
 
 std::unique_ptr<Formulation> makeFormulation(const Scene& scene, const Mesh& mesh);

@@ -166,7 +166,7 @@ double VelocityPressureSolver::outerLoop(bool inertia) {
         // pressure and the corrected velocity.
         if (pressureBC_ == PressureBC::normalMomentum)
             for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) {
-                int b = f - m.nInternalFaces(), P = m.owner[f];
+                int b = f - m.nInternalFaces();
                 phiB_[b] = (flux[f] - PhiStarB_[b]) / half_ - rAUf[f] * m.magSf[f] * pbc.boundary[b];
             }
         updateBoundaryPressure(gradp);
