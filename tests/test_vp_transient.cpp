@@ -8,7 +8,7 @@
 using namespace unifsi;
 
 namespace {
-json beam(const std::string& formulation, const std::string& pressureBC) {
+json beam(const std::string& formulation, const std::string& pressureBC, int nx = 40, int ny = 10, double end = 0.7) {
     json j = json::parse(R"({
       "formulation": "displacement",
       "mesh": {"type": "rectangle", "origin": [0, -2.5], "length": 20, "height": 5, "nx": 40, "ny": 10},
@@ -20,6 +20,9 @@ json beam(const std::string& formulation, const std::string& pressureBC) {
       "probes": [{"name": "tip", "point": [20, 0]}]
     })");
     j["formulation"] = formulation;
+    j["mesh"]["nx"] = nx;
+    j["mesh"]["ny"] = ny;
+    j["time"]["end"] = end;
     if (formulation == "velocity-pressure") j["pressure_bc"] = pressureBC;
     return j;
 }
@@ -28,6 +31,16 @@ double frequency(const json& scene) {
     return summaryOf(parseScene(scene), r)["probes"]["tip"]["y"]["frequency_hz"].get<double>();
 }
 }  // namespace
+
+TEST_CASE("20x5 beam, 80x20, the paper's settings: the velocity-pressure frequency is the displacement one within 1%",
+          "[vp][transient][beam]") {
+    // With the paper's pressure condition (normal momentum) and its 4 outer
+    // loops.  Measured over 1.5 s: 3.367 Hz against 3.348 Hz (+0.56%).
+    double fDisp = frequency(beam("displacement", "", 80, 20, 0.5));
+    double fVP = frequency(beam("velocity-pressure", "normal-momentum", 80, 20, 0.5));
+    INFO("velocity-pressure " << fVP << " Hz, displacement " << fDisp << " Hz");
+    CHECK(std::abs(fVP / fDisp - 1) < 0.01);
+}
 
 TEST_CASE("20x5 beam, 40x10: the velocity-pressure frequency is the displacement one within 2%", "[vp][transient][beam]") {
     // Measured: displacement 3.319 Hz; velocity-pressure 3.285 Hz (traction
