@@ -70,8 +70,8 @@ void VelocityPressureSolver::updateBoundaryPressure(const std::vector<Vec2>& gra
 
 // The pressure equation's boundary conditions (BoundaryCoeffs of its
 // Laplacian) and the boundary displacement fluxes where they are prescribed.
-void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>& HbyA, const std::vector<Vec2>& dUdt, BoundaryCoeffs<double>& bc,
-                                                        std::vector<double>& flux) {
+void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>& HbyA, const std::vector<Vec2>& dUdt,
+                                                        BoundaryCoeffs<double>& bc, std::vector<double>& flux) {
     const int nb = mesh_.nBoundaryFaces();
     bc.internal.assign(nb, 0.0);
     bc.boundary.assign(nb, 0.0);
@@ -89,10 +89,11 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
             flux[f] = isFixed(cond) ? D_.boundary[b].dot(mesh_.Sf[f]) : 0.0;
             continue;
         }
-        // The boundary displacement (lagged), with the Rhie-Chow smoothing
-        // h (HbyA_P - U_P - rAU_P snGrad(p) n) . S, whose snGrad is the
-        // condition's (in the Laplacian's coefficients).
+        // The displacement flux through a traction face; the -h rAU_P snGrad(p)|S|
+        // part of its Rhie-Chow smoothing is in the Laplacian's coefficients.
         if (pressureBC_ == PressureBC::tractionBalance) {
+            // The boundary displacement of the momentum condition (lagged), and
+            // h (HbyA_P - U_P) . S, which is h rAU_P grad(p)_P . S at convergence.
             flux[f] = D_.boundary[b].dot(mesh_.Sf[f]) + half_ * (HbyA[P] - U_.cells[P]).dot(mesh_.Sf[f]);
         } else {
             // With p_b not given, D_b of the momentum condition cannot enter: it
