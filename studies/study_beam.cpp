@@ -154,13 +154,15 @@ int main(int argc, char** argv) {
                   "E = 4e9 Pa, nu = 0.3, rho = 1450 kg/m3, end shear 1e6 Pa applied at t = 0 and held.\n\n"
                << "**Plane strain.** The paper does not say which plane it computed. Its predicted values for the 20x5 beam "
                   "(maximum 0.62 m, mean 0.31 m, 3.32 Hz) match plane strain: the displacement formulation on 40x10 gives "
-                  "0.623 m, 0.315 m, 3.314 Hz in plane strain and 0.678 m, 0.343 m, 3.176 Hz in plane stress (Euler, dt = 1e-4 s, 3 s); "
-                  "and plane strain, being stiffer by 1/(1-nu^2) = 1.099, lowers the deflection by 9% and raises the "
-                  "frequency by 4.8% from the plane-stress formulas (Eqs. 19-20), which is the size of the paper's "
-                  "differences. The analytic columns are Eqs. 19-20 as printed (plane stress), as in the paper.\n\n"
-               << "**The difference column** is therefore mostly the choice of plane and the 1D formulas' own error "
-                  "(shear and rotary inertia: the Timoshenko plane-strain frequencies are 11.87, 3.346, 0.868 Hz), "
-                  "not mesh error; the extended table (issue 4) will separate the three.\n";
+                  "0.623 m, 0.315 m, 3.314 Hz in plane strain and 0.678 m, 0.343 m, 3.176 Hz in plane stress (Euler, dt = 1e-4 s, 3 s: "
+                  "`build/unifsi run studies/scenes/beam20x5.json [--set plane=stress]`). Plane strain is stiffer by 1/(1-nu^2) = 1.099: "
+                  "it lowers Eq. 19's deflection by 8.5%, the size of the paper's 9-13% maximum-deflection differences, and raises "
+                  "Eq. 20's frequency by 4.8%. The analytic columns are Eqs. 19-20 as printed (plane stress), as in the paper.\n\n"
+               << "**What the difference column holds.** For the frequency, plane strain (+4.8%) and the shear and rotary inertia "
+                  "that the 1D Eq. 20 ignores (the plane-strain Timoshenko frequencies are 11.87, 3.346, 0.868 Hz) nearly cancel for "
+                  "the 20x5 beam, not for the stubby 10x5 one; for the maximum, plane strain dominates. Mesh error is smaller: on the "
+                  "20x5 beam the 40x10 static deflection of this formulation is 1% below its Richardson value (0.3011 against "
+                  "0.3040 m). The extended table (issue 4) will separate the three for every beam.\n";
         writeFileAtomically(out + "/README.md", readme.str());
         if (!quick) {
             std::string reports = out.substr(0, out.find_last_of('/'));
