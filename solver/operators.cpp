@@ -5,6 +5,20 @@ namespace unifsi {
 const char* schemeName(Scheme s) { return s == Scheme::euler ? "euler" : "bdf2"; }
 
 namespace {
+// The over-relaxed split of an internal face's area vector, S = Delta + k with
+// Delta = d |S|^2/(d.S) along P->N: the compact part's coefficient |S|^2/(d.S)
+// and the non-orthogonal remainder k (deferred).
+struct FaceSplit {
+    double compact;
+    Vec2 k;
+};
+inline FaceSplit overRelaxed(const Mesh& m, int f) {
+    const Vec2& S = m.Sf[f];
+    const Vec2& d = m.d[f];
+    double c = S.squaredNorm() / S.dot(d);
+    return {c, S - d * c};
+}
+
 // phi_f (x) S_f: a vector for a scalar phi, a tensor (U S^T) for a vector.
 inline Vec2 outer(double phi, const Vec2& S) { return phi * S; }
 inline Tensor2 outer(const Vec2& U, const Vec2& S) { return U * S.transpose(); }
@@ -81,13 +95,10 @@ std::vector<double> laplacianFlux(const Mesh& m, const std::vector<double>& Gamm
                                   const std::vector<Vec2>& gradPhi, const BoundaryCoeffs<double>& bc) {
     std::vector<double> F(m.nFaces());
     for (int f = 0; f < m.nInternalFaces(); ++f) {
-        const Vec2& S = m.Sf[f];
-        const Vec2& d = m.d[f];
-        double SdotD = S.dot(d);
         int P = m.owner[f], N = m.neighbour[f];
-        Vec2 k = S - d * (S.squaredNorm() / SdotD);
+        const FaceSplit fs = overRelaxed(m, f);
         Vec2 gf = m.w[f] * gradPhi[P] + (1.0 - m.w[f]) * gradPhi[N];
-        F[f] = Gamma[f] * (S.squaredNorm() / SdotD * (phi[N] - phi[P]) + gf.dot(k));
+        F[f] = Gamma[f] * (fs.compact * (phi[N] - phi[P]) + gf.dot(fs.k));
     }
     for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) {
         int b = f - m.nInternalFaces();
@@ -115,21 +126,18 @@ FvMatrix<T> laplacian(const Mesh& m, const std::vector<double>& Gamma,
     FvMatrix<T> M(m);
     const T one = ones<T>();
     for (int f = 0; f < m.nInternalFaces(); ++f) {
-        const Vec2& S = m.Sf[f];
-        const Vec2& d = m.d[f];
-        double SdotD = S.dot(d);
-        double a = Gamma[f] * S.squaredNorm() / SdotD;  // orthogonal part, over-relaxed
+        const FaceSplit fs = overRelaxed(m, f);
+        double a = Gamma[f] * fs.compact;  // orthogonal part, over-relaxed
         int P = m.owner[f], N = m.neighbour[f];
         M.off[f] += a;
         M.diag[P] -= a * one;
         M.diag[N] -= a * one;
         // Deferred non-orthogonal correction: Gamma k.grad(phi)_f, explicit.
-        Vec2 k = S - d * (S.squaredNorm() / SdotD);
-        if (k.squaredNorm() > 1e-24 * S.squaredNorm()) {
+        if (fs.k.squaredNorm() > 1e-24 * m.Sf[f].squaredNorm()) {
             GradType<T> gf = m.w[f] * gradPhi[P] + (1.0 - m.w[f]) * gradPhi[N];
             T corr;
-            if constexpr (std::is_same<T, double>::value) corr = Gamma[f] * gf.dot(k);
-            else corr = Gamma[f] * (gf * k);
+            if constexpr (std::is_same<T, double>::value) corr = Gamma[f] * gf.dot(fs.k);
+            else corr = Gamma[f] * (gf * fs.k);
             M.source[P] -= corr;
             M.source[N] += corr;
         }
