@@ -1,0 +1,78 @@
+// The time-scheme theory against a direct step-by-step integration of the
+// oscillator, its known limits, and the paper's measured dissipation.
+#include "time_schemes.hpp"
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+using namespace unifsi::analytic;
+
+namespace {
+const SchemeKind all[] = {SchemeKind::displacementEuler, SchemeKind::displacementBDF2,
+                          SchemeKind::velocityPressureEuler, SchemeKind::velocityPressureBDF2};
+
+// The oscillator x'' = -w^2 x (dt = 1) advanced step by step with the scheme's
+// own recurrences, written out independently of the matrix; returns the
+// amplitude sqrt(x^2 + (v/w)^2) after n steps of a unit-amplitude start
+// (history at rest before: x = 1, v = 0 at every past level, then held).
+double integrate(SchemeKind s, double w, int n) {
+    const bool bdf2 = s == SchemeKind::displacementBDF2 || s == SchemeKind::velocityPressureBDF2;
+    const double c0 = bdf2 ? 1.5 : 1.0, c1 = bdf2 ? -2.0 : -1.0, c2 = bdf2 ? 0.5 : 0.0;
+    double D0 = 1, Dm = 1, V0 = 0, Vm = 0;  // D^n, D^{n-1}, rate^n, rate^{n-1}
+    for (int k = 0; k < n; ++k) {
+        double D1, V1;
+        if (s == SchemeKind::displacementEuler || s == SchemeKind::displacementBDF2) {
+            // c0 (c0 D1 + c1 D0 + c2 Dm) + c1 V0 + c2 Vm = -w^2 D1
+            D1 = -(c0 * (c1 * D0 + c2 * Dm) + c1 * V0 + c2 * Vm) / (c0 * c0 + w * w);
+            V1 = c0 * D1 + c1 * D0 + c2 * Dm;
+        } else {
+            // D1 = D0 + (V1 + V0)/2 and c0 V1 + c1 V0 + c2 Vm = -w^2 D1: two unknowns
+            // a V1 = b with a = c0 + w^2/2, b = -w^2 (D0 + V0/2) - c1 V0 - c2 Vm
+            V1 = (-w * w * (D0 + 0.5 * V0) - c1 * V0 - c2 * Vm) / (c0 + 0.5 * w * w);
+            D1 = D0 + 0.5 * (V1 + V0);
+        }
+        Dm = D0; D0 = D1; Vm = V0; V0 = V1;
+    }
+    return std::sqrt(D0 * D0 + (V0 / w) * (V0 / w));
+}
+}  // namespace
+
+TEST_CASE("amplitude decay of each scheme: theory against step-by-step integration", "[analytic][time]") {
+    for (SchemeKind s : all)
+        for (double w : {0.02, 0.1, 0.5}) {
+            // Decay from one period after the start (when the spurious roots of
+            // BDF2 have died out) to ~30 periods, whole periods apart.
+            const int period = static_cast<int>(std::lround(2 * M_PI / w));
+            const int n0 = period, n = 30 * period;
+            double theory = std::pow(schemeProperties(s, w).amplitudePerStep, n - n0);
+            double direct = integrate(s, w, n) / integrate(s, w, n0);
+            INFO("scheme " << static_cast<int>(s) << " w " << w << ": theory " << theory << ", direct " << direct);
+            // sqrt(x^2 + (v/w)^2) is not exactly the mode's invariant (v is the
+            // scheme's rate): it wobbles with the phase by O(w^2).
+            CHECK(direct == Approx(theory).epsilon(0.02 + w * w));
+        }
+}
+
+TEST_CASE("numerical damping vanishes at the scheme's order as omega dt -> 0", "[analytic][time][order]") {
+    // Euler: zeta ~ w (ratio 2 per halving); BDF2: zeta ~ w^3 (ratio 8).
+    for (SchemeKind s : all) {
+        bool bdf2 = s == SchemeKind::displacementBDF2 || s == SchemeKind::velocityPressureBDF2;
+        double r = schemeProperties(s, 0.02).dampingRatio / schemeProperties(s, 0.01).dampingRatio;
+        double p = std::log2(r);
+        INFO("scheme " << static_cast<int>(s) << ": damping order " << p);
+        CHECK(p == Approx(bdf2 ? 3.0 : 1.0).margin(0.05));
+        CHECK(schemeProperties(s, 0.01).dampingRatio > 0);  // all dissipative, none unstable
+        CHECK(std::abs(schemeProperties(s, 0.01).periodError) < 1e-3);
+    }
+}
+
+TEST_CASE("Euler with the trapezoidal Eq. 8 predicts the paper's measured dissipation", "[analytic][time][paper]") {
+    // The paper: the peak of the 20x5 beam's end displacement (3.32 Hz, dt = 1e-4 s)
+    // loses 14.7% over 30 s and 33.3% over 100 s with Euler implicit.  One mode of
+    // the scheme predicts it within one percentage point.
+    const double omega = 2 * M_PI * 3.32;
+    CHECK(100 * stepResponsePeakLoss(SchemeKind::velocityPressureEuler, omega, 1e-4, 30) == Approx(14.7).margin(1.0));
+    CHECK(100 * stepResponsePeakLoss(SchemeKind::velocityPressureEuler, omega, 1e-4, 100) == Approx(33.3).margin(1.0));
+    // ...and BDF2 is "much smaller": below 0.01% over 30 s.
+    CHECK(100 * stepResponsePeakLoss(SchemeKind::velocityPressureBDF2, omega, 1e-4, 30) < 0.01);
+}
