@@ -1,6 +1,6 @@
 // Bad input: each malformed scene gets one clear message that names the key
 // and the reason, and the program exits non-zero.
-#include "scene.hpp"
+#include "beam_scene.hpp"
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <fstream>
@@ -8,18 +8,8 @@
 using namespace unifsi;
 
 namespace {
-json validScene() {
-    return json::parse(R"({
-      "formulation": "displacement",
-      "mesh": {"type": "rectangle", "origin": [0, -2.5], "length": 20, "height": 5, "nx": 8, "ny": 2},
-      "material": {"E": 4e9, "nu": 0.3, "rho": 1450},
-      "plane": "stress",
-      "boundaries": {"left": {"type": "fixed"}, "right": {"type": "traction", "traction": [0, 1e6]},
-                     "bottom": {"type": "traction"}, "top": {"type": "traction"}},
-      "time": {"scheme": "euler", "dt": 1e-4, "end": 0.01},
-      "probes": [{"name": "tip", "point": [20, 0]}]
-    })");
-}
+// A small valid scene: the paper's beam on 8x2 cells, plane stress, 100 steps.
+json validScene() { return test::beamScene(8, 2, "stress", 0.01); }
 
 // The message of the InputError thrown by parsing the mutated scene.
 std::string errorOf(const std::vector<std::string>& sets, const std::vector<std::string>& removes = {}) {
@@ -68,7 +58,7 @@ TEST_CASE("malformed scenes: each message names the key and the reason", "[scene
     CHECK_THAT(errorOf({"boundaries.left.type=\"clamped\""}), Contains("boundaries.left.type: must be one of"));
     CHECK_THAT(errorOf({}, {"boundaries.top"}), Contains("boundaries.top: is required"));
     CHECK_THAT(errorOf({"boundaries.left.traction=[0,0]"}), Contains("boundaries.left.traction: unknown key"));
-    CHECK_THAT(errorOf({"boundaries.left.type=\"traction\"", "time={\"scheme\":\"static\"}"}),
+    CHECK_THAT(errorOf({"boundaries.left={\"type\":\"traction\"}", "time={\"scheme\":\"static\"}"}),
                Contains("a static solve needs at least one \"fixed\" boundary"));
     CHECK_THAT(errorOf({"time={\"scheme\":\"static\",\"dt\":1e-4}"}), Contains("time.dt: has no meaning"));
     CHECK_THAT(errorOf({"mesh.length=[20]"}), Contains("mesh.length: must be a number"));

@@ -1,6 +1,7 @@
 // The velocity-pressure formulation in time: the 20x5 beam at the paper's
 // settings (40x10, Euler, dt = 1e-4 s, 2 PISO correctors, 4 outer loops)
 // against the displacement formulation on the same mesh.
+#include "beam_scene.hpp"
 #include "run.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -9,20 +10,8 @@ using namespace unifsi;
 
 namespace {
 json beam(const std::string& formulation, const std::string& pressureBC, int nx = 40, int ny = 10, double end = 0.7) {
-    json j = json::parse(R"({
-      "formulation": "displacement",
-      "mesh": {"type": "rectangle", "origin": [0, -2.5], "length": 20, "height": 5, "nx": 40, "ny": 10},
-      "material": {"E": 4e9, "nu": 0.3, "rho": 1450},
-      "plane": "strain",
-      "boundaries": {"left": {"type": "fixed"}, "right": {"type": "traction", "traction": [0, 1e6]},
-                     "bottom": {"type": "traction"}, "top": {"type": "traction"}},
-      "time": {"scheme": "euler", "dt": 1e-4, "end": 0.7},
-      "probes": [{"name": "tip", "point": [20, 0]}]
-    })");
+    json j = test::beamScene(nx, ny, "strain", end);
     j["formulation"] = formulation;
-    j["mesh"]["nx"] = nx;
-    j["mesh"]["ny"] = ny;
-    j["time"]["end"] = end;
     if (formulation == "velocity-pressure") j["pressure_bc"] = pressureBC;
     return j;
 }
