@@ -19,12 +19,18 @@ DisplacementSolver::DisplacementSolver(const Mesh& mesh, const Elasticity& mat, 
     divSigma_.correctBoundary(D_);
 }
 
+// rho d2D/dt2 = div(sigma(D)) + f, for the boundary values and gradients of
+// the last correctBoundary.
+FvMatrix<Vec2> DisplacementSolver::equation(bool transient) const {
+    return transient ? (fvm::d2dt2(mesh_, mat_.rho, scheme_, Dhist_, Vhist_) == divSigma_.divSigma(D_) + f_)
+                     : (FvMatrix<Vec2>(mesh_) == divSigma_.divSigma(D_) + f_);
+}
+
 StepInfo DisplacementSolver::iterate(bool transient, int maxOuter) {
+    if (controls_.strategy == Strategy::coupled) return solveCoupled(transient);
     StepInfo info;
     for (info.outer = 1; info.outer <= maxOuter; ++info.outer) {
-        // rho d2D/dt2 = div(sigma(D)) + f
-        FvMatrix<Vec2> DEqn = transient ? (fvm::d2dt2(mesh_, mat_.rho, scheme_, Dhist_, Vhist_) == divSigma_.divSigma(D_) + f_)
-                                        : (FvMatrix<Vec2>(mesh_) == divSigma_.divSigma(D_) + f_);
+        FvMatrix<Vec2> DEqn = equation(transient);
         info.residual = DEqn.solve(D_.cells, solvers_);
         if (!std::isfinite(info.residual))
             throw DivergenceError("displacement formulation: the residual is not finite at t = " +
@@ -43,6 +49,87 @@ StepInfo DisplacementSolver::iterate(bool transient, int maxOuter) {
     return info;
 }
 
+// The step's equations as an affine residual for the coupled strategy:
+// unknowns x = (D in the cells, D on the boundary faces), history
+// y = (D^n, D^{n-1}, V^n, V^{n-1}); the residual is the momentum equation and,
+// per boundary face, the difference between D_b and the value its condition
+// gives -- the fixed point of the segregated loop.
+AffineStep DisplacementSolver::affineStep(bool transient) {
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    AffineStep s;
+    for (int i = 0; i < n; ++i) s.xCell.insert(s.xCell.end(), {i, i});
+    for (int b = 0; b < nb; ++b) {
+        int P = mesh_.owner[mesh_.nInternalFaces() + b];
+        s.xCell.insert(s.xCell.end(), {P, P});
+    }
+    if (transient)
+        for (int k = 0; k < 4; ++k)
+            for (int i = 0; i < n; ++i) s.yCell.insert(s.yCell.end(), {i, i});
+    s.xScale.assign(s.xCell.size(), 1.0);  // metres
+    s.yScale.assign(s.yCell.size(), 1.0);  // metres, metres per second
+    std::vector<std::vector<Vec2>*> hist = {&Dhist_.old, &Dhist_.oldOld, &Vhist_.old, &Vhist_.oldOld};
+    s.evaluate = [this, transient, n, nb, hist](const Eigen::VectorXd& x, const Eigen::VectorXd& y,
+                                                 Eigen::VectorXd& r, Eigen::VectorXd& yNew) {
+        for (int i = 0; i < n; ++i) D_.cells[i] = Vec2(x[2 * i], x[2 * i + 1]);
+        for (int b = 0; b < nb; ++b) D_.boundary[b] = Vec2(x[2 * n + 2 * b], x[2 * n + 2 * b + 1]);
+        if (transient)
+            for (int k = 0; k < 4; ++k)
+                for (int i = 0; i < n; ++i) (*hist[k])[i] = Vec2(y[2 * n * k + 2 * i], y[2 * n * k + 2 * i + 1]);
+        const std::vector<Vec2> Db = D_.boundary;
+        divSigma_.correctBoundary(D_);
+        const std::vector<Vec2> res = equation(transient).residual(D_.cells);  // b - A D
+        r.resize(2 * n + 2 * nb);
+        for (int i = 0; i < n; ++i) r.segment<2>(2 * i) = -res[i];
+        for (int b = 0; b < nb; ++b) r.segment<2>(2 * n + 2 * b) = Db[b] - D_.boundary[b];
+        yNew.resize(y.size());
+        if (!transient) return;
+        const SecondDerivative k = SecondDerivative::of(scheme_);
+        for (int i = 0; i < n; ++i) {
+            Vec2 V = k.rateCoeff * D_.cells[i] + SecondDerivative::rateExplicit(scheme_, Dhist_, Vhist_, i);
+            yNew.segment<2>(2 * i) = D_.cells[i];
+            yNew.segment<2>(2 * n + 2 * i) = Dhist_.old[i];
+            yNew.segment<2>(4 * n + 2 * i) = V;
+            yNew.segment<2>(6 * n + 2 * i) = Vhist_.old[i];
+        }
+    };
+    return s;
+}
+
+// One step (or the static solve) of the coupled strategy.  The probes
+// disturb D and the history; both are set from the solution afterwards.
+StepInfo DisplacementSolver::solveCoupled(bool transient) {
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    const int k = !transient ? 0 : (scheme_.start && scheme_.scheme == Scheme::bdf2) ? 1 : 2;
+    std::vector<Vec2>* hist[4] = {&Dhist_.old, &Dhist_.oldOld, &Vhist_.old, &Vhist_.oldOld};
+    Eigen::VectorXd& x = coupledX_;
+    Eigen::VectorXd& y = coupledY_;
+    x.resize(2 * n + 2 * nb);
+    y.resize(transient ? 8 * n : 0);
+    for (int j = 0; j < (transient ? 4 : 0); ++j)
+        for (int i = 0; i < n; ++i) y.segment<2>(2 * n * j + 2 * i) = (*hist[j])[i];
+    if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(transient));
+    else if (bodyForce_) coupled_[k]->updateConstants();
+    coupled_[k]->advance(y, x);
+    for (int i = 0; i < n; ++i) D_.cells[i] = x.segment<2>(2 * i);
+    for (int b = 0; b < nb; ++b) D_.boundary[b] = x.segment<2>(2 * n + 2 * b);
+    for (int j = 0; j < (transient ? 4 : 0); ++j)
+        for (int i = 0; i < n; ++i) (*hist[j])[i] = y.segment<2>(2 * n * j + 2 * i);
+    stale_ = true;
+    StepInfo info;
+    info.outer = 1;
+    info.converged = true;  // a direct solve of the step's equations (verified when probed)
+    if (!D_.cells.empty() && !std::isfinite(x.sum()))
+        throw DivergenceError("displacement formulation (coupled): the displacement is not finite at t = " +
+                              std::to_string(time_) + " s");
+    return info;
+}
+
+void DisplacementSolver::prepareOutput() {
+    if (!stale_) return;
+    divSigma_.correctBoundary(D_);
+    stale_ = false;
+}
+
 void DisplacementSolver::updateBodyForce() {
     if (bodyForce_)
         for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(mesh_.C[i], time_);
@@ -52,6 +139,7 @@ StepInfo DisplacementSolver::advance() {
     scheme_.start = time_ == 0.0;
     time_ += scheme_.dt;
     updateBodyForce();  // implicit: the force at t^{n+1}
+    if (controls_.strategy == Strategy::coupled) return solveCoupled(true);  // the history is its output
     StepInfo info = iterate(true, controls_.maxOuter);
     // dD/dt at t^{n+1}, with the same scheme as the second derivative.
     const SecondDerivative k = SecondDerivative::of(scheme_);

@@ -13,7 +13,9 @@
 // falls below the tolerance.
 #pragma once
 #include "formulation.hpp"
+#include "coupled_step.hpp"
 #include "hooke_operator.hpp"
+#include <memory>
 
 namespace unifsi {
 
@@ -21,6 +23,7 @@ struct SolverControls {
     double tolerance = 1e-6;  // on the normalised initial residual of the outer loop
     int maxOuter = 100;
     LinearMethod linear = LinearMethod::direct;
+    Strategy strategy = Strategy::segregated;
 };
 
 class DisplacementSolver : public Formulation {
@@ -37,6 +40,8 @@ public:
     std::vector<Tensor2> stress() const override;
     const VectorField& displacement() const override { return D_; }
     std::vector<double> pressure() const override;
+    void prepareOutput() override;
+    const CoupledStep* coupledStep() const { return coupled_[2] ? coupled_[2].get() : coupled_[0].get(); }
 
 private:
     const Mesh& mesh_;
@@ -51,8 +56,16 @@ private:
     std::vector<Vec2> f_;          // body force per unit volume, per cell, at the current time
     std::vector<LinearSolver> solvers_;
 
+    // The coupled strategy's systems: [0] static, [1] a BDF2 start step, [2] the other steps.
+    std::unique_ptr<CoupledStep> coupled_[3];
+    Eigen::VectorXd coupledX_, coupledY_;
+    bool stale_ = false;  // gradients and boundary values not yet refreshed (coupled)
+
     void updateBodyForce();
+    FvMatrix<Vec2> equation(bool transient) const;
     StepInfo iterate(bool transient, int maxOuter);
+    StepInfo solveCoupled(bool transient);
+    AffineStep affineStep(bool transient);
 };
 
 }  // namespace unifsi

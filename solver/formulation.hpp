@@ -12,6 +12,12 @@ struct StepInfo {
     bool converged = false;
 };
 
+// How the equations of a time step are solved (solver.strategy):
+//  - segregated: per-component solves with outer (PISO) loops, as the paper;
+//  - coupled: all unknowns of the step in one sparse system, factorised once
+//    (coupled_step.hpp) -- the answer the segregated loops converge to.
+enum class Strategy { segregated, coupled };
+
 // Thrown when a run blows up (NaN, unbounded growth).
 struct DivergenceError : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -30,6 +36,10 @@ public:
     // The solid pressure p = -tr(sigma)/3 (3D trace) per cell: the unknown of
     // the velocity-pressure formulation, derived from the stress otherwise.
     virtual std::vector<double> pressure() const = 0;
+    // Bring the derived fields (gradients, boundary values) up to date before
+    // displacementAt, stress or pressure are read: the coupled strategy skips
+    // them inside the time loop.
+    virtual void prepareOutput() {}
     double time() const { return time_; }
 
 protected:

@@ -85,12 +85,14 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
         auto vp = std::make_unique<VelocityPressureSolver>(mesh, s.material, displacementBCs(s), ts, s.linearSolver,
                                                            s.piso, s.pressureBC);
         vp->setSteadyControls(s.tolerance, s.maxOuter);
+        vp->setStrategy(s.strategy);
         return vp;
     }
     SolverControls c;
     c.tolerance = s.tolerance;
     c.maxOuter = s.maxOuter;
     c.linear = s.linearSolver;
+    c.strategy = s.strategy;
     return std::make_unique<DisplacementSolver>(mesh, s.material, displacementBCs(s), ts, c);
 }
 
@@ -100,6 +102,7 @@ RunResult runScene(const Scene& s, bool progress) {
     RunResult r;
     for (const auto& p : s.probes) r.probes.push_back({p.name, p.point, mesh.findCell(p.point), {}});
     auto record = [&] {
+        form->prepareOutput();
         r.t.push_back(form->time());
         for (auto& p : r.probes) p.values.push_back(form->displacementAt(p.cell, p.point));
     };
@@ -134,6 +137,7 @@ RunResult runScene(const Scene& s, bool progress) {
     }
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.meanOuter = double(outerSum) / std::max(1L, s.time.steady ? 1L : r.steps);
+    form->prepareOutput();
     r.fieldsCsv = fieldsCsv(mesh, s.material, *form);
     if (auto* vp = dynamic_cast<const VelocityPressureSolver*>(form.get()); vp && s.material.compressibility() > 0) {
         std::vector<double> pc = vp->constitutivePressure();

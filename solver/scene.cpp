@@ -250,6 +250,9 @@ Scene parseScene(const json& j) {
         if (s.maxOuter < 1) c.fail("max_outer", "must be at least 1");
         std::string ls = c.choice("linear_solver", {"direct", "cg"}, "direct");
         s.linearSolver = ls == "direct" ? LinearMethod::direct : LinearMethod::cg;
+        // segregated: the paper's loops; coupled: one sparse system per step (no outer loops)
+        std::string st = c.choice("strategy", {"segregated", "coupled"}, "segregated");
+        s.strategy = st == "coupled" ? Strategy::coupled : Strategy::segregated;
         c.finish();
     }
 

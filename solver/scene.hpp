@@ -56,6 +56,7 @@ struct Scene {
     double tolerance;
     int maxOuter;
     LinearMethod linearSolver;
+    Strategy strategy = Strategy::segregated;
     // velocity-pressure formulation only
     PisoControls piso;
     PressureBC pressureBC = PressureBC::normalMomentum;

@@ -122,62 +122,214 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
     }
 }
 
+// Momentum (Eq. 12) as an equation in U, for D = D* + h U with the boundary
+// values of the last updateD():  rho dU/dt = div(dev sigma(D* + h U)) + f - grad p
+// (grad p added by the caller).
+FvMatrix<Vec2> VelocityPressureSolver::momentumEquation(bool inertia) const {
+    FvMatrix<Vec2> UEqn = devSigma_.divSigma(D_).substitute(Dstar_.cells, half_) + f_;
+    UEqn *= -1.0;
+    if (inertia) UEqn += fvm::ddt(mesh_, mat_.rho, scheme_, Uhist_);
+    return UEqn;
+}
+
+// The pressure equation for the current U and p (Eqs. 13-16), with the
+// Rhie-Chow pieces it is made of left in w for the velocity correction:
+//   psi p V + sum_f (Phi*_f + h phi_f) = 0,  phi_f = HbyA_f.S - rAU_f snGrad(p)|S|
+// (phi: the Rhie-Chow face velocity flux; Phi* = D*_f . S; U = H/a - (V/a) grad p, Eq. 15).
+FvMatrix<double> VelocityPressureSolver::pressureEquation(const FvMatrix<Vec2>& UEqn, bool inertia,
+                                                          const std::vector<Vec2>& gradp, PressureWork& w) {
+    const Mesh& m = mesh_;
+    const int n = m.nCells();
+    w.resize(m);
+    const std::vector<Vec2> H = UEqn.H(U_.cells);
+    for (int i = 0; i < n; ++i) {
+        w.HbyA[i] = H[i].cwiseQuotient(UEqn.diag[i]);
+        w.rAU[i] = m.V[i] / (0.5 * (UEqn.diag[i].x() + UEqn.diag[i].y()));
+        w.dUdt[i] = inertia ? Vec2(scheme_.c0() * U_.cells[i] + Uhist_.explicitPart(scheme_, i)) : Vec2::Zero();
+    }
+    for (int f = 0; f < m.nInternalFaces(); ++f)
+        w.rAUf[f] = m.w[f] * w.rAU[m.owner[f]] + (1 - m.w[f]) * w.rAU[m.neighbour[f]];
+    for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) w.rAUf[f] = w.rAU[m.owner[f]];
+    pressureBoundaryConditions(w.HbyA, w.dUdt, w.pbc, w.flux);
+    for (int f = 0; f < m.nInternalFaces(); ++f) {
+        Vec2 HbyAf = m.w[f] * w.HbyA[m.owner[f]] + (1 - m.w[f]) * w.HbyA[m.neighbour[f]];
+        w.flux[f] = PhiStar_[f] + half_ * HbyAf.dot(m.Sf[f]);
+    }
+    FvMatrix<double> pEqn = fvm::Sp<double>(m, psi_) - half_ * fvm::laplacian(m, w.rAUf, gradp, w.pbc) +
+                            fvc::div(m, w.flux);
+    if (pressureLevelFree_) pEqn.diag[0] += pEqn.diag[0];  // OpenFOAM's setReference: p = 0 in cell 0
+    return pEqn;
+}
+
+// The velocity fluxes through normal-momentum traction faces, for the pressure
+// just solved (Phi_b = Phi*_b + h phi_b at the end of the step).
+void VelocityPressureSolver::updateBoundaryVelocityFlux(const PressureWork& w) {
+    if (pressureBC_ != PressureBC::normalMomentum) return;
+    for (int f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
+        int b = f - mesh_.nInternalFaces();
+        phiB_[b] = (w.flux[f] - PhiStarB_[b]) / half_ - w.rAUf[f] * mesh_.magSf[f] * w.pbc.boundary[b];
+    }
+}
+
 // One pressure-velocity loop: the momentum predictor and the PISO pressure
 // corrections.  Returns the normalised initial residual of the momentum equation.
 double VelocityPressureSolver::outerLoop(bool inertia) {
     const Mesh& m = mesh_;
-    const int n = m.nCells();
     std::vector<Vec2> gradp = fvc::grad(m, p_);
-    std::vector<double> rAU(n), rAUf(m.nFaces()), flux(m.nFaces());
-    std::vector<Vec2> HbyA(n), dUdt(n, Vec2::Zero());
-    BoundaryCoeffs<double> pbc;
     updateD();
-    // Momentum (Eq. 12) as an equation in U: rho dU/dt = div(dev sigma(D* + h U)) + f - grad p
-    FvMatrix<Vec2> UEqn = devSigma_.divSigma(D_).substitute(Dstar_.cells, half_) + f_;
-    UEqn *= -1.0;
-    if (inertia) UEqn += fvm::ddt(m, mat_.rho, scheme_, Uhist_);
+    const FvMatrix<Vec2> UEqn = momentumEquation(inertia);
     const double residual = (UEqn + gradp).solve(U_.cells, Usolvers_);  // predictor
     if (!std::isfinite(residual))
         throw DivergenceError("velocity-pressure formulation: the momentum residual is not finite at t = " +
                               std::to_string(time_) + " s");
     for (int corr = 0; corr < piso_.correctors; ++corr) {
-        // U = H/a - (V/a) grad p  (Eq. 15)
-        std::vector<Vec2> H = UEqn.H(U_.cells);
-        for (int i = 0; i < n; ++i) {
-            HbyA[i] = H[i].cwiseQuotient(UEqn.diag[i]);
-            rAU[i] = m.V[i] / (0.5 * (UEqn.diag[i].x() + UEqn.diag[i].y()));
-            if (inertia) dUdt[i] = scheme_.c0() * U_.cells[i] + Uhist_.explicitPart(scheme_, i);
-        }
-        for (int f = 0; f < m.nInternalFaces(); ++f)
-            rAUf[f] = m.w[f] * rAU[m.owner[f]] + (1 - m.w[f]) * rAU[m.neighbour[f]];
-        for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) rAUf[f] = rAU[m.owner[f]];
-        pressureBoundaryConditions(HbyA, dUdt, pbc, flux);
-        // Continuity (Eqs. 13-16), trapezoidal in time:
-        //   psi p V + sum_f (Phi*_f + h phi_f) = 0,  phi_f = HbyA_f.S - rAU_f snGrad(p)|S|
-        // (phi: the Rhie-Chow face velocity flux; Phi* = D*_f . S)
-        for (int f = 0; f < m.nInternalFaces(); ++f) {
-            Vec2 HbyAf = m.w[f] * HbyA[m.owner[f]] + (1 - m.w[f]) * HbyA[m.neighbour[f]];
-            flux[f] = PhiStar_[f] + half_ * HbyAf.dot(m.Sf[f]);
-        }
-        FvMatrix<double> pEqn = fvm::Sp<double>(m, psi_) - half_ * fvm::laplacian(m, rAUf, gradp, pbc) +
-                                fvc::div(m, flux);
-        if (pressureLevelFree_) pEqn.diag[0] += pEqn.diag[0];  // OpenFOAM's setReference: p = 0 in cell 0
-        pEqn.solve(p_.cells, pSolver_);
-        // The boundary velocity fluxes (normal-momentum faces), the boundary
-        // pressure and the corrected velocity.
-        if (pressureBC_ == PressureBC::normalMomentum)
-            for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) {
-                int b = f - m.nInternalFaces();
-                phiB_[b] = (flux[f] - PhiStarB_[b]) / half_ - rAUf[f] * m.magSf[f] * pbc.boundary[b];
-            }
+        pressureEquation(UEqn, inertia, gradp, work_).solve(p_.cells, pSolver_);
+        updateBoundaryVelocityFlux(work_);
         updateBoundaryPressure(gradp);
         gradp = fvc::grad(m, p_);
-        for (int i = 0; i < n; ++i) U_.cells[i] = HbyA[i] - (m.V[i] * gradp[i]).cwiseQuotient(UEqn.diag[i]);
+        for (int i = 0; i < m.nCells(); ++i)
+            U_.cells[i] = work_.HbyA[i] - (m.V[i] * gradp[i]).cwiseQuotient(UEqn.diag[i]);
         // (D = D* + hU and its boundary values are refreshed at the next loop's
         // start, not here: refreshing them after each correction made the
         // traction-balance beam grow at 4 outer loops, +67% amplitude in 3 s.)
     }
     return residual;
+}
+
+// The step's equations as an affine residual for the coupled strategy: the
+// fixed point of outerLoop.  Unknowns x = (U, p in the cells; p and D on the
+// boundary faces, which the loop lags), history y = (D^n, U^n, U^{n-1}, and
+// Phi_b, phi_b on the boundary faces); without inertia y is empty and D*
+// comes from the solver's state.
+AffineStep VelocityPressureSolver::affineStep(bool inertia) {
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces(), ni = mesh_.nInternalFaces();
+    AffineStep s;
+    const double pScale = 1e-3 * mat_.E;  // a typical stress: the probes' amplitude
+    for (int i = 0; i < n; ++i) s.xCell.insert(s.xCell.end(), {i, i});
+    for (int i = 0; i < n; ++i) s.xCell.push_back(i);
+    for (int b = 0; b < nb; ++b) s.xCell.push_back(mesh_.owner[ni + b]);
+    for (int b = 0; b < nb; ++b) s.xCell.insert(s.xCell.end(), {mesh_.owner[ni + b], mesh_.owner[ni + b]});
+    s.xScale.assign(s.xCell.size(), 1.0);
+    std::fill(s.xScale.begin() + 2 * n, s.xScale.begin() + 3 * n + nb, pScale);
+    if (inertia) {
+        for (int k = 0; k < 3; ++k)
+            for (int i = 0; i < n; ++i) s.yCell.insert(s.yCell.end(), {i, i});
+        for (int k = 0; k < 2; ++k)
+            for (int b = 0; b < nb; ++b) s.yCell.push_back(mesh_.owner[ni + b]);
+    }
+    s.yScale.assign(s.yCell.size(), 1.0);
+    s.evaluate = [this, inertia, n, nb](const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
+                                        Eigen::VectorXd& yNew) {
+        for (int i = 0; i < n; ++i) {
+            U_.cells[i] = x.segment<2>(2 * i);
+            p_.cells[i] = x[2 * n + i];
+        }
+        for (int b = 0; b < nb; ++b) {
+            p_.boundary[b] = x[3 * n + b];
+            D_.boundary[b] = x.segment<2>(3 * n + nb + 2 * b);
+        }
+        if (inertia) {
+            for (int i = 0; i < n; ++i) {
+                Uhist_.old[i] = y.segment<2>(2 * n + 2 * i);
+                Uhist_.oldOld[i] = y.segment<2>(4 * n + 2 * i);
+                Dstar_.cells[i] = y.segment<2>(2 * i) + half_ * Uhist_.old[i];
+            }
+            for (int b = 0; b < nb; ++b) PhiStarB_[b] = y[6 * n + b] + half_ * y[6 * n + nb + b];
+            updateDisplacementFluxStar();
+        }
+        const std::vector<double> pb = p_.boundary;
+        const std::vector<Vec2> Db = D_.boundary;
+        const std::vector<Vec2> gradp = fvc::grad(mesh_, p_);
+        updateD();
+        const FvMatrix<Vec2> UEqn = momentumEquation(inertia);
+        const std::vector<Vec2> rU = (UEqn + gradp).residual(U_.cells);  // b - A U
+        const std::vector<double> rp = pressureEquation(UEqn, inertia, gradp, work_).residual(p_.cells);
+        updateBoundaryVelocityFlux(work_);
+        updateBoundaryPressure(gradp);
+        r.resize(3 * n + 3 * nb);
+        for (int i = 0; i < n; ++i) {
+            r.segment<2>(2 * i) = -rU[i];
+            r[2 * n + i] = -rp[i];
+        }
+        for (int b = 0; b < nb; ++b) {
+            r[3 * n + b] = pb[b] - p_.boundary[b];
+            r.segment<2>(3 * n + nb + 2 * b) = Db[b] - D_.boundary[b];
+        }
+        yNew.resize(y.size());
+        if (!inertia) return;
+        for (int i = 0; i < n; ++i) {
+            yNew.segment<2>(2 * i) = D_.cells[i];  // D* + h U^{n+1} (Eq. 8)
+            yNew.segment<2>(2 * n + 2 * i) = U_.cells[i];
+            yNew.segment<2>(4 * n + 2 * i) = Uhist_.old[i];
+        }
+        for (int b = 0; b < nb; ++b) {
+            yNew[6 * n + b] = PhiStarB_[b] + half_ * phiB_[b];
+            yNew[6 * n + nb + b] = phiB_[b];
+        }
+    };
+    return s;
+}
+
+// One step (or the static solve) of the coupled strategy; the probes disturb
+// the state, which is set from the solution afterwards.
+StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    const int k = !inertia ? 0 : (scheme_.start && scheme_.scheme == Scheme::bdf2) ? 1 : 2;
+    Eigen::VectorXd& x = coupledX_;
+    Eigen::VectorXd& y = coupledY_;
+    x.resize(3 * n + 3 * nb);
+    y.resize(inertia ? 6 * n + 2 * nb : 0);
+    if (inertia) {
+        for (int i = 0; i < n; ++i) {
+            y.segment<2>(2 * i) = D_.cells[i];
+            y.segment<2>(2 * n + 2 * i) = Uhist_.old[i];
+            y.segment<2>(4 * n + 2 * i) = Uhist_.oldOld[i];
+        }
+        for (int b = 0; b < nb; ++b) {
+            y[6 * n + b] = PhiB_[b];
+            y[6 * n + nb + b] = phiB_[b];
+        }
+    }
+    const VectorField Dsaved = D_;
+    if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(inertia));
+    else if (bodyForce_) coupled_[k]->updateConstants();
+    D_ = Dsaved;
+    coupled_[k]->advance(y, x);
+    for (int i = 0; i < n; ++i) {
+        U_.cells[i] = x.segment<2>(2 * i);
+        p_.cells[i] = x[2 * n + i];
+    }
+    for (int b = 0; b < nb; ++b) {
+        p_.boundary[b] = x[3 * n + b];
+        D_.boundary[b] = x.segment<2>(3 * n + nb + 2 * b);
+    }
+    if (inertia) {
+        for (int i = 0; i < n; ++i) {
+            D_.cells[i] = y.segment<2>(2 * i);
+            Uhist_.old[i] = y.segment<2>(2 * n + 2 * i);
+            Uhist_.oldOld[i] = y.segment<2>(4 * n + 2 * i);
+        }
+        for (int b = 0; b < nb; ++b) {
+            PhiB_[b] = y[6 * n + b];
+            phiB_[b] = y[6 * n + nb + b];
+        }
+    } else {
+        for (int i = 0; i < n; ++i) D_.cells[i] = Dstar_.cells[i] + half_ * U_.cells[i];
+    }
+    stale_ = true;
+    if (!std::isfinite(x.sum()) || !std::isfinite(y.sum()))
+        throw DivergenceError("velocity-pressure formulation (coupled): the solution is not finite at t = " +
+                              std::to_string(time_) + " s");
+    StepInfo info;
+    info.outer = 1;
+    info.converged = true;  // a direct solve of the step's equations (verified when probed)
+    return info;
+}
+
+void VelocityPressureSolver::prepareOutput() {
+    if (!stale_) return;
+    devSigma_.correctBoundary(D_, &p_.boundary);
+    stale_ = false;
 }
 
 void VelocityPressureSolver::finishStep() {
@@ -238,6 +390,7 @@ StepInfo VelocityPressureSolver::advance() {
     // D* = D^n + h U^n
     for (int i = 0; i < mesh_.nCells(); ++i) Dstar_.cells[i] = D_.cells[i] + half_ * U_.cells[i];
     for (int b = 0; b < mesh_.nBoundaryFaces(); ++b) PhiStarB_[b] = PhiB_[b] + half_ * phiB_[b];
+    if (strategy_ == Strategy::coupled) return solveCoupled(true);  // the history is its output
     updateDisplacementFluxStar();
     StepInfo info = iterate(true, piso_.tolerance, piso_.outer);
     Uhist_.push(U_.cells);
@@ -254,6 +407,12 @@ StepInfo VelocityPressureSolver::solveSteady() {
     std::fill(phiB_.begin(), phiB_.end(), 0.0);
     updateDisplacementFluxStar();
     std::fill(U_.cells.begin(), U_.cells.end(), Vec2::Zero());
+    if (strategy_ == Strategy::coupled) {
+        StepInfo info = solveCoupled(false);
+        prepareOutput();
+        finishSteady();
+        return info;
+    }
     // The loop's state: U and p in the cells, p and D on the boundary (lagged),
     // scaled to strains so that the least squares weigh them alike.
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
@@ -298,10 +457,15 @@ StepInfo VelocityPressureSolver::solveSteady() {
     }
     info.outer = std::min(info.outer, steadyMaxOuter_);
     finishStep();
+    finishSteady();
+    return info;
+}
+
+void VelocityPressureSolver::finishSteady() {
+    for (int b = 0; b < mesh_.nBoundaryFaces(); ++b) PhiB_[b] = PhiStarB_[b] + half_ * phiB_[b];
     Dstar_ = D_;  // the next transient step starts from rest in this state
     std::fill(U_.cells.begin(), U_.cells.end(), Vec2::Zero());
     std::fill(phiB_.begin(), phiB_.end(), 0.0);
-    return info;
 }
 
 Vec2 VelocityPressureSolver::displacementAt(int cell, const Vec2& x) const {

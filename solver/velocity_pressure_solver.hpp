@@ -21,7 +21,9 @@
 //   phi_f = (H/a)_f . S - (V/a)_f snGrad(p) |S|.
 #pragma once
 #include "formulation.hpp"
+#include "coupled_step.hpp"
 #include "hooke_operator.hpp"
+#include <memory>
 
 namespace unifsi {
 
@@ -56,6 +58,9 @@ public:
     // would then depend on the relaxation factor.)
     StepInfo solveSteady() override;
     void setSteadyControls(double tolerance, int maxOuter) { steadyTolerance_ = tolerance; steadyMaxOuter_ = maxOuter; }
+    void setStrategy(Strategy s) { strategy_ = s; }
+    void prepareOutput() override;
+    const CoupledStep* coupledStep() const { return coupled_[2] ? coupled_[2].get() : coupled_[0].get(); }
     Vec2 displacementAt(int cell, const Vec2& x) const override;
 
     const VectorField& D() const { return D_; }
@@ -96,6 +101,31 @@ private:
     int steadyMaxOuter_ = 20000;
     bool pressureLevelFree_ = false;     // psi = 0 and no Dirichlet pressure: fix the level
 
+    // The Rhie-Chow pieces of one pressure equation (Eq. 15)
+    struct PressureWork {
+        std::vector<Vec2> HbyA, dUdt;
+        std::vector<double> rAU, rAUf, flux;
+        BoundaryCoeffs<double> pbc;
+        void resize(const Mesh& m) {
+            HbyA.resize(m.nCells());
+            dUdt.resize(m.nCells());
+            rAU.resize(m.nCells());
+            rAUf.resize(m.nFaces());
+            flux.resize(m.nFaces());
+        }
+    } work_;
+    Strategy strategy_ = Strategy::segregated;
+    std::unique_ptr<CoupledStep> coupled_[3];  // [0] static, [1] a BDF2 start step, [2] the other steps
+    Eigen::VectorXd coupledX_, coupledY_;
+    bool stale_ = false;  // gradients and boundary values not yet refreshed (coupled)
+
+    FvMatrix<Vec2> momentumEquation(bool inertia) const;
+    FvMatrix<double> pressureEquation(const FvMatrix<Vec2>& UEqn, bool inertia, const std::vector<Vec2>& gradp,
+                                      PressureWork& w);
+    void updateBoundaryVelocityFlux(const PressureWork& w);
+    AffineStep affineStep(bool inertia);
+    StepInfo solveCoupled(bool inertia);
+    void finishSteady();
     double outerLoop(bool inertia);
     void finishStep();
     void updateDisplacementFluxStar();

@@ -1,0 +1,67 @@
+// The block-coupled strategy: a time step of a linear solid solved as one
+// sparse system instead of by segregated outer loops.
+//
+// A formulation writes its discrete equations of one step as a residual
+//     R(x; y) = J x + K y + c = 0,
+// affine in the step's unknowns x (cell and lagged boundary values) and in the
+// history y (the old time levels), and the new history as
+//     y' = L x + M y + d.
+// Both are exactly the equations the segregated loops converge to (the same
+// functions evaluate them), so the coupled answer is the segregated answer
+// without its splitting error.  The matrices are found by probing the
+// residual with unit perturbations, many unknowns at once: unknowns whose
+// cells are more than 2*reach cells apart (a distance-2*reach colouring of the
+// cell graph) cannot reach a common equation when every equation depends only
+// on unknowns within `reach` cells, and the probe then checks that claim (an
+// equation that responds to no candidate unknown is an error) and verifies the
+// matrices against direct evaluations at random states.
+//
+// J is factorised once (sparse LU); a step is then K y + c, one pair of
+// triangular solves and L x + M y + d.
+#pragma once
+#include "mesh.hpp"
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+#include <functional>
+
+namespace unifsi {
+
+struct AffineStep {
+    // The cell each unknown (x), history value (y) belongs to, and a typical
+    // magnitude of each (the probe amplitude, so that round-off in the
+    // residual stays small relative to the response).
+    std::vector<int> xCell, yCell;
+    std::vector<double> xScale, yScale;
+    // r = R(x; y), yNew = the new history; both sized by the callee.
+    std::function<void(const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
+                       Eigen::VectorXd& yNew)>
+        evaluate;
+};
+
+class CoupledStep {
+public:
+    // Probes, verifies and factorises; throws std::runtime_error if the
+    // equations reach farther than `reach` cells or the matrix is singular.
+    CoupledStep(const Mesh& mesh, AffineStep step, int reach = 3);
+
+    // One step: solve R(x; y) = 0 and replace y by the new history.
+    void advance(Eigen::VectorXd& y, Eigen::VectorXd& x);
+    // Re-evaluate the constant parts c, d (loads that change in time).
+    void updateConstants();
+
+    int unknowns() const { return static_cast<int>(J_.rows()); }
+    long factorNonZeros() const;
+    int probes() const { return probes_; }
+    const Eigen::SparseMatrix<double>& jacobian() const { return J_; }
+    const std::vector<int>& unknownCells() const { return step_.xCell; }
+
+private:
+    AffineStep step_;
+    Eigen::SparseMatrix<double> J_, K_, L_, M_;
+    Eigen::VectorXd c_, d_, rowScale_;
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
+    Eigen::VectorXd rhs_, yNew_;
+    int probes_ = 0;
+};
+
+}  // namespace unifsi

@@ -1,0 +1,113 @@
+// The block-coupled strategy (solver/coupled_step.hpp) against the segregated
+// one on the same discretisation: with the segregated loops converged far
+// below the splitting error of interest, both must give the same answer,
+// since the coupled residual is evaluated by the same functions.  The
+// tolerances follow from the segregated loops' own stopping tolerance
+// (measured differences: 2e-7 relative for the displacement formulation at
+// a residual of 1e-10, 1e-9 for the velocity-pressure one at 1e-10).
+#include "beam_scene.hpp"
+#include "displacement_solver.hpp"
+#include "run.hpp"
+#include <catch2/catch.hpp>
+#include <cmath>
+
+using namespace unifsi;
+using unifsi::test::beamScene;
+
+namespace {
+// Largest difference between two runs' tip histories, relative to the largest tip deflection.
+double historyDifference(const json& a, const json& b) {
+    RunResult ra = runScene(parseScene(a), false), rb = runScene(parseScene(b), false);
+    REQUIRE(ra.t.size() == rb.t.size());
+    double diff = 0, scale = 0;
+    for (size_t i = 0; i < ra.t.size(); ++i) {
+        diff = std::max(diff, (ra.probes[0].values[i] - rb.probes[0].values[i]).norm());
+        scale = std::max(scale, ra.probes[0].values[i].norm());
+    }
+    REQUIRE(scale > 0.01);  // the beam has moved
+    return diff / scale;
+}
+}  // namespace
+
+TEST_CASE("coupled displacement formulation = converged segregated loops", "[coupled]") {
+    json seg = beamScene(40, 10, "strain", 0.05);
+    seg["solver"] = {{"tolerance", 1e-11}, {"max_outer", 2000}};
+    for (const char* scheme : {"euler", "bdf2"}) {
+        seg["time"]["scheme"] = scheme;
+        json cpl = seg;
+        cpl["solver"] = {{"strategy", "coupled"}};
+        double d = historyDifference(seg, cpl);
+        INFO(scheme << ": relative difference " << d);
+        CHECK(d < 1e-5);
+    }
+}
+
+TEST_CASE("coupled velocity-pressure formulation = converged PISO loops", "[coupled][vp]") {
+    json seg = beamScene(40, 10, "strain", 0.03);
+    seg["formulation"] = "velocity-pressure";
+    seg["piso"] = {{"outer", 200}, {"tolerance", 1e-10}};
+    for (const char* pbc : {"normal-momentum", "traction-balance"})
+        for (const char* scheme : {"euler", "bdf2"}) {
+            seg["pressure_bc"] = pbc;
+            seg["time"]["scheme"] = scheme;
+            json cpl = seg;
+            cpl.erase("piso");
+            cpl["solver"] = {{"strategy", "coupled"}};
+            double d = historyDifference(seg, cpl);
+            INFO(pbc << ", " << scheme << ": relative difference " << d);
+            CHECK(d < 1e-6);
+        }
+}
+
+TEST_CASE("coupled static solves equal the segregated ones", "[coupled][static]") {
+    // The 20x5 beam's static end deflection, 40x10, plane strain: the
+    // segregated loop needs ~5000 iterations, the coupled one one solve.
+    auto tip = [](json j) {
+        RunResult r = runScene(parseScene(j), false);
+        return r.probes[0].values.back().y();
+    };
+    json seg = beamScene(40, 10, "strain", 1.0);
+    seg["time"] = {{"scheme", "static"}};
+    seg["solver"] = {{"tolerance", 1e-11}};
+    json cpl = seg;
+    cpl["solver"] = {{"strategy", "coupled"}};
+    const double ds = tip(seg), dc = tip(cpl);
+    INFO("segregated " << ds << " coupled " << dc);
+    CHECK(dc == Approx(ds).epsilon(1e-6));
+    // The velocity-pressure static solve (Anderson-accelerated loops, ~50)
+    for (const char* pbc : {"traction-balance", "normal-momentum"}) {
+        json vs = seg;
+        vs["formulation"] = "velocity-pressure";
+        vs["pressure_bc"] = pbc;
+        json vc = vs;
+        vc["solver"] = {{"strategy", "coupled"}};
+        const double dvs = tip(vs), dvc = tip(vc);
+        INFO(pbc << ": segregated " << dvs << " coupled " << dvc);
+        CHECK(dvc == Approx(dvs).epsilon(1e-6));
+    }
+}
+
+TEST_CASE("coupled strategy with a load that changes in time", "[coupled][body-force]") {
+    // A square, fixed all round, shaken by a uniform body force f = f0 sin(w t):
+    // the constant part of the coupled system is re-evaluated every step.
+    Elasticity mat{1.0, 0.3, 1.0, Plane::strain};
+    Mesh mesh = rectangleMesh(0, 0, 1, 1, 6, 6, 1.0, 0.1);
+    auto run = [&](Strategy st) {
+        DisplacementBCs bcs;
+        for (auto& bc : bcs) bc = fixedBC([](const Vec2&) { return Vec2(0, 0); });
+        SolverControls c;
+        c.tolerance = 1e-13;
+        c.maxOuter = 5000;
+        c.strategy = st;
+        BodyForce f = [](const Vec2&, double t) { return Vec2(std::sin(3 * t), 0.5 * std::cos(2 * t)); };
+        DisplacementSolver s(mesh, mat, std::move(bcs), TimeScheme{Scheme::bdf2, 0.05}, c, f);
+        for (int i = 0; i < 40; ++i) s.advance();
+        s.prepareOutput();
+        const Vec2 p(0.4, 0.45);
+        return s.displacementAt(mesh.findCell(p), p);
+    };
+    const Vec2 a = run(Strategy::segregated), b = run(Strategy::coupled);
+    INFO("segregated " << a.transpose() << " coupled " << b.transpose());
+    REQUIRE(a.norm() > 1e-3);
+    CHECK((a - b).norm() < 1e-8 * a.norm() + 1e-12);
+}
