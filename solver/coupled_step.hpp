@@ -46,6 +46,9 @@ public:
 
     // One step: solve R(x; y) = 0 and replace y by the new history.
     void advance(Eigen::VectorXd& y, Eigen::VectorXd& x);
+    // The triangular solves alone, in place, on the equilibrated system: the
+    // least a step of this system can cost (the benchmark's floor).
+    void solveFactorised(Eigen::VectorXd& b) const { b = lu_.solve(b); }
     // Re-evaluate the constant parts c, d (loads that change in time).
     void updateConstants();
 

@@ -124,6 +124,9 @@ RunResult runScene(const Scene& s, bool progress) {
         Progress bar(progress, s.time.steps);
         for (long n = 1; n <= s.time.steps; ++n) {
             account(form->advance());
+            // The first two steps include one-off work (the coupled strategy
+            // factorises its systems then: BDF2 starts with its own).
+            if (n == 2) r.firstStepsSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             if (n % s.probeEvery == 0 || n == s.time.steps) {
                 record();
                 for (const auto& p : r.probes)
@@ -161,6 +164,10 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
     j["steps"] = r.steps;
     j["wall_time_s"] = r.wallSeconds;
     if (r.steps > 0) j["wall_time_per_step_us"] = 1e6 * r.wallSeconds / r.steps;
+    if (r.steps > 2) {
+        j["wall_time_first_two_steps_s"] = r.firstStepsSeconds;
+        j["wall_time_per_later_step_us"] = 1e6 * (r.wallSeconds - r.firstStepsSeconds) / (r.steps - 2);
+    }
     j["outer_iterations"] = {{"mean", r.meanOuter}, {"max", r.maxOuter}, {"unconverged", r.unconvergedSteps},
                              {"worst_residual", r.worstResidual}};
     if (std::isfinite(r.pressureDrift))

@@ -21,6 +21,7 @@ struct RunResult {
     std::vector<ProbeSeries> probes;
     long steps = 0;
     double wallSeconds = 0;
+    double firstStepsSeconds = 0;  // wall time of the first two steps (setup included)
     double meanOuter = 0;
     int maxOuter = 0;
     long unconvergedSteps = 0;

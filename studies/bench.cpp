@@ -1,0 +1,208 @@
+// make bench: the cost of a time step of the 20x5 beam, per formulation and
+// solution strategy, on meshes 40x10 to 320x80, one core.
+//
+// Each configuration runs as its own `unifsi run` process (so that its peak
+// memory is its own), several times; the time per step excludes the first two
+// steps (the coupled strategy's probing and factorisation) and is reported as
+// the median with the spread (min-max).  The floor is measured in this
+// process: one pair of triangular solves with the factorised coupled system
+// of the same mesh and formulation -- the least an implicit step can cost.
+// Output: reports/bench/bench.csv and bench.md (with machine and compiler).
+#include "run.hpp"
+#include "displacement_solver.hpp"
+#include "study.hpp"
+#include "velocity_pressure_solver.hpp"
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+using namespace unifsi;
+using namespace unifsi::study;
+
+namespace {
+
+struct Config {
+    std::string formulation, strategy, label;
+    std::vector<std::string> sets;
+};
+
+struct Mesh2 {
+    int nx, ny, steps;
+};
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Runs `unifsi run` and returns its peak resident memory in MB (-1 on failure).
+double runChild(const std::string& exe, const std::vector<std::string>& args) {
+    pid_t pid = fork();
+    if (pid == 0) {
+        std::vector<char*> argv;
+        argv.push_back(const_cast<char*>(exe.c_str()));
+        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        execv(exe.c_str(), argv.data());
+        std::perror("bench: execv");
+        _exit(127);
+    }
+    int status = 0;
+    struct rusage ru;
+    if (wait4(pid, &status, 0, &ru) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
+    return ru.ru_maxrss / 1024.0;  // KB on Linux
+}
+
+// The floor: microseconds per solve with the already factorised coupled system.
+double floorMicroseconds(const std::string& scenePath, const Config& c, const Mesh2& m, int& unknowns) {
+    std::vector<std::string> sets = {"mesh.nx=" + std::to_string(m.nx), "mesh.ny=" + std::to_string(m.ny),
+                                     "formulation=\"" + c.formulation + "\"", "solver.strategy=\"coupled\""};
+    for (const auto& s : c.sets) sets.push_back(s);
+    Scene scene = loadScene(scenePath, sets);
+    const Mesh mesh = buildMesh(scene.mesh);
+    auto form = makeFormulation(scene, mesh);
+    form->advance();
+    form->advance();
+    const CoupledStep* step = nullptr;
+    if (auto* d = dynamic_cast<DisplacementSolver*>(form.get())) step = d->coupledStep();
+    if (auto* v = dynamic_cast<VelocityPressureSolver*>(form.get())) step = v->coupledStep();
+    unknowns = step->unknowns();
+    Eigen::VectorXd b = Eigen::VectorXd::Ones(unknowns);
+    std::vector<double> t;
+    const int reps = std::max(20, 400000 / unknowns);
+    for (int r = 0; r < 5; ++r) {
+        auto t0 = std::chrono::steady_clock::now();
+        for (int k = 0; k < reps; ++k) {
+            step->solveFactorised(b);
+            b /= std::max(1.0, b.cwiseAbs().maxCoeff());
+        }
+        t.push_back(1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps);
+    }
+    return median(t);
+}
+
+std::string machine() {
+    std::string cpu = "unknown CPU";
+    std::ifstream in("/proc/cpuinfo");
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("model name", 0) == 0) {
+            cpu = line.substr(line.find(':') + 2);
+            break;
+        }
+    return cpu;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string out = "reports/bench", scenePath = "studies/scenes/beam20x5.json";
+    int reps = 3;
+    bool quick = false;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        if (a == "--help" || a == "-h") {
+            std::printf("usage: bench [--quick] [--reps N] [--out DIR]\n"
+                        "Times a step of the 20x5 beam (studies/scenes/beam20x5.json, Euler, dt = 1e-4 s) for the\n"
+                        "displacement and velocity-pressure formulations, segregated and coupled, on meshes\n"
+                        "40x10, 80x20, 160x40, 320x80 (--quick: 40x10 and 80x20, 1 repetition), one process per\n"
+                        "run; writes DIR/bench.csv and DIR/bench.md (default DIR reports/bench).\n");
+            return 0;
+        } else if (a == "--quick") {
+            quick = true;
+        } else if (a == "--reps" && i + 1 < argc) {
+            reps = std::atoi(argv[++i]);
+        } else if (a == "--out" && i + 1 < argc) {
+            out = argv[++i];
+        } else {
+            std::fprintf(stderr, "bench: unknown argument '%s' (see --help)\n", a.c_str());
+            return 2;
+        }
+    }
+    if (reps < 1) {
+        std::fprintf(stderr, "bench: --reps must be at least 1\n");
+        return 2;
+    }
+    std::string exe = std::string(argv[0]);
+    exe = exe.substr(0, exe.find_last_of('/') + 1) + "unifsi";
+    std::vector<Mesh2> meshes = {{40, 10, 2000}, {80, 20, 400}, {160, 40, 60}, {320, 80, 14}};
+    if (quick) {
+        meshes.resize(2);
+        meshes[0].steps = 200;
+        meshes[1].steps = 40;
+        reps = 1;
+    }
+    const std::vector<Config> configs = {
+        {"displacement", "segregated", "displacement, segregated (tolerance 1e-6)", {}},
+        {"displacement", "coupled", "displacement, coupled", {}},
+        {"velocity-pressure", "segregated", "velocity-pressure, segregated (2 correctors, 4 outer loops)",
+         {"pressure_bc=\"normal-momentum\""}},
+        {"velocity-pressure", "coupled", "velocity-pressure, coupled", {"pressure_bc=\"normal-momentum\""}},
+    };
+    makeDirectories(out + "/runs");
+    std::ostringstream csv, md;
+    csv << "formulation,strategy,mesh,cells,steps,repetitions,us_per_step_median,us_per_step_min,us_per_step_max,"
+           "us_per_cell_step,outer_per_step,setup_s,peak_memory_mb,floor_us,ratio_to_floor,coupled_unknowns\n";
+    md << "# Benchmark: cost of a time step\n\n"
+       << "The 20x5 beam (studies/scenes/beam20x5.json), Euler, dt = 1e-4 s, one core, one process per run, "
+       << reps << " repetition(s); time per step over the steps after the first two (which hold the coupled "
+       << "strategy's setup, given as setup); floor: one solve with the factorised coupled system of the same mesh "
+       << "and formulation (median of 5).\n\n"
+       << "Machine: " << machine() << "; compiler: g++ " << __VERSION__ << "; program " << unifsiVersion() << ".\n\n"
+       << "| formulation | strategy | mesh | µs/step (median) | spread | µs/cell-step | outer/step | setup s | peak MB | floor µs | × floor |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    int total = static_cast<int>(meshes.size() * configs.size()), done = 0;
+    auto start = std::chrono::steady_clock::now();
+    for (const auto& m : meshes)
+        for (const auto& c : configs) {
+            ++done;
+            double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            std::fprintf(stderr, "[%d/%d] %s, %dx%d%s\n", done, total, c.label.c_str(), m.nx, m.ny,
+                         done > 1 ? (", about " + std::to_string(int(elapsed / (done - 1) * (total - done + 1))) + " s left").c_str() : "");
+            int unknowns = 0;
+            const double floorUs = floorMicroseconds(scenePath, c, m, unknowns);
+            std::vector<double> us, mem;
+            double outer = 0, setup = 0;
+            const std::string dir = out + "/runs/" + c.formulation + "-" + c.strategy + "-" + std::to_string(m.nx) + "x" + std::to_string(m.ny);
+            for (int r = 0; r < reps; ++r) {
+                std::vector<std::string> args = {"run", scenePath, "--out", dir,
+                                                 "--set", "formulation=\"" + c.formulation + "\"",
+                                                 "--set", "solver.strategy=\"" + c.strategy + "\"",
+                                                 "--set", "mesh.nx=" + std::to_string(m.nx),
+                                                 "--set", "mesh.ny=" + std::to_string(m.ny),
+                                                 "--set", "time.end=" + fmt(m.steps * 1e-4, 10),
+                                                 "--set", "output.probe_every=" + std::to_string(m.steps)};
+                for (const auto& s : c.sets) args.insert(args.end(), {"--set", s});
+                const double mb = runChild(exe, args);
+                if (mb < 0) {
+                    std::fprintf(stderr, "bench: the run in %s failed\n", dir.c_str());
+                    return 1;
+                }
+                json sum = loadJson(dir + "/summary.json");
+                us.push_back(sum["wall_time_per_later_step_us"].get<double>());
+                mem.push_back(mb);
+                outer = sum["outer_iterations"]["mean"].get<double>();
+                setup = sum["wall_time_first_two_steps_s"].get<double>();
+            }
+            const double med = median(us);
+            const int cells = m.nx * m.ny;
+            const double peak = *std::max_element(mem.begin(), mem.end());
+            const std::string mesh = std::to_string(m.nx) + "x" + std::to_string(m.ny);
+            csv << c.formulation << ',' << c.strategy << ',' << mesh << ',' << cells << ',' << m.steps << ',' << reps << ','
+                << fmt(med, 6) << ',' << fmt(*std::min_element(us.begin(), us.end()), 6) << ','
+                << fmt(*std::max_element(us.begin(), us.end()), 6) << ',' << fmt(med / cells, 4) << ',' << fmt(outer, 4)
+                << ',' << fmt(setup, 4) << ',' << fmt(peak, 4) << ',' << fmt(floorUs, 5) << ',' << fmt(med / floorUs, 4)
+                << ',' << unknowns << '\n';
+            md << "| " << c.formulation << " | " << c.strategy << " | " << mesh << " | " << fmt(med, 4) << " | "
+               << fmt(*std::min_element(us.begin(), us.end()), 4) << "–" << fmt(*std::max_element(us.begin(), us.end()), 4)
+               << " | " << fmt(med / cells, 3) << " | " << fmt(outer, 3) << " | " << fmt(setup, 3) << " | " << fmt(peak, 4)
+               << " | " << fmt(floorUs, 4) << " | " << fmt(med / floorUs, 3) << " |\n";
+        }
+    writeFileAtomically(out + "/bench.csv", csv.str());
+    writeFileAtomically(out + "/bench.md", md.str());
+    std::fprintf(stderr, "bench: wrote %s/bench.csv and bench.md\n", out.c_str());
+    return 0;
+}
