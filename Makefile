@@ -19,7 +19,7 @@ TEST_OBJ := $(TEST_SRC:%.cpp=$(BUILD)/obj/%.o)
 STUDY_SRC:= $(wildcard studies/*.cpp)
 STUDY_BIN:= $(STUDY_SRC:studies/%.cpp=$(BUILD)/%)
 
-.PHONY: all deps test help clean clean-reports study-beam bench FORCE
+.PHONY: all deps test help clean clean-reports study-beam study-dissipation bench FORCE
 # Keep the object files of the study programs (make would delete them as intermediates).
 .SECONDARY:
 
@@ -29,6 +29,7 @@ help:
 	@echo "make              build build/unifsi and the study drivers"
 	@echo "make test         build and run the Catch2 tests"
 	@echo "make study-beam   run the paper's three beams (Table 2) into reports/beam/"
+	@echo "make study-dissipation  the paper's Figures 4-7 (numerical dissipation) into reports/dissipation/"
 	@echo "make bench        time a step per formulation, strategy and mesh into reports/bench/"
 	@echo "make deps         install missing Debian packages ($(PACKAGES))"
 	@echo "make clean        remove build/;  make clean-reports  remove generated reports"
@@ -79,6 +80,9 @@ test: deps $(BUILD)/tests $(BUILD)/unifsi $(STUDY_BIN)
 study-beam: all
 	$(BUILD)/study_beam
 
+study-dissipation: all
+	$(BUILD)/study_dissipation
+
 bench: all
 	$(BUILD)/bench
 
@@ -86,6 +90,6 @@ clean:
 	rm -rf $(BUILD)
 
 clean-reports:
-	rm -rf reports/beam reports/index.md
+	rm -rf reports/beam reports/dissipation reports/index.md
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)

@@ -200,6 +200,46 @@ void CoupledStep::advance(Eigen::VectorXd& y, Eigen::VectorXd& x) {
     y.swap(yNew_);
 }
 
+void CoupledStep::advanceMany(Eigen::VectorXd& y, long steps) {
+    const long ny = K_.cols();
+    if (steps <= 0) return;
+    if (ny > 12000)
+        throw std::runtime_error("coupled strategy: propagating " + std::to_string(steps) + " steps at once needs a dense " +
+                                 std::to_string(ny) + "^2 matrix; refine less or step directly (solver.propagate = false)");
+    if (powerSteps_ != steps) {
+        // One step as an augmented matrix A = [S s; 0 1].
+        Eigen::MatrixXd A = Eigen::MatrixXd::Zero(ny + 1, ny + 1);
+        Eigen::MatrixXd B(J_.rows(), ny + 1);
+        B.leftCols(ny) = Eigen::MatrixXd(K_);
+        B.col(ny) = c_;
+        B = rowScale_.asDiagonal() * B;
+        Eigen::MatrixXd X = lu_.solve(B);  // J~^{-1} R [K c]
+        for (long j = 0; j < X.rows(); ++j) X.row(j) *= -step_.xScale[j];
+        A.topRows(ny) = L_ * X;
+        A.topLeftCorner(ny, ny) += Eigen::MatrixXd(M_);
+        A.block(0, ny, ny, 1) += d_;
+        A(ny, ny) = 1.0;
+        // A^steps by repeated squaring.
+        Eigen::MatrixXd P = Eigen::MatrixXd::Identity(ny + 1, ny + 1), T(ny + 1, ny + 1);
+        for (long m = steps; m > 0; m >>= 1) {
+            if (m & 1) {
+                T.noalias() = P * A;
+                P.swap(T);
+            }
+            if (m > 1) {
+                T.noalias() = A * A;
+                A.swap(T);
+            }
+        }
+        power_.swap(P);
+        powerSteps_ = steps;
+    }
+    Eigen::VectorXd ya(ny + 1);
+    ya.head(ny) = y;
+    ya[ny] = 1.0;
+    y.noalias() = power_.topRows(ny) * ya;
+}
+
 long CoupledStep::factorNonZeros() const { return static_cast<long>(lu_.nnzL() + lu_.nnzU()); }
 
 }  // namespace unifsi

@@ -46,6 +46,12 @@ public:
 
     // One step: solve R(x; y) = 0 and replace y by the new history.
     void advance(Eigen::VectorXd& y, Eigen::VectorXd& x);
+    // `steps` steps at once for a step that does not change (constant dt and
+    // loads): y <- S^steps y + s_steps, the power of the step's affine map
+    //   S = M - L J^{-1} K,  s = d - L J^{-1} c,
+    // formed densely (size of y squared: for small meshes only) and cached for
+    // the last `steps`.  The same discrete solution as stepping, to round-off.
+    void advanceMany(Eigen::VectorXd& y, long steps);
     // The triangular solves alone, in place, on the equilibrated system: the
     // least a step of this system can cost (the benchmark's floor).
     void solveFactorised(Eigen::VectorXd& b) const { b = lu_.solve(b); }
@@ -65,6 +71,8 @@ private:
     Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
     Eigen::VectorXd rhs_, yNew_;
     int probes_ = 0;
+    long powerSteps_ = 0;
+    Eigen::MatrixXd power_;  // the augmented [S s; 0 1]^powerSteps_
 };
 
 }  // namespace unifsi

@@ -100,20 +100,16 @@ AffineStep DisplacementSolver::affineStep(bool transient) {
 StepInfo DisplacementSolver::solveCoupled(bool transient) {
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
     const int k = !transient ? 0 : (scheme_.start && scheme_.scheme == Scheme::bdf2) ? 1 : 2;
-    std::vector<Vec2>* hist[4] = {&Dhist_.old, &Dhist_.oldOld, &Vhist_.old, &Vhist_.oldOld};
     Eigen::VectorXd& x = coupledX_;
     Eigen::VectorXd& y = coupledY_;
     x.resize(2 * n + 2 * nb);
-    y.resize(transient ? 8 * n : 0);
-    for (int j = 0; j < (transient ? 4 : 0); ++j)
-        for (int i = 0; i < n; ++i) y.segment<2>(2 * n * j + 2 * i) = (*hist[j])[i];
+    packHistory(transient);
     if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(transient));
     else if (bodyForce_) coupled_[k]->updateConstants();
     coupled_[k]->advance(y, x);
     for (int i = 0; i < n; ++i) D_.cells[i] = x.segment<2>(2 * i);
     for (int b = 0; b < nb; ++b) D_.boundary[b] = x.segment<2>(2 * n + 2 * b);
-    for (int j = 0; j < (transient ? 4 : 0); ++j)
-        for (int i = 0; i < n; ++i) (*hist[j])[i] = y.segment<2>(2 * n * j + 2 * i);
+    if (transient) unpackHistory();
     stale_ = true;
     StepInfo info;
     info.outer = 1;
@@ -122,6 +118,35 @@ StepInfo DisplacementSolver::solveCoupled(bool transient) {
         throw DivergenceError("displacement formulation (coupled): the displacement is not finite at t = " +
                               std::to_string(time_) + " s");
     return info;
+}
+
+// The history y = (D^n, D^{n-1}, V^n, V^{n-1}) of the coupled step.
+void DisplacementSolver::packHistory(bool transient) {
+    const int n = mesh_.nCells();
+    const std::vector<Vec2>* hist[4] = {&Dhist_.old, &Dhist_.oldOld, &Vhist_.old, &Vhist_.oldOld};
+    coupledY_.resize(transient ? 8 * n : 0);
+    for (int j = 0; j < (transient ? 4 : 0); ++j)
+        for (int i = 0; i < n; ++i) coupledY_.segment<2>(2 * n * j + 2 * i) = (*hist[j])[i];
+}
+
+void DisplacementSolver::unpackHistory() {
+    const int n = mesh_.nCells();
+    std::vector<Vec2>* hist[4] = {&Dhist_.old, &Dhist_.oldOld, &Vhist_.old, &Vhist_.oldOld};
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < n; ++i) (*hist[j])[i] = coupledY_.segment<2>(2 * n * j + 2 * i);
+}
+
+// Steps whose fields nobody reads, at once with the coupled step's power
+// (constant step only: after the start, without a time-dependent load).
+void DisplacementSolver::advanceMany(long steps) {
+    if (controls_.strategy != Strategy::coupled || !coupled_[2] || bodyForce_ || time_ == 0.0)
+        return Formulation::advanceMany(steps);
+    packHistory(true);
+    coupled_[2]->advanceMany(coupledY_, steps);
+    unpackHistory();
+    D_.cells = Dhist_.old;  // D_b follows at the next advance()
+    time_ += steps * scheme_.dt;
+    stale_ = true;
 }
 
 void DisplacementSolver::prepareOutput() {

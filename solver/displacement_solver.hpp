@@ -41,6 +41,7 @@ public:
     const VectorField& displacement() const override { return D_; }
     std::vector<double> pressure() const override;
     void prepareOutput() override;
+    void advanceMany(long steps) override;
     const CoupledStep* coupledStep() const { return coupled_[2] ? coupled_[2].get() : coupled_[0].get(); }
 
 private:
@@ -66,6 +67,8 @@ private:
     StepInfo iterate(bool transient, int maxOuter);
     StepInfo solveCoupled(bool transient);
     AffineStep affineStep(bool transient);
+    void packHistory(bool transient);
+    void unpackHistory();
 };
 
 }  // namespace unifsi

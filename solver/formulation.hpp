@@ -28,6 +28,11 @@ public:
     virtual ~Formulation() = default;
     virtual const char* name() const = 0;
     virtual StepInfo advance() = 0;      // one time step
+    // `steps` time steps whose fields are not looked at (see solver.propagate):
+    // the coupled strategy can take them at once; otherwise one by one.
+    virtual void advanceMany(long steps) {
+        for (long i = 0; i < steps; ++i) advance();
+    }
     virtual StepInfo solveSteady() = 0;  // the static problem (no inertia)
     // Displacement at point x inside cell `cell` (linear reconstruction).
     virtual Vec2 displacementAt(int cell, const Vec2& x) const = 0;

@@ -123,6 +123,13 @@ RunResult runScene(const Scene& s, bool progress) {
         record();  // t = 0, at rest
         Progress bar(progress, s.time.steps);
         for (long n = 1; n <= s.time.steps; ++n) {
+            // solver.propagate: the steps up to the next recorded one but one
+            // at once (after the first two, whose systems differ for BDF2).
+            if (s.propagate && n > 2 && n % s.probeEvery == 1 && n + s.probeEvery - 1 <= s.time.steps) {
+                form->advanceMany(s.probeEvery - 1);
+                for (long k = 0; k < s.probeEvery - 1; ++k) account(StepInfo{1, 0.0, true});
+                n += s.probeEvery - 1;
+            }
             account(form->advance());
             // The first two steps include one-off work (the coupled strategy
             // factorises its systems then: BDF2 starts with its own).

@@ -58,6 +58,13 @@ public:
         if (!has(k)) { used_.insert(k); out_[k] = def; return def; }
         return integer(k);
     }
+    bool boolean(const std::string& k, bool def) {
+        if (!has(k)) { used_.insert(k); out_[k] = def; return def; }
+        const json& v = raw(k);
+        if (!v.is_boolean()) fail(k, "must be true or false, got " + show(v));
+        out_[k] = v;
+        return v.get<bool>();
+    }
     std::string string(const std::string& k) {
         const json& v = raw(k);
         if (!v.is_string()) fail(k, "must be a string, got " + show(v));
@@ -253,6 +260,9 @@ Scene parseScene(const json& j) {
         // segregated: the paper's loops; coupled: one sparse system per step (no outer loops)
         std::string st = c.choice("strategy", {"segregated", "coupled"}, "segregated");
         s.strategy = st == "coupled" ? Strategy::coupled : Strategy::segregated;
+        s.propagate = c.boolean("propagate", false);
+        if (s.propagate && s.strategy != Strategy::coupled) c.fail("propagate", "needs solver.strategy = \"coupled\"");
+        if (s.propagate && s.time.steady) c.fail("propagate", "has no meaning for a static solve");
         c.finish();
     }
 
@@ -287,6 +297,8 @@ Scene parseScene(const json& j) {
         if (!top.has("output")) top.markUsed("output");
         s.probeEvery = static_cast<int>(o.integer("probe_every", 1));
         if (s.probeEvery < 1) o.fail("probe_every", "must be at least 1");
+        if (s.propagate && s.probeEvery < 2)
+            top.fail("solver.propagate", "takes the steps between recorded ones at once: needs output.probe_every >= 2");
         o.finish();
     }
 

@@ -57,6 +57,7 @@ struct Scene {
     int maxOuter;
     LinearMethod linearSolver;
     Strategy strategy = Strategy::segregated;
+    bool propagate = false;  // coupled: the steps between recorded ones at once
     // velocity-pressure formulation only
     PisoControls piso;
     PressureBC pressureBC = PressureBC::normalMomentum;

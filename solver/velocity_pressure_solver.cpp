@@ -278,18 +278,7 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     Eigen::VectorXd& x = coupledX_;
     Eigen::VectorXd& y = coupledY_;
     x.resize(3 * n + 3 * nb);
-    y.resize(inertia ? 6 * n + 2 * nb : 0);
-    if (inertia) {
-        for (int i = 0; i < n; ++i) {
-            y.segment<2>(2 * i) = D_.cells[i];
-            y.segment<2>(2 * n + 2 * i) = Uhist_.old[i];
-            y.segment<2>(4 * n + 2 * i) = Uhist_.oldOld[i];
-        }
-        for (int b = 0; b < nb; ++b) {
-            y[6 * n + b] = PhiB_[b];
-            y[6 * n + nb + b] = phiB_[b];
-        }
-    }
+    packHistory(inertia);
     const VectorField Dsaved = D_;
     if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(inertia));
     else if (bodyForce_) coupled_[k]->updateConstants();
@@ -304,15 +293,7 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
         D_.boundary[b] = x.segment<2>(3 * n + nb + 2 * b);
     }
     if (inertia) {
-        for (int i = 0; i < n; ++i) {
-            D_.cells[i] = y.segment<2>(2 * i);
-            Uhist_.old[i] = y.segment<2>(2 * n + 2 * i);
-            Uhist_.oldOld[i] = y.segment<2>(4 * n + 2 * i);
-        }
-        for (int b = 0; b < nb; ++b) {
-            PhiB_[b] = y[6 * n + b];
-            phiB_[b] = y[6 * n + nb + b];
-        }
+        unpackHistory();
     } else {
         for (int i = 0; i < n; ++i) D_.cells[i] = Dstar_.cells[i] + half_ * U_.cells[i];
     }
@@ -324,6 +305,50 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     info.outer = 1;
     info.converged = true;  // a direct solve of the step's equations (verified when probed)
     return info;
+}
+
+// The history y = (D^n, U^n, U^{n-1}, Phi_b^n, phi_b^n) of the coupled step.
+void VelocityPressureSolver::packHistory(bool inertia) {
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    Eigen::VectorXd& y = coupledY_;
+    y.resize(inertia ? 6 * n + 2 * nb : 0);
+    if (!inertia) return;
+    for (int i = 0; i < n; ++i) {
+        y.segment<2>(2 * i) = D_.cells[i];
+        y.segment<2>(2 * n + 2 * i) = Uhist_.old[i];
+        y.segment<2>(4 * n + 2 * i) = Uhist_.oldOld[i];
+    }
+    for (int b = 0; b < nb; ++b) {
+        y[6 * n + b] = PhiB_[b];
+        y[6 * n + nb + b] = phiB_[b];
+    }
+}
+
+void VelocityPressureSolver::unpackHistory() {
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    const Eigen::VectorXd& y = coupledY_;
+    for (int i = 0; i < n; ++i) {
+        D_.cells[i] = y.segment<2>(2 * i);
+        Uhist_.old[i] = y.segment<2>(2 * n + 2 * i);
+        Uhist_.oldOld[i] = y.segment<2>(4 * n + 2 * i);
+    }
+    for (int b = 0; b < nb; ++b) {
+        PhiB_[b] = y[6 * n + b];
+        phiB_[b] = y[6 * n + nb + b];
+    }
+}
+
+// Steps whose fields nobody reads, at once with the coupled step's power
+// (constant step only: after the start, without a time-dependent load).
+void VelocityPressureSolver::advanceMany(long steps) {
+    if (strategy_ != Strategy::coupled || !coupled_[2] || bodyForce_ || time_ == 0.0)
+        return Formulation::advanceMany(steps);
+    packHistory(true);
+    coupled_[2]->advanceMany(coupledY_, steps);
+    unpackHistory();
+    U_.cells = Uhist_.old;  // p and the boundary values follow at the next advance()
+    time_ += steps * scheme_.dt;
+    stale_ = true;
 }
 
 void VelocityPressureSolver::prepareOutput() {

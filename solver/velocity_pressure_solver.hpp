@@ -60,6 +60,7 @@ public:
     void setSteadyControls(double tolerance, int maxOuter) { steadyTolerance_ = tolerance; steadyMaxOuter_ = maxOuter; }
     void setStrategy(Strategy s) { strategy_ = s; }
     void prepareOutput() override;
+    void advanceMany(long steps) override;
     const CoupledStep* coupledStep() const { return coupled_[2] ? coupled_[2].get() : coupled_[0].get(); }
     Vec2 displacementAt(int cell, const Vec2& x) const override;
 
@@ -124,6 +125,8 @@ private:
                                       PressureWork& w);
     void updateBoundaryVelocityFlux(const PressureWork& w);
     AffineStep affineStep(bool inertia);
+    void packHistory(bool inertia);
+    void unpackHistory();
     StepInfo solveCoupled(bool inertia);
     void finishSteady();
     double outerLoop(bool inertia);

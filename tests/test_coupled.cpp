@@ -111,3 +111,22 @@ TEST_CASE("coupled strategy with a load that changes in time", "[coupled][body-f
     REQUIRE(a.norm() > 1e-3);
     CHECK((a - b).norm() < 1e-8 * a.norm() + 1e-12);
 }
+
+TEST_CASE("propagating the steps between records at once = stepping", "[coupled][propagate]") {
+    // The power of the step's affine map is the same discrete solution as
+    // stepping; only round-off separates them (measured 1e-12 relative).
+    for (const char* form : {"displacement", "velocity-pressure"})
+        for (const char* scheme : {"euler", "bdf2"}) {
+            json a = beamScene(20, 5, "strain", 0.2);
+            a["formulation"] = form;
+            if (std::string(form) == "velocity-pressure") a["pressure_bc"] = "normal-momentum";
+            a["time"]["scheme"] = scheme;
+            a["solver"] = {{"strategy", "coupled"}};
+            a["output"] = {{"probe_every", 50}};
+            json b = a;
+            b["solver"]["propagate"] = true;
+            double d = historyDifference(a, b);
+            INFO(form << ", " << scheme << ": relative difference " << d);
+            CHECK(d < 1e-8);
+        }
+}

@@ -41,3 +41,39 @@ TEST_CASE("study_beam --quick writes Table 2 in the documented format", "[study]
     for (const char* f : {"table2.md", "table2.tex", "fig8_beam10x5.csv", "fig9_beam40x5.csv", "README.md"})
         CHECK(std::ifstream(std::string("test-reports/beam/") + f).good());
 }
+
+TEST_CASE("study_dissipation --quick writes the loss table in the documented format", "[study]") {
+    REQUIRE(std::system("cd .. && rm -rf build/test-dissipation && build/study_dissipation --quick --out build/test-dissipation 2>/dev/null") == 0);
+    std::ifstream in("test-dissipation/dissipation.csv");
+    REQUIRE(in.good());
+    std::string header;
+    std::getline(in, header);
+    CHECK(header == "run,formulation,scheme,strategy,dt_s,span_s,frequency_hz,loss_pct,amplitude_loss_pct,"
+                    "predicted_loss_pct,paper_loss_pct,steps,wall_s");
+    int rows = 0;
+    std::string line;
+    while (std::getline(in, line)) {
+        std::stringstream ss(line);
+        std::vector<std::string> f;
+        std::string x;
+        while (std::getline(ss, x, ',')) f.push_back(x);
+        REQUIRE(f.size() >= 12);
+        ++rows;
+        const double freq = std::stod(f[6]), loss = std::stod(f[7]), predicted = std::stod(f[9]);
+        INFO(line);
+        // The coarse 20x5 mesh: the fundamental within 40% of beam theory (3.35 Hz).
+        CHECK(freq > 0.6 * 3.35);
+        CHECK(freq < 1.4 * 3.35);
+        CHECK(std::isfinite(loss));
+        CHECK(loss > -5);
+        CHECK(loss < 100);
+        // Converged (coupled) runs over ~2 periods: the scheme's damping is a
+        // fraction of a percent, and the envelope of a multi-mode response
+        // reads it to within a point.
+        if (f[3].rfind("coupled", 0) == 0) CHECK(std::abs(loss - predicted) < 1.0);
+    }
+    CHECK(rows == 6);
+    for (const char* f : {"dissipation.md", "fig4_formulations.csv", "fig5_euler_bdf2.csv", "fig6_time_step.csv",
+                          "fig7_euler1e-5_bdf2.csv"})
+        CHECK(std::ifstream(std::string("test-dissipation/") + f).good());
+}

@@ -1,0 +1,236 @@
+// study_dissipation: the paper's Figures 4-7 -- the numerical dissipation of
+// the velocity-pressure formulation, Euler against BDF2 and against smaller
+// time steps -- with the loss of each run beside the paper's and beside the
+// time-scheme theory (analytic/time_schemes).
+//
+// The 20x5 beam, 40x10, plane strain, the paper's normal-momentum pressure
+// condition.  Figure 4 compares the formulations at the paper's settings
+// (2 PISO correctors, 4 outer loops).  Figures 5-7 use the coupled strategy:
+// the answer the PISO loops converge to, which is what the paper's losses
+// correspond to (Euler 1e-4 s, 30 s: converged loops 15.2%, paper 14.7%, 4
+// loops 35.1%; solver/README.md and the closing note of issue 3), and the
+// only way to afford 3e7 steps; the 1e-5 and 1e-6 s runs take the steps
+// between records at once (solver.propagate).
+#include "signal.hpp"
+#include "study.hpp"
+#include "time_schemes.hpp"
+#include <cmath>
+#include <cstring>
+#include <iostream>
+
+using namespace unifsi;
+using namespace unifsi::study;
+namespace an = unifsi::analytic;
+
+namespace {
+
+const char* usage = R"(study_dissipation - the paper's Figures 4-7 (numerical dissipation)
+
+Usage: study_dissipation [--out DIR] [--quick]
+  --out DIR   where to write (default reports/dissipation)
+  --quick     a short, coarse version (for the tests): 20x5 cells, runs of 0.7-1.5 s
+Writes dissipation.csv/.md, fig4_formulations, fig5_euler_bdf2, fig6_time_step,
+fig7_euler1e-5_bdf2 (.png, .svg and the .csv data), README.md, and the runs under
+DIR/runs/; regenerates reports/index.md.  Runs whose scene and program version
+are unchanged are not rerun.
+)";
+
+struct Case {
+    std::string name, scheme, strategy;
+    double dt, end;
+    int probeEvery;
+    bool propagate;
+};
+
+// The loss of one run over [0, T]: the paper's measure (the last peak below
+// the first), that of the amplitude above the mean, and the theory's.
+struct Loss {
+    double T = 0, peakLoss = NAN, amplitudeLoss = NAN, predicted = NAN, frequency = NAN;
+    Envelope env;
+};
+
+Loss lossOf(const Series& s, double T, an::SchemeKind kind, double dt) {
+    std::vector<double> t, y;
+    const std::vector<double>& tip = s.column("tip_y");
+    for (size_t i = 0; i < s.t.size(); ++i)
+        if (s.t[i] <= T + 1e-9) {
+            t.push_back(s.t[i]);
+            y.push_back(tip[i]);
+        }
+    Loss l;
+    SignalStats st = analyseSignal(t, y);
+    l.env = envelope(t, y, st.mean);
+    l.frequency = st.frequency;
+    if (l.env.peak.size() < 2) return l;
+    const double first = l.env.peak.front(), last = l.env.peak.back();
+    l.T = l.env.t.back() - l.env.t.front();
+    l.peakLoss = 100 * (1 - last / first);
+    l.amplitudeLoss = 100 * (1 - (last - st.mean) / (first - st.mean));
+    // The fundamental's own damping by the scheme over the same span.
+    l.predicted = 100 * an::stepResponsePeakLoss(kind, 2 * M_PI * st.frequency, dt, l.T);
+    return l;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string out = "reports/dissipation";
+    bool quick = false;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) { std::cout << usage; return 0; }
+        else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
+        else if (!std::strcmp(argv[i], "--quick")) quick = true;
+        else { std::cerr << "study_dissipation: unknown argument " << argv[i] << " (see --help)\n"; return 2; }
+    }
+    try {
+        const double T30 = quick ? 1.0 : 30, T100 = quick ? 1.5 : 100, T4 = quick ? 0.7 : 3;
+        json base = loadJson("studies/scenes/beam20x5.json");
+        base["mesh"]["nx"] = quick ? 20 : 40;
+        base["mesh"]["ny"] = quick ? 5 : 10;
+        json vp = base;
+        vp["formulation"] = "velocity-pressure";
+        vp["pressure_bc"] = "normal-momentum";
+
+        std::vector<Run> runs;
+        // Figure 4: the two formulations at the paper's settings.
+        json df4 = base;
+        df4["time"]["end"] = T4;
+        runs.push_back({"fig4-displacement", df4});
+        json vp4 = vp;
+        vp4["time"]["end"] = T4;
+        vp4["piso"] = {{"correctors", 2}, {"outer", 4}};
+        runs.push_back({"fig4-vp-4loops", vp4});
+        // Figures 5-7: converged (coupled) velocity-pressure runs.
+        const std::vector<Case> cases = {
+            {"vp-euler-1e-4", "euler", "coupled", 1e-4, T100, 10, false},
+            {"vp-bdf2-1e-4", "bdf2", "coupled", 1e-4, T30, 10, false},
+            {"vp-euler-1e-5", "euler", "coupled", 1e-5, T30, 100, true},
+            {"vp-euler-1e-6", "euler", "coupled", 1e-6, T30, 1000, true},
+        };
+        for (const Case& c : cases) {
+            json j = vp;
+            j["time"] = {{"scheme", c.scheme}, {"dt", c.dt}, {"end", c.end}};
+            j["solver"] = {{"strategy", c.strategy}};
+            if (c.propagate) j["solver"]["propagate"] = true;
+            j["output"] = {{"probe_every", c.probeEvery}};
+            runs.push_back({c.name, j});
+        }
+        Runner runner(out + "/runs");
+        runner.runAll(runs);
+
+        // Curves and losses.
+        auto tipCsv = [&](const std::vector<std::string>& names, const std::string& file, bool envelopes, double T) {
+            std::ostringstream o;
+            o.precision(10);
+            o << "run,t_s," << (envelopes ? "peak_m" : "tip_m") << "\n";
+            for (const auto& n : names) {
+                Series s = runner.probes(n);
+                const std::vector<double>& tip = s.column("tip_y");
+                if (envelopes) {
+                    SignalStats st = analyseSignal(s.t, tip);
+                    Envelope e = envelope(s.t, tip, st.mean);
+                    for (size_t i = 0; i < e.t.size(); ++i)
+                        if (e.t[i] <= T + 1e-9) o << n << ',' << e.t[i] << ',' << e.peak[i] << '\n';
+                } else {
+                    for (size_t i = 0; i < s.t.size(); ++i)
+                        if (s.t[i] <= T + 1e-9) o << n << ',' << s.t[i] << ',' << tip[i] << '\n';
+                }
+            }
+            writeFileAtomically(out + "/" + file + ".csv", o.str());
+        };
+        tipCsv({"fig4-displacement", "fig4-vp-4loops", "vp-euler-1e-4"}, "fig4_formulations", false, T4);
+        tipCsv({"vp-euler-1e-4", "vp-bdf2-1e-4"}, "fig5_euler_bdf2", true, T100);
+        tipCsv({"vp-euler-1e-4", "vp-euler-1e-5", "vp-euler-1e-6"}, "fig6_time_step", true, T30);
+        tipCsv({"vp-euler-1e-5", "vp-bdf2-1e-4"}, "fig7_euler1e-5_bdf2", true, T30);
+
+        struct Row {
+            std::string run, scheme, strategy;
+            double dt, T;
+            Loss loss;
+            double paper, wall;
+            long steps;
+        };
+        std::vector<Row> rows;
+        auto addRow = [&](const std::string& run, const std::string& scheme, const std::string& strategy, double dt,
+                          double T, an::SchemeKind kind, double paper) {
+            json sum = runner.summary(run);
+            rows.push_back({run, scheme, strategy, dt, T, lossOf(runner.probes(run), T, kind, dt), paper,
+                            sum["wall_time_s"].get<double>(), sum["steps"].get<long>()});
+        };
+        const auto E = an::SchemeKind::velocityPressureEuler, B = an::SchemeKind::velocityPressureBDF2;
+        addRow("fig4-vp-4loops", "euler", "segregated (4 outer loops)", 1e-4, T4, E, NAN);
+        addRow("vp-euler-1e-4", "euler", "coupled", 1e-4, T30, E, 14.7);
+        addRow("vp-euler-1e-4", "euler", "coupled", 1e-4, T100, E, 33.3);
+        addRow("vp-bdf2-1e-4", "bdf2", "coupled", 1e-4, T30, B, NAN);
+        addRow("vp-euler-1e-5", "euler", "coupled (propagated)", 1e-5, T30, E, NAN);
+        addRow("vp-euler-1e-6", "euler", "coupled (propagated)", 1e-6, T30, E, NAN);
+        for (const Row& r : rows)
+            if (!std::isfinite(r.loss.peakLoss))
+                throw std::runtime_error("run " + r.run + ": fewer than two peaks, no envelope loss");
+
+        std::ostringstream csv, md;
+        csv << "run,formulation,scheme,strategy,dt_s,span_s,frequency_hz,loss_pct,amplitude_loss_pct,predicted_loss_pct,"
+               "paper_loss_pct,steps,wall_s\n";
+        md << "# Numerical dissipation (Figures 4-7 of the paper), regenerated\n\n"
+           << "The 20x5 beam, " << base["mesh"]["nx"].get<int>() << "x" << base["mesh"]["ny"].get<int>()
+           << ", plane strain, velocity-pressure formulation with the normal-momentum pressure condition. "
+           << "Loss: the last peak of the end displacement below the first, over the span between them "
+           << "(the paper's measure); amplitude loss: the same for the peak above the mean (twice as large for a step "
+           << "response); predicted: the single-mode theory of the scheme (analytic/time_schemes, Euler or BDF2 for dU/dt "
+           << "with the trapezoidal Eq. 8) at the run's own frequency over the same span.\n\n"
+           << "| run | scheme | dt [s] | strategy | span [s] | f [Hz] | loss % | amplitude loss % | predicted % | paper % | steps | wall [s] |\n"
+           << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        for (const Row& r : rows) {
+            csv << r.run << ",velocity-pressure," << r.scheme << ',' << r.strategy << ',' << fmt(r.dt) << ','
+                << fmt(r.loss.T, 6) << ',' << fmt(r.loss.frequency, 6) << ',' << fmt(r.loss.peakLoss, 5) << ','
+                << fmt(r.loss.amplitudeLoss, 5) << ',' << fmt(r.loss.predicted, 5) << ','
+                << (std::isfinite(r.paper) ? fmt(r.paper) : "") << ',' << r.steps << ',' << fmt(r.wall, 4) << '\n';
+            md << "| " << r.run << " | " << r.scheme << " | " << fmt(r.dt) << " | " << r.strategy << " | "
+               << fmt(r.loss.T, 4) << " | " << fmt(r.loss.frequency, 4) << " | " << fmt(r.loss.peakLoss, 3) << " | "
+               << fmt(r.loss.amplitudeLoss, 3) << " | " << fmt(r.loss.predicted, 3) << " | "
+               << (std::isfinite(r.paper) ? fmt(r.paper) : "") << " | " << r.steps << " | " << fmt(r.wall, 3) << " |\n";
+        }
+        // The paper's comparisons, in loss points over 30 s.
+        const double e4 = rows[1].loss.peakLoss, b4 = rows[3].loss.peakLoss, e5 = rows[4].loss.peakLoss,
+                     e6 = rows[5].loss.peakLoss;
+        md << "\nThe paper's comparisons (differences of the 30 s losses, percentage points):\n\n"
+           << "| comparison | ours | predicted | paper |\n|---|---|---|---|\n"
+           << "| Euler 1e-4 → 1e-5 s | " << fmt(e4 - e5, 3) << " | " << fmt(rows[1].loss.predicted - rows[4].loss.predicted, 3) << " | ~7.5 |\n"
+           << "| Euler 1e-5 → 1e-6 s | " << fmt(e5 - e6, 3) << " | " << fmt(rows[4].loss.predicted - rows[5].loss.predicted, 3) << " | 0.62 |\n"
+           << "| Euler 1e-5 minus BDF2 1e-4 | " << fmt(e5 - b4, 3) << " | " << fmt(rows[4].loss.predicted - rows[3].loss.predicted, 3) << " | 1.2 |\n"
+           << "\nWall time on this machine, one core; the 1e-6 s run is " << rows[5].steps << " steps.\n";
+        writeFileAtomically(out + "/dissipation.csv", csv.str());
+        writeFileAtomically(out + "/dissipation.md", md.str());
+
+        // Figures (gnuplot; a missing gnuplot is reported, not fatal).
+        struct Fig { std::string file, title, ylabel, runs; double tmax; std::string style; };
+        const std::vector<Fig> figs = {
+            {"fig4_formulations", "Fig. 4: end displacement, displacement vs velocity-pressure formulation (Euler, dt = 1e-4 s)",
+             "end displacement D_y [m]", "fig4-displacement fig4-vp-4loops vp-euler-1e-4", T4, "lines"},
+            {"fig5_euler_bdf2", "Fig. 5: envelope of the end displacement, Euler vs BDF2 (dt = 1e-4 s)",
+             "envelope (peak per period) [m]", "vp-euler-1e-4 vp-bdf2-1e-4", T100, "lines"},
+            {"fig6_time_step", "Fig. 6: envelope, Euler at dt = 1e-4, 1e-5, 1e-6 s", "envelope (peak per period) [m]",
+             "vp-euler-1e-4 vp-euler-1e-5 vp-euler-1e-6", T30, "lines"},
+            {"fig7_euler1e-5_bdf2", "Fig. 7: envelope, Euler at dt = 1e-5 s vs BDF2 at dt = 1e-4 s",
+             "envelope (peak per period) [m]", "vp-euler-1e-5 vp-bdf2-1e-4", T30, "lines"},
+        };
+        for (const auto& f : figs)
+            for (const char* term : {"png", "svg"})
+                gnuplot("studies/plot_runs.gp", {{"data", out + "/" + f.file + ".csv"}, {"out", out + "/" + f.file + "." + term},
+                                                 {"term", term}, {"title", f.title}, {"ylabel", f.ylabel},
+                                                 {"runs", f.runs}, {"tmax", fmt(f.tmax)}, {"style", f.style}});
+        if (!quick)
+            writeIndex("reports", "dissipation", "make study-dissipation",
+                       {{"dissipation.md", "envelope loss of each run, ours vs the paper's vs the time-scheme theory, with wall times"},
+                        {"dissipation.csv", "the same as CSV"},
+                        {"fig4_formulations.png", "Fig. 4: end displacement, displacement vs velocity-pressure formulation"},
+                        {"fig5_euler_bdf2.png", "Fig. 5: envelope, Euler (to 100 s) vs BDF2 (30 s), dt = 1e-4 s"},
+                        {"fig6_time_step.png", "Fig. 6: envelope, Euler at dt = 1e-4, 1e-5, 1e-6 s"},
+                        {"fig7_euler1e-5_bdf2.png", "Fig. 7: envelope, Euler 1e-5 s vs BDF2 1e-4 s"}});
+        std::fprintf(stderr, "study_dissipation: wrote %s/dissipation.md\n", out.c_str());
+    } catch (const std::exception& e) {
+        std::cerr << "study_dissipation: error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}
