@@ -240,6 +240,12 @@ void CoupledStep::advanceMany(Eigen::VectorXd& y, long steps) {
     y.noalias() = power_.topRows(ny) * ya;
 }
 
+void CoupledStep::solveJacobian(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+    Eigen::VectorXd r = rowScale_.cwiseProduct(b);
+    x = lu_.solve(r);
+    for (int j = 0; j < x.size(); ++j) x[j] *= step_.xScale[j];
+}
+
 long CoupledStep::factorNonZeros() const { return static_cast<long>(lu_.nnzL() + lu_.nnzU()); }
 
 }  // namespace unifsi

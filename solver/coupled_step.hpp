@@ -52,6 +52,8 @@ public:
     // formed densely (size of y squared: for small meshes only) and cached for
     // the last `steps`.  The same discrete solution as stepping, to round-off.
     void advanceMany(Eigen::VectorXd& y, long steps);
+    // x = J^{-1} b (for eigen-analyses with the factorised step matrix).
+    void solveJacobian(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
     // The triangular solves alone, in place, on the equilibrated system: the
     // least a step of this system can cost (the benchmark's floor).
     void solveFactorised(Eigen::VectorXd& b) const { b = lu_.solve(b); }

@@ -149,6 +149,30 @@ void DisplacementSolver::advanceMany(long steps) {
     stale_ = true;
 }
 
+double DisplacementSolver::fundamentalFrequency() {
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    const VectorField D0 = D_;
+    if (!coupled_[0]) coupled_[0] = std::make_unique<CoupledStep>(mesh_, affineStep(false));
+    D_ = D0;  // the probes disturbed it
+    // Start from a smooth transverse shape; the boundary unknowns carry no mass.
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * n + 2 * nb), b(2 * n + 2 * nb), z;
+    for (int i = 0; i < n; ++i) x[2 * i + 1] = 1.0 + 1e-3 * (i % 7);
+    double omega2 = 0, previous = -1;
+    for (int it = 0; it < 200; ++it) {
+        b.setZero();
+        for (int i = 0; i < n; ++i) b.segment<2>(2 * i) = mat_.rho * mesh_.V[i] * x.segment<2>(2 * i);
+        coupled_[0]->solveJacobian(b, z);
+        // At convergence z = x / omega^2 on the cells.
+        omega2 = x.head(2 * n).norm() / z.head(2 * n).norm();
+        x = z / z.head(2 * n).norm();
+        if (it > 3 && std::abs(omega2 - previous) < 1e-13 * omega2) break;
+        previous = omega2;
+    }
+    if (!(omega2 > 0) || !std::isfinite(omega2))
+        throw DivergenceError("displacement formulation: the fundamental mode did not converge");
+    return std::sqrt(omega2) / (2 * M_PI);
+}
+
 void DisplacementSolver::prepareOutput() {
     if (!stale_) return;
     divSigma_.correctBoundary(D_);

@@ -145,6 +145,8 @@ RunResult runScene(const Scene& s, bool progress) {
         }
         r.steps = s.time.steps;
     }
+    if (s.fundamentalFrequency)
+        if (auto* df = dynamic_cast<DisplacementSolver*>(form.get())) r.fundamentalFrequency = df->fundamentalFrequency();
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.meanOuter = double(outerSum) / std::max(1L, s.time.steady ? 1L : r.steps);
     form->prepareOutput();
@@ -177,6 +179,7 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
     }
     j["outer_iterations"] = {{"mean", r.meanOuter}, {"max", r.maxOuter}, {"unconverged", r.unconvergedSteps},
                              {"worst_residual", r.worstResidual}};
+    if (std::isfinite(r.fundamentalFrequency)) j["fundamental_frequency_hz"] = r.fundamentalFrequency;
     if (std::isfinite(r.pressureDrift))
         j["pressure_drift"] = {{"max_abs_pa", r.pressureDrift}, {"relative", r.pressureDriftRelative}};
     json probes = json::object();

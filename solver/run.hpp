@@ -27,6 +27,7 @@ struct RunResult {
     long unconvergedSteps = 0;
     double worstResidual = 0;
     std::string fieldsCsv;  // final cell fields
+    double fundamentalFrequency = std::nan("");  // output.fundamental_frequency [Hz]
     // velocity-pressure only: max |p + K tr(grad D)| over the cells at the end,
     // and that over max |p|: how far the solved pressure is from the
     // constitutive one (NaN for the displacement formulation, where p is derived)

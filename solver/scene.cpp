@@ -297,6 +297,9 @@ Scene parseScene(const json& j) {
         if (!top.has("output")) top.markUsed("output");
         s.probeEvery = static_cast<int>(o.integer("probe_every", 1));
         if (s.probeEvery < 1) o.fail("probe_every", "must be at least 1");
+        s.fundamentalFrequency = o.boolean("fundamental_frequency", false);
+        if (s.fundamentalFrequency && !(s.time.steady && s.formulation == FormulationKind::displacement))
+            o.fail("fundamental_frequency", "is computed by static runs of the displacement formulation only");
         if (s.propagate && s.probeEvery < 2)
             top.fail("solver.propagate", "takes the steps between recorded ones at once: needs output.probe_every >= 2");
         o.finish();

@@ -63,6 +63,7 @@ struct Scene {
     PressureBC pressureBC = PressureBC::normalMomentum;
     std::vector<ProbeSpec> probes;
     int probeEvery;
+    bool fundamentalFrequency = false;  // static displacement runs: the mesh's fundamental frequency too
 };
 
 // Parse and validate; throws InputError naming the offending key.

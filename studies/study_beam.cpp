@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstring>
 #include <iostream>
+#include <map>
 
 using namespace unifsi;
 using namespace unifsi::study;
@@ -38,6 +39,31 @@ Writes table2.csv/.md/.tex, fig8_beam10x5.{png,svg,csv}, fig9_beam40x5.{png,svg,
 README.md, and the runs under DIR/runs/; regenerates reports/index.md.
 Runs whose scene and program version are unchanged are not rerun.
 )";
+
+std::string extName(const char* kind, const std::string& beam, const char* plane, int ny) {
+    return std::string("ext-") + kind + "-" + beam + "-" + plane + "-ny" + std::to_string(ny);
+}
+
+// A quantity on meshes refined by 2: the change on the finest, the observed
+// order and the Richardson value from the last three (NaN when the changes do
+// not shrink monotonically).
+struct Convergence {
+    std::vector<double> v;
+    double change = NAN, order = NAN, richardson = NAN;
+};
+Convergence converge(std::vector<double> v) {
+    Convergence c;
+    c.v = std::move(v);
+    const size_t n = c.v.size();
+    if (n < 2) return c;
+    c.change = 100 * std::abs(c.v[n - 1] - c.v[n - 2]) / std::abs(c.v[n - 1]);
+    if (n < 3) return c;
+    const double d1 = c.v[n - 2] - c.v[n - 3], d2 = c.v[n - 1] - c.v[n - 2];
+    if (d1 == 0 || d2 / d1 <= 0 || std::abs(d2) >= std::abs(d1)) return c;
+    c.order = std::log2(d1 / d2);
+    c.richardson = c.v[n - 1] + d2 / (std::pow(2.0, c.order) - 1);
+    return c;
+}
 
 }  // namespace
 
@@ -76,10 +102,46 @@ int main(int argc, char** argv) {
             scene["output"] = {{"probe_every", 10}};
             runs.push_back({"beam" + b.id, scene});
         }
+        // 1b. The extended table: the displacement formulation (coupled: the
+        //     converged answer of each mesh) on meshes refined by 2 from dx = 0.5 m,
+        //     in both planes; static deflection and the mesh's fundamental frequency
+        //     on four meshes, the step-response maximum on three.
+        const std::vector<int> staticNy = quick ? std::vector<int>{2, 4, 8} : std::vector<int>{10, 20, 40, 80};
+        const std::vector<int> transientNy = quick ? std::vector<int>{2, 4, 8} : std::vector<int>{10, 20, 40};
+        const std::size_t table2Runs = runs.size();
+        for (const Beam& b : beams)
+            for (const char* plane : {"stress", "strain"}) {
+                json base = loadJson("studies/scenes/beam" + b.id + ".json");
+                base["plane"] = plane;
+                base["solver"] = {{"strategy", "coupled"}};
+                const int nx10 = base["mesh"]["nx"].get<int>();
+                for (int ny : staticNy) {
+                    json j = base;
+                    j["mesh"]["nx"] = nx10 * ny / 10;
+                    j["mesh"]["ny"] = ny;
+                    j["time"] = {{"scheme", "static"}};
+                    j["output"] = {{"fundamental_frequency", true}};
+                    runs.push_back({extName("static", b.id, plane, ny), j});
+                }
+                // BDF2 at ~3000 steps per period (its period error is then ~1e-7),
+                // 2.5 periods of the Euler-Bernoulli frequency.
+                const double period = 1 / b.analyticFreq;
+                const double dt = quick ? 5e-4 * b.L / 20 : (b.L == 10 ? 2.5e-5 : b.L == 20 ? 1e-4 : 4e-4);
+                const long steps = std::lround(std::ceil((quick ? 0.8 : 2.5) * period / dt));
+                for (int ny : transientNy) {
+                    json j = base;
+                    j["mesh"]["nx"] = nx10 * ny / 10;
+                    j["mesh"]["ny"] = ny;
+                    j["time"] = {{"scheme", "bdf2"}, {"dt", dt}, {"end", steps * dt}};
+                    j["output"] = {{"probe_every", 5}};
+                    runs.push_back({extName("transient", b.id, plane, ny), j});
+                }
+            }
         // 2. Run (or reuse) them.
         makeDirectories(out + "/runs");
         Runner runner(out + "/runs");
         runner.runAll(runs);
+        runs.resize(table2Runs);
 
         // 3. Table 2: predicted against analytic, beside the paper's predicted values.
         std::ostringstream csv, md, tex;
@@ -126,6 +188,88 @@ int main(int argc, char** argv) {
         writeFileAtomically(out + "/table2.md", md.str());
         writeFileAtomically(out + "/table2.tex", tex.str());
 
+        // 3b. The extended table.
+        std::ostringstream ecsv, emd;
+        ecsv << "beam,plane,quantity,dx0_m,value_dx0,value_dx0_2,value_dx0_4,value_dx0_8,finest_change_pct,observed_order,"
+                "richardson,beam_theory,timoshenko,paper_predicted,coarse_error_pct,theory_error_pct\n";
+        emd << "# Table 2 extended: mesh error, beam-theory error and the choice of plane\n\n"
+            << "Displacement formulation, coupled strategy (each mesh's converged answer), meshes refined by 2 from dx = "
+            << fmt(5.0 / staticNy[0]) << " m. Static end deflection and the mesh's fundamental frequency (inverse iteration on "
+               "the semi-discrete system: no time-step error) on " << staticNy.size() << " meshes; the maximum of the step "
+               "response (BDF2, ~3000 steps per period, 2.5 periods) on " << transientNy.size() << ". Richardson from the "
+               "last three meshes. Beam theory in the same plane: Eq. 19 (static; twice it for the maximum) and Eq. 20 with "
+               "E' = E/(1-nu^2), nu' = nu/(1-nu) in plane strain; Timoshenko: the exact Timoshenko-beam frequency with "
+               "Cowper's shear coefficient. coarse error: the dx = 0.5 m value against Richardson; theory error: beam theory "
+               "against Richardson.\n\n"
+            << "| beam | plane | quantity | dx = 0.5 | /2 | /4 | /8 | last change % | order | Richardson | beam theory | "
+               "Timoshenko | paper predicted | coarse error % | theory error % |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        // Richardson values by beam and plane, for the decomposition below.
+        std::map<std::string, double> rich;
+        for (const Beam& b : beams)
+            for (const char* plane : {"stress", "strain"}) {
+                const bool strain = std::strcmp(plane, "strain") == 0;
+                const analytic::PlaneMaterial pm = strain ? analytic::planeStrainEquivalent(E, nu) : analytic::PlaneMaterial{E, nu};
+                const double delta = analytic::cantileverEndDeflection(tau, b.L, h, pm.E, pm.nu);
+                const double fEB = analytic::eulerBernoulliFrequency(pm.E, rho, b.L, h);
+                const double fT = analytic::timoshenkoFrequency(pm.E, pm.nu, rho, b.L, h, analytic::cowperShearCoefficient(pm.nu));
+                std::vector<double> st, fr, mx;
+                for (int ny : staticNy) {
+                    json sum = runner.summary(extName("static", b.id, plane, ny));
+                    st.push_back(sum["probes"]["tip"]["y"]["final"].get<double>());
+                    fr.push_back(sum["fundamental_frequency_hz"].get<double>());
+                }
+                for (int ny : transientNy)
+                    mx.push_back(runner.summary(extName("transient", b.id, plane, ny))["probes"]["tip"]["y"]["max"].get<double>());
+                struct Q { const char* name; Convergence c; double theory, timo, paper; };
+                const std::vector<Q> qs = {{"static_m", converge(st), delta, NAN, NAN},
+                                           {"max_m", converge(mx), 2 * delta, NAN, b.paperMax},
+                                           {"freq_hz", converge(fr), fEB, fT, b.paperFreq}};
+                for (const Q& q : qs) {
+                    rich[b.id + plane + q.name] = q.c.richardson;
+                    const double coarseErr = 100 * (q.c.v[0] / q.c.richardson - 1), theoryErr = 100 * (q.theory / q.c.richardson - 1);
+                    auto val = [&](size_t k, int d) { return k < q.c.v.size() ? fmt(q.c.v[k], d) : std::string(); };
+                    auto num = [](double x, int d) { return std::isfinite(x) ? fmt(x, d) : std::string(); };
+                    ecsv << b.id << ',' << plane << ',' << q.name << ',' << fmt(5.0 / staticNy[0]) << ',' << val(0, 7) << ','
+                         << val(1, 7) << ',' << val(2, 7) << ',' << val(3, 7) << ',' << num(q.c.change, 4) << ','
+                         << num(q.c.order, 3) << ',' << num(q.c.richardson, 7) << ',' << fmt(q.theory, 7) << ','
+                         << num(q.timo, 7) << ',' << num(q.paper, 4) << ',' << num(coarseErr, 4) << ',' << num(theoryErr, 4) << '\n';
+                    emd << "| " << b.id << " | " << plane << " | " << q.name << " | " << val(0, 5) << " | " << val(1, 5) << " | "
+                        << val(2, 5) << " | " << val(3, 5) << " | " << num(q.c.change, 2) << " | " << num(q.c.order, 3) << " | "
+                        << num(q.c.richardson, 5) << " | " << fmt(q.theory, 5) << " | " << num(q.timo, 5) << " | "
+                        << num(q.paper, 4) << " | " << num(coarseErr, 3) << " | " << num(theoryErr, 3) << " |\n";
+                }
+            }
+        // How the paper's difference (its predicted against Eqs. 19-20 as printed,
+        // plane stress) factors: predicted/analytic = (coarse mesh/converged, strain)
+        // x (converged strain/converged stress) x (converged stress/beam theory, stress).
+        emd << "\n## Where the paper's difference comes from\n\n"
+            << "The paper's difference compares its predicted value with Eqs. 19-20 in plane stress. It factors into the mesh "
+               "error of the 0.5 m mesh (our velocity-pressure Table 2 value against the plane-strain Richardson value), the "
+               "choice of plane (converged strain against converged stress) and the beam-theory error (converged plane stress "
+               "against Eq. 19/20). In percent:\n\n"
+            << "| beam | quantity | paper's difference | ours (Table 2) | mesh (strain, dx = 0.5) | plane (strain vs stress) | beam theory (stress) | which plane the paper's value is nearer |\n"
+            << "|---|---|---|---|---|---|---|---|\n";
+        for (size_t i = 0; i < beams.size(); ++i) {
+            const Beam& b = beams[i];
+            const json sum = runner.summary(runs[i].name);
+            const json& tip = sum["probes"]["tip"]["y"];
+            for (const char* q : {"max_m", "freq_hz"}) {
+                const bool isMax = std::strcmp(q, "max_m") == 0;
+                const double analyticV = isMax ? b.analyticMax : b.analyticFreq, paperV = isMax ? b.paperMax : b.paperFreq;
+                const double ours = isMax ? tip["max"].get<double>() : tip["frequency_hz"].get<double>();
+                const double rs = rich[b.id + "stress" + q], rn = rich[b.id + "strain" + q];
+                const double nearStrain = std::abs(paperV - rn), nearStress = std::abs(paperV - rs);
+                emd << "| " << b.id << " | " << q << " | " << fmt(100 * (paperV / analyticV - 1), 3) << " | "
+                    << fmt(100 * (ours / analyticV - 1), 3) << " | " << fmt(100 * (ours / rn - 1), 3) << " | "
+                    << fmt(100 * (rn / rs - 1), 3) << " | " << fmt(100 * (rs / analyticV - 1), 3) << " | "
+                    << (nearStrain < nearStress ? "strain" : "stress") << " (" << fmt(100 * (paperV / rn - 1), 2)
+                    << "% from strain, " << fmt(100 * (paperV / rs - 1), 2) << "% from stress) |\n";
+            }
+        }
+        writeFileAtomically(out + "/table2_extended.csv", ecsv.str());
+        writeFileAtomically(out + "/table2_extended.md", emd.str());
+
         // 4. Figures 8 and 9: the tip displacement against time, with the
         //    analytic static deflection and maximum as reference lines.
         const std::vector<std::pair<size_t, std::string>> figures = {{0, "fig8_beam10x5"}, {2, "fig9_beam40x5"}};
@@ -170,6 +314,7 @@ int main(int argc, char** argv) {
                        {{"table2.md", "Table 2 regenerated: maximum end displacement and frequency of the three beams, analytic, paper and predicted (also .csv, .tex)"},
                         {"fig8_beam10x5.png", "Figure 8: end displacement of the 10x5 beam against time, with the analytic static deflection and maximum (also .svg, data .csv)"},
                         {"fig9_beam40x5.png", "Figure 9: the same for the 40x5 beam (also .svg, data .csv)"},
+                        {"table2_extended.md", "Table 2 extended: static deflection, maximum and frequency of the three beams in both planes on refined meshes, Richardson values, beam-theory and Timoshenko references, and where the paper's difference comes from (also .csv)"},
                         {"README.md", "what the beam study shows, and why plane strain"}});
         }
         std::cerr << "study_beam: results in " << out << "/\n";
