@@ -68,9 +68,29 @@ struct ProbePlan {
 
 double maxAbs(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
 
+struct ReachExceeded : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 }  // namespace
 
+// The stencil's reach is not known beforehand (it grows with the boundary
+// conditions' gradients, the Rhie-Chow interpolation, ...): start small, widen
+// when an equation turns out to see farther.
 CoupledStep::CoupledStep(const Mesh& mesh, AffineStep step, int reach) : step_(std::move(step)) {
+    for (int r = reach;; ++r) {
+        try {
+            build(mesh, r);
+            return;
+        } catch (const ReachExceeded& e) {
+            probes_ = 0;
+            if (r >= 8) throw std::runtime_error(e.what());
+        }
+    }
+}
+
+void CoupledStep::build(const Mesh& mesh, int reach) {
+    reach_ = reach;
     const int nx = static_cast<int>(step_.xCell.size()), ny = static_cast<int>(step_.yCell.size());
     const int nc = mesh.nCells();
     // Distance-2*reach colouring, greedy in cell order.
@@ -124,7 +144,7 @@ CoupledStep::CoupledStep(const Mesh& mesh, AffineStep step, int reach) : step_(s
                         }
                     if (found < 0) {
                         if (std::abs(delta) <= noise) continue;
-                        throw std::runtime_error("coupled strategy: equation " + std::to_string(i) +
+                        throw ReachExceeded("coupled strategy: equation " + std::to_string(i) +
                                                  " depends on an unknown more than " + std::to_string(reach) +
                                                  " cells away");
                     }
@@ -198,6 +218,15 @@ void CoupledStep::advance(Eigen::VectorXd& y, Eigen::VectorXd& x) {
     yNew_.noalias() += L_ * x;
     yNew_.noalias() += M_ * y;
     y.swap(yNew_);
+}
+
+Eigen::MatrixXd CoupledStep::stepMatrix() const {
+    Eigen::MatrixXd B = rowScale_.asDiagonal() * Eigen::MatrixXd(K_);
+    Eigen::MatrixXd X = lu_.solve(B);
+    for (long j = 0; j < X.rows(); ++j) X.row(j) *= -step_.xScale[j];
+    Eigen::MatrixXd S = L_ * X;
+    S += Eigen::MatrixXd(M_);
+    return S;
 }
 
 void CoupledStep::advanceMany(Eigen::VectorXd& y, long steps) {

@@ -52,6 +52,9 @@ public:
     // formed densely (size of y squared: for small meshes only) and cached for
     // the last `steps`.  The same discrete solution as stepping, to round-off.
     void advanceMany(Eigen::VectorXd& y, long steps);
+    // The homogeneous part S = M - L J^{-1} K of the step's map y' = S y + s
+    // (dense): its spectral radius decides stability.
+    Eigen::MatrixXd stepMatrix() const;
     // x = J^{-1} b (for eigen-analyses with the factorised step matrix).
     void solveJacobian(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
     // The triangular solves alone, in place, on the equilibrated system: the
@@ -63,6 +66,7 @@ public:
     int unknowns() const { return static_cast<int>(J_.rows()); }
     long factorNonZeros() const;
     int probes() const { return probes_; }
+    int reach() const { return reach_; }
     const Eigen::SparseMatrix<double>& jacobian() const { return J_; }
     const std::vector<int>& unknownCells() const { return step_.xCell; }
 
@@ -73,6 +77,8 @@ private:
     Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
     Eigen::VectorXd rhs_, yNew_;
     int probes_ = 0;
+    int reach_ = 0;
+    void build(const Mesh& mesh, int reach);
     long powerSteps_ = 0;
     Eigen::MatrixXd power_;  // the augmented [S s; 0 1]^powerSteps_
 };

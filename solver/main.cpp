@@ -87,6 +87,10 @@ int main(int argc, char** argv) {
         if (out.empty()) out = "runs/" + stem(scenePath);
         RunResult r = runScene(scene, !quiet);
         writeResults(out, scene, r);
+        if (!r.divergence.empty()) {
+            std::cerr << "unifsi: run failed: " << r.divergence << " (the results up to there are in " << out << "/)\n";
+            return 1;
+        }
         if (!quiet)
             std::cerr << "unifsi: " << (scene.time.steady ? 0 : r.steps) << " steps in " << r.wallSeconds
                       << " s; results in " << out << "/\n";

@@ -122,4 +122,29 @@ Mesh rectangleMesh(double x0, double y0, double lx, double ly, int nx, int ny, d
     return Mesh(nx, ny, std::move(nodes), depth);
 }
 
+Mesh annulusMesh(double ri, double h, int nr, int ntheta, double depth, double grading, double skew) {
+    if (nr < 1 || ntheta < 1) throw InputError("mesh: nx and ny must be at least 1");
+    if (!(ri > 0 && h > 0)) throw InputError("mesh: inner_radius and thickness must be > 0");
+    const double pi = M_PI;
+    // Radial node positions: geometric growth q per cell, q^(nr-1) = grading.
+    std::vector<double> xi(nr + 1, 0.0);
+    const double q = nr > 1 ? std::pow(grading, 1.0 / (nr - 1)) : 1.0;
+    double len = 1.0;
+    for (int i = 0; i < nr; ++i) {
+        xi[i + 1] = xi[i] + len;
+        len *= q;
+    }
+    for (double& x : xi) x /= xi[nr];
+    std::vector<Vec2> nodes;
+    nodes.reserve((nr + 1) * (ntheta + 1));
+    for (int j = 0; j <= ntheta; ++j)
+        for (int i = 0; i <= nr; ++i) {
+            const double s = xi[i], t = double(j) / ntheta;
+            const double r = ri + h * (s + skew * std::sin(pi * s) * std::sin(2 * pi * t));
+            const double theta = 0.5 * pi * (t + skew * std::sin(2 * pi * s) * std::sin(pi * t));
+            nodes.emplace_back(r * std::cos(theta), r * std::sin(theta));
+        }
+    return Mesh(nr, ntheta, std::move(nodes), depth);
+}
+
 }  // namespace unifsi

@@ -69,4 +69,12 @@ private:
 Mesh rectangleMesh(double x0, double y0, double lx, double ly, int nx, int ny,
                    double depth, double skew = 0.0);
 
+// A quarter annulus ri <= r <= ri + h, 0 <= theta <= 90 degrees: i along the
+// radius (left side = the inner arc, right = the outer arc), j along the angle
+// (bottom = theta 0, the x axis; top = theta 90, the y axis).  `grading`: the
+// ratio of the outermost to the innermost radial cell (geometric).  `skew` > 0
+// perturbs the mapping smoothly inside (the boundaries stay on their arcs and
+// axes), as the rectangle's, to test the non-orthogonal corrections.
+Mesh annulusMesh(double ri, double h, int nr, int ntheta, double depth, double grading = 1.0, double skew = 0.0);
+
 }  // namespace unifsi

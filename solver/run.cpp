@@ -106,7 +106,7 @@ RunResult runScene(const Scene& s, bool progress) {
         r.t.push_back(form->time());
         for (auto& p : r.probes) p.values.push_back(form->displacementAt(p.cell, p.point));
     };
-    const double size = std::max(s.mesh.length, s.mesh.height);
+    const double size = s.mesh.extent();
     auto start = std::chrono::steady_clock::now();
     long outerSum = 0;
     auto account = [&](const StepInfo& info) {
@@ -122,7 +122,9 @@ RunResult runScene(const Scene& s, bool progress) {
     } else {
         record();  // t = 0, at rest
         Progress bar(progress, s.time.steps);
-        for (long n = 1; n <= s.time.steps; ++n) {
+        long n = 1;
+        try {
+        for (; n <= s.time.steps; ++n) {
             // solver.propagate: the steps up to the next recorded one but one
             // at once (after the first two, whose systems differ for BDF2).
             if (s.propagate && n > 2 && n % s.probeEvery == 1 && n + s.probeEvery - 1 <= s.time.steps) {
@@ -144,6 +146,12 @@ RunResult runScene(const Scene& s, bool progress) {
             bar.update(n, form->time());
         }
         r.steps = s.time.steps;
+        } catch (const DivergenceError& e) {
+            // Keep what was recorded: the caller reports the failure and may
+            // still plot the run up to it.
+            r.divergence = e.what();
+            r.steps = std::min(n, s.time.steps);
+        }
     }
     if (s.fundamentalFrequency)
         if (auto* df = dynamic_cast<DisplacementSolver*>(form.get())) r.fundamentalFrequency = df->fundamentalFrequency();
@@ -180,6 +188,7 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
     j["outer_iterations"] = {{"mean", r.meanOuter}, {"max", r.maxOuter}, {"unconverged", r.unconvergedSteps},
                              {"worst_residual", r.worstResidual}};
     if (std::isfinite(r.fundamentalFrequency)) j["fundamental_frequency_hz"] = r.fundamentalFrequency;
+    if (!r.divergence.empty()) j["diverged"] = r.divergence;
     if (std::isfinite(r.pressureDrift))
         j["pressure_drift"] = {{"max_abs_pa", r.pressureDrift}, {"relative", r.pressureDriftRelative}};
     json probes = json::object();

@@ -27,7 +27,8 @@ struct RunResult {
     long unconvergedSteps = 0;
     double worstResidual = 0;
     std::string fieldsCsv;  // final cell fields
-    double fundamentalFrequency = std::nan("");  // output.fundamental_frequency [Hz]
+    double fundamentalFrequency = std::nan("");
+    std::string divergence;  // why the run stopped early (empty: it ran to the end)  // output.fundamental_frequency [Hz]
     // velocity-pressure only: max |p + K tr(grad D)| over the cells at the end,
     // and that over max |p|: how far the solved pressure is from the
     // constitutive one (NaN for the displacement formulation, where p is derived)
@@ -36,6 +37,8 @@ struct RunResult {
 
 std::unique_ptr<Formulation> makeFormulation(const Scene& scene, const Mesh& mesh);
 // progress: print step, time, % and time left on stderr (when it is a terminal).
+// A run that diverges stops there: its result holds what was recorded until
+// then and the reason in `divergence`.
 RunResult runScene(const Scene& scene, bool progress);
 nlohmann::json summaryOf(const Scene& scene, const RunResult& r);
 void writeResults(const std::string& dir, const Scene& scene, const RunResult& r);

@@ -140,12 +140,23 @@ Scene parseScene(const json& j) {
 
     {  // mesh
         Reader m = top.object("mesh");
-        s.mesh.type = m.choice("type", {"rectangle"});
-        s.mesh.origin = m.vec2("origin", Vec2(0, 0));
-        s.mesh.length = m.number("length");
-        positive(m, "length", s.mesh.length);
-        s.mesh.height = m.number("height");
-        positive(m, "height", s.mesh.height);
+        s.mesh.type = m.choice("type", {"rectangle", "annulus"});
+        if (s.mesh.type == "rectangle") {
+            s.mesh.origin = m.vec2("origin", Vec2(0, 0));
+            s.mesh.length = m.number("length");
+            positive(m, "length", s.mesh.length);
+            s.mesh.height = m.number("height");
+            positive(m, "height", s.mesh.height);
+        } else {  // a quarter annulus: i along the radius, j along the angle
+            s.mesh.innerRadius = m.number("inner_radius");
+            positive(m, "inner_radius", s.mesh.innerRadius);
+            s.mesh.thickness = m.number("thickness");
+            positive(m, "thickness", s.mesh.thickness);
+            s.mesh.grading = m.number("grading", 1.0);
+            if (!(s.mesh.grading >= 0.05 && s.mesh.grading <= 20))
+                m.fail("grading", "the ratio of the outermost to the innermost radial cell must be in [0.05, 20], got " +
+                                      show(s.mesh.grading));
+        }
         s.mesh.depth = m.number("depth", 1.0);
         positive(m, "depth", s.mesh.depth);
         for (const char* k : {"nx", "ny"}) {
@@ -307,9 +318,17 @@ Scene parseScene(const json& j) {
 
     // Consistency: without inertia, rigid-body motion must be prevented.
     if (s.time.steady) {
+        // A fixed side does it; so do symmetry planes that are not parallel:
+        // one vertical and one horizontal side of a rectangle, the two straight
+        // edges (bottom, top) of an annulus quarter.
         bool anyFixed = false;
+        auto sym = [&](Side side) { return s.boundaries[static_cast<int>(side)].type == "symmetry"; };
         for (const auto& b : s.boundaries) anyFixed = anyFixed || b.type == "fixed";
-        if (!anyFixed) top.fail("boundaries", "a static solve needs at least one \"fixed\" boundary");
+        const bool planes = s.mesh.type == "annulus" ? sym(Side::bottom) && sym(Side::top)
+                                                      : (sym(Side::left) || sym(Side::right)) && (sym(Side::bottom) || sym(Side::top));
+        if (!anyFixed && !planes)
+            top.fail("boundaries", "a static solve needs a \"fixed\" boundary, or symmetry on two sides that are not parallel "
+                                   "(rigid-body motion is otherwise free)");
     }
     top.finish();
     return s;
@@ -353,6 +372,7 @@ Scene loadScene(const std::string& path, const std::vector<std::string>& overrid
 }
 
 Mesh buildMesh(const MeshSpec& m) {
+    if (m.type == "annulus") return annulusMesh(m.innerRadius, m.thickness, m.nx, m.ny, m.depth, m.grading, m.skew);
     return rectangleMesh(m.origin.x(), m.origin.y(), m.length, m.height, m.nx, m.ny, m.depth, m.skew);
 }
 

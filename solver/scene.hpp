@@ -18,11 +18,14 @@ using json = nlohmann::json;
 enum class FormulationKind { displacement, velocityPressure };
 
 struct MeshSpec {
-    std::string type;  // "rectangle"
+    std::string type;  // "rectangle" | "annulus"
     Vec2 origin{0, 0};
-    double length = 0, height = 0, depth = 1;
+    double length = 0, height = 0, depth = 1;        // rectangle
+    double innerRadius = 0, thickness = 0, grading = 1;  // annulus
     int nx = 0, ny = 0;
     double skew = 0;
+    // The domain's size (for the divergence check).
+    double extent() const { return type == "annulus" ? innerRadius + thickness : std::max(length, height); }
 };
 
 struct BoundarySpec {

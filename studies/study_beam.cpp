@@ -123,10 +123,10 @@ int main(int argc, char** argv) {
                     j["output"] = {{"fundamental_frequency", true}};
                     runs.push_back({extName("static", b.id, plane, ny), j});
                 }
-                // BDF2 at ~3000 steps per period (its period error is then ~1e-7),
-                // 2.5 periods of the Euler-Bernoulli frequency.
+                // BDF2 at ~1000 steps per period of the fundamental (period error
+                // ~(omega dt)^2/12 = 3e-6), 2.5 periods of the Euler-Bernoulli frequency.
                 const double period = 1 / b.analyticFreq;
-                const double dt = quick ? 5e-4 * b.L / 20 : (b.L == 10 ? 2.5e-5 : b.L == 20 ? 1e-4 : 4e-4);
+                const double dt = quick ? 5e-4 * b.L / 20 : (b.L == 10 ? 7.5e-5 : b.L == 20 ? 3e-4 : 1.2e-3);
                 const long steps = std::lround(std::ceil((quick ? 0.8 : 2.5) * period / dt));
                 for (int ny : transientNy) {
                     json j = base;
@@ -196,8 +196,9 @@ int main(int argc, char** argv) {
             << "Displacement formulation, coupled strategy (each mesh's converged answer), meshes refined by 2 from dx = "
             << fmt(5.0 / staticNy[0]) << " m. Static end deflection and the mesh's fundamental frequency (inverse iteration on "
                "the semi-discrete system: no time-step error) on " << staticNy.size() << " meshes; the maximum of the step "
-               "response (BDF2, ~3000 steps per period, 2.5 periods) on " << transientNy.size() << ". Richardson from the "
-               "last three meshes. Beam theory in the same plane: Eq. 19 (static; twice it for the maximum) and Eq. 20 with "
+               "response (BDF2, ~1000 steps per period, over the first 2.5 periods: the maximum depends on the window, "
+               "because the higher modes beat with the fundamental) on " << transientNy.size() << ". Richardson from the "
+               "last three meshes; its own uncertainty is about the last change / (2^order - 1). Beam theory in the same plane: Eq. 19 (static; twice it for the maximum) and Eq. 20 with "
                "E' = E/(1-nu^2), nu' = nu/(1-nu) in plane strain; Timoshenko: the exact Timoshenko-beam frequency with "
                "Cowper's shear coefficient. coarse error: the dx = 0.5 m value against Richardson; theory error: beam theory "
                "against Richardson.\n\n"
@@ -302,11 +303,13 @@ int main(int argc, char** argv) {
                   "`build/unifsi run studies/scenes/beam20x5.json [--set plane=stress]`). Plane strain is stiffer by 1/(1-nu^2) = 1.099: "
                   "it lowers Eq. 19's deflection by 8.5%, the size of the paper's 9-13% maximum-deflection differences, and raises "
                   "Eq. 20's frequency by 4.8%. The analytic columns are Eqs. 19-20 as printed (plane stress), as in the paper.\n\n"
-               << "**What the difference column holds.** For the frequency, plane strain (+4.8%) and the shear and rotary inertia "
-                  "that the 1D Eq. 20 ignores (the plane-strain Timoshenko frequencies are 11.87, 3.346, 0.868 Hz) nearly cancel for "
-                  "the 20x5 beam, not for the stubby 10x5 one; for the maximum, plane strain dominates. Mesh error is smaller: on the "
-                  "20x5 beam the 40x10 static deflection of this formulation is 1% below its Richardson value (0.3011 against "
-                  "0.3040 m). The extended table (issue 4) will separate the three for every beam.\n";
+               << "**What the difference column holds** (`table2_extended.md`, which measures each part). The paper's "
+                  "difference compares its plane-strain predictions with plane-stress formulas, so it mixes three things: "
+                  "the choice of plane (plane strain is stiffer by 1/(1-nu^2): about -8.5% on the maximum, +4.7% on the "
+                  "frequency), the 1D formulas' own error (Eq. 19 ignores the clamp's restraint of the section, Eq. 20 "
+                  "shear and rotary inertia: large for the stubby 10x5 beam, about 1% for the 40x5), and the mesh error of "
+                  "dx = 0.5 m (1-3% on the maximum, about 1% on the frequency). For the frequency of the 20x5 beam the "
+                  "first two nearly cancel, which is why the paper's 1% looks like agreement.\n";
         writeFileAtomically(out + "/README.md", readme.str());
         if (!quick) {
             std::string reports = out.substr(0, out.find_last_of('/'));

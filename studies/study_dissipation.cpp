@@ -129,7 +129,8 @@ int main(int argc, char** argv) {
                 if (envelopes) {
                     SignalStats st = analyseSignal(s.t, tip);
                     Envelope e = envelope(s.t, tip, st.mean);
-                    for (size_t i = 0; i < e.t.size(); ++i)
+                    // A run that diverged is drawn until its envelope has grown by half.
+                    for (size_t i = 0; i < e.t.size() && e.peak[i] < 1.5 * e.peak.front(); ++i)
                         if (e.t[i] <= T + 1e-9) o << n << ',' << e.t[i] << ',' << e.peak[i] << '\n';
                 } else {
                     for (size_t i = 0; i < s.t.size(); ++i)
@@ -149,13 +150,17 @@ int main(int argc, char** argv) {
             Loss loss;
             double paper, wall;
             long steps;
+            std::string diverged;  // the reason, if the run stopped early
         };
         std::vector<Row> rows;
         auto addRow = [&](const std::string& run, const std::string& scheme, const std::string& strategy, double dt,
                           double T, an::SchemeKind kind, double paper) {
             json sum = runner.summary(run);
             rows.push_back({run, scheme, strategy, dt, T, lossOf(runner.probes(run), T, kind, dt), paper,
-                            sum["wall_time_s"].get<double>(), sum["steps"].get<long>()});
+                            sum["wall_time_s"].get<double>(), sum["steps"].get<long>(),
+                            sum.contains("diverged") ? sum["diverged"].get<std::string>() : std::string()});
+            Row& r = rows.back();
+            if (!r.diverged.empty()) r.loss.peakLoss = r.loss.amplitudeLoss = NAN;  // growth, not loss
         };
         const auto E = an::SchemeKind::velocityPressureEuler, B = an::SchemeKind::velocityPressureBDF2;
         addRow("fig4-vp-4loops", "euler", "segregated (4 outer loops)", 1e-4, T4, E, NAN);
@@ -165,12 +170,13 @@ int main(int argc, char** argv) {
         addRow("vp-euler-1e-5", "euler", "coupled (propagated)", 1e-5, T30, E, NAN);
         addRow("vp-euler-1e-6", "euler", "coupled (propagated)", 1e-6, T30, E, NAN);
         for (const Row& r : rows)
-            if (!std::isfinite(r.loss.peakLoss))
+            if (!std::isfinite(r.loss.peakLoss) && r.diverged.empty())
                 throw std::runtime_error("run " + r.run + ": fewer than two peaks, no envelope loss");
+        auto num = [](double x, int d) { return std::isfinite(x) ? fmt(x, d) : std::string(); };
 
         std::ostringstream csv, md;
         csv << "run,formulation,scheme,strategy,dt_s,span_s,frequency_hz,loss_pct,amplitude_loss_pct,predicted_loss_pct,"
-               "paper_loss_pct,steps,wall_s\n";
+               "paper_loss_pct,steps,wall_s,diverged\n";
         md << "# Numerical dissipation (Figures 4-7 of the paper), regenerated\n\n"
            << "The 20x5 beam, " << base["mesh"]["nx"].get<int>() << "x" << base["mesh"]["ny"].get<int>()
            << ", plane strain, velocity-pressure formulation with the normal-momentum pressure condition. "
@@ -181,24 +187,26 @@ int main(int argc, char** argv) {
            << "| run | scheme | dt [s] | strategy | span [s] | f [Hz] | loss % | amplitude loss % | predicted % | paper % | steps | wall [s] |\n"
            << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const Row& r : rows) {
+            const std::string div = r.diverged.empty() ? "" : "diverged at step " + std::to_string(r.steps);
             csv << r.run << ",velocity-pressure," << r.scheme << ',' << r.strategy << ',' << fmt(r.dt) << ','
-                << fmt(r.loss.T, 6) << ',' << fmt(r.loss.frequency, 6) << ',' << fmt(r.loss.peakLoss, 5) << ','
-                << fmt(r.loss.amplitudeLoss, 5) << ',' << fmt(r.loss.predicted, 5) << ','
-                << (std::isfinite(r.paper) ? fmt(r.paper) : "") << ',' << r.steps << ',' << fmt(r.wall, 4) << '\n';
+                << num(r.loss.T, 6) << ',' << num(r.loss.frequency, 6) << ',' << num(r.loss.peakLoss, 5) << ','
+                << num(r.loss.amplitudeLoss, 5) << ',' << num(r.loss.predicted, 5) << ',' << num(r.paper, 4) << ','
+                << r.steps << ',' << fmt(r.wall, 4) << ',' << div << '\n';
             md << "| " << r.run << " | " << r.scheme << " | " << fmt(r.dt) << " | " << r.strategy << " | "
-               << fmt(r.loss.T, 4) << " | " << fmt(r.loss.frequency, 4) << " | " << fmt(r.loss.peakLoss, 3) << " | "
-               << fmt(r.loss.amplitudeLoss, 3) << " | " << fmt(r.loss.predicted, 3) << " | "
-               << (std::isfinite(r.paper) ? fmt(r.paper) : "") << " | " << r.steps << " | " << fmt(r.wall, 3) << " |\n";
+               << num(r.loss.T, 4) << " | " << num(r.loss.frequency, 4) << " | "
+               << (r.diverged.empty() ? num(r.loss.peakLoss, 3) : "**" + div + "**") << " | "
+               << num(r.loss.amplitudeLoss, 3) << " | " << num(r.loss.predicted, 3) << " | " << num(r.paper, 4) << " | "
+               << r.steps << " | " << fmt(r.wall, 3) << " |\n";
         }
         // The paper's comparisons, in loss points over 30 s.
         const double e4 = rows[1].loss.peakLoss, b4 = rows[3].loss.peakLoss, e5 = rows[4].loss.peakLoss,
                      e6 = rows[5].loss.peakLoss;
         md << "\nThe paper's comparisons (differences of the 30 s losses, percentage points):\n\n"
            << "| comparison | ours | predicted | paper |\n|---|---|---|---|\n"
-           << "| Euler 1e-4 → 1e-5 s | " << fmt(e4 - e5, 3) << " | " << fmt(rows[1].loss.predicted - rows[4].loss.predicted, 3) << " | ~7.5 |\n"
-           << "| Euler 1e-5 → 1e-6 s | " << fmt(e5 - e6, 3) << " | " << fmt(rows[4].loss.predicted - rows[5].loss.predicted, 3) << " | 0.62 |\n"
-           << "| Euler 1e-5 minus BDF2 1e-4 | " << fmt(e5 - b4, 3) << " | " << fmt(rows[4].loss.predicted - rows[3].loss.predicted, 3) << " | 1.2 |\n"
-           << "\nWall time on this machine, one core; the 1e-6 s run is " << rows[5].steps << " steps.\n";
+           << "| Euler 1e-4 → 1e-5 s | " << num(e4 - e5, 3) << " | " << num(rows[1].loss.predicted - rows[4].loss.predicted, 3) << " | ~7.5 |\n"
+           << "| Euler 1e-5 → 1e-6 s | " << num(e5 - e6, 3) << " | " << num(rows[4].loss.predicted - rows[5].loss.predicted, 3) << " | 0.62 |\n"
+           << "| Euler 1e-5 minus BDF2 1e-4 | " << num(e5 - b4, 3) << " | " << num(rows[4].loss.predicted - rows[3].loss.predicted, 3) << " | 1.2 |\n"
+           << "\nWall time on this machine, one core. Runs that diverged are marked: their envelope grows (see README.md).\n";
         writeFileAtomically(out + "/dissipation.csv", csv.str());
         writeFileAtomically(out + "/dissipation.md", md.str());
 

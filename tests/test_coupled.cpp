@@ -130,3 +130,26 @@ TEST_CASE("propagating the steps between records at once = stepping", "[coupled]
             CHECK(d < 1e-8);
         }
 }
+
+TEST_CASE("the mesh's fundamental frequency equals the one a transient run measures", "[coupled][frequency]") {
+    // Inverse iteration on the semi-discrete system (no time-step error) against
+    // the up-crossing frequency of a BDF2 run on the same mesh, ~10 periods at
+    // omega dt = 2e-3 (BDF2's period error ~ (omega dt)^2/12... < 1e-6): the
+    // signal analysis reads the frequency to ~1e-4 on a multi-mode response.
+    json st = beamScene(40, 10, "strain", 1.0);
+    st["time"] = {{"scheme", "static"}};
+    st["solver"] = {{"strategy", "coupled"}};
+    st["output"] = {{"fundamental_frequency", true}};
+    Scene s = parseScene(st);
+    RunResult r = runScene(s, false);
+    json tr = beamScene(40, 10, "strain", 3.0);
+    tr["time"]["scheme"] = "bdf2";
+    tr["solver"] = {{"strategy", "coupled"}};
+    tr["output"] = {{"probe_every", 5}};
+    Scene ts = parseScene(tr);
+    json sum = summaryOf(ts, runScene(ts, false));
+    const double measured = sum["probes"]["tip"]["y"]["frequency_hz"].get<double>();
+    INFO("eigen " << r.fundamentalFrequency << " Hz, transient " << measured << " Hz");
+    CHECK(r.fundamentalFrequency == Approx(measured).epsilon(1e-3));
+    CHECK(summaryOf(s, r)["fundamental_frequency_hz"].get<double>() == r.fundamentalFrequency);
+}

@@ -63,7 +63,7 @@ TEST_CASE("malformed scenes: each message names the key and the reason", "[scene
     CHECK_THAT(errorOf({}, {"boundaries.top"}), Contains("boundaries.top: is required"));
     CHECK_THAT(errorOf({"boundaries.left.traction=[0,0]"}), Contains("boundaries.left.traction: unknown key"));
     CHECK_THAT(errorOf({"boundaries.left={\"type\":\"traction\"}", "time={\"scheme\":\"static\"}"}),
-               Contains("a static solve needs at least one \"fixed\" boundary"));
+               Contains("a static solve needs a \"fixed\" boundary, or symmetry"));
     CHECK_THAT(errorOf({"time={\"scheme\":\"static\",\"dt\":1e-4}"}), Contains("time.dt: has no meaning"));
     CHECK_THAT(errorOf({"mesh.length=[20]"}), Contains("mesh.length: must be a number"));
     CHECK_THAT(errorOf({"solver.max_outer=0"}), Contains("solver.max_outer: must be at least 1"));

@@ -38,7 +38,26 @@ TEST_CASE("study_beam --quick writes Table 2 in the documented format", "[study]
         CHECK(predictedF < 1.4 * analyticF);
     }
     CHECK(beams == std::vector<std::string>{"10x5", "20x5", "40x5"});
-    for (const char* f : {"table2.md", "table2.tex", "fig8_beam10x5.csv", "fig9_beam40x5.csv", "README.md"})
+    // The extended table: one row per beam, plane and quantity, finite values on every mesh run.
+    std::ifstream ext("test-reports/beam/table2_extended.csv");
+    REQUIRE(ext.good());
+    std::getline(ext, header);
+    CHECK(header == "beam,plane,quantity,dx0_m,value_dx0,value_dx0_2,value_dx0_4,value_dx0_8,finest_change_pct,"
+                    "observed_order,richardson,beam_theory,timoshenko,paper_predicted,coarse_error_pct,theory_error_pct");
+    int extRows = 0;
+    while (std::getline(ext, line)) {
+        std::stringstream ss(line);
+        std::vector<std::string> f;
+        std::string x;
+        while (std::getline(ss, x, ',')) f.push_back(x);
+        INFO(line);
+        REQUIRE(f.size() >= 12);
+        ++extRows;
+        for (int k : {4, 5, 6}) CHECK(std::stod(f[k]) > 0);
+        CHECK(std::stod(f[11]) > 0);  // the beam-theory reference
+    }
+    CHECK(extRows == 18);
+    for (const char* f : {"table2.md", "table2.tex", "table2_extended.md", "fig8_beam10x5.csv", "fig9_beam40x5.csv", "README.md"})
         CHECK(std::ifstream(std::string("test-reports/beam/") + f).good());
 }
 
@@ -49,7 +68,7 @@ TEST_CASE("study_dissipation --quick writes the loss table in the documented for
     std::string header;
     std::getline(in, header);
     CHECK(header == "run,formulation,scheme,strategy,dt_s,span_s,frequency_hz,loss_pct,amplitude_loss_pct,"
-                    "predicted_loss_pct,paper_loss_pct,steps,wall_s");
+                    "predicted_loss_pct,paper_loss_pct,steps,wall_s,diverged");
     int rows = 0;
     std::string line;
     while (std::getline(in, line)) {
