@@ -54,15 +54,21 @@ void VelocityPressureSolver::updateD() {
     devSigma_.correctBoundary(D_, &p_.boundary);
 }
 
-// Boundary values of p for the Gauss gradient: given on traction faces;
-// on fixed and symmetry faces (where the flux is prescribed and p needs no
-// condition) linearly extrapolated from the owner cell.
-void VelocityPressureSolver::updateBoundaryPressure(const std::vector<Vec2>& gradp) {
+// Boundary values of p for the Gauss gradient: given on traction faces; on
+// fixed and symmetry faces, where the flux is prescribed and p needs no
+// condition, the owner's value.  Not a linear extrapolation: that breaks the
+// summation by parts between the pressure gradient of the momentum equation
+// and the divergence of the continuity equation (which does not see p_b
+// there), and the step map then has growing modes at small dt -- measured
+// spectral radius 1.00017 per step on a 20x5 all-fixed box at dt = 1e-5 s,
+// 1.0000053 on the cantilever with traction balance at 1e-6 s; with the
+// owner's value both are 1 (the marginal trapezoidal mode).
+void VelocityPressureSolver::updateBoundaryPressure() {
     for (int f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
         int b = f - mesh_.nInternalFaces(), P = mesh_.owner[f];
         const auto& bc = *bcs_[static_cast<int>(mesh_.sideOfFace(f))];
         FaceGeometry g = FaceGeometry::of(mesh_, f);
-        if (!isTraction(bc)) p_.boundary[b] = p_.cells[P] + gradp[P].dot(g.d);
+        if (!isTraction(bc)) p_.boundary[b] = p_.cells[P];
         else if (pressureBC_ == PressureBC::tractionBalance) p_.boundary[b] = pTraction_[b];
         else p_.boundary[b] = p_.cells[P] + g.dn * pSnGrad_[b];
     }
@@ -185,7 +191,7 @@ double VelocityPressureSolver::outerLoop(bool inertia) {
     for (int corr = 0; corr < piso_.correctors; ++corr) {
         pressureEquation(UEqn, inertia, gradp, work_).solve(p_.cells, pSolver_);
         updateBoundaryVelocityFlux(work_);
-        updateBoundaryPressure(gradp);
+        updateBoundaryPressure();
         gradp = fvc::grad(m, p_);
         for (int i = 0; i < m.nCells(); ++i)
             U_.cells[i] = work_.HbyA[i] - (m.V[i] * gradp[i]).cwiseQuotient(UEqn.diag[i]);
@@ -245,7 +251,7 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
         const std::vector<Vec2> rU = (UEqn + gradp).residual(U_.cells);  // b - A U
         const std::vector<double> rp = pressureEquation(UEqn, inertia, gradp, work_).residual(p_.cells);
         updateBoundaryVelocityFlux(work_);
-        updateBoundaryPressure(gradp);
+        updateBoundaryPressure();
         r.resize(3 * n + 3 * nb);
         for (int i = 0; i < n; ++i) {
             r.segment<2>(2 * i) = -rU[i];

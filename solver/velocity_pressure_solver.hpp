@@ -135,7 +135,7 @@ private:
     Tensor2 cellGradient(const std::vector<Vec2>& phi, int P) const;
     StepInfo iterate(bool inertia, double tolerance, int maxOuter);
     void updateD();
-    void updateBoundaryPressure(const std::vector<Vec2>& gradp);
+    void updateBoundaryPressure();
     void pressureBoundaryConditions(const std::vector<Vec2>& HbyA, const std::vector<Vec2>& dUdt,
                                     BoundaryCoeffs<double>& bc,
                                     std::vector<double>& boundaryFlux);

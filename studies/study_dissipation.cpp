@@ -100,15 +100,20 @@ int main(int argc, char** argv) {
         vp4["time"]["end"] = T4;
         vp4["piso"] = {{"correctors", 2}, {"outer", 4}};
         runs.push_back({"fig4-vp-4loops", vp4});
-        // Figures 5-7: converged (coupled) velocity-pressure runs.
-        const std::vector<Case> cases = {
-            {"vp-euler-1e-4", "euler", "coupled", 1e-4, T100, 10, false},
-            {"vp-bdf2-1e-4", "bdf2", "coupled", 1e-4, T30, 10, false},
-            {"vp-euler-1e-5", "euler", "coupled", 1e-5, T30, 100, true},
-            {"vp-euler-1e-6", "euler", "coupled", 1e-6, T30, 1000, true},
-        };
+        // Figures 5-7: converged (coupled) velocity-pressure runs, with the
+        // paper's normal-momentum pressure condition (nm) and with traction
+        // balance (tb), which stays stable at the smallest steps.
+        std::vector<Case> cases;
+        for (const char* bc : {"nm", "tb"}) {
+            const std::string b = bc;
+            cases.push_back({b + "-euler-1e-4", "euler", "coupled", 1e-4, b == "nm" ? T100 : T30, 10, false});
+            cases.push_back({b + "-bdf2-1e-4", "bdf2", "coupled", 1e-4, T30, 10, false});
+            cases.push_back({b + "-euler-1e-5", "euler", "coupled", 1e-5, T30, 100, true});
+            cases.push_back({b + "-euler-1e-6", "euler", "coupled", 1e-6, T30, 1000, true});
+        }
         for (const Case& c : cases) {
             json j = vp;
+            j["pressure_bc"] = c.name.rfind("nm", 0) == 0 ? "normal-momentum" : "traction-balance";
             j["time"] = {{"scheme", c.scheme}, {"dt", c.dt}, {"end", c.end}};
             j["solver"] = {{"strategy", c.strategy}};
             if (c.propagate) j["solver"]["propagate"] = true;
@@ -139,10 +144,11 @@ int main(int argc, char** argv) {
             }
             writeFileAtomically(out + "/" + file + ".csv", o.str());
         };
-        tipCsv({"fig4-displacement", "fig4-vp-4loops", "vp-euler-1e-4"}, "fig4_formulations", false, T4);
-        tipCsv({"vp-euler-1e-4", "vp-bdf2-1e-4"}, "fig5_euler_bdf2", true, T100);
-        tipCsv({"vp-euler-1e-4", "vp-euler-1e-5", "vp-euler-1e-6"}, "fig6_time_step", true, T30);
-        tipCsv({"vp-euler-1e-5", "vp-bdf2-1e-4"}, "fig7_euler1e-5_bdf2", true, T30);
+        tipCsv({"fig4-displacement", "fig4-vp-4loops", "nm-euler-1e-4"}, "fig4_formulations", false, T4);
+        tipCsv({"nm-euler-1e-4", "nm-bdf2-1e-4", "tb-euler-1e-4", "tb-bdf2-1e-4"}, "fig5_euler_bdf2", true, T100);
+        tipCsv({"nm-euler-1e-4", "nm-euler-1e-5", "nm-euler-1e-6", "tb-euler-1e-4", "tb-euler-1e-5", "tb-euler-1e-6"},
+               "fig6_time_step", true, T30);
+        tipCsv({"nm-euler-1e-5", "nm-bdf2-1e-4", "tb-euler-1e-5", "tb-bdf2-1e-4"}, "fig7_euler1e-5_bdf2", true, T30);
 
         struct Row {
             std::string run, scheme, strategy;
@@ -164,11 +170,15 @@ int main(int argc, char** argv) {
         };
         const auto E = an::SchemeKind::velocityPressureEuler, B = an::SchemeKind::velocityPressureBDF2;
         addRow("fig4-vp-4loops", "euler", "segregated (4 outer loops)", 1e-4, T4, E, NAN);
-        addRow("vp-euler-1e-4", "euler", "coupled", 1e-4, T30, E, 14.7);
-        addRow("vp-euler-1e-4", "euler", "coupled", 1e-4, T100, E, 33.3);
-        addRow("vp-bdf2-1e-4", "bdf2", "coupled", 1e-4, T30, B, NAN);
-        addRow("vp-euler-1e-5", "euler", "coupled (propagated)", 1e-5, T30, E, NAN);
-        addRow("vp-euler-1e-6", "euler", "coupled (propagated)", 1e-6, T30, E, NAN);
+        for (const char* bc : {"nm", "tb"}) {
+            const std::string b = bc;
+            const bool nm = b == "nm";
+            addRow(b + "-euler-1e-4", "euler", "coupled", 1e-4, T30, E, nm ? 14.7 : NAN);
+            if (nm) addRow(b + "-euler-1e-4", "euler", "coupled", 1e-4, T100, E, 33.3);
+            addRow(b + "-bdf2-1e-4", "bdf2", "coupled", 1e-4, T30, B, NAN);
+            addRow(b + "-euler-1e-5", "euler", "coupled (propagated)", 1e-5, T30, E, NAN);
+            addRow(b + "-euler-1e-6", "euler", "coupled (propagated)", 1e-6, T30, E, NAN);
+        }
         for (const Row& r : rows)
             if (!std::isfinite(r.loss.peakLoss) && r.diverged.empty())
                 throw std::runtime_error("run " + r.run + ": fewer than two peaks, no envelope loss");
@@ -179,8 +189,8 @@ int main(int argc, char** argv) {
                "paper_loss_pct,steps,wall_s,diverged\n";
         md << "# Numerical dissipation (Figures 4-7 of the paper), regenerated\n\n"
            << "The 20x5 beam, " << base["mesh"]["nx"].get<int>() << "x" << base["mesh"]["ny"].get<int>()
-           << ", plane strain, velocity-pressure formulation with the normal-momentum pressure condition. "
-           << "Loss: the last peak of the end displacement below the first, over the span between them "
+           << ", plane strain, velocity-pressure formulation; nm-: the paper's normal-momentum pressure condition, tb-: "
+           << "traction balance. Loss: the last peak of the end displacement below the first, over the span between them "
            << "(the paper's measure); amplitude loss: the same for the peak above the mean (twice as large for a step "
            << "response); predicted: the single-mode theory of the scheme (analytic/time_schemes, Euler or BDF2 for dU/dt "
            << "with the trapezoidal Eq. 8) at the run's own frequency over the same span.\n\n"
@@ -199,14 +209,27 @@ int main(int argc, char** argv) {
                << r.steps << " | " << fmt(r.wall, 3) << " |\n";
         }
         // The paper's comparisons, in loss points over 30 s.
-        const double e4 = rows[1].loss.peakLoss, b4 = rows[3].loss.peakLoss, e5 = rows[4].loss.peakLoss,
-                     e6 = rows[5].loss.peakLoss;
-        md << "\nThe paper's comparisons (differences of the 30 s losses, percentage points):\n\n"
-           << "| comparison | ours | predicted | paper |\n|---|---|---|---|\n"
-           << "| Euler 1e-4 → 1e-5 s | " << num(e4 - e5, 3) << " | " << num(rows[1].loss.predicted - rows[4].loss.predicted, 3) << " | ~7.5 |\n"
-           << "| Euler 1e-5 → 1e-6 s | " << num(e5 - e6, 3) << " | " << num(rows[4].loss.predicted - rows[5].loss.predicted, 3) << " | 0.62 |\n"
-           << "| Euler 1e-5 minus BDF2 1e-4 | " << num(e5 - b4, 3) << " | " << num(rows[4].loss.predicted - rows[3].loss.predicted, 3) << " | 1.2 |\n"
-           << "\nWall time on this machine, one core. Runs that diverged are marked: their envelope grows (see README.md).\n";
+        auto rowOf = [&](const std::string& run, double T) -> const Row& {
+            for (const Row& r : rows)
+                if (r.run == run && std::abs(r.T - T) < 1e-9) return r;
+            throw std::runtime_error("no row " + run);
+        };
+        md << "\nThe paper's comparisons (differences of the " << fmt(T30) << " s losses, percentage points):\n\n"
+           << "| comparison | nm: ours | nm: predicted | tb: ours | tb: predicted | paper |\n|---|---|---|---|---|---|\n";
+        struct Cmp { const char* label; const char* a; const char* b; const char* paper; };
+        for (const Cmp& c : {Cmp{"Euler 1e-4 → 1e-5 s", "euler-1e-4", "euler-1e-5", "~7.5"},
+                             Cmp{"Euler 1e-5 → 1e-6 s", "euler-1e-5", "euler-1e-6", "0.62"},
+                             Cmp{"Euler 1e-5 minus BDF2 1e-4", "euler-1e-5", "bdf2-1e-4", "1.2"}}) {
+            md << "| " << c.label;
+            for (const char* bc : {"nm-", "tb-"}) {
+                const Row& a = rowOf(bc + std::string(c.a), T30);
+                const Row& b = rowOf(bc + std::string(c.b), T30);
+                md << " | " << (a.diverged.empty() && b.diverged.empty() ? num(a.loss.peakLoss - b.loss.peakLoss, 3) : "diverged")
+                   << " | " << num(a.loss.predicted - b.loss.predicted, 3);
+            }
+            md << " | " << c.paper << " |\n";
+        }
+        md << "\nWall time on this machine, one core. Runs that diverged are marked: their envelope grows (see README.md).\n";
         writeFileAtomically(out + "/dissipation.csv", csv.str());
         writeFileAtomically(out + "/dissipation.md", md.str());
 
@@ -214,13 +237,13 @@ int main(int argc, char** argv) {
         struct Fig { std::string file, title, ylabel, runs; double tmax; std::string style; };
         const std::vector<Fig> figs = {
             {"fig4_formulations", "Fig. 4: end displacement, displacement vs velocity-pressure formulation (Euler, dt = 1e-4 s)",
-             "end displacement D_y [m]", "fig4-displacement fig4-vp-4loops vp-euler-1e-4", T4, "lines"},
+             "end displacement D_y [m]", "fig4-displacement fig4-vp-4loops nm-euler-1e-4", T4, "lines"},
             {"fig5_euler_bdf2", "Fig. 5: envelope of the end displacement, Euler vs BDF2 (dt = 1e-4 s)",
-             "envelope (peak per period) [m]", "vp-euler-1e-4 vp-bdf2-1e-4", T100, "lines"},
+             "envelope (peak per period) [m]", "nm-euler-1e-4 nm-bdf2-1e-4 tb-euler-1e-4 tb-bdf2-1e-4", T100, "lines"},
             {"fig6_time_step", "Fig. 6: envelope, Euler at dt = 1e-4, 1e-5, 1e-6 s", "envelope (peak per period) [m]",
-             "vp-euler-1e-4 vp-euler-1e-5 vp-euler-1e-6", T30, "lines"},
+             "nm-euler-1e-4 nm-euler-1e-5 nm-euler-1e-6 tb-euler-1e-4 tb-euler-1e-5 tb-euler-1e-6", T30, "lines"},
             {"fig7_euler1e-5_bdf2", "Fig. 7: envelope, Euler at dt = 1e-5 s vs BDF2 at dt = 1e-4 s",
-             "envelope (peak per period) [m]", "vp-euler-1e-5 vp-bdf2-1e-4", T30, "lines"},
+             "envelope (peak per period) [m]", "nm-euler-1e-5 nm-bdf2-1e-4 tb-euler-1e-5 tb-bdf2-1e-4", T30, "lines"},
         };
         for (const auto& f : figs)
             for (const char* term : {"png", "svg"})

@@ -91,7 +91,7 @@ TEST_CASE("study_dissipation --quick writes the loss table in the documented for
         // reads it to within a point.
         if (f[3].rfind("coupled", 0) == 0) CHECK(std::abs(loss - predicted) < 1.0);
     }
-    CHECK(rows == 6);
+    CHECK(rows == 10);
     for (const char* f : {"dissipation.md", "fig4_formulations.csv", "fig5_euler_bdf2.csv", "fig6_time_step.csv",
                           "fig7_euler1e-5_bdf2.csv"})
         CHECK(std::ifstream(std::string("test-dissipation/") + f).good());
