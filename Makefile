@@ -5,7 +5,7 @@
 
 CXX      ?= g++
 CXXFLAGS ?= -O2 -g0
-CXXFLAGS += -std=c++17 -Wall -Wextra -MMD -MP -I/usr/include/eigen3 -Isolver -Ianalytic
+CXXFLAGS += -std=c++17 -Wall -Wextra -MMD -MP -isystem /usr/include/eigen3 -Isolver -Ianalytic
 LDLIBS   := -lgsl -lgslcblas -lm
 
 BUILD    := build

@@ -70,8 +70,7 @@ AffineStep DisplacementSolver::affineStep(bool transient) {
     std::vector<std::vector<Vec2>*> hist = {&Dhist_.old, &Dhist_.oldOld, &Vhist_.old, &Vhist_.oldOld};
     s.evaluate = [this, transient, n, nb, hist](const Eigen::VectorXd& x, const Eigen::VectorXd& y,
                                                  Eigen::VectorXd& r, Eigen::VectorXd& yNew) {
-        for (int i = 0; i < n; ++i) D_.cells[i] = Vec2(x[2 * i], x[2 * i + 1]);
-        for (int b = 0; b < nb; ++b) D_.boundary[b] = Vec2(x[2 * n + 2 * b], x[2 * n + 2 * b + 1]);
+        unpackUnknowns(x);
         if (transient)
             for (int k = 0; k < 4; ++k)
                 for (int i = 0; i < n; ++i) (*hist[k])[i] = Vec2(y[2 * n * k + 2 * i], y[2 * n * k + 2 * i + 1]);
@@ -107,8 +106,7 @@ StepInfo DisplacementSolver::solveCoupled(bool transient) {
     if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(transient));
     else if (bodyForce_) coupled_[k]->updateConstants();
     coupled_[k]->advance(y, x);
-    for (int i = 0; i < n; ++i) D_.cells[i] = x.segment<2>(2 * i);
-    for (int b = 0; b < nb; ++b) D_.boundary[b] = x.segment<2>(2 * n + 2 * b);
+    unpackUnknowns(x);
     if (transient) unpackHistory();
     stale_ = true;
     StepInfo info;
@@ -118,6 +116,13 @@ StepInfo DisplacementSolver::solveCoupled(bool transient) {
         throw DivergenceError("displacement formulation (coupled): the displacement is not finite at t = " +
                               std::to_string(time_) + " s");
     return info;
+}
+
+// The coupled step's unknowns x = (D in the cells, D_b) into the field.
+void DisplacementSolver::unpackUnknowns(const Eigen::VectorXd& x) {
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    for (int i = 0; i < n; ++i) D_.cells[i] = x.segment<2>(2 * i);
+    for (int b = 0; b < nb; ++b) D_.boundary[b] = x.segment<2>(2 * n + 2 * b);
 }
 
 // The history y = (D^n, D^{n-1}, V^n, V^{n-1}) of the coupled step.

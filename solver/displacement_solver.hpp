@@ -72,6 +72,7 @@ private:
     StepInfo solveCoupled(bool transient);
     AffineStep affineStep(bool transient);
     void packHistory(bool transient);
+    void unpackUnknowns(const Eigen::VectorXd& x);
     void unpackHistory();
 };
 

@@ -226,14 +226,7 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
     s.yScale.assign(s.yCell.size(), 1.0);
     s.evaluate = [this, inertia, n, nb](const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
                                         Eigen::VectorXd& yNew) {
-        for (int i = 0; i < n; ++i) {
-            U_.cells[i] = x.segment<2>(2 * i);
-            p_.cells[i] = x[2 * n + i];
-        }
-        for (int b = 0; b < nb; ++b) {
-            p_.boundary[b] = x[3 * n + b];
-            D_.boundary[b] = x.segment<2>(3 * n + nb + 2 * b);
-        }
+        unpackUnknowns(x);
         if (inertia) {
             for (int i = 0; i < n; ++i) {
                 Uhist_.old[i] = y.segment<2>(2 * n + 2 * i);
@@ -290,14 +283,7 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     else if (bodyForce_) coupled_[k]->updateConstants();
     D_ = Dsaved;
     coupled_[k]->advance(y, x);
-    for (int i = 0; i < n; ++i) {
-        U_.cells[i] = x.segment<2>(2 * i);
-        p_.cells[i] = x[2 * n + i];
-    }
-    for (int b = 0; b < nb; ++b) {
-        p_.boundary[b] = x[3 * n + b];
-        D_.boundary[b] = x.segment<2>(3 * n + nb + 2 * b);
-    }
+    unpackUnknowns(x);
     if (inertia) {
         unpackHistory();
     } else {
@@ -311,6 +297,19 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     info.outer = 1;
     info.converged = true;  // a direct solve of the step's equations (verified when probed)
     return info;
+}
+
+// The coupled step's unknowns x = (U, p in the cells; p_b, D_b) into the fields.
+void VelocityPressureSolver::unpackUnknowns(const Eigen::VectorXd& x) {
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    for (int i = 0; i < n; ++i) {
+        U_.cells[i] = x.segment<2>(2 * i);
+        p_.cells[i] = x[2 * n + i];
+    }
+    for (int b = 0; b < nb; ++b) {
+        p_.boundary[b] = x[3 * n + b];
+        D_.boundary[b] = x.segment<2>(3 * n + nb + 2 * b);
+    }
 }
 
 // The history y = (D^n, U^n, U^{n-1}, Phi_b^n, phi_b^n) of the coupled step.

@@ -126,6 +126,7 @@ private:
     void updateBoundaryVelocityFlux(const PressureWork& w);
     AffineStep affineStep(bool inertia);
     void packHistory(bool inertia);
+    void unpackUnknowns(const Eigen::VectorXd& x);
     void unpackHistory();
     StepInfo solveCoupled(bool inertia);
     void finishSteady();

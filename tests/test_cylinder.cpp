@@ -1,0 +1,56 @@
+// The Lame cylinder on a coarse quarter annulus (h = r_i = 1 m, nr x 2nr
+// cells, orthogonal): u_r and s_tt against Eq. 17, and the observed order of
+// u_r between two refinements.  Tolerances: 1.5 times the errors measured on
+// these meshes (study_cylinder; 8x16: L2 of u_r 2.8e-3, of s_tt 5.0e-3 for the
+// displacement formulation and 2.8e-3, 4.7e-3 for velocity-pressure with
+// traction balance), so that a regression of half the error fails.
+#include "lame.hpp"
+#include "run.hpp"
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+
+using namespace unifsi;
+
+namespace {
+struct Errors { double ur, stt; };
+
+Errors solve(const std::string& formulation, int nr) {
+    std::ifstream in("../studies/scenes/cylinder.json");
+    REQUIRE(in.good());
+    json j = json::parse(in);
+    j["formulation"] = formulation;
+    if (formulation == "velocity-pressure") j["pressure_bc"] = "traction-balance";
+    j["mesh"]["nx"] = nr;
+    j["mesh"]["ny"] = 2 * nr;
+    Scene s = parseScene(j);
+    const Mesh mesh = buildMesh(s.mesh);
+    auto form = makeFormulation(s, mesh);
+    REQUIRE(form->solveSteady().converged);
+    form->prepareOutput();
+    const analytic::LameCylinder lame(1.0, 1.0, 1e6, s.material.E, s.material.nu);
+    const std::vector<Tensor2> sig = form->stress();
+    double eu = 0, et = 0, V = 0, mu = lame.radialDisplacement(1.0), mt = lame.sigmaTT(1.0);
+    for (int i = 0; i < mesh.nCells(); ++i) {
+        const Vec2 x = mesh.C[i];
+        const double r = x.norm();
+        const Vec2 er = x / r, et_(-er.y(), er.x());
+        const double ur = form->displacement().cells[i].dot(er), stt = et_.dot(sig[i] * et_);
+        eu += mesh.V[i] * std::pow((ur - lame.radialDisplacement(r)) / mu, 2);
+        et += mesh.V[i] * std::pow((stt - lame.sigmaTT(r)) / mt, 2);
+        V += mesh.V[i];
+    }
+    return {std::sqrt(eu / V), std::sqrt(et / V)};
+}
+}  // namespace
+
+TEST_CASE("Lame cylinder on a quarter annulus: u_r, s_tt and second order", "[cylinder]") {
+    for (const char* f : {"displacement", "velocity-pressure"}) {
+        const Errors a = solve(f, 8), b = solve(f, 16);
+        const double order = std::log2(a.ur / b.ur);
+        INFO(f << ": L2 u_r " << a.ur << " -> " << b.ur << " (order " << order << "), L2 s_tt " << a.stt << " -> " << b.stt);
+        CHECK(a.ur < 1.5 * 2.8e-3);
+        CHECK(a.stt < 1.5 * 5.0e-3);
+        CHECK(order >= 1.8);
+    }
+}
