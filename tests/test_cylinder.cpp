@@ -15,7 +15,7 @@ using namespace unifsi;
 namespace {
 struct Errors { double ur, stt; };
 
-Errors solve(const std::string& formulation, int nr) {
+Errors solve(const std::string& formulation, int nr, double grading = 1.0) {
     std::ifstream in("../studies/scenes/cylinder.json");
     REQUIRE(in.good());
     json j = json::parse(in);
@@ -23,6 +23,7 @@ Errors solve(const std::string& formulation, int nr) {
     if (formulation == "velocity-pressure") j["pressure_bc"] = "traction-balance";
     j["mesh"]["nx"] = nr;
     j["mesh"]["ny"] = 2 * nr;
+    j["mesh"]["grading"] = grading;
     Scene s = parseScene(j);
     const Mesh mesh = buildMesh(s.mesh);
     auto form = makeFormulation(s, mesh);
@@ -53,4 +54,19 @@ TEST_CASE("Lame cylinder on a quarter annulus: u_r, s_tt and second order", "[cy
         CHECK(a.stt < 1.5 * 5.0e-3);
         CHECK(order >= 1.8);
     }
+}
+
+TEST_CASE("Lame cylinder on a radially graded annulus", "[cylinder][grading]") {
+    // Cells growing outward (ratio 3 outermost/innermost) put resolution where
+    // the stresses vary most (1/r^2): on 8x16 the L2 error of s_tt must not
+    // exceed the uniform mesh's, and u_r must stay within the uniform bound.
+    const Errors uniform = solve("displacement", 8), graded = solve("displacement", 8, 3.0);
+    INFO("uniform: u_r " << uniform.ur << " s_tt " << uniform.stt << "; graded: u_r " << graded.ur << " s_tt " << graded.stt);
+    CHECK(graded.stt < uniform.stt);
+    CHECK(graded.ur < 1.5 * 2.8e-3);
+    // The generator itself: the first radial cell a third of the last.
+    const Mesh m = annulusMesh(1.0, 1.0, 8, 4, 1.0, 3.0);
+    const double first = (m.node(1, 0) - m.node(0, 0)).norm(), last = (m.node(8, 0) - m.node(7, 0)).norm();
+    CHECK(last / first == Approx(3.0).epsilon(1e-12));
+    CHECK(m.node(8, 0).x() == Approx(2.0));
 }
