@@ -96,3 +96,38 @@ TEST_CASE("study_dissipation --quick writes the loss table in the documented for
                           "fig7_euler1e-5_bdf2.csv"})
         CHECK(std::ifstream(std::string("test-dissipation/") + f).good());
 }
+
+TEST_CASE("study_cylinder --quick writes the convergence and interface tables", "[study][cylinder]") {
+    REQUIRE(std::system("cd .. && rm -rf build/test-cylinder && build/study_cylinder --quick --out build/test-cylinder 2>/dev/null") == 0);
+    std::ifstream in("test-cylinder/interface.csv");
+    REQUIRE(in.good());
+    std::string header, line;
+    std::getline(in, header);
+    CHECK(header.rfind("h_over_ri,psi_over_pfi_analytic,", 0) == 0);
+    int rows = 0;
+    while (std::getline(in, line)) {
+        std::stringstream ss(line);
+        std::vector<double> v;
+        std::string x;
+        while (std::getline(ss, x, ',')) v.push_back(std::stod(x));
+        INFO(line);
+        REQUIRE(v.size() == 9);
+        ++rows;
+        // Coarse (4 radial cells) but the physics must be there: the pressure
+        // ratio of thin tubes (h/r_i <= 0.1, the paper's point) within 3% of
+        // Eq. 17 (measured at most 1.9%) and of the right sign for every tube,
+        // the hoop ratio within 20% (measured at most 15%, at h/r_i = 2).
+        for (int k : {2, 3, 4}) {
+            CHECK(v[k] * v[1] > 0);
+            if (v[0] <= 0.1) CHECK(std::abs(v[k] / v[1] - 1) < 0.03);
+        }
+        for (int k : {6, 7, 8}) CHECK(std::abs(v[k] / v[5] - 1) < 0.2);
+    }
+    CHECK(rows == 6);
+    std::ifstream conv("test-cylinder/convergence.csv");
+    REQUIRE(conv.good());
+    int convRows = -1;
+    while (std::getline(conv, line)) ++convRows;
+    CHECK(convRows == 12);  // 3 variants x 2 grids x 2 meshes
+    CHECK(std::ifstream("test-cylinder/README.md").good());
+}
