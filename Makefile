@@ -46,12 +46,15 @@ deps:
 	  apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y $$missing; \
 	fi
 
-# The program version (git describe) lives in one generated file, rewritten
-# only when it changes, so that a new commit does not rebuild everything.
+# The program version (git describe) and the hash of the library sources
+# that compute a run (solver/, analytic/: the studies' cache key) live in one
+# generated file, rewritten only when they change, so that a new commit does
+# not rebuild everything.
 $(BUILD)/version.cpp: FORCE
 	@mkdir -p $(BUILD)
 	@v=$$(git describe --always --dirty 2>/dev/null || echo unknown); \
-	line="const char* unifsiVersion() { return \"$$v\"; }"; \
+	h=$$(cat solver/*.cpp solver/*.hpp analytic/*.cpp analytic/*.hpp | sha1sum | cut -c1-16); \
+	line="const char* unifsiVersion() { return \"$$v\"; } const char* unifsiSourceHash() { return \"$$h\"; }"; \
 	[ -f $@ ] && [ "$$(cat $@)" = "$$line" ] || echo "$$line" > $@
 
 $(BUILD)/obj/version.o: $(BUILD)/version.cpp

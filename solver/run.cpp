@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 const char* unifsiVersion();
+const char* unifsiSourceHash();
 
 namespace unifsi {
 
@@ -176,6 +177,7 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
     json j;
     j["program"] = "unifsi";
     j["version"] = unifsiVersion();
+    j["source_hash"] = unifsiSourceHash();  // of solver/ and analytic/: what computed this run
     j["scene"] = s.resolved;
     j["cells"] = s.mesh.nx * s.mesh.ny;
     j["steps"] = r.steps;

@@ -13,6 +13,7 @@
 #include <sstream>
 
 const char* unifsiVersion();
+const char* unifsiSourceHash();
 
 namespace unifsi::study {
 
@@ -105,7 +106,9 @@ public:
 
 private:
     std::string dir_;
-    static std::string key(const Run& r) { return std::string(unifsiVersion()) + "\n" + r.scene.dump() + "\n"; }
+    // The library sources that compute a run (not the study's own tables and
+    // plots, nor the tests and documents), and the scene.
+    static std::string key(const Run& r) { return std::string("library ") + unifsiSourceHash() + "\n" + r.scene.dump() + "\n"; }
     bool cached(const Run& r) const {
         return readFile(folder(r.name) + "/cache-key") == key(r) &&
                std::ifstream(folder(r.name) + "/summary.json").good();

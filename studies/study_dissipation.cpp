@@ -123,12 +123,25 @@ int main(int argc, char** argv) {
         Runner runner(out + "/runs");
         runner.runAll(runs);
 
-        // Curves and losses.
+        // Curves and losses.  A run that diverged has no envelope to draw (its
+        // growth swamps the others); the tables report it.
+        auto diverged = [&](const std::string& n) { return runner.summary(n).contains("diverged"); };
+        auto alive = [&](const std::string& names) {
+            std::istringstream in(names);
+            std::string n, shown, dead;
+            while (in >> n) {
+                const bool d = diverged(n);
+                std::string& list = d ? dead : shown;
+                list += (list.empty() ? "" : d ? ", " : " ") + n;
+            }
+            return std::pair<std::string, std::string>{shown, dead};
+        };
         auto tipCsv = [&](const std::vector<std::string>& names, const std::string& file, bool envelopes, double T) {
             std::ostringstream o;
             o.precision(10);
             o << "run,t_s," << (envelopes ? "peak_m" : "tip_m") << "\n";
             for (const auto& n : names) {
+                if (envelopes && diverged(n)) continue;
                 Series s = runner.probes(n);
                 const std::vector<double>& tip = s.column("tip_y");
                 if (envelopes) {
@@ -280,11 +293,14 @@ int main(int argc, char** argv) {
             {"fig7_euler1e-5_bdf2", "Fig. 7: envelope, Euler at dt = 1e-5 s vs BDF2 at dt = 1e-4 s",
              "envelope (peak per period) [m]", "nm-euler-1e-5 nm-bdf2-1e-4 tb-euler-1e-5 tb-bdf2-1e-4", T30, "lines"},
         };
-        for (const auto& f : figs)
+        for (const auto& f : figs) {
+            const auto [shown, dead] = alive(f.runs);
+            const std::string title = f.title + (dead.empty() ? "" : " (diverged, not drawn: " + dead + ")");
             for (const char* term : {"png", "svg"})
                 gnuplot("studies/plot_runs.gp", {{"data", out + "/" + f.file + ".csv"}, {"out", out + "/" + f.file + "." + term},
-                                                 {"term", term}, {"title", f.title}, {"ylabel", f.ylabel},
-                                                 {"runs", f.runs}, {"tmax", fmt(f.tmax)}, {"style", f.style}});
+                                                 {"term", term}, {"title", title}, {"ylabel", f.ylabel},
+                                                 {"runs", shown}, {"tmax", fmt(f.tmax)}, {"style", f.style}});
+        }
         if (!quick)
             writeIndex("reports", "dissipation", "make study-dissipation",
                        {{"dissipation.md", "envelope loss of each run, ours vs the paper's vs the time-scheme theory, with wall times"},
