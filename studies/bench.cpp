@@ -203,6 +203,9 @@ int main(int argc, char** argv) {
         }
     writeFileAtomically(out + "/bench.csv", csv.str());
     writeFileAtomically(out + "/bench.md", md.str());
+    if (!quick && out == "reports/bench")
+        writeIndex("reports", "bench", "make bench",
+                   {{"bench.md", "cost of a time step per formulation, strategy and mesh (40x10 to 320x80): us/step, us/cell-step, outer loops, setup, peak memory, and the ratio to one factorised coupled solve (also .csv)"}});
     std::fprintf(stderr, "bench: wrote %s/bench.csv and bench.md\n", out.c_str());
     return 0;
 }

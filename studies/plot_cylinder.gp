@@ -2,6 +2,7 @@
 # data, out, term (png|svg|pdf).
 if (term eq "png") { set terminal pngcairo size 1000,600 font ",11" } else { if (term eq "svg") { set terminal svg size 1000,600 } else { set terminal pdfcairo size 6in,3.6in } }
 set output out
+set termoption noenhanced
 set datafile separator ","
 set grid
 set key outside right
