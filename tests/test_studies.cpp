@@ -1,31 +1,49 @@
 // A shortened run of each study: the outputs exist, have the documented
 // format, and hold finite numbers in a plausible range.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-#include <catch2/catch.hpp>
-#include <cmath>
-#include <cstdlib>
 
+namespace {
+// Runs build/<study> --quick into build/<dir> (the tests run in build/; the
+// studies read studies/scenes/ from the top).
+void runQuick(const std::string& study, const std::string& dir) {
+    const std::string cmd = "cd .. && rm -rf build/" + dir + " && build/" + study + " --quick --out build/" + dir + " 2>/dev/null";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+}
 
-
-TEST_CASE("study_beam --quick writes Table 2 in the documented format", "[study]") {
-    // The tests run in build/; the study reads studies/scenes/ from the top.
-    REQUIRE(std::system("cd .. && rm -rf build/test-reports && build/study_beam --quick --out build/test-reports/beam 2>/dev/null") == 0);
-    std::ifstream in("test-reports/beam/table2.csv");
-    REQUIRE(in.good());
+struct Csv {
     std::string header;
-    std::getline(in, header);
-    CHECK(header == "beam,mesh,analytic_max_m,paper_max_m,predicted_max_m,max_diff_pct,analytic_freq_hz,paper_freq_hz,"
-                    "predicted_freq_hz,freq_diff_pct");
-    std::vector<std::string> beams;
-    std::string line;
-    while (std::getline(in, line)) {
+    std::vector<std::vector<std::string>> rows;
+};
+Csv readCsv(const std::string& path) {
+    std::ifstream in(path);
+    REQUIRE(in.good());
+    Csv c;
+    std::getline(in, c.header);
+    for (std::string line; std::getline(in, line);) {
         std::stringstream ss(line);
         std::vector<std::string> f;
-        std::string x;
-        while (std::getline(ss, x, ',')) f.push_back(x);
+        for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+        c.rows.push_back(f);
+    }
+    return c;
+}
+
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+}  // namespace
+
+TEST_CASE("study_beam --quick writes Table 2 in the documented format", "[study]") {
+    runQuick("study_beam", "test-reports/beam");
+    const Csv t = readCsv("test-reports/beam/table2.csv");
+    CHECK(t.header == "beam,mesh,analytic_max_m,paper_max_m,predicted_max_m,max_diff_pct,analytic_freq_hz,paper_freq_hz,"
+                      "predicted_freq_hz,freq_diff_pct");
+    std::vector<std::string> beams;
+    for (const auto& f : t.rows) {
         REQUIRE(f.size() == 10);
         beams.push_back(f[0]);
         for (int k : {2, 3, 4, 5, 6, 7, 8, 9}) CHECK(std::isfinite(std::stod(f[k])));
@@ -39,47 +57,28 @@ TEST_CASE("study_beam --quick writes Table 2 in the documented format", "[study]
     }
     CHECK(beams == std::vector<std::string>{"10x5", "20x5", "40x5"});
     // The extended table: one row per beam, plane and quantity, finite values on every mesh run.
-    std::ifstream ext("test-reports/beam/table2_extended.csv");
-    REQUIRE(ext.good());
-    std::getline(ext, header);
-    CHECK(header == "beam,plane,quantity,dx0_m,value_dx0,value_dx0_2,value_dx0_4,value_dx0_8,finest_change_pct,"
-                    "observed_order,richardson,beam_theory,timoshenko,paper_predicted,coarse_error_pct,theory_error_pct");
-    int extRows = 0;
-    while (std::getline(ext, line)) {
-        std::stringstream ss(line);
-        std::vector<std::string> f;
-        std::string x;
-        while (std::getline(ss, x, ',')) f.push_back(x);
-        INFO(line);
+    const Csv e = readCsv("test-reports/beam/table2_extended.csv");
+    CHECK(e.header == "beam,plane,quantity,dx0_m,value_dx0,value_dx0_2,value_dx0_4,value_dx0_8,finest_change_pct,"
+                      "observed_order,richardson,beam_theory,timoshenko,paper_predicted,coarse_error_pct,theory_error_pct");
+    for (const auto& f : e.rows) {
         REQUIRE(f.size() >= 12);
-        ++extRows;
         for (int k : {4, 5, 6}) CHECK(std::stod(f[k]) > 0);
         CHECK(std::stod(f[11]) > 0);  // the beam-theory reference
     }
-    CHECK(extRows == 18);
+    CHECK(e.rows.size() == 18);
     for (const char* f : {"table2.md", "table2.tex", "table2_extended.md", "fig8_beam10x5.csv", "fig9_beam40x5.csv", "README.md"})
-        CHECK(std::ifstream(std::string("test-reports/beam/") + f).good());
+        CHECK(exists(std::string("test-reports/beam/") + f));
 }
 
 TEST_CASE("study_dissipation --quick writes the loss table in the documented format", "[study]") {
-    REQUIRE(std::system("cd .. && rm -rf build/test-dissipation && build/study_dissipation --quick --out build/test-dissipation 2>/dev/null") == 0);
-    std::ifstream in("test-dissipation/dissipation.csv");
-    REQUIRE(in.good());
-    std::string header;
-    std::getline(in, header);
-    CHECK(header == "run,formulation,scheme,strategy,dt_s,span_s,frequency_hz,loss_pct,amplitude_loss_pct,"
-                    "predicted_loss_pct,paper_loss_pct,steps,wall_s,diverged");
-    int rows = 0;
-    std::string line;
-    while (std::getline(in, line)) {
-        std::stringstream ss(line);
-        std::vector<std::string> f;
-        std::string x;
-        while (std::getline(ss, x, ',')) f.push_back(x);
+    runQuick("study_dissipation", "test-dissipation");
+    const Csv t = readCsv("test-dissipation/dissipation.csv");
+    CHECK(t.header == "run,formulation,scheme,strategy,dt_s,span_s,frequency_hz,loss_pct,amplitude_loss_pct,"
+                      "predicted_loss_pct,paper_loss_pct,steps,wall_s,diverged");
+    for (const auto& f : t.rows) {
         REQUIRE(f.size() >= 12);
-        ++rows;
         const double freq = std::stod(f[6]), loss = std::stod(f[7]), predicted = std::stod(f[9]);
-        INFO(line);
+        INFO(f[0]);
         // The coarse 20x5 mesh: the fundamental within 40% of beam theory (3.35 Hz).
         CHECK(freq > 0.6 * 3.35);
         CHECK(freq < 1.4 * 3.35);
@@ -91,28 +90,21 @@ TEST_CASE("study_dissipation --quick writes the loss table in the documented for
         // reads it to within a point.
         if (f[3].rfind("coupled", 0) == 0) CHECK(std::abs(loss - predicted) < 1.0);
     }
-    CHECK(rows == 10);
+    CHECK(t.rows.size() == 10);
     for (const char* f : {"dissipation.md", "fig4_formulations.csv", "fig5_euler_bdf2.csv", "fig6_time_step.csv",
                           "fig7_euler1e-5_bdf2.csv"})
-        CHECK(std::ifstream(std::string("test-dissipation/") + f).good());
+        CHECK(exists(std::string("test-dissipation/") + f));
 }
 
 TEST_CASE("study_cylinder --quick writes the convergence and interface tables", "[study][cylinder]") {
-    REQUIRE(std::system("cd .. && rm -rf build/test-cylinder && build/study_cylinder --quick --out build/test-cylinder 2>/dev/null") == 0);
-    std::ifstream in("test-cylinder/interface.csv");
-    REQUIRE(in.good());
-    std::string header, line;
-    std::getline(in, header);
-    CHECK(header.rfind("h_over_ri,psi_over_pfi_analytic,", 0) == 0);
-    int rows = 0;
-    while (std::getline(in, line)) {
-        std::stringstream ss(line);
+    runQuick("study_cylinder", "test-cylinder");
+    const Csv t = readCsv("test-cylinder/interface.csv");
+    CHECK(t.header.rfind("h_over_ri,psi_over_pfi_analytic,", 0) == 0);
+    for (const auto& f : t.rows) {
+        REQUIRE(f.size() == 9);
         std::vector<double> v;
-        std::string x;
-        while (std::getline(ss, x, ',')) v.push_back(std::stod(x));
-        INFO(line);
-        REQUIRE(v.size() == 9);
-        ++rows;
+        for (const auto& x : f) v.push_back(std::stod(x));
+        INFO("h/r_i " << v[0]);
         // Coarse (4 radial cells) but the physics must be there: the pressure
         // ratio of thin tubes (h/r_i <= 0.1, the paper's point) within 3% of
         // Eq. 17 (measured at most 1.9%) and of the right sign for every tube,
@@ -123,11 +115,7 @@ TEST_CASE("study_cylinder --quick writes the convergence and interface tables", 
         }
         for (int k : {6, 7, 8}) CHECK(std::abs(v[k] / v[5] - 1) < 0.2);
     }
-    CHECK(rows == 6);
-    std::ifstream conv("test-cylinder/convergence.csv");
-    REQUIRE(conv.good());
-    int convRows = -1;
-    while (std::getline(conv, line)) ++convRows;
-    CHECK(convRows == 12);  // 3 variants x 2 grids x 2 meshes
-    CHECK(std::ifstream("test-cylinder/README.md").good());
+    CHECK(t.rows.size() == 6);
+    CHECK(readCsv("test-cylinder/convergence.csv").rows.size() == 12);  // 3 variants x 2 grids x 2 meshes
+    CHECK(exists("test-cylinder/README.md"));
 }
