@@ -19,7 +19,7 @@ TEST_OBJ := $(TEST_SRC:%.cpp=$(BUILD)/obj/%.o)
 STUDY_SRC:= $(wildcard studies/*.cpp)
 STUDY_BIN:= $(STUDY_SRC:studies/%.cpp=$(BUILD)/%)
 
-.PHONY: all deps test help clean clean-reports study-beam study-dissipation study-cylinder bench FORCE
+.PHONY: all deps test help clean clean-reports study-beam study-dissipation study-cylinder study-stability bench FORCE
 # Keep the object files of the study programs (make would delete them as intermediates).
 .SECONDARY:
 
@@ -31,6 +31,7 @@ help:
 	@echo "make study-beam   run the paper's three beams (Table 2) into reports/beam/"
 	@echo "make study-dissipation  the paper's Figures 4-7 (numerical dissipation) into reports/dissipation/"
 	@echo "make study-cylinder  the Lame cylinder (Eq. 17) on a curvilinear grid into reports/cylinder/"
+	@echo "make study-stability  spectral radius of the coupled step map (stability map) into reports/stability/"
 	@echo "make bench        time a step per formulation, strategy and mesh into reports/bench/"
 	@echo "make deps         install missing Debian packages ($(PACKAGES))"
 	@echo "make clean        remove build/;  make clean-reports  remove generated reports"
@@ -92,6 +93,9 @@ study-dissipation: all
 study-cylinder: all
 	$(BUILD)/study_cylinder
 
+study-stability: all
+	$(BUILD)/study_stability
+
 bench: all
 	$(BUILD)/bench
 
@@ -99,6 +103,6 @@ clean:
 	rm -rf $(BUILD)
 
 clean-reports:
-	rm -rf reports/beam reports/dissipation reports/cylinder reports/index.md
+	rm -rf reports/beam reports/dissipation reports/cylinder reports/stability reports/index.md
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)

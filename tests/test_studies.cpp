@@ -119,3 +119,24 @@ TEST_CASE("study_cylinder --quick writes the convergence and interface tables", 
     CHECK(readCsv("test-cylinder/convergence.csv").rows.size() == 12);  // 3 variants x 2 grids x 2 meshes
     CHECK(exists("test-cylinder/README.md"));
 }
+
+TEST_CASE("study_stability --quick writes the stability map", "[study][stability]") {
+    runQuick("study_stability", "test-stability");
+    const Csv t = readCsv("test-stability/stability.csv");
+    CHECK(t.header == "sweep,value,formulation,pressure_bc,scheme,dt_s,courant,spectral_radius,growth_per_1000_steps,stable,note");
+    CHECK(t.rows.size() == 36);  // (2 Courant + 2 nu + 2 E) x 3 formulations x 2 schemes
+    int refused = 0;
+    for (const auto& f : t.rows) {
+        REQUIRE(f.size() >= 10);
+        INFO(f[0] << " " << f[1] << " " << f[2] << " " << f[4]);
+        if (f[7].empty()) {  // refused: the displacement formulation at nu = 0.5 in plane strain
+            ++refused;
+            CHECK(f[2] == "displacement");
+            continue;
+        }
+        // Euler on the displacement formulation damps every mode (radius < 1).
+        if (f[2] == "displacement" && f[4] == "euler") CHECK(std::stod(f[7]) < 1.0);
+        CHECK(std::stod(f[7]) > 0.0);
+    }
+    CHECK(refused == 2);
+}
