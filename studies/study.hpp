@@ -115,6 +115,30 @@ private:
     }
 };
 
+// The command line every study takes: --help, --out DIR, --quick.  Returns
+// -1 to go on, or the exit status (0 after --help, 2 for a bad argument).
+struct StudyArgs {
+    std::string out;
+    bool quick = false;
+};
+inline int parseStudyArgs(int argc, char** argv, const char* name, const char* usage, StudyArgs& a) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(usage, stdout);
+            return 0;
+        } else if (arg == "--out" && i + 1 < argc) {
+            a.out = argv[++i];
+        } else if (arg == "--quick") {
+            a.quick = true;
+        } else {
+            std::fprintf(stderr, "%s: unknown argument %s (see --help)\n", name, arg.c_str());
+            return 2;
+        }
+    }
+    return -1;
+}
+
 inline std::string fmt(double x, int digits = 4) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*g", digits, x);

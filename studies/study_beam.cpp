@@ -68,14 +68,10 @@ Convergence converge(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string out = "reports/beam";
-    bool quick = false;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) { std::cout << usage; return 0; }
-        else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
-        else if (!std::strcmp(argv[i], "--quick")) quick = true;
-        else { std::cerr << "study_beam: unknown argument " << argv[i] << " (see --help)\n"; return 2; }
-    }
+    StudyArgs args{"reports/beam"};
+    if (int rc = parseStudyArgs(argc, argv, "study_beam", usage, args); rc >= 0) return rc;
+    const std::string out = args.out;
+    const bool quick = args.quick;
     try {
         // 1. The three beams and their references.
         const double E = 4e9, nu = 0.3, rho = 1450, h = 5, tau = 1e6;

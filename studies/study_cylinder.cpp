@@ -98,14 +98,10 @@ std::string order(double coarse, double fine) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string out = "reports/cylinder";
-    bool quick = false;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) { std::cout << usage; return 0; }
-        else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
-        else if (!std::strcmp(argv[i], "--quick")) quick = true;
-        else { std::cerr << "study_cylinder: unknown argument " << argv[i] << " (see --help)\n"; return 2; }
-    }
+    StudyArgs args{"reports/cylinder"};
+    if (int rc = parseStudyArgs(argc, argv, "study_cylinder", usage, args); rc >= 0) return rc;
+    const std::string out = args.out;
+    const bool quick = args.quick;
     try {
         const json base = loadJson("studies/scenes/cylinder.json");
         const double E = base["material"]["E"].get<double>(), nu = base["material"]["nu"].get<double>();

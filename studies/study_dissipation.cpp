@@ -74,14 +74,10 @@ Loss lossOf(const Series& s, double T, an::SchemeKind kind, double dt) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string out = "reports/dissipation";
-    bool quick = false;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) { std::cout << usage; return 0; }
-        else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
-        else if (!std::strcmp(argv[i], "--quick")) quick = true;
-        else { std::cerr << "study_dissipation: unknown argument " << argv[i] << " (see --help)\n"; return 2; }
-    }
+    StudyArgs args{"reports/dissipation"};
+    if (int rc = parseStudyArgs(argc, argv, "study_dissipation", usage, args); rc >= 0) return rc;
+    const std::string out = args.out;
+    const bool quick = args.quick;
     try {
         const double T30 = quick ? 1.0 : 30, T100 = quick ? 1.5 : 100, T4 = quick ? 0.7 : 3;
         json base = loadJson("studies/scenes/beam20x5.json");

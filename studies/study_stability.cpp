@@ -56,14 +56,10 @@ double spectralRadius(const json& j, std::string& why) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string out = "reports/stability";
-    bool quick = false;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) { std::cout << usage; return 0; }
-        else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
-        else if (!std::strcmp(argv[i], "--quick")) quick = true;
-        else { std::cerr << "study_stability: unknown argument " << argv[i] << " (see --help)\n"; return 2; }
-    }
+    StudyArgs args{"reports/stability"};
+    if (int rc = parseStudyArgs(argc, argv, "study_stability", usage, args); rc >= 0) return rc;
+    const std::string out = args.out;
+    const bool quick = args.quick;
     try {
         json base = loadJson("studies/scenes/beam20x5.json");
         base["mesh"]["nx"] = 20;
