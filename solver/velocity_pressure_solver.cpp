@@ -278,10 +278,9 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     Eigen::VectorXd& y = coupledY_;
     x.resize(3 * n + 3 * nb);
     packHistory(inertia);
-    const VectorField Dsaved = D_;
+    // The probes disturb the fields; all of them are set from x and y below.
     if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(inertia));
     else if (bodyForce_) coupled_[k]->updateConstants();
-    D_ = Dsaved;
     coupled_[k]->advance(y, x);
     unpackUnknowns(x);
     if (inertia) {
