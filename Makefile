@@ -19,7 +19,7 @@ TEST_OBJ := $(TEST_SRC:%.cpp=$(BUILD)/obj/%.o)
 STUDY_SRC:= $(wildcard studies/*.cpp)
 STUDY_BIN:= $(STUDY_SRC:studies/%.cpp=$(BUILD)/%)
 
-.PHONY: all deps test help clean clean-reports study-beam study-dissipation study-cylinder study-stability bench FORCE
+.PHONY: all deps test help clean clean-reports study-beam study-dissipation study-cylinder study-stability study-tradeoff bench FORCE
 # Keep the object files of the study programs (make would delete them as intermediates).
 .SECONDARY:
 
@@ -32,6 +32,7 @@ help:
 	@echo "make study-dissipation  the paper's Figures 4-7 (numerical dissipation) into reports/dissipation/"
 	@echo "make study-cylinder  the Lame cylinder (Eq. 17) on a curvilinear grid into reports/cylinder/"
 	@echo "make study-stability  spectral radius of the coupled step map (stability map) into reports/stability/"
+	@echo "make study-tradeoff  wall time against error per formulation, scheme, dt and mesh (Pareto) into reports/tradeoff/"
 	@echo "make bench        time a step per formulation, strategy and mesh into reports/bench/"
 	@echo "make deps         install missing Debian packages ($(PACKAGES))"
 	@echo "make clean        remove build/;  make clean-reports  remove generated reports"
@@ -96,6 +97,10 @@ study-cylinder: all
 study-stability: all
 	$(BUILD)/study_stability
 
+# Two runs at a time: the machine has 2 cores (the report says so beside the wall times).
+study-tradeoff: all
+	$(BUILD)/study_tradeoff --jobs 2
+
 bench: all
 	$(BUILD)/bench
 
@@ -103,6 +108,6 @@ clean:
 	rm -rf $(BUILD)
 
 clean-reports:
-	rm -rf reports/beam reports/dissipation reports/cylinder reports/stability reports/index.md
+	rm -rf reports/beam reports/dissipation reports/cylinder reports/stability reports/tradeoff reports/index.md
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)

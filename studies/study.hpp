@@ -10,6 +10,9 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <map>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <sstream>
 
 const char* unifsiVersion();
@@ -77,35 +80,73 @@ public:
     explicit Runner(std::string dir) : dir_(std::move(dir)) {}
     std::string folder(const std::string& name) const { return dir_ + "/" + name; }
 
-    void runAll(const std::vector<Run>& runs) {
+    // jobs > 1: that many runs at a time, each in a child process (its wall
+    // time then shares the machine: say so where it is reported).
+    void runAll(const std::vector<Run>& runs, int jobs = 1) {
         auto start = std::chrono::steady_clock::now();
-        double done = 0;  // seconds spent in runs that were executed
-        int executed = 0, pending = 0;
+        int executed = 0, pending = 0, failed = 0;
         for (const auto& r : runs) pending += cached(r) ? 0 : 1;
+        std::map<pid_t, std::string> active;
+        auto reap = [&](bool block) {
+            int status = 0;
+            pid_t pid = waitpid(-1, &status, block ? 0 : WNOHANG);
+            if (pid <= 0) return false;
+            if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+                std::fprintf(stderr, "%s: failed\n", active[pid].c_str());
+                ++failed;
+            }
+            active.erase(pid);
+            return true;
+        };
         for (size_t i = 0; i < runs.size(); ++i) {
             const Run& r = runs[i];
             if (cached(r)) {
                 std::fprintf(stderr, "[%zu/%zu] %s: up to date (cached)\n", i + 1, runs.size(), r.name.c_str());
                 continue;
             }
-            std::string eta = executed > 0 ? ", about " + std::to_string(int(done / executed * (pending - executed))) + " s left" : "";
+            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const int finished = executed - static_cast<int>(active.size());
+            std::string eta = finished > 0 ? ", about " + std::to_string(int(elapsed / finished * (pending - finished))) + " s left" : "";
             std::fprintf(stderr, "[%zu/%zu] %s: running%s\n", i + 1, runs.size(), r.name.c_str(), eta.c_str());
-            auto t0 = std::chrono::steady_clock::now();
-            Scene scene = parseScene(r.scene);
-            RunResult result = runScene(scene, true);
-            writeResults(folder(r.name), scene, result);
-            writeFileAtomically(folder(r.name) + "/cache-key", key(r));
-            done += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             ++executed;
+            if (jobs <= 1) {
+                runOne(r);
+                continue;
+            }
+            while (static_cast<int>(active.size()) >= jobs) reap(true);
+            std::fflush(nullptr);
+            pid_t pid = fork();
+            if (pid < 0) throw InputError("cannot start a run in a child process (fork failed)");
+            if (pid == 0) {
+                int rc = 0;
+                try {
+                    runOne(r);
+                } catch (const std::exception& e) {
+                    std::fprintf(stderr, "%s: error: %s\n", r.name.c_str(), e.what());
+                    rc = 1;
+                }
+                std::fflush(nullptr);
+                _exit(rc);
+            }
+            active[pid] = r.name;
         }
+        while (!active.empty()) reap(true);
         double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::fprintf(stderr, "%d runs executed, %zu cached, %.1f s\n", executed, runs.size() - executed, total);
+        std::fprintf(stderr, "%d runs executed (%d at a time), %zu cached, %.1f s\n", executed, std::max(jobs, 1),
+                     runs.size() - executed, total);
+        if (failed > 0) throw InputError(std::to_string(failed) + " run(s) failed (messages above)");
     }
     json summary(const std::string& name) const { return loadJson(folder(name) + "/summary.json"); }
     Series probes(const std::string& name) const { return readProbes(folder(name) + "/probes.csv"); }
 
 private:
     std::string dir_;
+    void runOne(const Run& r) const {
+        Scene scene = parseScene(r.scene);
+        RunResult result = runScene(scene, true);
+        writeResults(folder(r.name), scene, result);
+        writeFileAtomically(folder(r.name) + "/cache-key", key(r));
+    }
     // The library sources that compute a run (not the study's own tables and
     // plots, nor the tests and documents), and the scene.
     static std::string key(const Run& r) { return std::string("library ") + unifsiSourceHash() + "\n" + r.scene.dump() + "\n"; }
@@ -120,6 +161,7 @@ private:
 struct StudyArgs {
     std::string out;
     bool quick = false;
+    int jobs = 1;
 };
 inline int parseStudyArgs(int argc, char** argv, const char* name, const char* usage, StudyArgs& a) {
     for (int i = 1; i < argc; ++i) {
@@ -131,6 +173,16 @@ inline int parseStudyArgs(int argc, char** argv, const char* name, const char* u
             a.out = argv[++i];
         } else if (arg == "--quick") {
             a.quick = true;
+        } else if (arg == "--jobs" && i + 1 < argc) {
+            try {
+                a.jobs = std::stoi(argv[++i]);
+            } catch (const std::exception&) {
+                a.jobs = 0;
+            }
+            if (a.jobs < 1 || a.jobs > 64) {
+                std::fprintf(stderr, "%s: --jobs needs a whole number from 1 to 64\n", name);
+                return 2;
+            }
         } else {
             std::fprintf(stderr, "%s: unknown argument %s (see --help)\n", name, arg.c_str());
             return 2;

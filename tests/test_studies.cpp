@@ -1,5 +1,6 @@
 // A shortened run of each study: the outputs exist, have the documented
 // format, and hold finite numbers in a plausible range.
+#include "time_schemes.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -139,4 +140,39 @@ TEST_CASE("study_stability --quick writes the stability map", "[study][stability
         CHECK(std::stod(f[7]) > 0.0);
     }
     CHECK(refused == 2);
+}
+
+TEST_CASE("study_tradeoff --quick: the runs' table, and Euler's extra loss as the time-scheme theory predicts", "[study][tradeoff]") {
+    runQuick("study_tradeoff", "test-reports/tradeoff");
+    const Csv t = readCsv("test-reports/tradeoff/tradeoff.csv");
+    CHECK(t.header == "run,variant,formulation,strategy,scheme,dt_s,mesh,nx,ny,wall_s,frequency_hz,max_deflection_m,"
+                      "envelope_loss_pct,err_frequency_pct,err_max_pct,err_envelope_points,err_all,front_frequency,front_max,"
+                      "front_envelope,front_all,note");
+    CHECK(t.rows.size() == 32);  // 2 meshes x 3 variants x 2 schemes x 2 dt, and 8 segregated runs
+    CHECK(exists("test-reports/tradeoff/front.md"));
+    auto row = [&](const std::string& name) -> const std::vector<std::string>& {
+        for (const auto& r : t.rows)
+            if (r[0] == name) return r;
+        FAIL("no run " << name);
+        return t.rows.front();
+    };
+    // Over the first period the Euler step loses more of the peak than BDF2 by
+    // the fundamental's own damping (BDF2's is negligible at omega dt = 0.02;
+    // the mesh error is the same in both and cancels), plus the damping of the
+    // higher bending modes' share of the first peak, which Euler damps some 6
+    // times faster per period and BDF2 hardly: a few percent of the peak at most,
+    // so at most half a point more here.
+    using namespace unifsi::analytic;
+    const double dt = 1e-3;
+    for (auto [variant, kind] : {std::pair{std::string("displacement"), SchemeKind::displacementEuler},
+                                 std::pair{std::string("vp-traction-balance"), SchemeKind::velocityPressureEuler}}) {
+        const auto& e = row(variant + "-euler-dt0.001-40x10");
+        const auto& b = row(variant + "-bdf2-dt0.001-40x10");
+        const double f = std::stod(e[10]), measured = std::stod(e[12]) - std::stod(b[12]);
+        const double predicted = 100 * (stepResponsePeakLoss(kind, 2 * M_PI * f, dt, 1 / f) -
+                                        stepResponsePeakLoss(SchemeKind::velocityPressureBDF2, 2 * M_PI * f, dt, 1 / f));
+        INFO(variant << ": Euler minus BDF2 loss over one period " << measured << " points, theory " << predicted);
+        CHECK(measured > predicted - 0.05);
+        CHECK(measured < predicted + 0.5);
+    }
 }
