@@ -6,6 +6,9 @@
 #include "beam_scene.hpp"
 #include "displacement_solver.hpp"
 #include "run.hpp"
+#include "signal.hpp"
+#include "beam.hpp"
+#include "time_schemes.hpp"
 #include "velocity_pressure_solver.hpp"
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
@@ -62,4 +65,81 @@ TEST_CASE("velocity-pressure in a box of fixed walls: no growing mode at dt = 1e
     const double rho = spectralRadius(j);
     INFO("spectral radius - 1 = " << rho - 1);
     CHECK(rho < 1.0 + 1e-8);
+}
+
+namespace {
+// The tip's oscillation of a run: max |tip| and the decay per period of its
+// peaks above the mean after the first (a fit of exp(rate t)).
+struct TipRun {
+    double maxAbs = 0, decayPerPeriod = NAN, frequency = NAN;
+    bool diverged = false;
+};
+TipRun tipRun(const json& j) {
+    Scene s = parseScene(j);
+    RunResult r = runScene(s, false);
+    TipRun out;
+    out.diverged = !r.divergence.empty();
+    std::vector<double> y;
+    for (const Vec2& v : r.probes.at(0).values) y.push_back(v.y());
+    for (double v : y) out.maxAbs = std::max(out.maxAbs, std::abs(v));
+    SignalStats st = analyseSignal(r.t, y);
+    out.frequency = st.frequency;
+    Envelope env = envelope(r.t, y, st.mean);
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int n = 0;
+    for (size_t k = 1; k < env.peak.size(); ++k) {
+        const double a = std::log(env.peak[k] - st.mean);
+        sx += env.t[k], sy += a, sxx += env.t[k] * env.t[k], sxy += env.t[k] * a;
+        ++n;
+    }
+    if (n >= 3) out.decayPerPeriod = 1 - std::exp((n * sxy - sx * sy) / (n * sxx - sx * sx) / st.frequency);
+    return out;
+}
+}  // namespace
+
+TEST_CASE("Courant number 10: bounded over 300 steps, decaying at the time scheme's predicted rate", "[stability][courant]") {
+    // dt = 10 dx / c (c the dilatational wave speed, 20x5 cells): the implicit
+    // steps are unconditionally stable; what the fundamental loses per period
+    // is Euler's amplification at omega dt (analytic/time_schemes), within the
+    // fit's scatter of a few points (higher modes in the first peaks).
+    using namespace unifsi::analytic;
+    const double c = dilatationalSpeedPlaneStrain(4e9, 0.3, 1450), dt = 10 * 1.0 / c;
+    for (auto [formulation, kind] : {std::pair{"displacement", SchemeKind::displacementEuler},
+                                     std::pair{"velocity-pressure", SchemeKind::velocityPressureEuler}}) {
+        json j = beam(formulation, dt);
+        j["pressure_bc"] = "traction-balance";
+        if (std::string(formulation) == "displacement") j.erase("pressure_bc");
+        j["time"] = {{"scheme", "euler"}, {"dt", dt}, {"end", 300 * dt}};
+        const TipRun r = tipRun(j);
+        const double predicted = 1 - std::pow(schemeProperties(kind, 2 * M_PI * r.frequency * dt).amplitudePerStep, 1 / (r.frequency * dt));
+        INFO(formulation << ": max |tip| " << r.maxAbs << " m, decay per period " << r.decayPerPeriod << ", theory " << predicted);
+        CHECK_FALSE(r.diverged);
+        CHECK(r.maxAbs < 2 * 0.679);  // below twice the beam theory's dynamic maximum (Table 2)
+        CHECK(r.decayPerPeriod == Approx(predicted).margin(0.05));
+    }
+    // BDF2 at the same step: bounded too, and far less damped.
+    json j = beam("velocity-pressure", dt);
+    j["pressure_bc"] = "traction-balance";
+    j["time"] = {{"scheme", "bdf2"}, {"dt", dt}, {"end", 300 * dt}};
+    const TipRun r = tipRun(j);
+    CHECK_FALSE(r.diverged);
+    CHECK(r.maxAbs < 2 * 0.679);
+    CHECK(std::abs(r.decayPerPeriod) < 0.03);
+}
+
+TEST_CASE("nu = 0.5 runs in the velocity-pressure formulation: bounded, no growing mode", "[stability][incompressible]") {
+    for (const char* scheme : {"euler", "bdf2"}) {
+        json j = beam("velocity-pressure", 1e-4);
+        j["pressure_bc"] = "traction-balance";
+        j["material"]["nu"] = 0.5;
+        j["time"]["scheme"] = scheme;
+        const double rho = spectralRadius(j);
+        INFO(scheme << ": spectral radius - 1 = " << rho - 1);
+        CHECK(rho < 1.0 + 1e-8);
+        j["time"]["end"] = 0.02;  // 200 steps
+        const TipRun r = tipRun(j);
+        CHECK_FALSE(r.diverged);
+        CHECK(r.maxAbs > 0);
+        CHECK(r.maxAbs < 2 * 0.679);
+    }
 }
