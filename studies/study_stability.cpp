@@ -19,6 +19,7 @@
 #include "velocity_pressure_solver.hpp"
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <complex>
 #include <cstring>
 #include <iostream>
 
@@ -51,9 +52,28 @@ double waveSpeed(double E, double nu, double rho) {
     return std::sqrt(E * (1 - nu) / ((1 + nu) * (1 - 2 * nu)) / rho);
 }
 
+// The step map's eigenvalue r of largest modulus, read back as the frequency
+// omega of the semi-discrete mode it comes from, through the scheme's own
+// single-oscillator relation (time_schemes: dU/dt = -omega^2 D with Eq. 8, or
+// d2D/dt2 = -omega^2 D): a growing mode with a complex omega (Im omega > 0) is
+// one of the spatial operator, not of the time scheme.
+std::complex<double> operatorFrequency(std::complex<double> r, double dt, bool vp, bool bdf2) {
+    const std::complex<double> one(1.0, 0.0);
+    std::complex<double> w2;
+    if (vp) w2 = bdf2 ? -2.0 * (r - one) * (r - one) * (1.5 * r - 0.5) / (dt * dt * r * r * (r + one))
+                      : -2.0 * (r - one) * (r - one) / (dt * dt * r * (r + one));
+    else {
+        const std::complex<double> d = bdf2 ? (1.5 * r * r - 2.0 * r + 0.5) / (r * r * dt) : (r - one) / (r * dt);
+        w2 = -d * d;
+    }
+    std::complex<double> w = std::sqrt(w2);
+    return w.real() < 0 ? -w : w;
+}
+
 // The spectral radius of the step map after the start-up steps, or NaN with
-// the reason when the scene is refused or the system cannot be built.
-double spectralRadius(const json& j, std::string& why) {
+// the reason when the scene is refused or the system cannot be built; `top`
+// is the eigenvalue of largest modulus.
+double spectralRadius(const json& j, std::string& why, std::complex<double>& top) {
     try {
         Scene s = parseScene(j);
         const Mesh mesh = buildMesh(s.mesh);
@@ -64,7 +84,10 @@ double spectralRadius(const json& j, std::string& why) {
         if (auto* v = dynamic_cast<VelocityPressureSolver*>(form.get())) c = v->coupledStep();
         if (!c) throw std::runtime_error("no coupled step");
         Eigen::EigenSolver<Eigen::MatrixXd> es(c->stepMatrix(), false);
-        return es.eigenvalues().cwiseAbs().maxCoeff();
+        Eigen::Index k = 0;
+        const double radius = es.eigenvalues().cwiseAbs().maxCoeff(&k);
+        top = es.eigenvalues()[k];
+        return radius;
     } catch (const std::exception& e) {
         why = e.what();
         for (char& ch : why)
@@ -184,8 +207,9 @@ int main(int argc, char** argv) {
         for (double e : Es) cases.push_back({"young_at_courant_1", e, e, 0.3, dx / waveSpeed(e, 0.3, rho), L0, h0, 20, 5});
 
         std::ostringstream csv, md;
-        csv << "sweep,value,formulation,pressure_bc,scheme,dt_s,courant,nx,ny,spectral_radius,growth_per_1000_steps,stable,note\n";
-        md << "| sweep | value | formulation | scheme | cells | dt [s] | Courant | spectral radius - 1 | stable |\n|---|---|---|---|---|---|---|---|---|\n";
+        csv << "sweep,value,formulation,pressure_bc,scheme,dt_s,courant,nx,ny,spectral_radius,growth_per_1000_steps,stable,"
+               "omega_re_rad_s,omega_im_rad_s,note\n";
+        md << "| sweep | value | formulation | scheme | cells | dt [s] | Courant | spectral radius - 1 | stable | growing mode: omega [rad/s] |\n|---|---|---|---|---|---|---|---|---|---|\n";
         // map.csv: one row per (setting, Courant number) for the figure.
         std::ostringstream map;
         map << "row,label,courant,state,growth_per_period\n";
@@ -208,16 +232,23 @@ int main(int argc, char** argv) {
                     j["material"]["nu"] = c.nu;
                     j["time"] = {{"scheme", scheme}, {"dt", c.dt}, {"end", 10 * c.dt}};
                     std::string why;
-                    const double r = spectralRadius(j, why);
+                    std::complex<double> top;
+                    const double r = spectralRadius(j, why, top);
+                    // The growing mode's operator frequency (the cause: complex omega).
+                    std::complex<double> w(NAN, NAN);
+                    if (std::isfinite(r) && r > 1 + 1e-8)
+                        w = operatorFrequency(top, c.dt, v.formulation == "velocity-pressure", std::string(scheme) == "bdf2");
                     const double courant = c.dt * waveSpeed(c.E, c.nu, rho) / std::min(c.L / c.nx, c.h / c.ny);
                     const bool stable = std::isfinite(r) && r <= 1 + 1e-8;
                     csv << c.sweep << ',' << fmt(c.value, 6) << ',' << v.formulation << ',' << v.pressureBC << ',' << scheme << ','
                         << fmt(c.dt, 6) << ',' << fmt(courant, 4) << ',' << c.nx << ',' << c.ny << ',' << (std::isfinite(r) ? fmt(r, 15) : "") << ','
                         << (std::isfinite(r) ? fmt(std::pow(r, 1000.0), 6) : "") << ',' << (std::isfinite(r) ? (stable ? "yes" : "no") : "")
+                        << ',' << (std::isfinite(w.real()) ? fmt(w.real(), 6) : "") << ',' << (std::isfinite(w.imag()) ? fmt(w.imag(), 4) : "")
                         << ',' << why << '\n';
                     md << "| " << c.sweep << " | " << fmt(c.value, 4) << " | " << v.id << " | " << scheme << " | " << c.nx << "x" << c.ny
                        << " | " << fmt(c.dt, 3) << " | " << fmt(courant, 3) << " | " << (std::isfinite(r) ? fmt(r - 1, 3) : "refused: " + why)
-                       << " | " << (std::isfinite(r) ? (stable ? "yes" : "**no**") : "") << " |\n";
+                       << " | " << (std::isfinite(r) ? (stable ? "yes" : "**no**") : "") << " | "
+                       << (std::isfinite(w.real()) ? fmt(w.real(), 5) + (w.imag() < 0 ? " - " : " + ") + fmt(std::abs(w.imag()), 3) + "i" : "") << " |\n";
                     if (c.sweep == "courant")
                         mapRow(v.id + " " + scheme + " (coupled)", courant, std::isfinite(r) ? (stable ? 1 : 0) : -1,
                                std::isfinite(r) ? std::pow(r, period / c.dt) - 1 : NAN);
@@ -364,7 +395,7 @@ int main(int argc, char** argv) {
                "dx_min with c the dilatational wave speed (" << fmt(c0, 5) << " m/s at nu = 0.3).\n\n"
             << "## Spectral radius of the coupled step map\n\nThe largest |eigenvalue| of the homogeneous map of one step (the "
                "converged equations, coupled strategy), after BDF2's start-up; stable: at most 1 + 1e-8 (the probes' round-off is "
-               "~1e-11). 20x5 cells unless the sweep changes the mesh: aspect ratio dx/dy on the 20x5 beam; slenderness L/h with h "
+               "~1e-11); for a growing mode, omega: the frequency of the semi-discrete mode it comes from, read back from the eigenvalue through the scheme's single-oscillator relation (a complex omega with Im omega > 0: a growing mode of the spatial operator itself, which the scheme's damping did not cover). 20x5 cells unless the sweep changes the mesh: aspect ratio dx/dy on the 20x5 beam; slenderness L/h with h "
                "= 5 m and 2 cells across (square cells up to 60 along, longer cells beyond L/h = 30); Young's modulus at Courant "
                "number 1 (a scaling check: the radius must not change).\n\n"
             << md.str()

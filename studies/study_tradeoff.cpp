@@ -254,6 +254,27 @@ int main(int argc, char** argv) {
             fm << "\n\n";
         }
 
+        // The splitting error: the segregated loops against the coupled solve of
+        // the same discretisation (same mesh, scheme, dt), beside the cost.
+        md << "\n## The segregated loops' splitting error, beside their cost\n\nThe same discretisation solved by the segregated loops "
+              "and by the coupled strategy (" << meshes.front().first << "x" << meshes.front().second
+           << "): differences of the segregated run from the coupled one, and the wall-time ratio.\n\n"
+              "| formulation | scheme | dt [s] | f: segregated - coupled [%] | max [%] | envelope loss [points] | wall segregated / coupled |\n|---|---|---|---|---|---|---|\n";
+        for (const auto& [segId, coupledId] : {std::pair<std::string, std::string>{"displacement-segregated", "displacement"},
+                                              std::pair<std::string, std::string>{"vp-normal-momentum-segregated", "vp-normal-momentum"}})
+            for (const char* scheme : {"euler", "bdf2"})
+                for (double dt : dts) {
+                    const Result& a = find(segId, scheme, dt, meshes.front().first);
+                    const Result& b = find(coupledId, scheme, dt, meshes.front().first);
+                    md << "| " << segId << " | " << scheme << " | " << fmt(dt, 2) << " | ";
+                    if (a.diverged || b.diverged) {
+                        md << (a.diverged ? "segregated diverged" : "coupled diverged") << " | | | " << fmt(a.wall / b.wall, 3) << " |\n";
+                        continue;
+                    }
+                    md << num(100 * (a.frequency / b.frequency - 1), 3) << " | " << num(100 * (a.maxDeflection / b.maxDeflection - 1), 3)
+                       << " | " << num(a.envelopeLoss - b.envelopeLoss, 3) << " | " << fmt(a.wall / b.wall, 3) << " |\n";
+                }
+
         md << "\n## All runs\n\n| run | wall [s] | f [Hz] | max [m] | loss % | f err % | max err % | loss err [points] |\n|---|---|---|---|---|---|---|---|\n";
         for (const Result& r : results)
             md << "| " << r.name << " | " << fmt(r.wall, 3) << " | " << (r.diverged ? "**diverged**" : num(r.frequency, 6)) << " | "

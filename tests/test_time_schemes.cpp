@@ -76,3 +76,49 @@ TEST_CASE("Euler with the trapezoidal Eq. 8 predicts the paper's measured dissip
     // ...and BDF2 is "much smaller": below 0.01% over 30 s.
     CHECK(100 * stepResponsePeakLoss(SchemeKind::velocityPressureBDF2, omega, 1e-4, 30) < 0.01);
 }
+
+namespace {
+// The same recurrences as integrate(), returning the mean period (in steps)
+// between the first and last up-crossing of D through 0 after the first period,
+// linearly interpolated.
+double measuredPeriod(SchemeKind s, double w, int periods) {
+    const bool bdf2 = s == SchemeKind::displacementBDF2 || s == SchemeKind::velocityPressureBDF2;
+    const double c0 = bdf2 ? 1.5 : 1.0, c1 = bdf2 ? -2.0 : -1.0, c2 = bdf2 ? 0.5 : 0.0;
+    double D0 = 1, Dm = 1, V0 = 0, Vm = 0;
+    std::vector<double> up;
+    const int n = static_cast<int>((periods + 1) * 2 * M_PI / w);
+    for (int k = 0; k < n; ++k) {
+        double D1, V1;
+        if (s == SchemeKind::displacementEuler || s == SchemeKind::displacementBDF2) {
+            D1 = -(c0 * (c1 * D0 + c2 * Dm) + c1 * V0 + c2 * Vm) / (c0 * c0 + w * w);
+            V1 = c0 * D1 + c1 * D0 + c2 * Dm;
+        } else {
+            V1 = (-w * w * (D0 + 0.5 * V0) - c1 * V0 - c2 * Vm) / (c0 + 0.5 * w * w);
+            D1 = D0 + 0.5 * (V1 + V0);
+        }
+        if (k * w > 2 * M_PI && D0 < 0 && D1 >= 0) up.push_back(k + D0 / (D0 - D1));
+        Dm = D0; D0 = D1; Vm = V0; V0 = V1;
+    }
+    return (up.back() - up.front()) / (up.size() - 1);
+}
+}  // namespace
+
+TEST_CASE("period error of each scheme: theory against step-by-step integration, and its order", "[analytic][time]") {
+    for (SchemeKind s : all)
+        for (double w : {0.05, 0.1, 0.3}) {
+            const double theory = 2 * M_PI / w * (1 + schemeProperties(s, w).periodError);
+            const double direct = measuredPeriod(s, w, 40);
+            INFO("scheme " << static_cast<int>(s) << " w " << w << ": period theory " << theory << ", direct " << direct
+                           << " steps (period error " << schemeProperties(s, w).periodError << ")");
+            // Linear interpolation of a crossing errs by O(w^3) of a step per
+            // crossing (curvature ~0 at a zero), averaged over 40 periods.
+            CHECK(direct == Approx(theory).epsilon(1e-5));
+        }
+    // All four schemes are second-order accurate in phase: the period error
+    // falls by 4 per halving of omega dt (Euler is first order only in amplitude).
+    for (SchemeKind s : all) {
+        const double p = std::log2(schemeProperties(s, 0.02).periodError / schemeProperties(s, 0.01).periodError);
+        INFO("scheme " << static_cast<int>(s) << ": period error order " << p);
+        CHECK(p == Approx(2.0).margin(0.05));
+    }
+}
