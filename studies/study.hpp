@@ -104,6 +104,7 @@ public:
                 std::fprintf(stderr, "[%zu/%zu] %s: up to date (cached)\n", i + 1, runs.size(), r.name.c_str());
                 continue;
             }
+            while (jobs > 1 && static_cast<int>(active.size()) >= jobs) reap(true);  // wait for a free slot
             const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             const int finished = executed - static_cast<int>(active.size());
             std::string eta = finished > 0 ? ", about " + std::to_string(int(elapsed / finished * (pending - finished))) + " s left" : "";
@@ -113,7 +114,6 @@ public:
                 runOne(r);
                 continue;
             }
-            while (static_cast<int>(active.size()) >= jobs) reap(true);
             std::fflush(nullptr);
             pid_t pid = fork();
             if (pid < 0) throw InputError("cannot start a run in a child process (fork failed)");

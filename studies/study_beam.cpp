@@ -32,9 +32,10 @@ struct Beam {
 
 const char* usage = R"(study_beam - the paper's Table 2 (three beams) and Figures 8-9
 
-Usage: study_beam [--out DIR] [--quick]
+Usage: study_beam [--out DIR] [--quick] [--jobs N]
   --out DIR   where to write (default reports/beam)
   --quick     a short, coarse version (for the tests): 1.4 periods, dt = 5e-4 s, half the cells
+  --jobs N    N runs at a time, each in its own process (default 1)
 Writes table2.csv/.md/.tex, fig8_beam10x5.{png,svg,csv}, fig9_beam40x5.{png,svg,csv},
 README.md, and the runs under DIR/runs/; regenerates reports/index.md.
 Runs whose scene and program version are unchanged are not rerun.
@@ -136,7 +137,7 @@ int main(int argc, char** argv) {
         // 2. Run (or reuse) them.
         makeDirectories(out + "/runs");
         Runner runner(out + "/runs");
-        runner.runAll(runs);
+        runner.runAll(runs, args.jobs);
         runs.resize(table2Runs);
 
         // 3. Table 2: predicted against analytic, beside the paper's predicted values.

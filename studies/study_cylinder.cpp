@@ -22,9 +22,10 @@ namespace {
 
 const char* usage = R"(study_cylinder - the Lame cylinder on a curvilinear grid (the paper's Eq. 17)
 
-Usage: study_cylinder [--out DIR] [--quick]
+Usage: study_cylinder [--out DIR] [--quick] [--jobs N]
   --out DIR   where to write (default reports/cylinder)
   --quick     coarse meshes only (for the tests)
+  --jobs N    N runs at a time, each in its own process (default 1)
 Writes convergence.csv/.md, interface.csv/.md, profiles_45deg.csv, fig_profiles_45deg,
 fig_interface (.png, .svg), README.md and the runs under DIR/runs/; regenerates
 reports/index.md.  Runs whose scene and program version are unchanged are not rerun.
@@ -141,7 +142,7 @@ int main(int argc, char** argv) {
                 runs.push_back({ifName(v, x), scene(v, 1.0, x, nrInterface, nt, 0.0)});
             }
         Runner runner(out + "/runs");
-        runner.runAll(runs);
+        runner.runAll(runs, args.jobs);
         std::map<std::string, json> sceneOf;
         for (const auto& r : runs) sceneOf[r.name] = r.scene;
 

@@ -26,9 +26,10 @@ namespace {
 
 const char* usage = R"(study_dissipation - the paper's Figures 4-7 (numerical dissipation)
 
-Usage: study_dissipation [--out DIR] [--quick]
+Usage: study_dissipation [--out DIR] [--quick] [--jobs N]
   --out DIR   where to write (default reports/dissipation)
   --quick     a short, coarse version (for the tests): 20x5 cells, runs of 0.7-1.5 s
+  --jobs N    N runs at a time, each in its own process (default 1)
 Writes dissipation.csv/.md, fig4_formulations, fig5_euler_bdf2, fig6_time_step,
 fig7_euler1e-5_bdf2 (.png, .svg and the .csv data), README.md, and the runs under
 DIR/runs/; regenerates reports/index.md.  Runs whose scene and program version
@@ -117,7 +118,7 @@ int main(int argc, char** argv) {
             runs.push_back({c.name, j});
         }
         Runner runner(out + "/runs");
-        runner.runAll(runs);
+        runner.runAll(runs, args.jobs);
 
         // Curves and losses.  A run that diverged has no envelope to draw (its
         // growth swamps the others); the tables report it.

@@ -285,22 +285,30 @@ int main(int argc, char** argv) {
         writeFileAtomically(out + "/tradeoff.csv", csv.str());
         writeFileAtomically(out + "/tradeoff.md", md.str());
         writeFileAtomically(out + "/front.md", fm.str());
+        for (const Metric& m : metrics) {
+            // The front's runs in order of wall time (the figures' staircase).
+            std::ostringstream fc;
+            fc << "wall_s,error,run\n";
+            for (const Result* r : front(m.err)) fc << fmt(r->wall, 6) << ',' << fmt(r->*m.err, 6) << ',' << r->name << '\n';
+            writeFileAtomically(out + "/front_" + m.id + ".csv", fc.str());
+        }
         if (!quick) {
             // One figure per error: column of the error in tradeoff.csv, front column.
-            const std::vector<std::pair<int, int>> cols = {{14, 18}, {15, 19}, {16, 20}, {17, 21}};
-            for (size_t k = 0; k < metrics.size(); ++k)
+            const std::vector<std::pair<int, int>> cols = {{14, 18}, {15, 19}, {16, 20}, {17, 21}};  // error, front flag
+            for (size_t k = 0; k < metrics.size(); ++k) {
                 for (const char* term : {"png", "svg"})
                     gnuplot("studies/plot_pareto.gp", {{"data", out + "/tradeoff.csv"},
+                                                       {"front", out + "/front_" + metrics[k].id + ".csv"},
                                                        {"out", out + "/fig_pareto_" + metrics[k].id + "." + term},
                                                        {"term", term},
                                                        {"ecol", std::to_string(cols[k].first)},
-                                                       {"fcol", std::to_string(cols[k].second)},
                                                        {"ylabel", metrics[k].label + " [" + metrics[k].unit + "]"}});
+            }
             std::vector<std::pair<std::string, std::string>> captions = {
                 {"tradeoff.md", "every run (formulation, scheme, dt, mesh): wall time, frequency, maximum deflection, envelope loss and their errors against the Richardson-extrapolated reference (also .csv)"},
                 {"front.md", "what accuracy costs: the cheapest run for each error level, per error"}};
             for (const Metric& m : metrics)
-                captions.push_back({"fig_pareto_" + m.id + ".png", "wall time against " + m.label + ", log-log, the Pareto front highlighted (also .svg)"});
+                captions.push_back({"fig_pareto_" + m.id + ".png", "wall time against " + m.label + ", log-log, the Pareto front highlighted (also .svg; the front's runs: front_" + m.id + ".csv)"});
             writeIndex("reports", "tradeoff", "make study-tradeoff", captions);
         }
         std::fprintf(stderr, "study_tradeoff: wrote %s/tradeoff.md and front.md\n", out.c_str());
