@@ -138,18 +138,30 @@ int main(int argc, char** argv) {
         const size_t nm = meshes.size();
         struct Extrapolated {
             std::string variant;
+            double dt;
             double f, m, e;     // order 2
             double pf, pm, pe;  // observed orders (NaN with two meshes)
             double fObs, mObs, eObs;
         };
         std::vector<Extrapolated> ex;
         for (const Variant& v : variants) {
-            const Result& c = find(v.id, "bdf2", dtMin, meshes[nm - 2].first);
-            const Result& f = find(v.id, "bdf2", dtMin, meshes[nm - 1].first);
-            Extrapolated e{v.id, richardson(c.frequency, f.frequency, 2), richardson(c.maxDeflection, f.maxDeflection, 2),
+            // The smallest dt whose BDF2 runs on every mesh ran to the end (the
+            // normal-momentum condition diverges at the smallest steps).
+            double dtRef = dtMin;
+            for (auto it = dts.rbegin(); it != dts.rend(); ++it) {
+                bool ok = true;
+                for (const auto& m : meshes) ok = ok && std::isfinite(find(v.id, "bdf2", *it, m.first).frequency);
+                if (ok) {
+                    dtRef = *it;
+                    break;
+                }
+            }
+            const Result& c = find(v.id, "bdf2", dtRef, meshes[nm - 2].first);
+            const Result& f = find(v.id, "bdf2", dtRef, meshes[nm - 1].first);
+            Extrapolated e{v.id, dtRef, richardson(c.frequency, f.frequency, 2), richardson(c.maxDeflection, f.maxDeflection, 2),
                            richardson(c.envelopeLoss, f.envelopeLoss, 2), NAN, NAN, NAN, NAN, NAN, NAN};
             if (nm >= 3) {
-                const Result& cc = find(v.id, "bdf2", dtMin, meshes[nm - 3].first);
+                const Result& cc = find(v.id, "bdf2", dtRef, meshes[nm - 3].first);
                 auto order = [](double a, double b, double c2) { return std::log2(std::abs((a - b) / (b - c2))); };
                 e.pf = order(cc.frequency, c.frequency, f.frequency);
                 e.pm = order(cc.maxDeflection, c.maxDeflection, f.maxDeflection);
@@ -221,20 +233,38 @@ int main(int argc, char** argv) {
               "loops to 1e-6; velocity-pressure: the paper's 2 correctors and 4 outer loops).\n\n"
            << "Errors against the reference: frequency (up-crossings of the tip deflection), maximum tip deflection (relative, "
               "%), and the envelope loss (the second peak below the first, %) as a difference in percentage points.\n\n"
-           << "## Reference\n\nThe displacement formulation, BDF2, dt = " << fmt(dtMin, 3)
+           << "## Reference\n\nThe displacement formulation, BDF2, dt = " << fmt(ref.dt, 3)
            << " s, Richardson-extrapolated (order 2) from " << meshes[nm - 2].first << "x" << meshes[nm - 2].second << " and "
            << meshes[nm - 1].first << "x" << meshes[nm - 1].second
            << "; beside it the same extrapolation of each formulation, and with the observed order of the three meshes.\n\n"
-           << "| formulation | frequency [Hz] | max deflection [m] | envelope loss % | observed orders (f, max, loss) | with observed order (f, max, loss) |\n|---|---|---|---|---|---|\n";
+           << "| formulation | dt [s] | frequency [Hz] | max deflection [m] | envelope loss % | observed orders (f, max, loss) | with observed order (f, max, loss) |\n|---|---|---|---|---|---|---|\n";
         for (const Extrapolated& e : ex)
-            md << "| " << e.variant << " | " << fmt(e.f, 7) << " | " << fmt(e.m, 6) << " | " << fmt(e.e, 4) << " | "
+            md << "| " << e.variant << " | " << fmt(e.dt, 2) << " | " << fmt(e.f, 7) << " | " << fmt(e.m, 6) << " | " << fmt(e.e, 4) << " | "
                << (std::isfinite(e.pf) ? fmt(e.pf, 3) + ", " + fmt(e.pm, 3) + ", " + fmt(e.pe, 3) : "") << " | "
                << (std::isfinite(e.fObs) ? fmt(e.fObs, 7) + ", " + fmt(e.mObs, 6) + ", " + fmt(e.eObs, 4) : "") << " |\n";
+
+        // The reference's own uncertainty: order 2 against the observed order.
+        const double uF = std::isfinite(ref.fObs) ? 100 * std::abs(ref.fObs / ref.f - 1) : NAN;
+        const double uM = std::isfinite(ref.mObs) ? 100 * std::abs(ref.mObs / ref.m - 1) : NAN;
+        const double uE = std::isfinite(ref.eObs) ? std::abs(ref.eObs - ref.e) : NAN;
+        const std::map<std::string, double> uncertainty = {
+            {"frequency", uF}, {"max", uM}, {"envelope", uE}, {"all", std::max({uF, uM, uE})}};
+        if (std::isfinite(uF))
+            md << "\nThe reference's uncertainty (the extrapolation with order 2 against that with the observed order): frequency "
+               << fmt(uF, 2) << "%, maximum " << fmt(uM, 2) << "%, envelope loss " << fmt(uE, 2)
+               << " points; smaller errors are not resolved. The observed orders are below 2 because of the clamp's corner "
+                  "singularity (reports/beam/README.md). The normal-momentum condition's extrapolation is at the smallest dt "
+                  "at which its BDF2 runs did not diverge.\n\n"
+                  "Read the fronts of a single error with care: a coarse setting can score a small error in one quantity by a "
+                  "cancellation of its mesh error (the coarse beam is too stiff) and its time scheme's error (Euler damps the "
+                  "peak), not by being accurate; the largest of the three errors is the safer criterion.\n";
 
         std::ostringstream fm;
         fm << "# What accuracy costs: the cheapest run for each error level\n\n"
            << "From tradeoff.md (the 20x5 beam, " << T << " s simulated). For each error level, the fastest run whose error is "
-              "at or below it (the Pareto front read at that level); \"-\" where no run reaches it.\n\n";
+              "at or below it (the Pareto front read at that level); \"-\" where no run reaches it. A small error of one "
+              "quantity on a coarse setting can be a cancellation of mesh and time errors (tradeoff.md): the last table, the "
+              "largest of the three errors, is the one to plan with.\n\n";
         const std::vector<double> levels = {10, 3, 1, 0.3, 0.1, 0.03, 0.01};
         for (const Metric& m : metrics) {
             fm << "## " << m.label << " [" << m.unit << "]\n\n| error at most | run | wall [s] | its error |\n|---|---|---|---|\n";
@@ -246,7 +276,9 @@ int main(int argc, char** argv) {
                         best = r;
                         break;
                     }
-                fm << "| " << fmt(level, 3) << " | " << (best ? best->name : "-") << " | " << (best ? fmt(best->wall, 3) : "") << " | "
+                const bool unresolved = std::isfinite(uncertainty.at(m.id)) && level < uncertainty.at(m.id);
+                fm << "| " << fmt(level, 3) << (unresolved ? " (below the reference's uncertainty, " + fmt(uncertainty.at(m.id), 2) + ")" : "")
+                   << " | " << (best ? best->name : "-") << " | " << (best ? fmt(best->wall, 3) : "") << " | "
                    << (best ? fmt(best->*m.err, 3) : "") << " |\n";
             }
             fm << "\nThe front (" << f.size() << " runs): ";
