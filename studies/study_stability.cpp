@@ -16,15 +16,18 @@
 #include "run.hpp"
 #include "signal.hpp"
 #include "study.hpp"
+#include "time_schemes.hpp"
 #include "velocity_pressure_solver.hpp"
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
 #include <cstring>
 #include <iostream>
+#include <set>
 
 using namespace unifsi;
 using namespace unifsi::study;
+namespace an = unifsi::analytic;
 
 namespace {
 
@@ -214,10 +217,19 @@ int main(int argc, char** argv) {
         std::ostringstream map;
         map << "row,label,courant,state,growth_per_period\n";
         std::map<std::string, int> rowIndex;
+        std::map<std::string, std::map<double, int>> cells;  // label -> Courant -> state
+        std::vector<std::string> labels;
         auto mapRow = [&](const std::string& label, double courant, int state, double growth) {
-            if (!rowIndex.count(label)) rowIndex[label] = static_cast<int>(rowIndex.size());
+            if (!rowIndex.count(label)) rowIndex[label] = static_cast<int>(rowIndex.size()), labels.push_back(label);
+            cells[label][courant] = state;
             map << rowIndex[label] << ',' << label << ',' << fmt(courant, 4) << ',' << state << ',' << (std::isfinite(growth) ? fmt(growth, 4) : "") << '\n';
         };
+        struct Spec {
+            std::string sweep, variant, scheme;
+            double value, dt, radius;
+            std::complex<double> w;
+        };
+        std::vector<Spec> specs;
         int done = 0;
         const int total = static_cast<int>(cases.size() * variants.size() * 2);
         const double period = 1 / 3.32;  // the 20x5 beam's fundamental, for growth per period
@@ -249,6 +261,7 @@ int main(int argc, char** argv) {
                        << " | " << fmt(c.dt, 3) << " | " << fmt(courant, 3) << " | " << (std::isfinite(r) ? fmt(r - 1, 3) : "refused: " + why)
                        << " | " << (std::isfinite(r) ? (stable ? "yes" : "**no**") : "") << " | "
                        << (std::isfinite(w.real()) ? fmt(w.real(), 5) + (w.imag() < 0 ? " - " : " + ") + fmt(std::abs(w.imag()), 3) + "i" : "") << " |\n";
+                    specs.push_back({c.sweep, v.id, scheme, c.value, c.dt, r, w});
                     if (c.sweep == "courant")
                         mapRow(v.id + " " + scheme + " (coupled)", courant, std::isfinite(r) ? (stable ? 1 : 0) : -1,
                                std::isfinite(r) ? std::pow(r, period / c.dt) - 1 : NAN);
@@ -274,7 +287,7 @@ int main(int argc, char** argv) {
                                                {"piso-2x4", "segregated", 2, 4, 0},
                                                {"piso-2x20", "segregated", 2, 20, 0}};
         const std::vector<double> runCourants = quick ? std::vector<double>{10} : std::vector<double>{0.01, 0.1, 1, 10, 100};
-        const double Tsim = quick ? 0.05 : 0.9;  // three periods of the fundamental
+        const double Tsim = quick ? 0.05 : 1.5;  // five periods of the fundamental
         auto timeScene = [&](const Variant& v, const char* scheme, double dt, double end, double nu) {
             json j = base;
             j["formulation"] = v.formulation;
@@ -308,6 +321,29 @@ int main(int argc, char** argv) {
                     }
                 }
         }
+        // The other sweeps in time, with the segregated loops (the coupled
+        // equations are covered by the spectra): the paper's 2x4 PISO loops and
+        // the displacement loops to 1e-6, dt = 1e-4 s.
+        if (!quick)
+            for (const Case& c : cases) {
+                if (c.sweep != "poisson" && c.sweep != "aspect_ratio" && c.sweep != "slenderness") continue;
+                for (const Variant& v : variants)
+                    for (const char* scheme : {"euler", "bdf2"}) {
+                        if (v.formulation == "displacement" && c.nu >= 0.5) continue;  // refused (the spectra say so)
+                        if (c.sweep == "poisson" && c.nu >= 0.5) continue;             // the nu = 0.5 runs below
+                        json j = beamScene(base, c.L, c.h, c.nx, c.ny);
+                        j["formulation"] = v.formulation;
+                        if (!v.pressureBC.empty()) j["pressure_bc"] = v.pressureBC;
+                        j["material"]["nu"] = c.nu;
+                        j["solver"] = {{"strategy", "segregated"}};
+                        j["time"] = {{"scheme", scheme}, {"dt", c.dt}, {"end", Tsim}};
+                        j["output"] = {{"probe_every", 10}};
+                        const double lim = 6 * analytic::cantileverEndDeflection(1e6, c.L, c.h, E, std::min(c.nu, 0.4999));
+                        const std::string sid = v.formulation == "displacement" ? "loops-1e-6" : "piso-2x4";
+                        tcases.push_back({v.id + "-" + sid + "-" + scheme + "-" + c.sweep + fmt(c.value, 4), c.sweep, "", c.dt * c0 / std::min(c.L / c.nx, c.h / c.ny),
+                                          c.dt, c.nu, j, lim, false});
+                    }
+            }
         // Incompressible (nu = 0.5): the velocity-pressure formulation only.
         for (const Variant& v : variants) {
             if (v.formulation != "velocity-pressure") continue;
@@ -353,6 +389,12 @@ int main(int argc, char** argv) {
         rmd << "| run | Courant | dt [s] | steps | bounded | growth per period % | f [Hz] | outer loops (mean/max) | worst residual | wall [s] | note |\n"
                "|---|---|---|---|---|---|---|---|---|---|---|\n";
         std::map<std::string, double> tipFinal;
+        struct RunRow {
+            std::string name, group;
+            bool bounded, grows;
+            double growth, drift, residual, divergedAt;
+        };
+        std::map<std::string, RunRow> rrows;
         for (const TimeCase& t : tcases) {
             json s = runner.summary(t.name);
             RunStats st = statsOf(runner.probes(t.name), s, t.limit, t.longRun);
@@ -360,6 +402,9 @@ int main(int argc, char** argv) {
             const double tipEnd = s["probes"]["tip"]["y"]["final"].get<double>();
             tipFinal[t.name] = tipEnd;
             const bool grows = std::isfinite(st.growthPerPeriod) && st.growthPerPeriod > 0.02;
+            double divergedAt = NAN;
+            if (s.contains("diverged")) divergedAt = s["steps"].get<long>() * t.dt;
+            rrows[t.name] = {t.name, t.group, st.bounded, grows, st.growthPerPeriod, st.meanDrift, o["worst_residual"].get<double>(), divergedAt};
             rcsv << t.name << ',' << t.group << ',' << fmt(t.courant, 4) << ',' << fmt(t.dt, 4) << ',' << t.nu << ',' << s["steps"].get<long>() << ','
                  << (st.bounded ? "yes" : "no") << ',' << (std::isfinite(st.growthPerPeriod) ? fmt(st.growthPerPeriod, 4) : "") << ','
                  << (std::isfinite(st.frequency) ? fmt(st.frequency, 6) : "") << ',' << st.peaks << ','
@@ -395,11 +440,11 @@ int main(int argc, char** argv) {
                "dx_min with c the dilatational wave speed (" << fmt(c0, 5) << " m/s at nu = 0.3).\n\n"
             << "## Spectral radius of the coupled step map\n\nThe largest |eigenvalue| of the homogeneous map of one step (the "
                "converged equations, coupled strategy), after BDF2's start-up; stable: at most 1 + 1e-8 (the probes' round-off is "
-               "~1e-11); for a growing mode, omega: the frequency of the semi-discrete mode it comes from, read back from the eigenvalue through the scheme's single-oscillator relation (a complex omega with Im omega > 0: a growing mode of the spatial operator itself, which the scheme's damping did not cover). 20x5 cells unless the sweep changes the mesh: aspect ratio dx/dy on the 20x5 beam; slenderness L/h with h "
+               "~1e-11); for a growing mode, omega: the frequency of the semi-discrete mode it comes from, read back from the eigenvalue through the scheme's single-oscillator relation (a complex omega: a mode of the spatial operator itself growing as exp(|Im omega| t), which the scheme's damping did not cover; README.md). 20x5 cells unless the sweep changes the mesh: aspect ratio dx/dy on the 20x5 beam; slenderness L/h with h "
                "= 5 m and 2 cells across (square cells up to 60 along, longer cells beyond L/h = 30); Young's modulus at Courant "
                "number 1 (a scaling check: the radius must not change).\n\n"
             << md.str()
-            << "\n## Time runs\n\nThe step-loaded 20x5 beam on 20x5 cells from rest, at least three periods (0.9 s) and 200 steps; "
+            << "\n## Time runs\n\nThe step-loaded 20x5 beam on 20x5 cells from rest, at least five periods (1.5 s) and 200 steps; "
                "bounded: the run ended and the tip stayed within " << fmt(3 * maxAnalytic, 3) << " m (three times the beam theory's "
                "dynamic maximum); growth per period: the fit exp(rate t) to the peaks above the mean after the first (negative: "
                "decay); growing: above +2% per period (below that, the beating of the bending modes in a few periods of the peaks is not told apart from growth; the spectral radius is the sharper test). Settings: coupled (the converged equations), piso-CxO (segregated, C "
@@ -408,6 +453,161 @@ int main(int argc, char** argv) {
             << rmd.str();
         if (!quick) doc << "\n## dt = 1e-7 s: segregated against coupled\n\n" << tiny.str();
         writeFileAtomically(out + "/stability.md", doc.str());
+        // README.md: the stable regions and the causes, from the numbers above.
+        auto readme = [&](const std::vector<Spec>& sp, const std::vector<std::string>& rowLabels,
+                          const std::map<std::string, std::map<double, int>>& cellMap, const std::map<std::string, RunRow>& rr,
+                          const std::string& tinyTable) {
+            std::ostringstream d;
+            auto spec = [&](const std::string& sweep, double value, const std::string& variant, const std::string& scheme) -> const Spec* {
+                for (const Spec& x : sp)
+                    if (x.sweep == sweep && std::abs(x.value / value - 1) < 1e-6 && x.variant == variant && x.scheme == scheme) return &x;
+                return nullptr;
+            };
+            auto run = [&](const std::string& name) -> const RunRow* {
+                auto it = rr.find(name);
+                return it == rr.end() ? nullptr : &it->second;
+            };
+            d << "# Where each formulation and scheme is stable\n\nGenerated by `make study-stability` from the numbers in "
+                 "stability.md and runs.csv (this folder): regenerate rather than edit. The 20x5 beam, plane strain; Courant "
+                 "number c dt / dx with c the dilatational wave speed.\n\n## Against the Courant number\n\nCoupled rows: the "
+                 "spectral radius of the step map (stable: at most 1 + 1e-8); the other rows: time runs of the segregated loops "
+                 "(stable: bounded, and not growing by more than 2% per period). yes: stable; **no**: growing or diverged. Also "
+                 "as a figure: fig_stability_map.png.\n\n| setting |";
+            std::set<double> cour;
+            for (const auto& [l, m] : cellMap)
+                for (const auto& [c, st] : m) cour.insert(c);
+            for (double c : cour) d << ' ' << fmt(c, 2) << " |";
+            d << "\n|---|";
+            for (size_t i = 0; i < cour.size(); ++i) d << "---|";
+            d << "\n";
+            for (const std::string& l : rowLabels) {
+                d << "| " << l << " |";
+                for (double c : cour) {
+                    auto it = cellMap.at(l).find(c);
+                    d << ' ' << (it == cellMap.at(l).end() ? "" : it->second == 1 ? "yes" : it->second == 0 ? "**no**" : "refused") << " |";
+                }
+                d << "\n";
+            }
+            d << "\n## The coupled equations: every sweep\n\n";
+            for (const Variant& v : variants)
+                for (const char* scheme : {"euler", "bdf2"}) {
+                    int n = 0, ok = 0, refused = 0;
+                    std::string bad;
+                    for (const Spec& x : sp) {
+                        if (x.variant != v.id || x.scheme != scheme) continue;
+                        ++n;
+                        if (!std::isfinite(x.radius)) ++refused;
+                        else if (x.radius <= 1 + 1e-8) ++ok;
+                        else bad += std::string(bad.empty() ? "" : "; ") + x.sweep + " " + fmt(x.value, 3) + " (" + fmt(x.radius - 1, 2) + " per step)";
+                    }
+                    d << "- **" << v.id << ", " << scheme << "**: stable in " << ok << " of " << n << " cases"
+                      << (refused ? " (" + std::to_string(refused) + " refused: nu = 0.5)" : "") << (bad.empty() ? "." : "; growing at " + bad + ".")
+                      << "\n";
+                }
+            // Cause 1: the operator's growing pair, and where each scheme's damping covers it.
+            auto threshold = [&](std::complex<double> w, an::SchemeKind kind) -> double {
+                // The dt at which the scheme's damping per step at Re omega equals
+                // the mode's growth |Im omega| dt (damping grows faster with dt).
+                auto f = [&](double dt) { return (1 - an::schemeProperties(kind, w.real() * dt).amplitudePerStep) - std::abs(w.imag()) * dt; };
+                double lo = 1e-10, hi = 1e-1;
+                if (f(lo) > 0 || f(hi) < 0) return NAN;
+                for (int i = 0; i < 100; ++i) {
+                    const double mid = std::sqrt(lo * hi);
+                    (f(mid) < 0 ? lo : hi) = mid;
+                }
+                return std::sqrt(lo * hi);
+            };
+            const Spec* tb = spec("courant", 0.01, "vp-traction-balance", "bdf2");
+            const Spec* nm = spec("courant", 0.01, "vp-normal-momentum", "euler");
+            d << "\n## Causes\n\n**1. A growing mode of the velocity-pressure spatial operator, uncovered where the time scheme damps "
+                 "too little.** Read back through the scheme's single-oscillator relation, the growing eigenvalue of the step "
+                 "map is the same complex frequency omega for Euler and for BDF2 and nearly the same at every dt: it belongs to "
+                 "the semi-discrete operator, not to the time scheme.";
+            if (tb && nm && std::isfinite(tb->w.real()) && std::isfinite(nm->w.real())) {
+                d << " On 20x5 cells: traction balance omega = " << fmt(tb->w.real(), 5) << " +/- " << fmt(std::abs(tb->w.imag()), 3)
+                  << "i rad/s (growth " << fmt(std::abs(tb->w.imag()), 3) << " /s), normal momentum " << fmt(nm->w.real(), 5) << " +/- "
+                  << fmt(std::abs(nm->w.imag()), 3) << "i rad/s (" << fmt(std::abs(nm->w.imag()), 3)
+                  << " /s). A conjugate pair of complex frequencies means the operator is not self-adjoint: its interior is "
+                     "symmetric, but at traction faces the boundary velocity flux of continuity (the face value D_b, Eqs. 13-16, "
+                     "extrapolated with the cell gradient) is not the adjoint of the boundary closure of the pressure gradient in "
+                     "momentum (Eq. 12). With the owner cell's velocity as that flux the pair becomes real and the traction-balance "
+                     "map stable at every dt, but the beam then stiffens by 5-7% (a diagnostic measured in issue 6, not kept). "
+                     "A scheme covers the pair while its damping per step at Re omega exceeds |Im omega| dt; below that dt the "
+                     "mode grows. Predicted from analytic/time_schemes (the dt where the two are equal):\n\n"
+                     "| pressure condition | Euler: grows below dt [s] | BDF2: grows below dt [s] |\n|---|---|---|\n"
+                  << "| traction balance | " << fmt(threshold(tb->w, an::SchemeKind::velocityPressureEuler), 2) << " | "
+                  << fmt(threshold(tb->w, an::SchemeKind::velocityPressureBDF2), 2) << " |\n"
+                  << "| normal momentum | " << fmt(threshold(nm->w, an::SchemeKind::velocityPressureEuler), 2) << " | "
+                  << fmt(threshold(nm->w, an::SchemeKind::velocityPressureBDF2), 2) << " |\n\n"
+                  << "against the Courant sweep's dt of 1e-7, 5.19e-6, 5.19e-5, 5.19e-4 s ... (the table above). The mode and its "
+                     "growth depend on the mesh (on 40x10 the normal-momentum BDF2 runs of Table 2 at dt = 1e-4 s are stable, and "
+                     "diverge at 3e-5 s: reports/tradeoff/tradeoff.md), so these dt are for 20x5 cells. The displacement "
+                     "formulation's operator has such pairs too (|Im omega| of 1.0-1.2 /s on 20x6, 24x6 and 40x10 cells, "
+                     "measured with diagnostic code in issue 6), but its schemes (the derivative applied twice) damp far more "
+                     "and cover them at every dt tested here.\n";
+            }
+            const RunRow* nmLong = run("vp-normal-momentum-coupled-bdf2-1e6steps");
+            const Spec* nmBdf2 = spec("poisson", 0.3, "vp-normal-momentum", "bdf2");
+            if (nmLong && nmBdf2 && std::isfinite(nmLong->divergedAt))
+                d << "\nThe 1e6-step runs confirm it in time: normal momentum with BDF2 at dt = 1e-4 s (radius " << fmt(nmBdf2->radius, 7)
+                  << " per step) leaves the domain at t = " << fmt(nmLong->divergedAt, 3) << " s, where growth from round-off (1e-16) "
+                  << "to 1000 domain sizes predicts " << fmt(std::log(1e19) / std::log(nmBdf2->radius) * 1e-4, 3) << " s.\n";
+            d << "\n**2. The segregated loops' splitting error.** The PISO loops at a fixed count (no tolerance) leave each step "
+                 "unconverged; where the loops' own iteration does not contract, the error they leave grows from step to step, "
+                 "though the equations they approximate (the coupled rows) are stable there.";
+            auto res = [&](const std::string& name) { const RunRow* r = run(name); return r ? fmt(r->residual, 2) : std::string("?"); };
+            d << " At Courant number 10 the worst momentum residual after the loops is " << res("vp-traction-balance-piso-2x4-euler-courant10")
+              << " (traction balance, 2x4, diverges), " << res("vp-traction-balance-piso-2x20-euler-courant10") << " with 20 outer loops "
+              << "(bounded), " << res("vp-normal-momentum-piso-2x4-euler-courant10") << " for normal momentum at 2x4 (diverges), against "
+              << res("vp-traction-balance-piso-2x4-euler-courant1") << " and " << res("vp-normal-momentum-piso-2x4-euler-courant1")
+              << " at Courant number 1 (bounded). A single corrector and outer loop (1x1) diverges at every Courant number from 0.1 "
+                 "(normal momentum) or 10 (traction balance). The displacement loops to 1e-6 converge at every Courant number but "
+                 "at 100 hit max_outer (100) with residual " << res("displacement-loops-1e-6-euler-courant100") << ".\n";
+            auto runState = [&](const std::string& name) {
+                const RunRow* r = run(name);
+                if (!r) return std::string("?");
+                if (!r->bounded) return std::isfinite(r->divergedAt) ? "diverges at t = " + fmt(r->divergedAt, 3) + " s" : std::string("unbounded");
+                return std::string(r->grows ? "bounded but growing" : "bounded");
+            };
+            d << "\n**3. Incompressible (nu = 0.5).** The displacement formulation refuses it (lambda is infinite). The velocity-"
+                 "pressure coupled equations are stable with both conditions and schemes (radius in the Poisson sweep). Segregated "
+                 "(2x4): traction balance with Euler " << runState("vp-traction-balance-segregated-euler-nu0.5") << ", with BDF2 "
+              << runState("vp-traction-balance-segregated-bdf2-nu0.5") << "; normal momentum " << runState("vp-normal-momentum-segregated-euler-nu0.5")
+              << ": with every pressure condition of Neumann type the pressure level is free (pinned in one cell) and the loop "
+                 "does not converge (residual " << res("vp-normal-momentum-segregated-euler-nu0.5") << ").\n";
+            {
+                int n = 0;
+                std::string bad;
+                for (const auto& [name, r] : rr) {
+                    if (r.group != "poisson" && r.group != "aspect_ratio" && r.group != "slenderness") continue;
+                    ++n;
+                    if (!r.bounded || r.grows) bad += std::string(bad.empty() ? "" : "; ") + name + ": " + runState(name);
+                }
+                d << "\n**The Poisson, aspect-ratio and slenderness sweeps with the segregated loops** (the paper's 2x4 PISO loops, "
+                     "the displacement loops to 1e-6; dt = 1e-4 s, 1.5 s): " << n << " runs, "
+                  << (bad.empty() ? std::string("all bounded and none growing.") : "not stable: " + bad + ".") << "\n";
+            }
+            d << "\n**4. Very long runs (1e6 steps, dt = 1e-4 s, coupled).**";
+            for (const Variant& v : variants)
+                for (const char* scheme : {"euler", "bdf2"}) {
+                    const RunRow* r = run(v.id + "-coupled-" + scheme + "-1e6steps");
+                    if (!r) continue;
+                    d << " " << v.id << " " << scheme << ": " << runState(r->name);
+                    if (std::isfinite(r->growth)) d << ", " << fmt(100 * r->growth, 2) << "% per period";
+                    if (std::isfinite(r->drift)) d << ", mean drift " << fmt(100 * r->drift, 2) << "%";
+                    d << ";";
+                }
+            d << " (negative: decay, the scheme's damping; the drift compares the mean of the last 10 periods with the first 10).\n";
+            d << "\n**5. Round-off (dt = 1e-7 s, 1e5 steps).** No formulation loses its answer to round-off: the segregated loops "
+                 "and the coupled solve agree at the end as below (the segregated velocity-pressure loops' 4 fixed outer loops "
+                 "leave their splitting error, not round-off); the velocity-pressure growth at this dt is cause 1, not round-off "
+                 "(the same omega as at 5e-6 s).\n\n" << tinyTable
+              << "\n**Locking** (the displacement formulation as nu -> 0.5) is a loss of accuracy, not of stability: its radius stays "
+                 "below 1 up to nu = 0.4999 (stability.md); the velocity-pressure formulation carries the pressure as an unknown "
+                 "and has no such limit.\n";
+            return d.str();
+        };
+        if (!quick) writeFileAtomically(out + "/README.md", readme(specs, labels, cells, rrows, tiny.str()));
         if (!quick) {
             for (const char* term : {"png", "svg"})
                 gnuplot("studies/plot_stability.gp", {{"data", out + "/map.csv"}, {"out", out + "/fig_stability_map." + term}, {"term", term}});

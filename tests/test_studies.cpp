@@ -124,22 +124,38 @@ TEST_CASE("study_cylinder --quick writes the convergence and interface tables", 
 TEST_CASE("study_stability --quick writes the stability map", "[study][stability]") {
     runQuick("study_stability", "test-stability");
     const Csv t = readCsv("test-stability/stability.csv");
-    CHECK(t.header == "sweep,value,formulation,pressure_bc,scheme,dt_s,courant,spectral_radius,growth_per_1000_steps,stable,note");
-    CHECK(t.rows.size() == 36);  // (2 Courant + 2 nu + 2 E) x 3 formulations x 2 schemes
+    CHECK(t.header == "sweep,value,formulation,pressure_bc,scheme,dt_s,courant,nx,ny,spectral_radius,growth_per_1000_steps,stable,"
+                      "omega_re_rad_s,omega_im_rad_s,note");
+    CHECK(t.rows.size() == 48);  // (2 Courant + 2 nu + 1 aspect + 1 slenderness + 2 E) x 3 formulations x 2 schemes
     int refused = 0;
     for (const auto& f : t.rows) {
-        REQUIRE(f.size() >= 10);
+        REQUIRE(f.size() >= 12);
         INFO(f[0] << " " << f[1] << " " << f[2] << " " << f[4]);
-        if (f[7].empty()) {  // refused: the displacement formulation at nu = 0.5 in plane strain
+        if (f[9].empty()) {  // refused: the displacement formulation at nu = 0.5 in plane strain
             ++refused;
             CHECK(f[2] == "displacement");
             continue;
         }
         // Euler on the displacement formulation damps every mode (radius < 1).
-        if (f[2] == "displacement" && f[4] == "euler") CHECK(std::stod(f[7]) < 1.0);
-        CHECK(std::stod(f[7]) > 0.0);
+        if (f[2] == "displacement" && f[4] == "euler") CHECK(std::stod(f[9]) < 1.0);
+        CHECK(std::stod(f[9]) > 0.0);
     }
     CHECK(refused == 2);
+    // The time runs: the coupled equations stay bounded at Courant number 10;
+    // the paper's segregated 2x4 loops with normal momentum diverge there.
+    const Csv r = readCsv("test-stability/runs.csv");
+    CHECK(r.header == "run,group,courant,dt_s,nu,steps,bounded,growth_per_period,frequency_hz,peaks,mean_drift,outer_mean,outer_max,"
+                      "outer_worst_residual,outer_unconverged,wall_s,tip_final_m,note");
+    int coupled = 0;
+    for (const auto& f : r.rows) {
+        INFO(f[0]);
+        if (f[0].find("-coupled-") != std::string::npos && f[0].find("courant10") != std::string::npos) {
+            ++coupled;
+            CHECK(f[6] == "yes");
+        }
+        if (f[0] == "vp-normal-momentum-piso-2x4-euler-courant10") CHECK(f[6] == "no");
+    }
+    CHECK(coupled == 6);
 }
 
 TEST_CASE("study_tradeoff --quick: the runs' table, and Euler's extra loss as the time-scheme theory predicts", "[study][tradeoff]") {
