@@ -12,14 +12,15 @@ const SchemeKind all[] = {SchemeKind::displacementEuler, SchemeKind::displacemen
                           SchemeKind::velocityPressureEuler, SchemeKind::velocityPressureBDF2};
 
 // The oscillator x'' = -w^2 x (dt = 1) advanced step by step with the scheme's
-// own recurrences, written out independently of the matrix; returns the
-// amplitude sqrt(x^2 + (v/w)^2) after n steps of a unit-amplitude start
-// (history at rest before: x = 1, v = 0 at every past level, then held).
-double integrate(SchemeKind s, double w, int n) {
-    const bool bdf2 = s == SchemeKind::displacementBDF2 || s == SchemeKind::velocityPressureBDF2;
-    const double c0 = bdf2 ? 1.5 : 1.0, c1 = bdf2 ? -2.0 : -1.0, c2 = bdf2 ? 0.5 : 0.0;
+// own recurrences, written out independently of the matrix, from a unit-
+// amplitude start (history at rest before: x = 1, v = 0 at every past level).
+struct Oscillator {
+    SchemeKind s;
+    double w;
     double D0 = 1, Dm = 1, V0 = 0, Vm = 0;  // D^n, D^{n-1}, rate^n, rate^{n-1}
-    for (int k = 0; k < n; ++k) {
+    void step() {
+        const bool bdf2 = s == SchemeKind::displacementBDF2 || s == SchemeKind::velocityPressureBDF2;
+        const double c0 = bdf2 ? 1.5 : 1.0, c1 = bdf2 ? -2.0 : -1.0, c2 = bdf2 ? 0.5 : 0.0;
         double D1, V1;
         if (s == SchemeKind::displacementEuler || s == SchemeKind::displacementBDF2) {
             // c0 (c0 D1 + c1 D0 + c2 Dm) + c1 V0 + c2 Vm = -w^2 D1
@@ -33,7 +34,13 @@ double integrate(SchemeKind s, double w, int n) {
         }
         Dm = D0; D0 = D1; Vm = V0; V0 = V1;
     }
-    return std::sqrt(D0 * D0 + (V0 / w) * (V0 / w));
+};
+
+// The amplitude sqrt(x^2 + (v/w)^2) after n steps.
+double integrate(SchemeKind s, double w, int n) {
+    Oscillator o{s, w};
+    for (int k = 0; k < n; ++k) o.step();
+    return std::sqrt(o.D0 * o.D0 + (o.V0 / w) * (o.V0 / w));
 }
 }  // namespace
 
@@ -82,22 +89,13 @@ namespace {
 // between the first and last up-crossing of D through 0 after the first period,
 // linearly interpolated.
 double measuredPeriod(SchemeKind s, double w, int periods) {
-    const bool bdf2 = s == SchemeKind::displacementBDF2 || s == SchemeKind::velocityPressureBDF2;
-    const double c0 = bdf2 ? 1.5 : 1.0, c1 = bdf2 ? -2.0 : -1.0, c2 = bdf2 ? 0.5 : 0.0;
-    double D0 = 1, Dm = 1, V0 = 0, Vm = 0;
+    Oscillator o{s, w};
     std::vector<double> up;
     const int n = static_cast<int>((periods + 1) * 2 * M_PI / w);
     for (int k = 0; k < n; ++k) {
-        double D1, V1;
-        if (s == SchemeKind::displacementEuler || s == SchemeKind::displacementBDF2) {
-            D1 = -(c0 * (c1 * D0 + c2 * Dm) + c1 * V0 + c2 * Vm) / (c0 * c0 + w * w);
-            V1 = c0 * D1 + c1 * D0 + c2 * Dm;
-        } else {
-            V1 = (-w * w * (D0 + 0.5 * V0) - c1 * V0 - c2 * Vm) / (c0 + 0.5 * w * w);
-            D1 = D0 + 0.5 * (V1 + V0);
-        }
-        if (k * w > 2 * M_PI && D0 < 0 && D1 >= 0) up.push_back(k + D0 / (D0 - D1));
-        Dm = D0; D0 = D1; Vm = V0; V0 = V1;
+        const double before = o.D0;
+        o.step();
+        if (k * w > 2 * M_PI && before < 0 && o.D0 >= 0) up.push_back(k + before / (before - o.D0));
     }
     return (up.back() - up.front()) / (up.size() - 1);
 }
