@@ -17,7 +17,9 @@
 #include <unistd.h>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
+#include <map>
 
 using namespace unifsi;
 using namespace unifsi::study;
@@ -154,6 +156,12 @@ int main(int argc, char** argv) {
        << "Machine: " << machine() << "; compiler: g++ " << __VERSION__ << "; program " << unifsiVersion() << ".\n\n"
        << "| formulation | strategy | mesh | µs/step (median) | spread | µs/cell-step | outer/step | setup s | peak MB | floor µs | × floor |\n"
        << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    // The splitting error: the tip at the end of the same run, segregated against coupled.
+    struct Pair {
+        double tip[2] = {NAN, NAN}, us[2] = {NAN, NAN};
+    };
+    std::map<std::string, Pair> pairs;  // formulation + mesh
+    std::vector<std::string> pairOrder;
     int total = static_cast<int>(meshes.size() * configs.size()), done = 0;
     auto start = std::chrono::steady_clock::now();
     for (const auto& m : meshes)
@@ -185,9 +193,13 @@ int main(int argc, char** argv) {
                 us.push_back(sum["wall_time_per_later_step_us"].get<double>());
                 mem.push_back(mb);
                 outer = sum["outer_iterations"]["mean"].get<double>();
+                const std::string key = c.formulation + " " + std::to_string(m.nx) + "x" + std::to_string(m.ny);
+                if (!pairs.count(key)) pairOrder.push_back(key);
+                pairs[key].tip[c.strategy == "coupled"] = sum["probes"]["tip"]["y"]["final"].get<double>();
                 setup = sum["wall_time_first_two_steps_s"].get<double>();
             }
             const double med = median(us);
+            pairs[c.formulation + " " + std::to_string(m.nx) + "x" + std::to_string(m.ny)].us[c.strategy == "coupled"] = med;
             const int cells = m.nx * m.ny;
             const double peak = *std::max_element(mem.begin(), mem.end());
             const std::string mesh = std::to_string(m.nx) + "x" + std::to_string(m.ny);
@@ -201,6 +213,36 @@ int main(int argc, char** argv) {
                << " | " << fmt(med / cells, 3) << " | " << fmt(outer, 3) << " | " << fmt(setup, 3) << " | " << fmt(peak, 4)
                << " | " << fmt(floorUs, 4) << " | " << fmt(med / floorUs, 3) << " |\n";
         }
+    md << "\n## The segregated loops' splitting error beside their cost\n\nThe tip deflection at the end of each run above (the "
+          "same steps), segregated against coupled (the converged equations of the same discretisation).\n\n"
+          "| formulation | mesh | steps | tip, coupled [m] | segregated - coupled (relative) | µs/step segregated / coupled |\n|---|---|---|---|---|---|\n";
+    for (const std::string& key : pairOrder) {
+        const Pair& p = pairs[key];
+        const std::string mesh = key.substr(key.find(' ') + 1);
+        int steps = 0;
+        for (const auto& m : meshes)
+            if (std::to_string(m.nx) + "x" + std::to_string(m.ny) == mesh) steps = m.steps;
+        md << "| " << key.substr(0, key.find(' ')) << " | " << mesh << " | " << steps << " | " << fmt(p.tip[1], 6) << " | "
+           << fmt((p.tip[0] - p.tip[1]) / p.tip[1], 3) << " | " << fmt(p.us[0] / p.us[1], 3) << " |\n";
+    }
+    // The wall-time target: a 30 s Euler run of the 40x10 beam (3e5 steps), coupled.
+    if (!quick) {
+        md << "\n## A 30 s run (3e5 steps, 40x10, Euler, dt = 1e-4 s, coupled, probes every 100 steps)\n\n| formulation | wall [s] |\n|---|---|\n";
+        for (const auto& c : configs) {
+            if (c.strategy != "coupled") continue;
+            std::fprintf(stderr, "bench: the 30 s run, %s\n", c.label.c_str());
+            const std::string dir = out + "/runs/" + c.formulation + "-coupled-30s";
+            std::vector<std::string> args = {"run", scenePath, "--out", dir, "--set", "formulation=\"" + c.formulation + "\"",
+                                             "--set", "solver.strategy=\"coupled\"", "--set", "time.end=30", "--set",
+                                             "output.probe_every=100"};
+            for (const auto& s : c.sets) args.insert(args.end(), {"--set", s});
+            if (runChild(exe, args) < 0) {
+                std::fprintf(stderr, "bench: the run in %s failed\n", dir.c_str());
+                return 1;
+            }
+            md << "| " << c.formulation << " | " << fmt(loadJson(dir + "/summary.json")["wall_time_s"].get<double>(), 4) << " |\n";
+        }
+    }
     writeFileAtomically(out + "/bench.csv", csv.str());
     writeFileAtomically(out + "/bench.md", md.str());
     if (!quick && out == "reports/bench")
