@@ -509,7 +509,7 @@ int main(int argc, char** argv) {
                 // The dt at which the scheme's damping per step at Re omega equals
                 // the mode's growth |Im omega| dt (damping grows faster with dt).
                 auto f = [&](double dt) { return (1 - an::schemeProperties(kind, w.real() * dt).amplitudePerStep) - std::abs(w.imag()) * dt; };
-                double lo = 1e-10, hi = 1e-1;
+                double lo = 1e-10, hi = 1 / w.real();  // up to omega dt = 1
                 if (f(lo) > 0 || f(hi) < 0) return NAN;
                 for (int i = 0; i < 100; ++i) {
                     const double mid = std::sqrt(lo * hi);
@@ -560,8 +560,8 @@ int main(int argc, char** argv) {
               << " (traction balance, 2x4, diverges), " << res("vp-traction-balance-piso-2x20-euler-courant10") << " with 20 outer loops "
               << "(bounded), " << res("vp-normal-momentum-piso-2x4-euler-courant10") << " for normal momentum at 2x4 (diverges), against "
               << res("vp-traction-balance-piso-2x4-euler-courant1") << " and " << res("vp-normal-momentum-piso-2x4-euler-courant1")
-              << " at Courant number 1 (bounded). A single corrector and outer loop (1x1) diverges at every Courant number from 0.1 "
-                 "(normal momentum) or 10 (traction balance). The displacement loops to 1e-6 converge at every Courant number but "
+              << " at Courant number 1 (bounded). The fewer the loops, the narrower the stable range (the "
+                 "table: 1x1, 2x4, 2x20); no fixed count is stable at Courant number 100. The displacement loops to 1e-6 converge at every Courant number but "
                  "at 100 hit max_outer (100) with residual " << res("displacement-loops-1e-6-euler-courant100") << ".\n";
             auto runState = [&](const std::string& name) {
                 const RunRow* r = run(name);
@@ -598,12 +598,16 @@ int main(int argc, char** argv) {
                     d << ";";
                 }
             d << " (negative: decay, the scheme's damping; the drift compares the mean of the last 10 periods with the first 10).\n";
-            d << "\n**5. Round-off (dt = 1e-7 s, 1e5 steps).** No formulation loses its answer to round-off: the segregated loops "
-                 "and the coupled solve agree at the end as below (the segregated velocity-pressure loops' 4 fixed outer loops "
-                 "leave their splitting error, not round-off); the velocity-pressure growth at this dt is cause 1, not round-off "
-                 "(the same omega as at 5e-6 s).\n\n" << tinyTable
-              << "\n**Locking** (the displacement formulation as nu -> 0.5) is a loss of accuracy, not of stability: its radius stays "
-                 "below 1 up to nu = 0.4999 (stability.md); the velocity-pressure formulation carries the pressure as an unknown "
+            d << "\n**5. Round-off (dt = 1e-7 s, 1e5 steps).** The segregated loops and the coupled solve still agree at the end "
+                 "(below; the largest difference, the displacement loops', is of the size of their tolerance 1e-6 per step "
+                 "accumulated, not a loss of digits). The velocity-pressure growth at this dt is cause 1 (the same omega as at "
+                 "5.19e-6 s) except for normal momentum with BDF2, whose growing mode there is no oscillation of the operator "
+                 "(|omega| dt of order 100: a mode of the three-level history at the normal-momentum boundary; not analysed "
+                 "further). The two growing rows at aspect ratio 50 (normal momentum, 1.4e-8 and 1.8e-8 per step) are of the "
+                 "same kind and at the level of the probes' round-off for such stretched cells.\n\n" << tinyTable
+              << "\n**Locking** (the displacement formulation as nu -> 0.5) is a loss of accuracy, not of stability, for its "
+                 "equations: the coupled step map's radius stays below 1 up to nu = 0.4999 (stability.md); its segregated loops "
+                 "are another matter (the sweeps above). The velocity-pressure formulation carries the pressure as an unknown "
                  "and has no such limit.\n";
             return d.str();
         };
