@@ -326,20 +326,27 @@ int main(int argc, char** argv) {
         // the displacement loops to 1e-6, dt = 1e-4 s.
         if (!quick)
             for (const Case& c : cases) {
-                if (c.sweep != "poisson" && c.sweep != "aspect_ratio" && c.sweep != "slenderness") continue;
+                if (c.sweep != "poisson" && c.sweep != "aspect_ratio" && c.sweep != "slenderness" && c.sweep != "young_at_courant_1") continue;
                 for (const Variant& v : variants)
+                    for (const Setting& st : settings)
                     for (const char* scheme : {"euler", "bdf2"}) {
+                        if (st.strategy != "segregated") continue;
+                        if (v.formulation == "displacement" && st.id != "piso-2x4") continue;  // one setting: its loops to 1e-6
                         if (v.formulation == "displacement" && c.nu >= 0.5) continue;  // refused (the spectra say so)
                         if (c.sweep == "poisson" && c.nu >= 0.5) continue;             // the nu = 0.5 runs below
                         json j = beamScene(base, c.L, c.h, c.nx, c.ny);
                         j["formulation"] = v.formulation;
                         if (!v.pressureBC.empty()) j["pressure_bc"] = v.pressureBC;
                         j["material"]["nu"] = c.nu;
+                        j["material"]["E"] = c.E;
                         j["solver"] = {{"strategy", "segregated"}};
-                        j["time"] = {{"scheme", scheme}, {"dt", c.dt}, {"end", Tsim}};
-                        j["output"] = {{"probe_every", 10}};
-                        const double lim = 6 * analytic::cantileverEndDeflection(1e6, c.L, c.h, E, std::min(c.nu, 0.4999));
-                        const std::string sid = v.formulation == "displacement" ? "loops-1e-6" : "piso-2x4";
+                        if (v.formulation == "velocity-pressure") j["piso"] = {{"correctors", st.correctors}, {"outer", st.outer}};
+                        // 1.5 s of the beam (at Courant number 1 for the modulus sweep: the same number of steps, 1.5 s scaled)
+                        const double end = c.sweep == "young_at_courant_1" ? std::ceil(Tsim / (dx / c0)) * c.dt : Tsim;
+                        j["time"] = {{"scheme", scheme}, {"dt", c.dt}, {"end", end}};
+                        j["output"] = {{"probe_every", std::max(1, static_cast<int>(std::lround(end / c.dt / 20000)))}};
+                        const double lim = 6 * analytic::cantileverEndDeflection(1e6, c.L, c.h, c.E, std::min(c.nu, 0.4999));
+                        const std::string sid = v.formulation == "displacement" ? "loops-1e-6" : st.id;
                         tcases.push_back({v.id + "-" + sid + "-" + scheme + "-" + c.sweep + fmt(c.value, 4), c.sweep, "", c.dt * c0 / std::min(c.L / c.nx, c.h / c.ny),
                                           c.dt, c.nu, j, lim, false});
                     }
@@ -364,6 +371,11 @@ int main(int argc, char** argv) {
                 j["solver"] = {{"strategy", "coupled"}, {"propagate", true}};
                 j["output"] = {{"probe_every", 30}};
                 tcases.push_back({v.id + "-coupled-" + scheme + "-1e6steps", "long", "", 1e-4 * c0 / dx, 1e-4, 0.3, j, 3 * maxAnalytic, true});
+                // ...and the segregated loops (the paper's 2x4; displacement to 1e-6), stepped.
+                json g = timeScene(v, scheme, 1e-4, longSteps * 1e-4, 0.3);
+                g["solver"] = {{"strategy", "segregated"}};
+                g["output"] = {{"probe_every", 30}};
+                tcases.push_back({v.id + "-segregated-" + scheme + "-1e6steps", "long", "", 1e-4 * c0 / dx, 1e-4, 0.3, g, 3 * maxAnalytic, true});
             }
         // A tiny step: dt = 1e-7 s, 1e5 steps (0.01 s: the load's wave crosses the
         // beam once), coupled and the paper's segregated loops.
@@ -579,20 +591,21 @@ int main(int argc, char** argv) {
                 int n = 0;
                 std::string bad;
                 for (const auto& [name, r] : rr) {
-                    if (r.group != "poisson" && r.group != "aspect_ratio" && r.group != "slenderness") continue;
+                    if (r.group != "poisson" && r.group != "aspect_ratio" && r.group != "slenderness" && r.group != "young_at_courant_1") continue;
                     ++n;
                     if (!r.bounded || r.grows) bad += std::string(bad.empty() ? "" : "; ") + name + ": " + runState(name);
                 }
-                d << "\n**The Poisson, aspect-ratio and slenderness sweeps with the segregated loops** (the paper's 2x4 PISO loops, "
-                     "the displacement loops to 1e-6; dt = 1e-4 s, 1.5 s): " << n << " runs, "
+                d << "\n**The Poisson, aspect-ratio, slenderness and modulus sweeps with the segregated loops** (PISO 1x1, 2x4 "
+                     "and 2x20, the displacement loops to 1e-6; dt = 1e-4 s, 1.5 s; the modulus sweep at Courant number 1): " << n << " runs, "
                   << (bad.empty() ? std::string("all bounded and none growing.") : "not stable: " + bad + ".") << "\n";
             }
-            d << "\n**4. Very long runs (1e6 steps, dt = 1e-4 s, coupled).**";
+            d << "\n**4. Very long runs (1e6 steps, dt = 1e-4 s; coupled, and the segregated 2x4 / 1e-6 loops).**";
             for (const Variant& v : variants)
+                for (const char* strategy : {"coupled", "segregated"})
                 for (const char* scheme : {"euler", "bdf2"}) {
-                    const RunRow* r = run(v.id + "-coupled-" + scheme + "-1e6steps");
+                    const RunRow* r = run(v.id + "-" + strategy + "-" + scheme + "-1e6steps");
                     if (!r) continue;
-                    d << " " << v.id << " " << scheme << ": " << runState(r->name);
+                    d << " " << v.id << " " << strategy << " " << scheme << ": " << runState(r->name);
                     if (std::isfinite(r->growth)) d << ", " << fmt(100 * r->growth, 2) << "% per period";
                     if (std::isfinite(r->drift)) d << ", mean drift " << fmt(100 * r->drift, 2) << "%";
                     d << ";";
