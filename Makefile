@@ -31,7 +31,7 @@ help:
 	@echo "make study-beam   run the paper's three beams (Table 2) into reports/beam/"
 	@echo "make study-dissipation  the paper's Figures 4-7 (numerical dissipation) into reports/dissipation/"
 	@echo "make study-cylinder  the Lame cylinder (Eq. 17) on a curvilinear grid into reports/cylinder/"
-	@echo "make study-stability  spectral radius of the coupled step map (stability map) into reports/stability/"
+	@echo "make study-stability  step-map spectra and time runs (the stability map) into reports/stability/"
 	@echo "make study-tradeoff  wall time against error per formulation, scheme, dt and mesh (Pareto) into reports/tradeoff/"
 	@echo "make bench        time a step per formulation, strategy and mesh into reports/bench/"
 	@echo "make deps         install missing Debian packages ($(PACKAGES))"
@@ -94,8 +94,9 @@ study-dissipation: all
 study-cylinder: all
 	$(BUILD)/study_cylinder
 
+# Two runs at a time (its time runs' wall times are not part of its results).
 study-stability: all
-	$(BUILD)/study_stability
+	$(BUILD)/study_stability --jobs 2
 
 # Two runs at a time: the machine has 2 cores (the report says so beside the wall times).
 study-tradeoff: all
