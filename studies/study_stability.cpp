@@ -339,15 +339,19 @@ int main(int argc, char** argv) {
                         if (!v.pressureBC.empty()) j["pressure_bc"] = v.pressureBC;
                         j["material"]["nu"] = c.nu;
                         j["material"]["E"] = c.E;
+                        // The load scaled with the modulus: the same deflection, so that the
+                        // run is the same problem in other units (a scaling check).
+                        const double tau = 1e6 * c.E / E;
+                        j["boundaries"]["right"]["traction"] = {0, tau};
                         j["solver"] = {{"strategy", "segregated"}};
                         if (v.formulation == "velocity-pressure") j["piso"] = {{"correctors", st.correctors}, {"outer", st.outer}};
                         // 1.5 s of the beam (at Courant number 1 for the modulus sweep: the same number of steps, 1.5 s scaled)
                         const double end = c.sweep == "young_at_courant_1" ? std::ceil(Tsim / (dx / c0)) * c.dt : Tsim;
                         j["time"] = {{"scheme", scheme}, {"dt", c.dt}, {"end", end}};
                         j["output"] = {{"probe_every", std::max(1, static_cast<int>(std::lround(end / c.dt / 20000)))}};
-                        const double lim = 6 * analytic::cantileverEndDeflection(1e6, c.L, c.h, c.E, std::min(c.nu, 0.4999));
+                        const double lim = 6 * analytic::cantileverEndDeflection(tau, c.L, c.h, c.E, std::min(c.nu, 0.4999));
                         const std::string sid = v.formulation == "displacement" ? "loops-1e-6" : st.id;
-                        tcases.push_back({v.id + "-" + sid + "-" + scheme + "-" + c.sweep + fmt(c.value, 4), c.sweep, "", c.dt * c0 / std::min(c.L / c.nx, c.h / c.ny),
+                        tcases.push_back({v.id + "-" + sid + "-" + scheme + "-" + c.sweep + "-" + fmt(c.value, 4), c.sweep, "", c.dt * c0 / std::min(c.L / c.nx, c.h / c.ny),
                                           c.dt, c.nu, j, lim, false});
                     }
             }
