@@ -69,6 +69,10 @@ $(BUILD)/obj/%.o: %.cpp | deps
 	@mkdir -p $(dir $@)
 	$(CXX) $(CXXFLAGS) -c $< -o $@
 
+# The band LU's sweeps are plain loops of unknown length: -O3 vectorises them
+# (-O2's cost model does not), which halves the coupled step on small meshes.
+$(BUILD)/obj/solver/band_lu.o: CXXFLAGS += -O3
+
 $(BUILD)/libunifsi.a: $(LIB_OBJ)
 	ar rcs $@ $^
 

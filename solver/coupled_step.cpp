@@ -197,34 +197,126 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
         rowScale_[i] = 1.0 / rowScale_[i];
     }
     Js = rowScale_.asDiagonal() * Js;
-    lu_.compute(Js);
-    if (lu_.info() != Eigen::Success)
-        throw std::runtime_error("coupled strategy: the coupled matrix could not be factorised (" + lu_.lastErrorMessage() + ")");
-    rhs_.resize(nx);
+    factorise(mesh, Js);
+    setHat();
+}
+
+// The band LU when its storage is small (cache-resident: up to 2^19 entries,
+// 4 MB) or at most twice the sparse LU's fill, the sparse LU otherwise; the
+// band only if no pivot is small and a test solve has a backward error at
+// round-off level (it does not pivot).
+void CoupledStep::factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>& Js) {
+    const int n = static_cast<int>(Js.rows());
+    // Band ordering: cell columns across the short side, the long side outer;
+    // a cell's unknowns keep their relative order.
+    const bool alongX = mesh.nx() >= mesh.ny();
+    auto key = [&](int u) {
+        const int c = step_.xCell[u], i = c % mesh.nx(), j = c / mesh.nx();
+        return alongX ? static_cast<long>(i) * mesh.ny() + j : static_cast<long>(j) * mesh.nx() + i;
+    };
+    std::vector<int> order(n);
+    for (int u = 0; u < n; ++u) order[u] = u;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+    hatOf_.assign(n, 0);
+    for (int k = 0; k < n; ++k) hatOf_[order[k]] = k;
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(
+        Eigen::Map<const Eigen::VectorXi>(hatOf_.data(), n));
+    Eigen::SparseMatrix<double> A = (P * Js * P.transpose()).eval();
+    int kl = 0, ku = 0;
+    BandLU::bandwidth(A, kl, ku);
+    const double bandEntries = double(n) * (kl + ku + 1);
+    auto tryBand = [&] {
+        if (!band_.factor(A)) return false;
+        std::mt19937 gen(4321);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        Eigen::VectorXd b(n);
+        for (int i = 0; i < n; ++i) b[i] = u(gen);
+        Eigen::VectorXd x = b;
+        band_.solveInPlace(x.data());
+        Eigen::VectorXd rowSum = Eigen::VectorXd::Zero(n);
+        for (int j = 0; j < A.outerSize(); ++j)
+            for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) rowSum[it.row()] += std::abs(it.value());
+        const double normA = maxAbs(rowSum);
+        const double backward = maxAbs(A * x - b) / (normA * maxAbs(x) + maxAbs(b));
+        if (backward < 1e-12) return true;
+        band_ = BandLU();
+        return false;
+    };
+    if (bandEntries <= 524288.0 && tryBand()) return;
+    lu_ = std::make_unique<SparseLU>();
+    lu_->compute(Js);
+    if (lu_->info() != Eigen::Success)
+        throw std::runtime_error("coupled strategy: the coupled matrix could not be factorised (" + lu_->lastErrorMessage() + ")");
+    if (bandEntries > 524288.0 && bandEntries <= 2.0 * (lu_->nnzL() + lu_->nnzU()) && tryBand()) {
+        lu_.reset();
+        return;
+    }
+    for (int k = 0; k < n; ++k) hatOf_[k] = k;  // the sparse LU orders itself
+}
+
+void CoupledStep::setHat() {
+    const int n = static_cast<int>(J_.rows());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(Eigen::Map<const Eigen::VectorXi>(hatOf_.data(), n));
+    Eigen::VectorXd X = Eigen::Map<const Eigen::VectorXd>(step_.xScale.data(), n);
+    Eigen::SparseMatrix<double> RK = (-rowScale_).asDiagonal() * K_;
+    Khat_ = P * RK;
+    chat_ = P * (-rowScale_.cwiseProduct(c_));
+    Eigen::SparseMatrix<double> LX = L_ * X.asDiagonal();
+    Lhat_ = LX * P.transpose();
+    const long nx = J_.rows(), ny = M_.rows();
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(Lhat_.nonZeros() + M_.nonZeros());
+    for (int k = 0; k < Lhat_.outerSize(); ++k)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(Lhat_, k); it; ++it) t.emplace_back(it.row(), it.col(), it.value());
+    for (int k = 0; k < M_.outerSize(); ++k)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(M_, k); it; ++it) t.emplace_back(it.row(), nx + it.col(), it.value());
+    N_.resize(ny, nx + ny);
+    N_.setFromTriplets(t.begin(), t.end());
+    z_.resize(nx + ny);
+}
+
+void CoupledStep::solveHat(Eigen::VectorXd& b) const {
+    if (lu_) b = lu_->solve(b);
+    else band_.solveInPlace(b.data());
+}
+
+void CoupledStep::solveHat(Eigen::MatrixXd& B) const {
+    if (lu_) {
+        B = lu_->solve(B);
+        return;
+    }
+    for (long j = 0; j < B.cols(); ++j) band_.solveInPlace(B.col(j).data());
 }
 
 void CoupledStep::updateConstants() {
     Eigen::VectorXd x0 = Eigen::VectorXd::Zero(J_.cols()), y0 = Eigen::VectorXd::Zero(K_.cols());
     step_.evaluate(x0, y0, c_, d_);
+    chat_.resize(c_.size());
+    for (long u = 0; u < c_.size(); ++u) chat_[hatOf_[u]] = -rowScale_[u] * c_[u];
 }
 
 void CoupledStep::advance(Eigen::VectorXd& y, Eigen::VectorXd& x) {
-    rhs_.noalias() = K_ * y;
-    rhs_ += c_;
-    rhs_ = -rowScale_.cwiseProduct(rhs_);
-    x = lu_.solve(rhs_);
-    for (int j = 0; j < x.size(); ++j) x[j] *= step_.xScale[j];
-    yNew_ = d_;
-    yNew_.noalias() += L_ * x;
-    yNew_.noalias() += M_ * y;
-    y.swap(yNew_);
+    const long nx = J_.rows(), ny = y.size();
+    auto xh = z_.head(nx);
+    z_.tail(ny) = y;
+    xh.noalias() = Khat_ * y;
+    xh += chat_;
+    if (lu_) {
+        const Eigen::VectorXd b = xh;
+        xh = lu_->solve(b);
+    } else {
+        band_.solveInPlace(xh.data());
+    }
+    y.noalias() = N_ * z_;
+    y += d_;
+    x.resize(nx);
+    for (long u = 0; u < nx; ++u) x[u] = step_.xScale[u] * xh[hatOf_[u]];
 }
 
 Eigen::MatrixXd CoupledStep::stepMatrix() const {
-    Eigen::MatrixXd B = rowScale_.asDiagonal() * Eigen::MatrixXd(K_);
-    Eigen::MatrixXd X = lu_.solve(B);
-    for (long j = 0; j < X.rows(); ++j) X.row(j) *= -step_.xScale[j];
-    Eigen::MatrixXd S = L_ * X;
+    Eigen::MatrixXd X = Eigen::MatrixXd(Khat_);
+    solveHat(X);
+    Eigen::MatrixXd S = Lhat_ * X;
     S += Eigen::MatrixXd(M_);
     return S;
 }
@@ -238,13 +330,11 @@ void CoupledStep::advanceMany(Eigen::VectorXd& y, long steps) {
     if (powerSteps_ != steps) {
         // One step as an augmented matrix A = [S s; 0 1].
         Eigen::MatrixXd A = Eigen::MatrixXd::Zero(ny + 1, ny + 1);
-        Eigen::MatrixXd B(J_.rows(), ny + 1);
-        B.leftCols(ny) = Eigen::MatrixXd(K_);
-        B.col(ny) = c_;
-        B = rowScale_.asDiagonal() * B;
-        Eigen::MatrixXd X = lu_.solve(B);  // J~^{-1} R [K c]
-        for (long j = 0; j < X.rows(); ++j) X.row(j) *= -step_.xScale[j];
-        A.topRows(ny) = L_ * X;
+        Eigen::MatrixXd X(J_.rows(), ny + 1);
+        X.leftCols(ny) = Eigen::MatrixXd(Khat_);
+        X.col(ny) = chat_;
+        solveHat(X);  // the step's unknowns for each column of [K c]
+        A.topRows(ny) = Lhat_ * X;
         A.topLeftCorner(ny, ny) += Eigen::MatrixXd(M_);
         A.block(0, ny, ny, 1) += d_;
         A(ny, ny) = 1.0;
@@ -270,11 +360,20 @@ void CoupledStep::advanceMany(Eigen::VectorXd& y, long steps) {
 }
 
 void CoupledStep::solveJacobian(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
-    Eigen::VectorXd r = rowScale_.cwiseProduct(b);
-    x = lu_.solve(r);
-    for (int j = 0; j < x.size(); ++j) x[j] *= step_.xScale[j];
+    Eigen::VectorXd r(b.size());
+    for (long u = 0; u < b.size(); ++u) r[hatOf_[u]] = rowScale_[u] * b[u];
+    solveHat(r);
+    x.resize(b.size());
+    for (long u = 0; u < x.size(); ++u) x[u] = step_.xScale[u] * r[hatOf_[u]];
 }
 
-long CoupledStep::factorNonZeros() const { return static_cast<long>(lu_.nnzL() + lu_.nnzU()); }
+long CoupledStep::factorNonZeros() const {
+    return lu_ ? static_cast<long>(lu_->nnzL() + lu_->nnzU()) : band_.storage();
+}
+
+std::string CoupledStep::factorisation() const {
+    if (lu_) return "sparse LU (COLAMD)";
+    return "band LU (lower " + std::to_string(band_.lower()) + ", upper " + std::to_string(band_.upper()) + ")";
+}
 
 }  // namespace unifsi

@@ -16,13 +16,19 @@
 // equation that responds to no candidate unknown is an error) and verifies the
 // matrices against direct evaluations at random states.
 //
-// J is factorised once (sparse LU); a step is then K y + c, one pair of
-// triangular solves and L x + M y + d.
+// J is factorised once: a dense band LU on small meshes (band_lu.hpp, the
+// cells ordered column by column across the short side), a sparse LU
+// otherwise.  The row and column scalings and the band ordering are folded
+// into K and L, so that a step is one sparse product K y + c, the two
+// triangular sweeps in place, and L x + M y + d.
 #pragma once
+#include "band_lu.hpp"
 #include "mesh.hpp"
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 #include <functional>
+#include <memory>
+#include <string>
 
 namespace unifsi {
 
@@ -57,14 +63,17 @@ public:
     Eigen::MatrixXd stepMatrix() const;
     // x = J^{-1} b (for eigen-analyses with the factorised step matrix).
     void solveJacobian(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
-    // The triangular solves alone, in place, on the equilibrated system: the
-    // least a step of this system can cost (the benchmark's floor).
-    void solveFactorised(Eigen::VectorXd& b) const { b = lu_.solve(b); }
+    // The triangular solves alone, in place, on the equilibrated (and, for the
+    // band, reordered) system: the least a step of this system can cost (the
+    // benchmark's floor).
+    void solveFactorised(Eigen::VectorXd& b) const { solveHat(b); }
     // Re-evaluate the constant parts c, d (loads that change in time).
     void updateConstants();
 
     int unknowns() const { return static_cast<int>(J_.rows()); }
-    long factorNonZeros() const;
+    long factorNonZeros() const;  // entries of the factors (the band's, zeros included)
+    // Which factorisation a step uses: "band LU (lower 68, upper 68)" or "sparse LU (COLAMD)".
+    std::string factorisation() const;
     int probes() const { return probes_; }
     int reach() const { return reach_; }
     const Eigen::SparseMatrix<double>& jacobian() const { return J_; }
@@ -72,10 +81,24 @@ public:
 
 private:
     AffineStep step_;
+    using SparseLU = Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>;
     Eigen::SparseMatrix<double> J_, K_, L_, M_;
     Eigen::VectorXd c_, d_, rowScale_;
-    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
-    Eigen::VectorXd rhs_, yNew_;
+    // The system as solved ("hat"): J^ = P R J X P^T with R the row scaling,
+    // X the unknowns' scales and P the band ordering (identity for the sparse
+    // LU, which orders itself); K^ = -P R K, c^ = -P R c, L^ = L X P^T,
+    // and N = [L^ M] (by rows: a step's products are row-wise dot products).
+    Eigen::SparseMatrix<double, Eigen::RowMajor> Khat_, N_;
+    Eigen::SparseMatrix<double> Lhat_;
+    Eigen::VectorXd chat_;
+    std::vector<int> hatOf_;  // position of each unknown in the solved system
+    BandLU band_;
+    std::unique_ptr<SparseLU> lu_;  // when the band is not used
+    Eigen::VectorXd z_;  // [x^; y] of the step being taken
+    void factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>& Js);
+    void setHat();
+    void solveHat(Eigen::VectorXd& b) const;
+    void solveHat(Eigen::MatrixXd& B) const;
     int probes_ = 0;
     int reach_ = 0;
     void build(const Mesh& mesh, int reach);
