@@ -77,7 +77,8 @@ struct ReachExceeded : std::runtime_error {
 // The stencil's reach is not known beforehand (it grows with the boundary
 // conditions' gradients, the Rhie-Chow interpolation, ...): start small, widen
 // when an equation turns out to see farther.
-CoupledStep::CoupledStep(const Mesh& mesh, AffineStep step, int reach) : step_(std::move(step)) {
+CoupledStep::CoupledStep(const Mesh& mesh, AffineStep step, Factorisation how, int reach)
+    : step_(std::move(step)), how_(how) {
     for (int r = reach;; ++r) {
         try {
             build(mesh, r);
@@ -201,10 +202,12 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
     setHat();
 }
 
-// The band LU when its storage is small (cache-resident: up to 2^19 entries,
-// 4 MB) or at most twice the sparse LU's fill, the sparse LU otherwise; the
-// band only if no pivot is small and a test solve has a backward error at
-// round-off level (it does not pivot).
+// The band LU when its envelope is small (up to 2^19 entries, 4 MB) or needs
+// no more memory than the sparse LU (8 bytes an entry against 12 with the
+// index: at most 1.5 times its fill), the sparse LU otherwise; the band only
+// if no pivot is small and a test solve has a backward error at round-off
+// level (it does not pivot).  Measured on the 20x5 beam: the band solves
+// 2-4 times faster on 40x10 to 160x40; on 320x80 the sparse LU is chosen.
 void CoupledStep::factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>& Js) {
     const int n = static_cast<int>(Js.rows());
     // Band ordering: cell columns across the short side, the long side outer;
@@ -222,9 +225,7 @@ void CoupledStep::factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>&
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(
         Eigen::Map<const Eigen::VectorXi>(hatOf_.data(), n));
     Eigen::SparseMatrix<double> A = (P * Js * P.transpose()).eval();
-    int kl = 0, ku = 0;
-    BandLU::bandwidth(A, kl, ku);
-    const double bandEntries = double(n) * (kl + ku + 1);
+    const double bandEntries = double(BandLU::envelopeEntries(A));
     auto tryBand = [&] {
         if (!band_.factor(A)) return false;
         std::mt19937 gen(4321);
@@ -242,12 +243,18 @@ void CoupledStep::factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>&
         band_ = BandLU();
         return false;
     };
-    if (bandEntries <= 524288.0 && tryBand()) return;
+    if (how_ == Factorisation::band) {
+        if (tryBand()) return;
+        throw std::runtime_error("solver.factorisation = \"band\": the band LU (no pivoting) is unstable for this system "
+                                 "(a small pivot or a large backward error); use \"auto\" or \"sparse\"");
+    }
+    if (how_ == Factorisation::automatic && bandEntries <= 524288.0 && tryBand()) return;
     lu_ = std::make_unique<SparseLU>();
     lu_->compute(Js);
     if (lu_->info() != Eigen::Success)
         throw std::runtime_error("coupled strategy: the coupled matrix could not be factorised (" + lu_->lastErrorMessage() + ")");
-    if (bandEntries > 524288.0 && bandEntries <= 2.0 * (lu_->nnzL() + lu_->nnzU()) && tryBand()) {
+    if (how_ == Factorisation::automatic && bandEntries > 524288.0 && bandEntries <= 1.5 * (lu_->nnzL() + lu_->nnzU()) &&
+        tryBand()) {
         lu_.reset();
         return;
     }

@@ -23,6 +23,7 @@
 // triangular sweeps in place, and L x + M y + d.
 #pragma once
 #include "band_lu.hpp"
+#include "formulation.hpp"
 #include "mesh.hpp"
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
@@ -48,7 +49,8 @@ class CoupledStep {
 public:
     // Probes, verifies and factorises; throws std::runtime_error if the
     // equations reach farther than `reach` cells or the matrix is singular.
-    CoupledStep(const Mesh& mesh, AffineStep step, int reach = 3);
+    // `how`: the factorisation (band: an error if the band LU is unstable).
+    CoupledStep(const Mesh& mesh, AffineStep step, Factorisation how = Factorisation::automatic, int reach = 3);
 
     // One step: solve R(x; y) = 0 and replace y by the new history.
     void advance(Eigen::VectorXd& y, Eigen::VectorXd& x);
@@ -95,6 +97,7 @@ private:
     BandLU band_;
     std::unique_ptr<SparseLU> lu_;  // when the band is not used
     Eigen::VectorXd z_;  // [x^; y] of the step being taken
+    Factorisation how_;
     void factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>& Js);
     void setHat();
     void solveHat(Eigen::VectorXd& b) const;

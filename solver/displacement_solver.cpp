@@ -102,12 +102,18 @@ StepInfo DisplacementSolver::solveCoupled(bool transient) {
     Eigen::VectorXd& x = coupledX_;
     Eigen::VectorXd& y = coupledY_;
     x.resize(2 * n + 2 * nb);
-    packHistory(transient);
-    if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(transient));
+    // After the first transient step the history lives in y alone (only this
+    // strategy reads it, and unpacking it every step costs a tenth of the step).
+    if (!transient && historyInY_) {  // a static solve uses y for nothing: keep the history in the fields
+        unpackHistory();
+        historyInY_ = false;
+    }
+    if (!(transient && historyInY_)) packHistory(transient);
+    if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(transient), controls_.factorisation);
     else if (bodyForce_) coupled_[k]->updateConstants();
     coupled_[k]->advance(y, x);
     unpackUnknowns(x);
-    if (transient) unpackHistory();
+    historyInY_ = transient;
     stale_ = true;
     StepInfo info;
     info.outer = 1;
@@ -146,10 +152,10 @@ void DisplacementSolver::unpackHistory() {
 void DisplacementSolver::advanceMany(long steps) {
     if (controls_.strategy != Strategy::coupled || !coupled_[2] || bodyForce_ || time_ == 0.0)
         return Formulation::advanceMany(steps);
-    packHistory(true);
+    if (!historyInY_) packHistory(true);
     coupled_[2]->advanceMany(coupledY_, steps);
-    unpackHistory();
-    D_.cells = Dhist_.old;  // D_b follows at the next advance()
+    historyInY_ = true;
+    for (int i = 0; i < mesh_.nCells(); ++i) D_.cells[i] = coupledY_.segment<2>(2 * i);  // D^n; D_b follows at the next advance()
     time_ += steps * scheme_.dt;
     stale_ = true;
 }
@@ -157,7 +163,7 @@ void DisplacementSolver::advanceMany(long steps) {
 double DisplacementSolver::fundamentalFrequency() {
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
     const VectorField D0 = D_;
-    if (!coupled_[0]) coupled_[0] = std::make_unique<CoupledStep>(mesh_, affineStep(false));
+    if (!coupled_[0]) coupled_[0] = std::make_unique<CoupledStep>(mesh_, affineStep(false), controls_.factorisation);
     D_ = D0;  // the probes disturbed it
     // Start from a smooth transverse shape; the boundary unknowns carry no mass.
     Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * n + 2 * nb), b(2 * n + 2 * nb), z;

@@ -24,6 +24,7 @@ struct SolverControls {
     int maxOuter = 100;
     LinearMethod linear = LinearMethod::direct;
     Strategy strategy = Strategy::segregated;
+    Factorisation factorisation = Factorisation::automatic;  // coupled only
 };
 
 class DisplacementSolver : public Formulation {
@@ -64,6 +65,7 @@ private:
     // The coupled strategy's systems: [0] static, [1] a BDF2 start step, [2] the other steps.
     std::unique_ptr<CoupledStep> coupled_[3];
     Eigen::VectorXd coupledX_, coupledY_;
+    bool historyInY_ = false;  // coupled, transient: coupledY_ holds the history, Dhist_/Vhist_ are stale
     bool stale_ = false;  // gradients and boundary values not yet refreshed (coupled)
 
     void updateBodyForce();

@@ -18,6 +18,11 @@ struct StepInfo {
 //    (coupled_step.hpp) -- the answer the segregated loops converge to.
 enum class Strategy { segregated, coupled };
 
+// How the coupled strategy factorises its step matrix (solver.factorisation):
+// automatic (a band LU on small meshes, a sparse LU otherwise: coupled_step.cpp),
+// or one of them always.
+enum class Factorisation { automatic, band, sparse };
+
 // Thrown when a run blows up (NaN, unbounded growth).
 struct DivergenceError : std::runtime_error {
     using std::runtime_error::runtime_error;

@@ -87,6 +87,7 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
                                                            s.piso, s.pressureBC);
         vp->setSteadyControls(s.tolerance, s.maxOuter);
         vp->setStrategy(s.strategy);
+        vp->setFactorisation(s.factorisation);
         return vp;
     }
     SolverControls c;
@@ -94,6 +95,7 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
     c.maxOuter = s.maxOuter;
     c.linear = s.linearSolver;
     c.strategy = s.strategy;
+    c.factorisation = s.factorisation;
     return std::make_unique<DisplacementSolver>(mesh, s.material, displacementBCs(s), ts, c);
 }
 

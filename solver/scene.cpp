@@ -271,6 +271,10 @@ Scene parseScene(const json& j) {
         // segregated: the paper's loops; coupled: one sparse system per step (no outer loops)
         std::string st = c.choice("strategy", {"segregated", "coupled"}, "segregated");
         s.strategy = st == "coupled" ? Strategy::coupled : Strategy::segregated;
+        if (c.has("factorisation") && s.strategy != Strategy::coupled)
+            c.fail("factorisation", "needs solver.strategy = \"coupled\"");
+        std::string fa = c.choice("factorisation", {"auto", "band", "sparse"}, "auto");
+        s.factorisation = fa == "band" ? Factorisation::band : fa == "sparse" ? Factorisation::sparse : Factorisation::automatic;
         s.propagate = c.boolean("propagate", false);
         if (s.propagate && s.strategy != Strategy::coupled) c.fail("propagate", "needs solver.strategy = \"coupled\"");
         if (s.propagate && s.time.steady) c.fail("propagate", "has no meaning for a static solve");

@@ -60,6 +60,7 @@ struct Scene {
     int maxOuter;
     LinearMethod linearSolver;
     Strategy strategy = Strategy::segregated;
+    Factorisation factorisation = Factorisation::automatic;  // coupled: band or sparse LU
     bool propagate = false;  // coupled: the steps between recorded ones at once
     // velocity-pressure formulation only
     PisoControls piso;

@@ -279,7 +279,7 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     x.resize(3 * n + 3 * nb);
     packHistory(inertia);
     // The probes disturb the fields; all of them are set from x and y below.
-    if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(inertia));
+    if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(inertia), factorisation_);
     else if (bodyForce_) coupled_[k]->updateConstants();
     coupled_[k]->advance(y, x);
     unpackUnknowns(x);

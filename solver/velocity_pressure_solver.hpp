@@ -59,6 +59,7 @@ public:
     StepInfo solveSteady() override;
     void setSteadyControls(double tolerance, int maxOuter) { steadyTolerance_ = tolerance; steadyMaxOuter_ = maxOuter; }
     void setStrategy(Strategy s) { strategy_ = s; }
+    void setFactorisation(Factorisation f) { factorisation_ = f; }
     void prepareOutput() override;
     void advanceMany(long steps) override;
     const CoupledStep* coupledStep() const { return coupled_[2] ? coupled_[2].get() : coupled_[0].get(); }
@@ -116,6 +117,7 @@ private:
         }
     } work_;
     Strategy strategy_ = Strategy::segregated;
+    Factorisation factorisation_ = Factorisation::automatic;
     std::unique_ptr<CoupledStep> coupled_[3];  // [0] static, [1] a BDF2 start step, [2] the other steps
     Eigen::VectorXd coupledX_, coupledY_;
     bool stale_ = false;  // gradients and boundary values not yet refreshed (coupled)

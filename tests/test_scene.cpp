@@ -53,6 +53,9 @@ TEST_CASE("malformed scenes: each message names the key and the reason", "[scene
     CHECK_THAT(errorOf({"solver.propagate=true"}), Contains("solver.propagate: needs solver.strategy"));
     CHECK_THAT(errorOf({"solver.strategy=\"coupled\"", "solver.propagate=true"}), Contains("needs output.probe_every >= 2"));
     CHECK_THAT(errorOf({"solver.propagate=1"}), Contains("solver.propagate: must be true or false"));
+    CHECK_THAT(errorOf({"solver.factorisation=\"band\""}), Contains("solver.factorisation: needs solver.strategy"));
+    CHECK_THAT(errorOf({"solver.strategy=\"coupled\"", "solver.factorisation=\"lu\""}),
+               Contains("solver.factorisation: must be one of"));
     CHECK_THAT(errorOf({"mesh.nx=0"}), Contains("mesh.nx: must be at least 1 cell"));
     CHECK_THAT(errorOf({"mesh.ny=2.5"}), Contains("mesh.ny: must be an integer"));
     CHECK_THAT(errorOf({"probes=[{\"name\":\"p\",\"point\":[25,0]}]"}), Contains("probes[0].point"));
