@@ -59,10 +59,13 @@ double runChild(const std::string& exe, const std::vector<std::string>& args) {
     return ru.ru_maxrss / 1024.0;  // KB on Linux
 }
 
-// The floor: microseconds per solve with the already factorised coupled system.
-double floorMicroseconds(const std::string& scenePath, const Config& c, const Mesh2& m, int& unknowns) {
+// The floor: microseconds per solve with the already factorised coupled system
+// (`how`: solver.factorisation; `used` says which the step chose, `entries` its size).
+double floorMicroseconds(const std::string& scenePath, const Config& c, const Mesh2& m, const std::string& how,
+                         int& unknowns, std::string& used, long& entries) {
     std::vector<std::string> sets = {"mesh.nx=" + std::to_string(m.nx), "mesh.ny=" + std::to_string(m.ny),
-                                     "formulation=\"" + c.formulation + "\"", "solver.strategy=\"coupled\""};
+                                     "formulation=\"" + c.formulation + "\"", "solver.strategy=\"coupled\"",
+                                     "solver.factorisation=\"" + how + "\""};
     for (const auto& s : c.sets) sets.push_back(s);
     Scene scene = loadScene(scenePath, sets);
     const Mesh mesh = buildMesh(scene.mesh);
@@ -73,6 +76,8 @@ double floorMicroseconds(const std::string& scenePath, const Config& c, const Me
     if (auto* d = dynamic_cast<DisplacementSolver*>(form.get())) step = d->coupledStep();
     if (auto* v = dynamic_cast<VelocityPressureSolver*>(form.get())) step = v->coupledStep();
     unknowns = step->unknowns();
+    used = step->factorisation();
+    entries = step->factorNonZeros();
     Eigen::VectorXd b = Eigen::VectorXd::Ones(unknowns);
     std::vector<double> t;
     const int reps = std::max(20, 400000 / unknowns);
@@ -147,15 +152,18 @@ int main(int argc, char** argv) {
     makeDirectories(out + "/runs");
     std::ostringstream csv, md;
     csv << "formulation,strategy,mesh,cells,steps,repetitions,us_per_step_median,us_per_step_min,us_per_step_max,"
-           "us_per_cell_step,outer_per_step,setup_s,peak_memory_mb,floor_us,ratio_to_floor,coupled_unknowns\n";
+           "us_per_cell_step,outer_per_step,setup_s,peak_memory_mb,floor_us,ratio_to_floor,coupled_unknowns,"
+           "factorisation,factor_entries,floor_sparse_lu_us\n";
     md << "# Benchmark: cost of a time step\n\n"
        << "The 20x5 beam (studies/scenes/beam20x5.json), Euler, dt = 1e-4 s, one core, one process per run, "
        << reps << " repetition(s); time per step over the steps after the first two (which hold the coupled "
        << "strategy's setup, given as setup); floor: one solve with the factorised coupled system of the same mesh "
-       << "and formulation (median of 5).\n\n"
+       << "and formulation (median of 5), with the factorisation the coupled strategy chooses (solver.factorisation = "
+       << "auto: the envelope LU of solver/band_lu.hpp on 40x10 to 160x40, Eigen's sparse LU on 320x80), and beside it "
+       << "the floor of the sparse LU (COLAMD) of the same system.\n\n"
        << "Machine: " << machine() << "; compiler: g++ " << __VERSION__ << "; program " << unifsiVersion() << ".\n\n"
-       << "| formulation | strategy | mesh | µs/step (median) | spread | µs/cell-step | outer/step | setup s | peak MB | floor µs | × floor |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+       << "| formulation | strategy | mesh | µs/step (median) | spread | µs/cell-step | outer/step | setup s | peak MB | floor µs | × floor | factorisation (entries) | sparse-LU floor µs |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     // The splitting error: the tip at the end of the same run, segregated against coupled.
     struct Pair {
         double tip[2] = {NAN, NAN}, us[2] = {NAN, NAN};
@@ -171,7 +179,12 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "[%d/%d] %s, %dx%d%s\n", done, total, c.label.c_str(), m.nx, m.ny,
                          done > 1 ? (", about " + std::to_string(int(elapsed / (done - 1) * (total - done + 1))) + " s left").c_str() : "");
             int unknowns = 0;
-            const double floorUs = floorMicroseconds(scenePath, c, m, unknowns);
+            std::string used, usedSparse;
+            long entries = 0, entriesSparse = 0;
+            const double floorUs = floorMicroseconds(scenePath, c, m, "auto", unknowns, used, entries);
+            const double floorSparseUs = used.rfind("sparse", 0) == 0
+                                             ? floorUs
+                                             : floorMicroseconds(scenePath, c, m, "sparse", unknowns, usedSparse, entriesSparse);
             std::vector<double> us, mem;
             double outer = 0, setup = 0;
             const std::string dir = out + "/runs/" + c.formulation + "-" + c.strategy + "-" + std::to_string(m.nx) + "x" + std::to_string(m.ny);
@@ -207,11 +220,12 @@ int main(int argc, char** argv) {
                 << fmt(med, 6) << ',' << fmt(*std::min_element(us.begin(), us.end()), 6) << ','
                 << fmt(*std::max_element(us.begin(), us.end()), 6) << ',' << fmt(med / cells, 4) << ',' << fmt(outer, 4)
                 << ',' << fmt(setup, 4) << ',' << fmt(peak, 4) << ',' << fmt(floorUs, 5) << ',' << fmt(med / floorUs, 4)
-                << ',' << unknowns << '\n';
+                << ',' << unknowns << ",\"" << used << "\"," << entries << ',' << fmt(floorSparseUs, 5) << '\n';
             md << "| " << c.formulation << " | " << c.strategy << " | " << mesh << " | " << fmt(med, 4) << " | "
                << fmt(*std::min_element(us.begin(), us.end()), 4) << "–" << fmt(*std::max_element(us.begin(), us.end()), 4)
                << " | " << fmt(med / cells, 3) << " | " << fmt(outer, 3) << " | " << fmt(setup, 3) << " | " << fmt(peak, 4)
-               << " | " << fmt(floorUs, 4) << " | " << fmt(med / floorUs, 3) << " |\n";
+               << " | " << fmt(floorUs, 4) << " | " << fmt(med / floorUs, 3) << " | " << used << " (" << entries << ") | "
+               << fmt(floorSparseUs, 4) << " |\n";
         }
     md << "\n## The segregated loops' splitting error beside their cost\n\nThe tip deflection at the end of each run above (the "
           "same steps), segregated against coupled (the converged equations of the same discretisation).\n\n"
