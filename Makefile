@@ -70,8 +70,9 @@ $(BUILD)/obj/%.o: %.cpp | deps
 	$(CXX) $(CXXFLAGS) -c $< -o $@
 
 # The band LU's sweeps are plain loops of unknown length: -O3 vectorises them
-# (-O2's cost model does not), which halves the coupled step on small meshes.
-$(BUILD)/obj/solver/band_lu.o: CXXFLAGS += -O3
+# (-O2's cost model does not), which halves the coupled step on small meshes;
+# no fused multiply-adds, so that its AVX versions round as the plain one.
+$(BUILD)/obj/solver/band_lu.o: CXXFLAGS += -O3 -ffp-contract=off
 
 $(BUILD)/libunifsi.a: $(LIB_OBJ)
 	ar rcs $@ $^

@@ -4,8 +4,11 @@
 #include <cstddef>
 
 // The sweeps are compiled for the widest vector unit the machine has, chosen
-// when the program starts (GCC function multi-versioning): the same binary
-// runs everywhere, and the arithmetic is the same axpys in every version.
+// when the program starts (GCC function multi-versioning, which needs glibc's
+// ifunc): the same binary runs everywhere.  The Makefile compiles this file
+// with -ffp-contract=off, so that no version fuses a multiply-add: every
+// version rounds the same axpys the same way, and a run gives the same
+// numbers on any x86-64 machine.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define UNIFSI_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
@@ -94,7 +97,7 @@ void BandLU::envelope(const Eigen::SparseMatrix<double>& A, std::vector<int>& to
     bot.assign(n, 0);
     for (int j = 0, i = 0; j < n; ++j) {
         while (i + 1 < n && firstCol[i + 1] <= j) ++i;
-        bot[j] = std::max(i, j);
+        bot[j] = i;  // >= j: firstCol[j] <= j
     }
 }
 

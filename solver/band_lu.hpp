@@ -5,8 +5,8 @@
 // coupled matrix of a structured block is banded (half-bandwidth about
 // reach x unknowns per column) and its sparse LU fills that band almost
 // entirely anyway.  Stored densely by columns over the envelope (a variable
-// band: each column from its first nonzero row to the last row whose first
-// nonzero column it is, about 2/3 of the uniform band here), both triangular
+// band: each column j from its first nonzero row to the last row whose first
+// nonzero column is at most j, about 2/3 of the uniform band here), both triangular
 // sweeps are contiguous axpys the compiler vectorises, which on the 40x10
 // beam makes a solve 2-4 times faster than a general sparse LU.
 // Without pivoting it is only used when every pivot stays large and a test

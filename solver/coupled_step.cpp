@@ -283,8 +283,12 @@ void CoupledStep::setHat() {
 }
 
 void CoupledStep::solveHat(Eigen::VectorXd& b) const {
-    if (lu_) b = lu_->solve(b);
-    else band_.solveInPlace(b.data());
+    if (lu_) {
+        const Eigen::VectorXd r = b;
+        b = lu_->solve(r);
+    } else {
+        band_.solveInPlace(b.data());
+    }
 }
 
 void CoupledStep::solveHat(Eigen::MatrixXd& B) const {
@@ -298,6 +302,7 @@ void CoupledStep::solveHat(Eigen::MatrixXd& B) const {
 void CoupledStep::updateConstants() {
     Eigen::VectorXd x0 = Eigen::VectorXd::Zero(J_.cols()), y0 = Eigen::VectorXd::Zero(K_.cols());
     step_.evaluate(x0, y0, c_, d_);
+    powerSteps_ = 0;  // the cached power holds the old constants
     chat_.resize(c_.size());
     for (long u = 0; u < c_.size(); ++u) chat_[hatOf_[u]] = -rowScale_[u] * c_[u];
 }

@@ -241,20 +241,28 @@ int main(int argc, char** argv) {
     }
     // The wall-time target: a 30 s Euler run of the 40x10 beam (3e5 steps), coupled.
     if (!quick) {
-        md << "\n## A 30 s run (3e5 steps, 40x10, Euler, dt = 1e-4 s, coupled, probes every 100 steps)\n\n| formulation | wall [s] |\n|---|---|\n";
+        md << "\n## A 30 s run (3e5 steps, 40x10, Euler, dt = 1e-4 s, coupled, probes every 100 steps)\n\n"
+           << reps << " repetition(s): the median and the spread (min-max) of the wall time.\n\n"
+           << "| formulation | wall [s] (median) | spread |\n|---|---|---|\n";
         for (const auto& c : configs) {
             if (c.strategy != "coupled") continue;
-            std::fprintf(stderr, "bench: the 30 s run, %s\n", c.label.c_str());
             const std::string dir = out + "/runs/" + c.formulation + "-coupled-30s";
-            std::vector<std::string> args = {"run", scenePath, "--out", dir, "--set", "formulation=\"" + c.formulation + "\"",
-                                             "--set", "solver.strategy=\"coupled\"", "--set", "time.end=30", "--set",
-                                             "output.probe_every=100"};
-            for (const auto& s : c.sets) args.insert(args.end(), {"--set", s});
-            if (runChild(exe, args) < 0) {
-                std::fprintf(stderr, "bench: the run in %s failed\n", dir.c_str());
-                return 1;
+            std::vector<double> wall;
+            for (int r = 0; r < reps; ++r) {
+                std::fprintf(stderr, "bench: the 30 s run, %s (%d/%d)\n", c.label.c_str(), r + 1, reps);
+                std::vector<std::string> args = {"run", scenePath, "--out", dir, "--set", "formulation=\"" + c.formulation + "\"",
+                                                 "--set", "solver.strategy=\"coupled\"", "--set", "time.end=30", "--set",
+                                                 "output.probe_every=100"};
+                for (const auto& s : c.sets) args.insert(args.end(), {"--set", s});
+                if (runChild(exe, args) < 0) {
+                    std::fprintf(stderr, "bench: the run in %s failed\n", dir.c_str());
+                    return 1;
+                }
+                wall.push_back(loadJson(dir + "/summary.json")["wall_time_s"].get<double>());
             }
-            md << "| " << c.formulation << " | " << fmt(loadJson(dir + "/summary.json")["wall_time_s"].get<double>(), 4) << " |\n";
+            md << "| " << c.formulation << " | " << fmt(median(wall), 4) << " | "
+               << fmt(*std::min_element(wall.begin(), wall.end()), 4) << "–" << fmt(*std::max_element(wall.begin(), wall.end()), 4)
+               << " |\n";
         }
     }
     writeFileAtomically(out + "/bench.csv", csv.str());

@@ -2,7 +2,8 @@
 // solution against a dense pivoted LU of the same matrix, its refusal of a
 // matrix that needs pivoting, and the coupled step it serves against the
 // sparse LU on the same beam.  Tolerances: round-off of a well-conditioned
-// system (the test matrix is diagonally dominant, cond ~ 10) for the solve;
+// system for the solve (the test matrix is strictly diagonally dominant by
+// 20%, so its condition number is at most a few hundred: 1e-13 is ~500 eps);
 // for the beam, the difference measured between the two factorisations over
 // a run (4e-11 relative, displacement; 1e-12 velocity-pressure) with a margin.
 #include "band_lu.hpp"
@@ -42,14 +43,30 @@ TEST_CASE("band LU: the solution of a banded system equals a dense pivoted LU's"
     A.setFromTriplets(t.begin(), t.end());
     BandLU lu;
     REQUIRE(lu.factor(A));
-    CHECK(lu.storage() == BandLU::envelopeEntries(A));
-    CHECK(lu.storage() < long(n) * (lu.lower() + lu.upper() + 1));  // the envelope is narrower than the band
     Eigen::VectorXd b(n);
     for (int i = 0; i < n; ++i) b[i] = u(gen);
     Eigen::VectorXd x = b;
     lu.solveInPlace(x.data());
     const Eigen::VectorXd ref = dense.partialPivLu().solve(b);
     CHECK((x - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff() < 1e-13);
+}
+
+TEST_CASE("band LU: the envelope counted by hand", "[band]") {
+    // 5x5, nonzeros (row, column): the diagonal, (1,0), (3,1), (0,2), (2,4).
+    // First nonzero column per row 0,0,2,1,4 -> non-decreasing from the end:
+    // 0,0,1,1,4; first nonzero row per column 0,1,0,3,2 -> 0,0,0,2,2.
+    // Column j holds rows top..bot: top = 0,0,0,2,2; bot (last row whose first
+    // column is <= j) = 1,3,3,3,4: 2 + 4 + 4 + 2 + 3 = 15 entries.
+    Eigen::SparseMatrix<double> A(5, 5);
+    std::vector<Eigen::Triplet<double>> t = {{0, 0, 4}, {1, 1, 4}, {2, 2, 4}, {3, 3, 4}, {4, 4, 4},
+                                             {1, 0, 1}, {3, 1, 1}, {0, 2, 1}, {2, 4, 1}};
+    A.setFromTriplets(t.begin(), t.end());
+    CHECK(BandLU::envelopeEntries(A) == 15);
+    BandLU lu;
+    REQUIRE(lu.factor(A));
+    CHECK(lu.storage() == 15);
+    CHECK(lu.lower() == 2);  // column 1 reaches row 3
+    CHECK(lu.upper() == 2);  // column 2 starts at row 0
 }
 
 TEST_CASE("band LU: a matrix that needs pivoting is refused", "[band]") {
@@ -59,6 +76,12 @@ TEST_CASE("band LU: a matrix that needs pivoting is refused", "[band]") {
     BandLU lu;
     CHECK_FALSE(lu.factor(A));  // a(0,0) = 0
     CHECK(lu.storage() == 0);
+    // A pivot that is not zero but below 1e-10 of its column's largest entry.
+    Eigen::SparseMatrix<double> B(2, 2);
+    std::vector<Eigen::Triplet<double>> s = {{0, 0, 1e-12}, {0, 1, 1.0}, {1, 0, 1.0}, {1, 1, 1.0}};
+    B.setFromTriplets(s.begin(), s.end());
+    CHECK_FALSE(lu.factor(B));
+    CHECK(lu.factor(B, 1e-13));  // accepted with a looser tolerance
 }
 
 namespace {
