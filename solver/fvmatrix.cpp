@@ -20,6 +20,13 @@ std::vector<T> FvMatrix<T>::residual(const std::vector<T>& phi) const {
 }
 
 template <class T>
+std::vector<T> FvMatrix<T>::value(const std::vector<T>& phi) const {
+    std::vector<T> r = residual(phi);
+    for (size_t i = 0; i < r.size(); ++i) r[i] = -r[i] / mesh_->V[i];
+    return r;
+}
+
+template <class T>
 std::vector<T> FvMatrix<T>::H(const std::vector<T>& phi) const {
     std::vector<T> h = residual(phi);
     for (size_t i = 0; i < h.size(); ++i) {
@@ -68,6 +75,16 @@ double FvMatrix<T>::solve(std::vector<T>& phi, std::vector<LinearSolver>& solver
         worst = std::max(worst, ratio);
     }
 
+    solveOnly(phi, solvers);
+    return worst;
+}
+
+template <class T>
+void FvMatrix<T>::solveOnly(std::vector<T>& phi, std::vector<LinearSolver>& solvers) const {
+    const Mesh& m = *mesh_;
+    const int n = m.nCells();
+    constexpr int nc = nComponents<T>();
+    if (static_cast<int>(solvers.size()) != nc) throw std::logic_error("FvMatrix::solve: one solver per component");
     std::vector<double> d(n);
     Eigen::VectorXd b(n), x(n);
     for (int c = 0; c < nc; ++c) {
@@ -75,7 +92,6 @@ double FvMatrix<T>::solve(std::vector<T>& phi, std::vector<LinearSolver>& solver
         solvers[c].solve(d, off, m.owner, m.neighbour, b, x);
         for (int i = 0; i < n; ++i) comp(phi[i], c) = x[i];
     }
-    return worst;
 }
 
 template class FvMatrix<double>;

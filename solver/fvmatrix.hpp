@@ -59,6 +59,7 @@ public:
     }
 
     std::vector<T> residual(const std::vector<T>& phi) const;  // b - A phi
+    std::vector<T> value(const std::vector<T>& phi) const;     // (A phi - b)/V: the term per unit volume
     // H(phi) = b - (A - diag) phi: the neighbour and source part of the
     // equation a_P phi_P = H (Eq. 15 of the paper)
     std::vector<T> H(const std::vector<T>& phi) const;
@@ -70,6 +71,8 @@ public:
     // Returns the largest normalised initial residual (OpenFOAM's definition:
     // sum|b - A phi| / sum(|A phi - A mean| + |b - A mean|)).
     double solve(std::vector<T>& phi, std::vector<LinearSolver>& solvers) const;
+    // The same without the residual (the pressure corrections do not use it).
+    void solveOnly(std::vector<T>& phi, std::vector<LinearSolver>& solvers) const;
 };
 
 template <class T> FvMatrix<T> operator+(FvMatrix<T> a, const FvMatrix<T>& b) { return a += b; }

@@ -39,11 +39,4 @@ FvMatrix<Vec2> HookeOperator::divSigma(const VectorField& D) const {
     return fvm::laplacian(mesh_, stiffness_, grad_, bc) + divSigmaExplicit();
 }
 
-std::vector<Vec2> HookeOperator::divSigmaValue(const VectorField& D) const {
-    FvMatrix<Vec2> M = divSigma(D);
-    std::vector<Vec2> r = M.residual(D.cells);  // b - A D = -(value of the term)
-    for (int i = 0; i < mesh_.nCells(); ++i) r[i] = -r[i] / mesh_.V[i];
-    return r;
-}
-
 }  // namespace unifsi

@@ -29,9 +29,8 @@ public:
     // The implicit matrix of div(sigma(D)) with its explicit part, for the D last
     // passed to correctBoundary.
     FvMatrix<Vec2> divSigma(const VectorField& D) const;
-    // The explicit part alone, and the whole divergence evaluated explicitly.
+    // The explicit part alone (its value: divSigma(D).value(D.cells)).
     std::vector<Vec2> divSigmaExplicit() const;
-    std::vector<Vec2> divSigmaValue(const VectorField& D) const;
 
     const Hooke& law() const { return law_; }
     const std::vector<Tensor2>& grad() const { return grad_; }

@@ -81,8 +81,7 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
     const int nb = mesh_.nBoundaryFaces();
     bc.internal.assign(nb, 0.0);
     bc.boundary.assign(nb, 0.0);
-    std::vector<Vec2> divDev;
-    if (pressureBC_ == PressureBC::normalMomentum) divDev = devSigma_.divSigmaValue(D_);
+    const std::vector<Vec2>& divDev = divDev_;  // of the last momentumEquation (D unchanged since)
     const double mu = mat_.mu(), a = mat_.devTraceCoefficient(), lambda = mat_.lambda();
     // (lambda + a)/(lambda + 2mu): 1 in the incompressible limit
     const double ratio = std::isinf(lambda) ? 1.0 : (lambda + a) / (lambda + 2 * mu);
@@ -131,8 +130,11 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
 // Momentum (Eq. 12) as an equation in U, for D = D* + h U with the boundary
 // values of the last updateD():  rho dU/dt = div(dev sigma(D* + h U)) + f - grad p
 // (grad p added by the caller).
-FvMatrix<Vec2> VelocityPressureSolver::momentumEquation(bool inertia) const {
-    FvMatrix<Vec2> UEqn = devSigma_.divSigma(D_).substitute(Dstar_.cells, half_) + f_;
+FvMatrix<Vec2> VelocityPressureSolver::momentumEquation(bool inertia) {
+    const FvMatrix<Vec2> divDev = devSigma_.divSigma(D_);
+    // Its value at D, for the normal-momentum pressure condition of the same loop
+    if (pressureBC_ == PressureBC::normalMomentum) divDev_ = divDev.value(D_.cells);
+    FvMatrix<Vec2> UEqn = divDev.substitute(Dstar_.cells, half_) + f_;
     UEqn *= -1.0;
     if (inertia) UEqn += fvm::ddt(mesh_, mat_.rho, scheme_, Uhist_);
     return UEqn;
@@ -189,7 +191,7 @@ double VelocityPressureSolver::outerLoop(bool inertia) {
         throw DivergenceError("velocity-pressure formulation: the momentum residual is not finite at t = " +
                               std::to_string(time_) + " s");
     for (int corr = 0; corr < piso_.correctors; ++corr) {
-        pressureEquation(UEqn, inertia, gradp, work_).solve(p_.cells, pSolver_);
+        pressureEquation(UEqn, inertia, gradp, work_).solveOnly(p_.cells, pSolver_);
         updateBoundaryVelocityFlux(work_);
         updateBoundaryPressure();
         gradp = fvc::grad(m, p_);

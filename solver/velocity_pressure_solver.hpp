@@ -96,6 +96,7 @@ private:
     std::vector<double> PhiB_, PhiStarB_, phiB_;
     std::vector<std::vector<int>> neighbours_;  // cell neighbours of each cell
     std::vector<Vec2> f_;
+    std::vector<Vec2> divDev_;           // div(dev sigma(D)) per cell, from momentumEquation
     std::vector<double> pTraction_;      // Dirichlet pressure (traction balance) per boundary face
     std::vector<double> pSnGrad_;        // normal pressure gradient (normal momentum) per boundary face
     std::vector<LinearSolver> Usolvers_, pSolver_;
@@ -122,7 +123,7 @@ private:
     Eigen::VectorXd coupledX_, coupledY_;
     bool stale_ = false;  // gradients and boundary values not yet refreshed (coupled)
 
-    FvMatrix<Vec2> momentumEquation(bool inertia) const;
+    FvMatrix<Vec2> momentumEquation(bool inertia);
     FvMatrix<double> pressureEquation(const FvMatrix<Vec2>& UEqn, bool inertia, const std::vector<Vec2>& gradp,
                                       PressureWork& w);
     void updateBoundaryVelocityFlux(const PressureWork& w);
