@@ -35,6 +35,22 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Elasticit
         neighbours_[mesh.owner[f]].push_back(mesh.neighbour[f]);
         neighbours_[mesh.neighbour[f]].push_back(mesh.owner[f]);
     }
+    // The least-squares matrices sum w d d^T of cellGradient, factorised once
+    lsq_.resize(n);
+    for (int P = 0; P < n; ++P) {
+        Tensor2 A = Tensor2::Zero();
+        for (int N : neighbours_[P]) {
+            Vec2 d = mesh.C[N] - mesh.C[P];
+            double w = 1.0 / d.squaredNorm();
+            A += w * d * d.transpose();
+        }
+        lsq_[P].compute(A);
+    }
+    faceKind_.resize(nb);
+    for (int b = 0; b < nb; ++b) {
+        const auto& bc = *bcs_[static_cast<int>(mesh.sideOfFace(mesh.nInternalFaces() + b))];
+        faceKind_[b] = isTraction(bc) ? FaceKind::traction : isFixed(bc) ? FaceKind::fixed : FaceKind::other;
+    }
     f_.assign(n, Vec2::Zero());
     pTraction_.assign(nb, 0.0);
     pSnGrad_.assign(nb, 0.0);
@@ -66,11 +82,9 @@ void VelocityPressureSolver::updateD() {
 void VelocityPressureSolver::updateBoundaryPressure() {
     for (int f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
         int b = f - mesh_.nInternalFaces(), P = mesh_.owner[f];
-        const auto& bc = *bcs_[static_cast<int>(mesh_.sideOfFace(f))];
-        FaceGeometry g = FaceGeometry::of(mesh_, f);
-        if (!isTraction(bc)) p_.boundary[b] = p_.cells[P];
+        if (faceKind_[b] != FaceKind::traction) p_.boundary[b] = p_.cells[P];
         else if (pressureBC_ == PressureBC::tractionBalance) p_.boundary[b] = pTraction_[b];
-        else p_.boundary[b] = p_.cells[P] + g.dn * pSnGrad_[b];
+        else p_.boundary[b] = p_.cells[P] + FaceGeometry::of(mesh_, f).dn * pSnGrad_[b];
     }
 }
 
@@ -87,13 +101,13 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
     const double ratio = std::isinf(lambda) ? 1.0 : (lambda + a) / (lambda + 2 * mu);
     for (int f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
         int b = f - mesh_.nInternalFaces(), P = mesh_.owner[f];
-        const auto& cond = *bcs_[static_cast<int>(mesh_.sideOfFace(f))];
-        FaceGeometry g = FaceGeometry::of(mesh_, f);
-        if (!isTraction(cond)) {
+        if (faceKind_[b] != FaceKind::traction) {
             // Prescribed displacement: the flux is known and p needs no condition.
-            flux[f] = isFixed(cond) ? D_.boundary[b].dot(mesh_.Sf[f]) : 0.0;
+            flux[f] = faceKind_[b] == FaceKind::fixed ? D_.boundary[b].dot(mesh_.Sf[f]) : 0.0;
             continue;
         }
+        const auto& cond = *bcs_[static_cast<int>(mesh_.sideOfFace(f))];
+        FaceGeometry g = FaceGeometry::of(mesh_, f);
         // The displacement flux through a traction face; the -h rAU_P snGrad(p)|S|
         // part of its Rhie-Chow smoothing is in the Laplacian's coefficients.
         if (pressureBC_ == PressureBC::tractionBalance) {
@@ -375,14 +389,13 @@ void VelocityPressureSolver::finishStep() {
 // Least-squares gradient of a cell field at cell P from its cell neighbours
 // only (no boundary values): sum (d d^T) G^T = sum d (phi_N - phi_P)^T.
 Tensor2 VelocityPressureSolver::cellGradient(const std::vector<Vec2>& phi, int P) const {
-    Tensor2 A = Tensor2::Zero(), B = Tensor2::Zero();
+    Tensor2 B = Tensor2::Zero();
     for (int N : neighbours_[P]) {
         Vec2 d = mesh_.C[N] - mesh_.C[P];
         double w = 1.0 / d.squaredNorm();
-        A += w * d * d.transpose();
         B += w * d * (phi[N] - phi[P]).transpose();
     }
-    return A.ldlt().solve(B).transpose();
+    return lsq_[P].solve(B).transpose();
 }
 
 // The displacement flux of D* through each internal face, D*_f . S, with D*_f

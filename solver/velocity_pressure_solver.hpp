@@ -23,6 +23,7 @@
 #include "formulation.hpp"
 #include "coupled_step.hpp"
 #include "hooke_operator.hpp"
+#include <Eigen/Cholesky>
 #include <memory>
 
 namespace unifsi {
@@ -95,6 +96,9 @@ private:
     // Normal-momentum traction faces: the displacement flux, its old part, the velocity flux
     std::vector<double> PhiB_, PhiStarB_, phiB_;
     std::vector<std::vector<int>> neighbours_;  // cell neighbours of each cell
+    std::vector<Eigen::LDLT<Tensor2>> lsq_;     // cellGradient's least-squares matrix per cell, factorised
+    enum class FaceKind : char { fixed, traction, other };
+    std::vector<FaceKind> faceKind_;            // the condition of each boundary face
     std::vector<Vec2> f_;
     std::vector<Vec2> divDev_;           // div(dev sigma(D)) per cell, from momentumEquation
     std::vector<double> pTraction_;      // Dirichlet pressure (traction balance) per boundary face
