@@ -20,17 +20,21 @@ DisplacementSolver::DisplacementSolver(const Mesh& mesh, const Elasticity& mat, 
 }
 
 // rho d2D/dt2 = div(sigma(D)) + f, for the boundary values and gradients of
-// the last correctBoundary.
-FvMatrix<Vec2> DisplacementSolver::equation(bool transient) const {
-    return transient ? (fvm::d2dt2(mesh_, mat_.rho, scheme_, Dhist_, Vhist_) == divSigma_.divSigma(D_) + f_)
-                     : (FvMatrix<Vec2>(mesh_) == divSigma_.divSigma(D_) + f_);
+// the last correctBoundary; `inertia`: the first term, if already assembled
+// (it depends on the history only, not on the outer loop's iterate).
+FvMatrix<Vec2> DisplacementSolver::equation(bool transient, const FvMatrix<Vec2>* inertia) const {
+    if (!transient) return FvMatrix<Vec2>(mesh_) == divSigma_.divSigma(D_) + f_;
+    if (inertia) return *inertia == divSigma_.divSigma(D_) + f_;
+    return fvm::d2dt2(mesh_, mat_.rho, scheme_, Dhist_, Vhist_) == divSigma_.divSigma(D_) + f_;
 }
 
 StepInfo DisplacementSolver::iterate(bool transient, int maxOuter) {
     if (controls_.strategy == Strategy::coupled) return solveCoupled(transient);
     StepInfo info;
+    const FvMatrix<Vec2> inertia =
+        transient ? fvm::d2dt2(mesh_, mat_.rho, scheme_, Dhist_, Vhist_) : FvMatrix<Vec2>(mesh_);
     for (info.outer = 1; info.outer <= maxOuter; ++info.outer) {
-        FvMatrix<Vec2> DEqn = equation(transient);
+        FvMatrix<Vec2> DEqn = equation(transient, &inertia);
         info.residual = DEqn.solve(D_.cells, solvers_);
         if (!std::isfinite(info.residual))
             throw DivergenceError("displacement formulation: the residual is not finite at t = " +

@@ -69,7 +69,7 @@ private:
     bool stale_ = false;  // gradients and boundary values not yet refreshed (coupled)
 
     void updateBodyForce();
-    FvMatrix<Vec2> equation(bool transient) const;
+    FvMatrix<Vec2> equation(bool transient, const FvMatrix<Vec2>* inertia = nullptr) const;
     StepInfo iterate(bool transient, int maxOuter);
     StepInfo solveCoupled(bool transient);
     AffineStep affineStep(bool transient);

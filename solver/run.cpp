@@ -1,4 +1,5 @@
 #include "run.hpp"
+#include "allocations.hpp"
 #include "displacement_solver.hpp"
 #include "velocity_pressure_solver.hpp"
 #include "output.hpp"
@@ -132,10 +133,13 @@ RunResult runScene(const Scene& s, bool progress) {
             // at once (after the first two, whose systems differ for BDF2).
             if (s.propagate && n > 2 && n % s.probeEvery == 1 && n + s.probeEvery - 1 <= s.time.steps) {
                 form->advanceMany(s.probeEvery - 1);
+                r.propagated = true;
                 for (long k = 0; k < s.probeEvery - 1; ++k) account(StepInfo{1, 0.0, true});
                 n += s.probeEvery - 1;
             }
+            const long before = heapAllocations();
             account(form->advance());
+            if (n > 2) r.laterStepAllocations += heapAllocations() - before;
             // The first two steps include one-off work (the coupled strategy
             // factorises its systems then: BDF2 starts with its own).
             if (n == 2) r.firstStepsSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -188,6 +192,7 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
     if (r.steps > 2) {
         j["wall_time_first_two_steps_s"] = r.firstStepsSeconds;
         j["wall_time_per_later_step_us"] = 1e6 * (r.wallSeconds - r.firstStepsSeconds) / (r.steps - 2);
+        if (!r.propagated) j["heap_allocations_per_later_step"] = double(r.laterStepAllocations) / (r.steps - 2);
     }
     j["outer_iterations"] = {{"mean", r.meanOuter}, {"max", r.maxOuter}, {"unconverged", r.unconvergedSteps},
                              {"worst_residual", r.worstResidual}};

@@ -22,6 +22,8 @@ struct RunResult {
     long steps = 0;
     double wallSeconds = 0;
     double firstStepsSeconds = 0;  // wall time of the first two steps (setup included)
+    long laterStepAllocations = 0; // heap allocations inside advance() after the first two steps
+    bool propagated = false;       // steps taken at once by advanceMany (not counted above)
     double meanOuter = 0;
     int maxOuter = 0;
     long unconvergedSteps = 0;

@@ -153,17 +153,18 @@ int main(int argc, char** argv) {
     std::ostringstream csv, md;
     csv << "formulation,strategy,mesh,cells,steps,repetitions,us_per_step_median,us_per_step_min,us_per_step_max,"
            "us_per_cell_step,outer_per_step,setup_s,peak_memory_mb,floor_us,ratio_to_floor,coupled_unknowns,"
-           "factorisation,factor_entries,floor_sparse_lu_us\n";
+           "factorisation,factor_entries,floor_sparse_lu_us,heap_allocations_per_step\n";
     md << "# Benchmark: cost of a time step\n\n"
        << "The 20x5 beam (studies/scenes/beam20x5.json), Euler, dt = 1e-4 s, one core, one process per run, "
        << reps << " repetition(s); time per step over the steps after the first two (which hold the coupled "
        << "strategy's setup, given as setup); floor: one solve with the factorised coupled system of the same mesh "
        << "and formulation (median of 5), with the factorisation the coupled strategy chooses (solver.factorisation = "
        << "auto: the envelope LU of solver/band_lu.hpp on 40x10 to 160x40, Eigen's sparse LU on 320x80), and beside it "
-       << "the floor of the sparse LU (COLAMD) of the same system.\n\n"
+       << "the floor of the sparse LU (COLAMD) of the same system; allocations: heap allocations (operator new) inside a "
+       << "step after the first two, counted by solver/allocations.cpp.\n\n"
        << "Machine: " << machine() << "; compiler: g++ " << __VERSION__ << "; program " << unifsiVersion() << ".\n\n"
-       << "| formulation | strategy | mesh | µs/step (median) | spread | µs/cell-step | outer/step | setup s | peak MB | floor µs | × floor | factorisation (entries) | sparse-LU floor µs |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       << "| formulation | strategy | mesh | µs/step (median) | spread | µs/cell-step | outer/step | setup s | peak MB | floor µs | × floor | factorisation (entries) | sparse-LU floor µs | allocations/step |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     // The splitting error: the tip at the end of the same run, segregated against coupled.
     struct Pair {
         double tip[2] = {NAN, NAN}, us[2] = {NAN, NAN};
@@ -186,7 +187,7 @@ int main(int argc, char** argv) {
                                              ? floorUs
                                              : floorMicroseconds(scenePath, c, m, "sparse", unknowns, usedSparse, entriesSparse);
             std::vector<double> us, mem;
-            double outer = 0, setup = 0;
+            double outer = 0, setup = 0, allocations = 0;
             const std::string dir = out + "/runs/" + c.formulation + "-" + c.strategy + "-" + std::to_string(m.nx) + "x" + std::to_string(m.ny);
             for (int r = 0; r < reps; ++r) {
                 std::vector<std::string> args = {"run", scenePath, "--out", dir,
@@ -210,6 +211,7 @@ int main(int argc, char** argv) {
                 if (!pairs.count(key)) pairOrder.push_back(key);
                 pairs[key].tip[c.strategy == "coupled"] = sum["probes"]["tip"]["y"]["final"].get<double>();
                 setup = sum["wall_time_first_two_steps_s"].get<double>();
+                allocations = sum["heap_allocations_per_later_step"].get<double>();
             }
             const double med = median(us);
             pairs[c.formulation + " " + std::to_string(m.nx) + "x" + std::to_string(m.ny)].us[c.strategy == "coupled"] = med;
@@ -220,12 +222,13 @@ int main(int argc, char** argv) {
                 << fmt(med, 6) << ',' << fmt(*std::min_element(us.begin(), us.end()), 6) << ','
                 << fmt(*std::max_element(us.begin(), us.end()), 6) << ',' << fmt(med / cells, 4) << ',' << fmt(outer, 4)
                 << ',' << fmt(setup, 4) << ',' << fmt(peak, 4) << ',' << fmt(floorUs, 5) << ',' << fmt(med / floorUs, 4)
-                << ',' << unknowns << ",\"" << used << "\"," << entries << ',' << fmt(floorSparseUs, 5) << '\n';
+                << ',' << unknowns << ",\"" << used << "\"," << entries << ',' << fmt(floorSparseUs, 5) << ','
+                << fmt(allocations, 4) << '\n';
             md << "| " << c.formulation << " | " << c.strategy << " | " << mesh << " | " << fmt(med, 4) << " | "
                << fmt(*std::min_element(us.begin(), us.end()), 4) << "–" << fmt(*std::max_element(us.begin(), us.end()), 4)
                << " | " << fmt(med / cells, 3) << " | " << fmt(outer, 3) << " | " << fmt(setup, 3) << " | " << fmt(peak, 4)
                << " | " << fmt(floorUs, 4) << " | " << fmt(med / floorUs, 3) << " | " << used << " (" << entries << ") | "
-               << fmt(floorSparseUs, 4) << " |\n";
+               << fmt(floorSparseUs, 4) << " | " << fmt(allocations, 4) << " |\n";
         }
     md << "\n## The segregated loops' splitting error beside their cost\n\nThe tip deflection at the end of each run above (the "
           "same steps), segregated against coupled (the converged equations of the same discretisation).\n\n"

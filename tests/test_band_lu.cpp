@@ -6,6 +6,7 @@
 // 20%, so its condition number is at most a few hundred: 1e-13 is ~500 eps);
 // for the beam, the difference measured between the two factorisations over
 // a run (4e-11 relative, displacement; 1e-12 velocity-pressure) with a margin.
+#include "allocations.hpp"
 #include "band_lu.hpp"
 #include "beam_scene.hpp"
 #include "displacement_solver.hpp"
@@ -128,5 +129,32 @@ TEST_CASE("coupled step: the band LU and the sparse LU give the same run", "[ban
         INFO("band - sparse, relative: " << diff / scale);
         CHECK(diff / scale < 1e-9);
         CHECK(same == 0.0);  // auto is the band here, bit for bit
+    }
+}
+
+// The coupled step works in storage allocated when it is set up: no heap
+// allocation inside advance() once both formulations' systems are factorised
+// (counted by solver/allocations.cpp over every operator new, and shown by
+// runScene in summary.json).  The segregated loops still allocate their
+// temporaries (hundreds per step: reported by make bench, not asserted).
+TEST_CASE("coupled step: no heap allocation inside the time loop", "[coupled][allocations]") {
+    const long before = heapAllocations();
+    std::vector<double>* v = new std::vector<double>(100);
+    CHECK(heapAllocations() - before == 2);  // the vector object and its storage: the count sees both
+    delete v;
+    for (const char* form : {"displacement", "velocity-pressure"}) {
+        for (const char* scheme : {"euler", "bdf2"}) {
+            json scene = unifsi::test::beamScene(40, 10, "strain", 0.003);
+            scene["formulation"] = form;
+            scene["time"]["scheme"] = scheme;
+            if (std::string(form) == "velocity-pressure") scene["pressure_bc"] = "normal-momentum";
+            scene["solver"] = {{"strategy", "coupled"}};
+            const RunResult r = runScene(parseScene(scene), false);
+            INFO(form << ", " << scheme << ": " << r.steps << " steps");
+            REQUIRE(r.steps == 30);
+            CHECK(r.laterStepAllocations == 0);
+            scene["solver"] = {{"strategy", "segregated"}};
+            CHECK(runScene(parseScene(scene), false).laterStepAllocations > 0);  // the counter sees the loops' temporaries
+        }
     }
 }
