@@ -92,6 +92,33 @@ double floorMicroseconds(const std::string& scenePath, const Config& c, const Me
     return median(t);
 }
 
+// One solve of a segregated system (one component, one unknown per cell) on the
+// mesh with the loops' LinearSolver (sparse LDL^T, factorised once; the call
+// compares the coefficients with the factorised ones, as in the loops): the
+// least each of a segregated step's solves costs.  The cost depends on the
+// factor's pattern, not on the values: the 5-point matrix of the mesh's faces,
+// -1 off the diagonal and 4.1 on it (positive definite).
+double segregatedSolveMicroseconds(const std::string& scenePath, const Mesh2& m) {
+    Scene scene = loadScene(scenePath, {"mesh.nx=" + std::to_string(m.nx), "mesh.ny=" + std::to_string(m.ny)});
+    const Mesh mesh = buildMesh(scene.mesh);
+    const int n = mesh.nCells();
+    const std::vector<double> diag(n, 4.1), off(mesh.nInternalFaces(), -1.0);
+    LinearSolver solver(LinearMethod::direct);
+    Eigen::VectorXd b = Eigen::VectorXd::Ones(n), x = Eigen::VectorXd::Zero(n);
+    solver.solve(diag, off, mesh.owner, mesh.neighbour, b, x);  // factorises
+    std::vector<double> t;
+    const int reps = std::max(20, 200000 / n);
+    for (int r = 0; r < 5; ++r) {
+        auto t0 = std::chrono::steady_clock::now();
+        for (int k = 0; k < reps; ++k) {
+            solver.solve(diag, off, mesh.owner, mesh.neighbour, b, x);
+            b = x / std::max(1.0, x.cwiseAbs().maxCoeff());
+        }
+        t.push_back(1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps);
+    }
+    return median(t);
+}
+
 std::string machine() {
     std::string cpu = "unknown CPU";
     std::ifstream in("/proc/cpuinfo");
@@ -168,6 +195,7 @@ int main(int argc, char** argv) {
     // The splitting error: the tip at the end of the same run, segregated against coupled.
     struct Pair {
         double tip[2] = {NAN, NAN}, us[2] = {NAN, NAN};
+        double segregatedOuter = NAN;
     };
     std::map<std::string, Pair> pairs;  // formulation + mesh
     std::vector<std::string> pairOrder;
@@ -214,7 +242,9 @@ int main(int argc, char** argv) {
                 allocations = sum["heap_allocations_per_later_step"].get<double>();
             }
             const double med = median(us);
-            pairs[c.formulation + " " + std::to_string(m.nx) + "x" + std::to_string(m.ny)].us[c.strategy == "coupled"] = med;
+            Pair& pair = pairs[c.formulation + " " + std::to_string(m.nx) + "x" + std::to_string(m.ny)];
+            pair.us[c.strategy == "coupled"] = med;
+            if (c.strategy == "segregated") pair.segregatedOuter = outer;
             const int cells = m.nx * m.ny;
             const double peak = *std::max_element(mem.begin(), mem.end());
             const std::string mesh = std::to_string(m.nx) + "x" + std::to_string(m.ny);
@@ -241,6 +271,25 @@ int main(int argc, char** argv) {
             if (std::to_string(m.nx) + "x" + std::to_string(m.ny) == mesh) steps = m.steps;
         md << "| " << key.substr(0, key.find(' ')) << " | " << mesh << " | " << steps << " | " << fmt(p.tip[1], 6) << " | "
            << fmt((p.tip[0] - p.tip[1]) / p.tip[1], 3) << " | " << fmt(p.us[0] / p.us[1], 3) << " |\n";
+    }
+    // The segregated loops against the solves they make: 2 per outer loop for
+    // the displacement formulation, 2 + correctors (the paper's 2) per outer
+    // loop for the velocity-pressure one.
+    md << "\n## The segregated loops against the solves they make\n\nOne segregated solve: a system of one unknown per "
+          "cell, factorised (sparse LDL^T, the loops' LinearSolver), median of 5; solves per step: 2 per outer loop "
+          "(displacement: its two components), 4 per outer loop (velocity-pressure: two components and two pressure "
+          "corrections). The rest of a step is the explicit operators, the assembly of the sources and the loops' "
+          "temporaries.\n\n| formulation | mesh | solves/step | one solve µs | solves µs/step | µs/step segregated | "
+          "solves' share |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& m : meshes) {
+        const double one = segregatedSolveMicroseconds(scenePath, m);
+        const std::string mesh = std::to_string(m.nx) + "x" + std::to_string(m.ny);
+        for (const char* form : {"displacement", "velocity-pressure"}) {
+            const Pair& p = pairs[std::string(form) + " " + mesh];
+            const double solves = (std::string(form) == "displacement" ? 2.0 : 4.0) * p.segregatedOuter;
+            md << "| " << form << " | " << mesh << " | " << fmt(solves, 3) << " | " << fmt(one, 3) << " | "
+               << fmt(solves * one, 4) << " | " << fmt(p.us[0], 4) << " | " << fmt(solves * one / p.us[0], 2) << " |\n";
+        }
     }
     // The wall-time target: a 30 s Euler run of the 40x10 beam (3e5 steps), coupled.
     if (!quick) {
