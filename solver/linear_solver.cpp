@@ -11,6 +11,7 @@ struct LinearSolver::Impl {
     std::vector<double> diag, off;  // the coefficients last factorised
     SpMat A;
     Eigen::SimplicialLDLT<SpMat> ldlt;
+    Eigen::VectorXd work;  // the permuted right-hand side of the LDL^T solve
     Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
 };
 
@@ -21,6 +22,39 @@ LinearSolver::LinearSolver(LinearMethod m, double tol) : impl_(std::make_unique<
 LinearSolver::~LinearSolver() = default;
 LinearSolver::LinearSolver(LinearSolver&&) noexcept = default;
 LinearSolver& LinearSolver::operator=(LinearSolver&&) noexcept = default;
+
+// x = P^T L^-T D^-1 L^-1 P b with the factors of Eigen's SimplicialLDLT, in the
+// order of operations of its own solve (Eigen 3.4: SimplicialCholeskyBase::
+// _solve_impl and the sparse triangular solvers), so that the result is the
+// same to the last bit, without its temporaries and its generic iterators
+// (which took half the time of a 400-cell solve).
+void LinearSolver::solveLDLT(Impl& s, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+    const SpMat& L = s.ldlt.matrixL().nestedExpression();  // strictly lower, unit diagonal implied
+    const Eigen::VectorXd& d = s.ldlt.vectorD();
+    const int n = static_cast<int>(b.size());
+    const int* perm = s.ldlt.permutationP().indices().data();
+    const int* Lp = L.outerIndexPtr();
+    const int* Li = L.innerIndexPtr();
+    const double* Lx = L.valuePtr();
+    s.work.resize(n);
+    double* w = s.work.data();
+    for (int i = 0; i < n; ++i) w[perm[i]] = b[i];
+    for (int i = 0; i < n; ++i) {  // L w = w
+        const double t = w[i];
+        if (t == 0.0) continue;
+        for (int k = Lp[i]; k < Lp[i + 1]; ++k)
+            if (Li[k] > i) w[Li[k]] -= t * Lx[k];
+    }
+    for (int i = 0; i < n; ++i) w[i] = (1.0 / d[i]) * w[i];
+    for (int i = n - 1; i >= 0; --i) {  // L^T w = w
+        double t = w[i];
+        for (int k = Lp[i]; k < Lp[i + 1]; ++k)
+            if (Li[k] > i) t -= Lx[k] * w[Li[k]];
+        w[i] = t;
+    }
+    x.resize(n);
+    for (int i = 0; i < n; ++i) x[i] = w[perm[i]];
+}
 
 void LinearSolver::solve(const std::vector<double>& diag, const std::vector<double>& off,
                          const std::vector<int>& owner, const std::vector<int>& neighbour,
@@ -53,7 +87,7 @@ void LinearSolver::solve(const std::vector<double>& diag, const std::vector<doub
         ++factorisations_;
     }
     if (s.method == LinearMethod::direct) {
-        x = s.ldlt.solve(b);
+        solveLDLT(s, b, x);
     } else {
         x = s.cg.solveWithGuess(b, x);
         if (s.cg.info() != Eigen::Success)

@@ -35,6 +35,7 @@ public:
 
 private:
     struct Impl;
+    static void solveLDLT(Impl& s, const Eigen::VectorXd& b, Eigen::VectorXd& x);
     std::unique_ptr<Impl> impl_;
     int factorisations_ = 0;
 };
