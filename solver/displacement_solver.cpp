@@ -6,7 +6,8 @@ namespace unifsi {
 DisplacementSolver::DisplacementSolver(const Mesh& mesh, const Elasticity& mat, DisplacementBCs bcs,
                                        TimeScheme scheme, SolverControls controls, BodyForce bodyForce)
     : mesh_(mesh), mat_(mat), bcs_(std::move(bcs)), scheme_(scheme), controls_(controls),
-      bodyForce_(std::move(bodyForce)), divSigma_(mesh, mat.hooke(), bcs_) {
+      bodyForce_(std::move(bodyForce)), divSigma_(mesh, mat.hooke(), bcs_), inertia_(mesh), divSigmaEqn_(mesh),
+      DEqn_(mesh) {
     const int n = mesh.nCells(), nb = mesh.nBoundaryFaces();
     D_.cells.assign(n, Vec2::Zero());
     D_.boundary.assign(nb, Vec2::Zero());
@@ -20,22 +21,30 @@ DisplacementSolver::DisplacementSolver(const Mesh& mesh, const Elasticity& mat, 
 }
 
 // rho d2D/dt2 = div(sigma(D)) + f, for the boundary values and gradients of
-// the last correctBoundary; `inertia`: the first term, if already assembled
-// (it depends on the history only, not on the outer loop's iterate).
-FvMatrix<Vec2> DisplacementSolver::equation(bool transient, const FvMatrix<Vec2>* inertia) const {
-    if (!transient) return FvMatrix<Vec2>(mesh_) == divSigma_.divSigma(D_) + f_;
-    if (inertia) return *inertia == divSigma_.divSigma(D_) + f_;
-    return fvm::d2dt2(mesh_, mat_.rho, scheme_, Dhist_, Vhist_) == divSigma_.divSigma(D_) + f_;
+// the last correctBoundary.
+FvMatrix<Vec2> DisplacementSolver::equation(bool transient) const {
+    return transient ? (fvm::d2dt2(mesh_, mat_.rho, scheme_, Dhist_, Vhist_) == divSigma_.divSigma(D_) + f_)
+                     : (FvMatrix<Vec2>(mesh_) == divSigma_.divSigma(D_) + f_);
+}
+
+// The same into the kept matrix DEqn_ (no allocation in the time loop), with
+// the inertia term inertia_ assembled once per step (it depends on the
+// history only, not on the outer loop's iterate; zero for the static solve).
+void DisplacementSolver::assembleEquation() {
+    divSigma_.divSigma(D_, divSigmaEqn_);
+    divSigmaEqn_ += f_;
+    DEqn_ = inertia_;
+    DEqn_ -= divSigmaEqn_;
 }
 
 StepInfo DisplacementSolver::iterate(bool transient, int maxOuter) {
     if (controls_.strategy == Strategy::coupled) return solveCoupled(transient);
     StepInfo info;
-    const FvMatrix<Vec2> inertia =
-        transient ? fvm::d2dt2(mesh_, mat_.rho, scheme_, Dhist_, Vhist_) : FvMatrix<Vec2>(mesh_);
+    if (transient) fvm::d2dt2(mesh_, mat_.rho, scheme_, Dhist_, Vhist_, inertia_);
+    else inertia_.clear();
     for (info.outer = 1; info.outer <= maxOuter; ++info.outer) {
-        FvMatrix<Vec2> DEqn = equation(transient, &inertia);
-        info.residual = DEqn.solve(D_.cells, solvers_);
+        assembleEquation();
+        info.residual = DEqn_.solve(D_.cells, solvers_);
         if (!std::isfinite(info.residual))
             throw DivergenceError("displacement formulation: the residual is not finite at t = " +
                                   std::to_string(time_) + " s");
@@ -207,7 +216,8 @@ StepInfo DisplacementSolver::advance() {
     StepInfo info = iterate(true, controls_.maxOuter);
     // dD/dt at t^{n+1}, with the same scheme as the second derivative.
     const SecondDerivative k = SecondDerivative::of(scheme_);
-    std::vector<Vec2> V(mesh_.nCells());
+    std::vector<Vec2>& V = rate_;
+    V.resize(mesh_.nCells());
     for (int i = 0; i < mesh_.nCells(); ++i)
         V[i] = k.rateCoeff * D_.cells[i] + SecondDerivative::rateExplicit(scheme_, Dhist_, Vhist_, i);
     Dhist_.push(D_.cells);

@@ -61,6 +61,8 @@ private:
     History<Vec2> Dhist_, Vhist_;  // D and dD/dt at t^n, t^{n-1}
     std::vector<Vec2> f_;          // body force per unit volume, per cell, at the current time
     std::vector<LinearSolver> solvers_;
+    FvMatrix<Vec2> inertia_, divSigmaEqn_, DEqn_;  // the outer loop's matrices, kept between loops and steps
+    std::vector<Vec2> rate_;                       // dD/dt at t^{n+1} (kept storage)
 
     // The coupled strategy's systems: [0] static, [1] a BDF2 start step, [2] the other steps.
     std::unique_ptr<CoupledStep> coupled_[3];
@@ -69,7 +71,8 @@ private:
     bool stale_ = false;  // gradients and boundary values not yet refreshed (coupled)
 
     void updateBodyForce();
-    FvMatrix<Vec2> equation(bool transient, const FvMatrix<Vec2>* inertia = nullptr) const;
+    FvMatrix<Vec2> equation(bool transient) const;
+    void assembleEquation();
     StepInfo iterate(bool transient, int maxOuter);
     StepInfo solveCoupled(bool transient);
     AffineStep affineStep(bool transient);

@@ -5,8 +5,15 @@ namespace unifsi {
 
 template <class T>
 std::vector<T> FvMatrix<T>::residual(const std::vector<T>& phi) const {
+    std::vector<T> r;
+    residual(phi, r);
+    return r;
+}
+
+template <class T>
+void FvMatrix<T>::residual(const std::vector<T>& phi, std::vector<T>& r) const {
     const Mesh& m = *mesh_;
-    std::vector<T> r(source);
+    r = source;
     for (size_t i = 0; i < r.size(); ++i) {
         if constexpr (std::is_same<T, double>::value) r[i] -= diag[i] * phi[i];
         else r[i] -= diag[i].cwiseProduct(phi[i]);
@@ -16,34 +23,52 @@ std::vector<T> FvMatrix<T>::residual(const std::vector<T>& phi) const {
         r[P] -= off[f] * phi[N];
         r[N] -= off[f] * phi[P];
     }
-    return r;
 }
 
 template <class T>
 std::vector<T> FvMatrix<T>::value(const std::vector<T>& phi) const {
-    std::vector<T> r = residual(phi);
-    for (size_t i = 0; i < r.size(); ++i) r[i] = -r[i] / mesh_->V[i];
+    std::vector<T> r;
+    value(phi, r);
     return r;
 }
 
 template <class T>
+void FvMatrix<T>::value(const std::vector<T>& phi, std::vector<T>& r) const {
+    residual(phi, r);
+    for (size_t i = 0; i < r.size(); ++i) r[i] = -r[i] / mesh_->V[i];
+}
+
+template <class T>
 std::vector<T> FvMatrix<T>::H(const std::vector<T>& phi) const {
-    std::vector<T> h = residual(phi);
-    for (size_t i = 0; i < h.size(); ++i) {
-        if constexpr (std::is_same<T, double>::value) h[i] += diag[i] * phi[i];
-        else h[i] += diag[i].cwiseProduct(phi[i]);
-    }
+    std::vector<T> h;
+    H(phi, h);
     return h;
 }
 
 template <class T>
+void FvMatrix<T>::H(const std::vector<T>& phi, std::vector<T>& h) const {
+    residual(phi, h);
+    for (size_t i = 0; i < h.size(); ++i) {
+        if constexpr (std::is_same<T, double>::value) h[i] += diag[i] * phi[i];
+        else h[i] += diag[i].cwiseProduct(phi[i]);
+    }
+}
+
+template <class T>
 FvMatrix<T> FvMatrix<T>::substitute(const std::vector<T>& phi0, double s) const {
+    FvMatrix M(*mesh_);
+    substitute(phi0, s, M);
+    return M;
+}
+
+template <class T>
+void FvMatrix<T>::substitute(const std::vector<T>& phi0, double s, FvMatrix& M) const {
     // A (phi0 + s psi) - b = (s A) psi - (b - A phi0)
-    FvMatrix M(*this);
-    M.source = residual(phi0);
+    M.diag = diag;
+    M.off = off;
+    residual(phi0, M.source);
     for (auto& d : M.diag) d *= s;
     for (auto& a : M.off) a *= s;
-    return M;
 }
 
 template <class T>
@@ -53,15 +78,18 @@ double FvMatrix<T>::solve(std::vector<T>& phi, std::vector<LinearSolver>& solver
     constexpr int nc = nComponents<T>();
     if (static_cast<int>(solvers.size()) != nc) throw std::logic_error("FvMatrix::solve: one solver per component");
 
-    // Normalised initial residual, per component.
-    std::vector<T> r = residual(phi);
+    // Normalised initial residual, per component.  (Work storage kept between
+    // calls: no allocation in a time loop.)
+    static thread_local std::vector<T> r;
+    static thread_local std::vector<double> rowSum;
+    residual(phi, r);
     double worst = 0.0;
     for (int c = 0; c < nc; ++c) {
         double mean = 0.0;
         for (int i = 0; i < n; ++i) mean += comp(phi[i], c);
         mean /= n;
         // A * mean: the row sums times the mean
-        std::vector<double> rowSum(n);
+        rowSum.resize(n);
         for (int i = 0; i < n; ++i) rowSum[i] = comp(diag[i], c);
         for (int f = 0; f < m.nInternalFaces(); ++f) { rowSum[m.owner[f]] += off[f]; rowSum[m.neighbour[f]] += off[f]; }
         double res = 0.0, norm = 0.0;
@@ -85,8 +113,11 @@ void FvMatrix<T>::solveOnly(std::vector<T>& phi, std::vector<LinearSolver>& solv
     const int n = m.nCells();
     constexpr int nc = nComponents<T>();
     if (static_cast<int>(solvers.size()) != nc) throw std::logic_error("FvMatrix::solve: one solver per component");
-    std::vector<double> d(n);
-    Eigen::VectorXd b(n), x(n);
+    static thread_local std::vector<double> d;
+    static thread_local Eigen::VectorXd b, x;
+    d.resize(n);
+    b.resize(n);
+    x.resize(n);
     for (int c = 0; c < nc; ++c) {
         for (int i = 0; i < n; ++i) { d[i] = comp(diag[i], c); b[i] = comp(source[i], c); x[i] = comp(phi[i], c); }
         solvers[c].solve(d, off, m.owner, m.neighbour, b, x);

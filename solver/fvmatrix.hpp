@@ -58,8 +58,19 @@ public:
         return *this;
     }
 
+    // Every coefficient and source to zero (the storage is kept).
+    void clear() {
+        diag.assign(mesh_->nCells(), zero<T>());
+        off.assign(mesh_->nInternalFaces(), 0.0);
+        source.assign(mesh_->nCells(), zero<T>());
+    }
     std::vector<T> residual(const std::vector<T>& phi) const;  // b - A phi
     std::vector<T> value(const std::vector<T>& phi) const;     // (A phi - b)/V: the term per unit volume
+    // The same into storage the caller keeps (no allocation once it has its size).
+    void residual(const std::vector<T>& phi, std::vector<T>& out) const;
+    void value(const std::vector<T>& phi, std::vector<T>& out) const;
+    void H(const std::vector<T>& phi, std::vector<T>& out) const;
+    void substitute(const std::vector<T>& phi0, double s, FvMatrix& out) const;
     // H(phi) = b - (A - diag) phi: the neighbour and source part of the
     // equation a_P phi_P = H (Eq. 15 of the paper)
     std::vector<T> H(const std::vector<T>& phi) const;

@@ -29,8 +29,10 @@ public:
     // The implicit matrix of div(sigma(D)) with its explicit part, for the D last
     // passed to correctBoundary.
     FvMatrix<Vec2> divSigma(const VectorField& D) const;
+    void divSigma(const VectorField& D, FvMatrix<Vec2>& out) const;  // into a matrix the caller keeps
     // The explicit part alone (its value: divSigma(D).value(D.cells)).
     std::vector<Vec2> divSigmaExplicit() const;
+    void divSigmaExplicit(std::vector<Vec2>& out) const;
 
     const Hooke& law() const { return law_; }
     const std::vector<Tensor2>& grad() const { return grad_; }
@@ -42,6 +44,10 @@ private:
     const DisplacementBCs& bcs_;
     std::vector<Tensor2> grad_, gradb_;
     std::vector<double> stiffness_;  // 2mu+lambda on every face
+    // Work storage of divSigma, kept so that a time loop does not allocate
+    mutable BoundaryCoeffs<Vec2> bc_;
+    mutable std::vector<Tensor2> Gf_;
+    mutable std::vector<Vec2> flux_, explicit_;
 };
 
 }  // namespace unifsi

@@ -27,28 +27,39 @@ inline Tensor2 outer(const Vec2& U, const Vec2& S) { return U * S.transpose(); }
 namespace fvc {
 
 template <class T>
-std::vector<T> interpolate(const Mesh& m, const Field<T>& phi) {
-    std::vector<T> f(m.nFaces());
+void interpolate(const Mesh& m, const Field<T>& phi, std::vector<T>& f) {
+    f.resize(m.nFaces());
     for (int i = 0; i < m.nInternalFaces(); ++i)
         f[i] = m.w[i] * phi.cells[m.owner[i]] + (1.0 - m.w[i]) * phi.cells[m.neighbour[i]];
     for (int i = m.nInternalFaces(); i < m.nFaces(); ++i) f[i] = phi.boundary[i - m.nInternalFaces()];
+}
+template <class T>
+std::vector<T> interpolate(const Mesh& m, const Field<T>& phi) {
+    std::vector<T> f;
+    interpolate(m, phi, f);
     return f;
 }
 
 template <class T>
-std::vector<GradType<T>> interpolate(const Mesh& m, const std::vector<GradType<T>>& g,
-                                     const std::vector<GradType<T>>& boundary) {
-    std::vector<GradType<T>> f(m.nFaces());
+void interpolate(const Mesh& m, const std::vector<GradType<T>>& g, const std::vector<GradType<T>>& boundary,
+                 std::vector<GradType<T>>& f) {
+    f.resize(m.nFaces());
     for (int i = 0; i < m.nInternalFaces(); ++i)
         f[i] = m.w[i] * g[m.owner[i]] + (1.0 - m.w[i]) * g[m.neighbour[i]];
     for (int i = m.nInternalFaces(); i < m.nFaces(); ++i) f[i] = boundary[i - m.nInternalFaces()];
+}
+template <class T>
+std::vector<GradType<T>> interpolate(const Mesh& m, const std::vector<GradType<T>>& g,
+                                     const std::vector<GradType<T>>& boundary) {
+    std::vector<GradType<T>> f;
+    interpolate<T>(m, g, boundary, f);
     return f;
 }
 
 namespace {
 template <class T>
-std::vector<GradType<T>> gaussGrad(const Mesh& m, const std::vector<T>& phiF) {
-    std::vector<GradType<T>> g(m.nCells(), GradType<T>::Zero());
+void gaussGrad(const Mesh& m, const std::vector<T>& phiF, std::vector<GradType<T>>& g) {
+    g.assign(m.nCells(), GradType<T>::Zero());
     for (int f = 0; f < m.nInternalFaces(); ++f) {
         GradType<T> flux = outer(phiF[f], m.Sf[f]);
         g[m.owner[f]] += flux;
@@ -56,7 +67,6 @@ std::vector<GradType<T>> gaussGrad(const Mesh& m, const std::vector<T>& phiF) {
     }
     for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) g[m.owner[f]] += outer(phiF[f], m.Sf[f]);
     for (int i = 0; i < m.nCells(); ++i) g[i] /= m.V[i];
-    return g;
 }
 }  // namespace
 
@@ -65,29 +75,41 @@ std::vector<GradType<T>> gaussGrad(const Mesh& m, const std::vector<T>& phiF) {
 // gradient, phi_f += grad(phi)_f . skew, and summing again keeps the
 // gradient consistent (and the scheme second order) on skewed grids.
 template <class T>
-std::vector<GradType<T>> grad(const Mesh& m, const Field<T>& phi) {
-    std::vector<T> phiF = interpolate(m, phi);
-    std::vector<GradType<T>> g = gaussGrad(m, phiF);
+void grad(const Mesh& m, const Field<T>& phi, std::vector<GradType<T>>& g) {
+    static thread_local std::vector<T> phiF;  // kept between calls: no allocation in a time loop
+    interpolate(m, phi, phiF);
+    gaussGrad(m, phiF, g);
     bool skewed = false;
     for (int f = 0; f < m.nInternalFaces() && !skewed; ++f) skewed = m.skew[f].squaredNorm() > 1e-20 * m.magSf[f] * m.magSf[f];
-    if (!skewed) return g;
+    if (!skewed) return;
     for (int f = 0; f < m.nInternalFaces(); ++f) {
         GradType<T> gf = m.w[f] * g[m.owner[f]] + (1.0 - m.w[f]) * g[m.neighbour[f]];
         if constexpr (std::is_same<T, double>::value) phiF[f] += gf.dot(m.skew[f]);
         else phiF[f] += gf * m.skew[f];
     }
-    return gaussGrad(m, phiF);
+    gaussGrad(m, phiF, g);
+}
+template <class T>
+std::vector<GradType<T>> grad(const Mesh& m, const Field<T>& phi) {
+    std::vector<GradType<T>> g;
+    grad(m, phi, g);
+    return g;
 }
 
 template <class T>
-std::vector<T> div(const Mesh& m, const std::vector<T>& F) {
-    std::vector<T> d(m.nCells(), zero<T>());
+void div(const Mesh& m, const std::vector<T>& F, std::vector<T>& d) {
+    d.assign(m.nCells(), zero<T>());
     for (int f = 0; f < m.nInternalFaces(); ++f) {
         d[m.owner[f]] += F[f];
         d[m.neighbour[f]] -= F[f];
     }
     for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) d[m.owner[f]] += F[f];
     for (int i = 0; i < m.nCells(); ++i) d[i] /= m.V[i];
+}
+template <class T>
+std::vector<T> div(const Mesh& m, const std::vector<T>& F) {
+    std::vector<T> d;
+    div(m, F, d);
     return d;
 }
 
@@ -112,18 +134,32 @@ std::vector<double> laplacianFlux(const Mesh& m, const std::vector<double>& Gamm
 namespace fvm {
 
 template <class T>
+void Sp(const Mesh& m, double coeff, FvMatrix<T>& M) {
+    M.clear();
+    for (int i = 0; i < m.nCells(); ++i) M.diag[i] = coeff * m.V[i] * ones<T>();
+}
+template <class T>
 FvMatrix<T> Sp(const Mesh& m, double coeff) {
     FvMatrix<T> M(m);
-    for (int i = 0; i < m.nCells(); ++i) M.diag[i] = coeff * m.V[i] * ones<T>();
+    Sp(m, coeff, M);
     return M;
 }
 template FvMatrix<double> Sp(const Mesh&, double);
 template FvMatrix<Vec2> Sp(const Mesh&, double);
+template void Sp(const Mesh&, double, FvMatrix<double>&);
 
 template <class T>
 FvMatrix<T> laplacian(const Mesh& m, const std::vector<double>& Gamma,
                       const std::vector<GradType<T>>& gradPhi, const BoundaryCoeffs<T>& bc) {
     FvMatrix<T> M(m);
+    laplacian(m, Gamma, gradPhi, bc, M);
+    return M;
+}
+
+template <class T>
+void laplacian(const Mesh& m, const std::vector<double>& Gamma, const std::vector<GradType<T>>& gradPhi,
+               const BoundaryCoeffs<T>& bc, FvMatrix<T>& M) {
+    M.clear();
     const T one = ones<T>();
     for (int f = 0; f < m.nInternalFaces(); ++f) {
         const FaceSplit fs = overRelaxed(m, f);
@@ -149,25 +185,37 @@ FvMatrix<T> laplacian(const Mesh& m, const std::vector<double>& Gamma,
         M.diag[P] += a * bc.internal[b];
         M.source[P] -= a * bc.boundary[b];
     }
-    return M;
 }
 
 template <class T>
-FvMatrix<T> ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi) {
-    FvMatrix<T> M(m);
+void ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi, FvMatrix<T>& M) {
+    M.clear();
     const T one = ones<T>();
     for (int i = 0; i < m.nCells(); ++i) {
         M.diag[i] = rho * m.V[i] * s.c0() * one;
         M.source[i] = -rho * m.V[i] * phi.explicitPart(s, i);
     }
+}
+template <class T>
+FvMatrix<T> ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi) {
+    FvMatrix<T> M(m);
+    ddt(m, rho, s, phi, M);
     return M;
 }
 
 template <class T>
 FvMatrix<T> d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi,
                   const History<T>& rate) {
-    // a = accelCoeff (rateCoeff phi + rateExplicit) + accelExplicit
     FvMatrix<T> M(m);
+    d2dt2(m, rho, s, phi, rate, M);
+    return M;
+}
+
+template <class T>
+void d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi, const History<T>& rate,
+           FvMatrix<T>& M) {
+    // a = accelCoeff (rateCoeff phi + rateExplicit) + accelExplicit
+    M.clear();
     const T one = ones<T>();
     const SecondDerivative k = SecondDerivative::of(s);
     for (int i = 0; i < m.nCells(); ++i) {
@@ -175,7 +223,6 @@ FvMatrix<T> d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<
         M.source[i] = -rho * m.V[i] *
                       (k.accelCoeff * SecondDerivative::rateExplicit(s, phi, rate, i) + SecondDerivative::accelExplicit(s, rate, i));
     }
-    return M;
 }
 
 template FvMatrix<double> laplacian(const Mesh&, const std::vector<double>&,
@@ -185,6 +232,12 @@ template FvMatrix<Vec2> laplacian(const Mesh&, const std::vector<double>&,
 template FvMatrix<double> ddt(const Mesh&, double, const TimeScheme&, const History<double>&);
 template FvMatrix<Vec2> ddt(const Mesh&, double, const TimeScheme&, const History<Vec2>&);
 template FvMatrix<Vec2> d2dt2(const Mesh&, double, const TimeScheme&, const History<Vec2>&, const History<Vec2>&);
+template void laplacian(const Mesh&, const std::vector<double>&, const std::vector<Vec2>&, const BoundaryCoeffs<double>&,
+                        FvMatrix<double>&);
+template void laplacian(const Mesh&, const std::vector<double>&, const std::vector<Tensor2>&, const BoundaryCoeffs<Vec2>&,
+                        FvMatrix<Vec2>&);
+template void ddt(const Mesh&, double, const TimeScheme&, const History<Vec2>&, FvMatrix<Vec2>&);
+template void d2dt2(const Mesh&, double, const TimeScheme&, const History<Vec2>&, const History<Vec2>&, FvMatrix<Vec2>&);
 
 }  // namespace fvm
 
@@ -197,6 +250,11 @@ template std::vector<Vec2> grad(const Mesh&, const ScalarField&);
 template std::vector<Tensor2> grad(const Mesh&, const VectorField&);
 template std::vector<double> div(const Mesh&, const std::vector<double>&);
 template std::vector<Vec2> div(const Mesh&, const std::vector<Vec2>&);
+template void interpolate<Vec2>(const Mesh&, const std::vector<Tensor2>&, const std::vector<Tensor2>&, std::vector<Tensor2>&);
+template void grad(const Mesh&, const ScalarField&, std::vector<Vec2>&);
+template void grad(const Mesh&, const VectorField&, std::vector<Tensor2>&);
+template void div(const Mesh&, const std::vector<double>&, std::vector<double>&);
+template void div(const Mesh&, const std::vector<Vec2>&, std::vector<Vec2>&);
 }  // namespace fvc
 
 }  // namespace unifsi

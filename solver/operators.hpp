@@ -32,6 +32,12 @@ template <class T> std::vector<GradType<T>> interpolate(const Mesh& m, const std
 template <class T> std::vector<GradType<T>> grad(const Mesh& m, const Field<T>& phi);
 // Divergence of a face flux (one value per face, area already included).
 template <class T> std::vector<T> div(const Mesh& m, const std::vector<T>& faceFlux);
+// The same into storage the caller keeps (no allocation once it has its size).
+template <class T> void interpolate(const Mesh& m, const Field<T>& phi, std::vector<T>& out);
+template <class T> void interpolate(const Mesh& m, const std::vector<GradType<T>>& g,
+                                    const std::vector<GradType<T>>& boundary, std::vector<GradType<T>>& out);
+template <class T> void grad(const Mesh& m, const Field<T>& phi, std::vector<GradType<T>>& out);
+template <class T> void div(const Mesh& m, const std::vector<T>& faceFlux, std::vector<T>& out);
 // The face fluxes Gamma grad(phi).S of fvm::laplacian below, evaluated for phi.
 std::vector<double> laplacianFlux(const Mesh& m, const std::vector<double>& GammaFace, const std::vector<double>& phi,
                                   const std::vector<Vec2>& gradPhi, const BoundaryCoeffs<double>& bc);
@@ -58,6 +64,16 @@ FvMatrix<T> ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>
 template <class T>
 FvMatrix<T> d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi,
                   const History<T>& dphidt);
+
+// The same terms into a matrix the caller keeps (overwritten; no allocation).
+template <class T>
+void laplacian(const Mesh& m, const std::vector<double>& GammaFace, const std::vector<GradType<T>>& gradPhi,
+               const BoundaryCoeffs<T>& bc, FvMatrix<T>& out);
+template <class T> void Sp(const Mesh& m, double coeff, FvMatrix<T>& out);
+template <class T> void ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi, FvMatrix<T>& out);
+template <class T>
+void d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi, const History<T>& dphidt,
+           FvMatrix<T>& out);
 
 }  // namespace fvm
 

@@ -18,7 +18,8 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Elasticit
                                                TimeScheme scheme, LinearMethod linear, PisoControls piso,
                                                PressureBC pressureBC, BodyForce bodyForce)
     : mesh_(mesh), mat_(mat), bcs_(std::move(bcs)), scheme_(scheme), piso_(piso), pressureBC_(pressureBC),
-      bodyForce_(std::move(bodyForce)), devSigma_(mesh, mat.deviatoric(), bcs_), psi_(mat.compressibility()) {
+      bodyForce_(std::move(bodyForce)), devSigma_(mesh, mat.deviatoric(), bcs_), psi_(mat.compressibility()),
+      divDevEqn_(mesh), ddtU_(mesh), UEqn_(mesh), UEqnP_(mesh), pEqn_(mesh), lapP_(mesh) {
     const int n = mesh.nCells(), nb = mesh.nBoundaryFaces(), nf = mesh.nFaces();
     D_.cells.assign(n, Vec2::Zero());
     D_.boundary.assign(nb, Vec2::Zero());
@@ -144,28 +145,31 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
 // Momentum (Eq. 12) as an equation in U, for D = D* + h U with the boundary
 // values of the last updateD():  rho dU/dt = div(dev sigma(D* + h U)) + f - grad p
 // (grad p added by the caller).
-FvMatrix<Vec2> VelocityPressureSolver::momentumEquation(bool inertia) {
-    const FvMatrix<Vec2> divDev = devSigma_.divSigma(D_);
+void VelocityPressureSolver::momentumEquation(bool inertia, FvMatrix<Vec2>& UEqn) {
+    devSigma_.divSigma(D_, divDevEqn_);
     // Its value at D, for the normal-momentum pressure condition of the same loop
-    if (pressureBC_ == PressureBC::normalMomentum) divDev_ = divDev.value(D_.cells);
-    FvMatrix<Vec2> UEqn = divDev.substitute(Dstar_.cells, half_) + f_;
+    if (pressureBC_ == PressureBC::normalMomentum) divDevEqn_.value(D_.cells, divDev_);
+    divDevEqn_.substitute(Dstar_.cells, half_, UEqn);
+    UEqn += f_;
     UEqn *= -1.0;
-    if (inertia) UEqn += fvm::ddt(mesh_, mat_.rho, scheme_, Uhist_);
-    return UEqn;
+    if (inertia) {
+        fvm::ddt(mesh_, mat_.rho, scheme_, Uhist_, ddtU_);
+        UEqn += ddtU_;
+    }
 }
 
 // The pressure equation for the current U and p (Eqs. 13-16), with the
 // Rhie-Chow pieces it is made of left in w for the velocity correction:
 //   psi p V + sum_f (Phi*_f + h phi_f) = 0,  phi_f = HbyA_f.S - rAU_f snGrad(p)|S|
 // (phi: the Rhie-Chow face velocity flux; Phi* = D*_f . S; U = H/a - (V/a) grad p, Eq. 15).
-FvMatrix<double> VelocityPressureSolver::pressureEquation(const FvMatrix<Vec2>& UEqn, bool inertia,
-                                                          const std::vector<Vec2>& gradp, PressureWork& w) {
+void VelocityPressureSolver::pressureEquation(const FvMatrix<Vec2>& UEqn, bool inertia, const std::vector<Vec2>& gradp,
+                                              PressureWork& w, FvMatrix<double>& pEqn) {
     const Mesh& m = mesh_;
     const int n = m.nCells();
     w.resize(m);
-    const std::vector<Vec2> H = UEqn.H(U_.cells);
+    UEqn.H(U_.cells, w.H);
     for (int i = 0; i < n; ++i) {
-        w.HbyA[i] = H[i].cwiseQuotient(UEqn.diag[i]);
+        w.HbyA[i] = w.H[i].cwiseQuotient(UEqn.diag[i]);
         w.rAU[i] = m.V[i] / (0.5 * (UEqn.diag[i].x() + UEqn.diag[i].y()));
         w.dUdt[i] = inertia ? Vec2(scheme_.c0() * U_.cells[i] + Uhist_.explicitPart(scheme_, i)) : Vec2::Zero();
     }
@@ -177,10 +181,14 @@ FvMatrix<double> VelocityPressureSolver::pressureEquation(const FvMatrix<Vec2>& 
         Vec2 HbyAf = m.w[f] * w.HbyA[m.owner[f]] + (1 - m.w[f]) * w.HbyA[m.neighbour[f]];
         w.flux[f] = PhiStar_[f] + half_ * HbyAf.dot(m.Sf[f]);
     }
-    FvMatrix<double> pEqn = fvm::Sp<double>(m, psi_) - half_ * fvm::laplacian(m, w.rAUf, gradp, w.pbc) +
-                            fvc::div(m, w.flux);
+    // psi p - h laplacian(rAU, p) + div(flux), assembled into kept storage
+    fvm::Sp<double>(m, psi_, pEqn);
+    fvm::laplacian(m, w.rAUf, gradp, w.pbc, lapP_);
+    lapP_ *= half_;
+    pEqn -= lapP_;
+    fvc::div(m, w.flux, divFlux_);
+    pEqn += divFlux_;
     if (pressureLevelFree_) pEqn.diag[0] += pEqn.diag[0];  // OpenFOAM's setReference: p = 0 in cell 0
-    return pEqn;
 }
 
 // The velocity fluxes through normal-momentum traction faces, for the pressure
@@ -197,18 +205,23 @@ void VelocityPressureSolver::updateBoundaryVelocityFlux(const PressureWork& w) {
 // corrections.  Returns the normalised initial residual of the momentum equation.
 double VelocityPressureSolver::outerLoop(bool inertia) {
     const Mesh& m = mesh_;
-    std::vector<Vec2> gradp = fvc::grad(m, p_);
+    std::vector<Vec2>& gradp = gradp_;
+    fvc::grad(m, p_, gradp);
     updateD();
-    const FvMatrix<Vec2> UEqn = momentumEquation(inertia);
-    const double residual = (UEqn + gradp).solve(U_.cells, Usolvers_);  // predictor
+    const FvMatrix<Vec2>& UEqn = UEqn_;
+    momentumEquation(inertia, UEqn_);
+    UEqnP_ = UEqn;  // with the pressure gradient (the matrices keep their storage)
+    UEqnP_ += gradp;
+    const double residual = UEqnP_.solve(U_.cells, Usolvers_);  // predictor
     if (!std::isfinite(residual))
         throw DivergenceError("velocity-pressure formulation: the momentum residual is not finite at t = " +
                               std::to_string(time_) + " s");
     for (int corr = 0; corr < piso_.correctors; ++corr) {
-        pressureEquation(UEqn, inertia, gradp, work_).solveOnly(p_.cells, pSolver_);
+        pressureEquation(UEqn, inertia, gradp, work_, pEqn_);
+        pEqn_.solveOnly(p_.cells, pSolver_);
         updateBoundaryVelocityFlux(work_);
         updateBoundaryPressure();
-        gradp = fvc::grad(m, p_);
+        fvc::grad(m, p_, gradp);
         for (int i = 0; i < m.nCells(); ++i)
             U_.cells[i] = work_.HbyA[i] - (m.V[i] * gradp[i]).cwiseQuotient(UEqn.diag[i]);
         // (D = D* + hU and its boundary values are refreshed at the next loop's
@@ -256,9 +269,10 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
         const std::vector<Vec2> Db = D_.boundary;
         const std::vector<Vec2> gradp = fvc::grad(mesh_, p_);
         updateD();
-        const FvMatrix<Vec2> UEqn = momentumEquation(inertia);
-        const std::vector<Vec2> rU = (UEqn + gradp).residual(U_.cells);  // b - A U
-        const std::vector<double> rp = pressureEquation(UEqn, inertia, gradp, work_).residual(p_.cells);
+        momentumEquation(inertia, UEqn_);
+        const std::vector<Vec2> rU = (UEqn_ + gradp).residual(U_.cells);  // b - A U
+        pressureEquation(UEqn_, inertia, gradp, work_, pEqn_);
+        const std::vector<double> rp = pEqn_.residual(p_.cells);
         updateBoundaryVelocityFlux(work_);
         updateBoundaryPressure();
         r.resize(3 * n + 3 * nb);

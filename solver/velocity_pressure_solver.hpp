@@ -110,10 +110,11 @@ private:
 
     // The Rhie-Chow pieces of one pressure equation (Eq. 15)
     struct PressureWork {
-        std::vector<Vec2> HbyA, dUdt;
+        std::vector<Vec2> H, HbyA, dUdt;
         std::vector<double> rAU, rAUf, flux;
         BoundaryCoeffs<double> pbc;
         void resize(const Mesh& m) {
+            H.resize(m.nCells());
             HbyA.resize(m.nCells());
             dUdt.resize(m.nCells());
             rAU.resize(m.nCells());
@@ -121,15 +122,20 @@ private:
             flux.resize(m.nFaces());
         }
     } work_;
+    // The loop's matrices and fields, kept between loops and steps (no allocation in the time loop)
+    FvMatrix<Vec2> divDevEqn_, ddtU_, UEqn_, UEqnP_;
+    FvMatrix<double> pEqn_, lapP_;
+    std::vector<Vec2> gradp_;
+    std::vector<double> divFlux_;
     Strategy strategy_ = Strategy::segregated;
     Factorisation factorisation_ = Factorisation::automatic;
     std::unique_ptr<CoupledStep> coupled_[3];  // [0] static, [1] a BDF2 start step, [2] the other steps
     Eigen::VectorXd coupledX_, coupledY_;
     bool stale_ = false;  // gradients and boundary values not yet refreshed (coupled)
 
-    FvMatrix<Vec2> momentumEquation(bool inertia);
-    FvMatrix<double> pressureEquation(const FvMatrix<Vec2>& UEqn, bool inertia, const std::vector<Vec2>& gradp,
-                                      PressureWork& w);
+    void momentumEquation(bool inertia, FvMatrix<Vec2>& UEqn);
+    void pressureEquation(const FvMatrix<Vec2>& UEqn, bool inertia, const std::vector<Vec2>& gradp, PressureWork& w,
+                          FvMatrix<double>& pEqn);
     void updateBoundaryVelocityFlux(const PressureWork& w);
     AffineStep affineStep(bool inertia);
     void packHistory(bool inertia);

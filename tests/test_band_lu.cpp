@@ -132,29 +132,34 @@ TEST_CASE("coupled step: the band LU and the sparse LU give the same run", "[ban
     }
 }
 
-// The coupled step works in storage allocated when it is set up: no heap
-// allocation inside advance() once both formulations' systems are factorised
-// (counted by solver/allocations.cpp over every operator new, and shown by
-// runScene in summary.json).  The segregated loops still allocate their
-// temporaries (hundreds per step: reported by make bench, not asserted).
-TEST_CASE("coupled step: no heap allocation inside the time loop", "[coupled][allocations]") {
+// The time loop allocates nothing: the coupled step works in storage set up
+// with its factorisation, and the segregated loops (direct solves) assemble
+// their matrices into storage kept between loops and steps.  Counted by
+// solver/allocations.cpp over every operator new (and shown by runScene in
+// summary.json), after the first two steps.
+TEST_CASE("no heap allocation inside the time loop", "[coupled][allocations]") {
     const long before = heapAllocations();
     std::vector<double>* v = new std::vector<double>(100);
     CHECK(heapAllocations() - before == 2);  // the vector object and its storage: the count sees both
     delete v;
     for (const char* form : {"displacement", "velocity-pressure"}) {
         for (const char* scheme : {"euler", "bdf2"}) {
-            json scene = unifsi::test::beamScene(40, 10, "strain", 0.003);
-            scene["formulation"] = form;
-            scene["time"]["scheme"] = scheme;
-            if (std::string(form) == "velocity-pressure") scene["pressure_bc"] = "normal-momentum";
-            scene["solver"] = {{"strategy", "coupled"}};
-            const RunResult r = runScene(parseScene(scene), false);
-            INFO(form << ", " << scheme << ": " << r.steps << " steps");
-            REQUIRE(r.steps == 30);
-            CHECK(r.laterStepAllocations == 0);
-            scene["solver"] = {{"strategy", "segregated"}};
-            CHECK(runScene(parseScene(scene), false).laterStepAllocations > 0);  // the counter sees the loops' temporaries
+            for (const char* strategy : {"coupled", "segregated"}) {
+                json scene = unifsi::test::beamScene(40, 10, "strain", 0.003);
+                scene["formulation"] = form;
+                scene["time"]["scheme"] = scheme;
+                if (std::string(form) == "velocity-pressure") scene["pressure_bc"] = "normal-momentum";
+                scene["solver"] = {{"strategy", strategy}};
+                const RunResult r = runScene(parseScene(scene), false);
+                INFO(form << ", " << scheme << ", " << strategy << ": " << r.steps << " steps");
+                REQUIRE(r.steps == 30);
+                CHECK(r.laterStepAllocations == 0);
+            }
         }
     }
+    // ... while the same run's setup (mesh, fields, factorisation) is seen allocating
+    json scene = unifsi::test::beamScene(40, 10, "strain", 0.003);
+    const long start = heapAllocations();
+    runScene(parseScene(scene), false);
+    CHECK(heapAllocations() - start > 100);
 }
