@@ -20,28 +20,34 @@ DisplacementSolver::DisplacementSolver(const Mesh& mesh, const Elasticity& mat, 
     divSigma_.correctBoundary(D_);
 }
 
-// rho d2D/dt2 = div(sigma(D)) + f, for the boundary values and gradients of
-// the last correctBoundary.
-FvMatrix<Vec2> DisplacementSolver::equation(bool transient) const {
-    return transient ? (fvm::d2dt2(mesh_, mat_.rho, scheme_, Dhist_, Vhist_) == divSigma_.divSigma(D_) + f_)
-                     : (FvMatrix<Vec2>(mesh_) == divSigma_.divSigma(D_) + f_);
+// The inertia term rho d2D/dt2 into inertia_, once per step: it depends on the
+// history only, not on the outer loop's iterate (zero for the static solve).
+// The matrices' coefficients depend on the scheme's coefficient (and whether
+// inertia enters) besides the mesh and the material: assembled whole once for
+// them, later steps and loops recompute the sources alone.
+void DisplacementSolver::assembleInertia(bool transient) {
+    const SecondDerivative k = SecondDerivative::of(scheme_);
+    const AssemblyKey key{transient ? scheme_.dt : 0.0, transient ? k.accelCoeff * k.rateCoeff : 0.0, transient};
+    const bool keep = key == assembledFor_;
+    for (FvMatrix<Vec2>* M : {&inertia_, &divSigmaEqn_, &DEqn_}) M->keepCoefficients = keep;
+    assembledFor_ = key;
+    if (transient) fvm::d2dt2(mesh_, mat_.rho, scheme_, Dhist_, Vhist_, inertia_);
+    else inertia_.clear();
 }
 
-// The same into the kept matrix DEqn_ (no allocation in the time loop), with
-// the inertia term inertia_ assembled once per step (it depends on the
-// history only, not on the outer loop's iterate; zero for the static solve).
+// rho d2D/dt2 = div(sigma(D)) + f into DEqn_, for the boundary values and
+// gradients of the last correctBoundary and the inertia_ of this step.
 void DisplacementSolver::assembleEquation() {
     divSigma_.divSigma(D_, divSigmaEqn_);
     divSigmaEqn_ += f_;
-    DEqn_ = inertia_;
+    DEqn_.assign(inertia_);
     DEqn_ -= divSigmaEqn_;
 }
 
 StepInfo DisplacementSolver::iterate(bool transient, int maxOuter) {
     if (controls_.strategy == Strategy::coupled) return solveCoupled(transient);
     StepInfo info;
-    if (transient) fvm::d2dt2(mesh_, mat_.rho, scheme_, Dhist_, Vhist_, inertia_);
-    else inertia_.clear();
+    assembleInertia(transient);
     for (info.outer = 1; info.outer <= maxOuter; ++info.outer) {
         assembleEquation();
         info.residual = DEqn_.solve(D_.cells, solvers_);
@@ -89,7 +95,10 @@ AffineStep DisplacementSolver::affineStep(bool transient) {
                 for (int i = 0; i < n; ++i) (*hist[k])[i] = Vec2(y[2 * n * k + 2 * i], y[2 * n * k + 2 * i + 1]);
         const std::vector<Vec2> Db = D_.boundary;
         divSigma_.correctBoundary(D_);
-        const std::vector<Vec2> res = equation(transient).residual(D_.cells);  // b - A D
+        assembledFor_ = AssemblyKey();  // the probes assemble whole
+        assembleInertia(transient);
+        assembleEquation();
+        const std::vector<Vec2> res = DEqn_.residual(D_.cells);  // b - A D
         r.resize(2 * n + 2 * nb);
         for (int i = 0; i < n; ++i) r.segment<2>(2 * i) = -res[i];
         for (int b = 0; b < nb; ++b) r.segment<2>(2 * n + 2 * b) = Db[b] - D_.boundary[b];

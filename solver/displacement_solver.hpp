@@ -71,7 +71,8 @@ private:
     bool stale_ = false;  // gradients and boundary values not yet refreshed (coupled)
 
     void updateBodyForce();
-    FvMatrix<Vec2> equation(bool transient) const;
+    AssemblyKey assembledFor_;  // what the matrices' coefficients hold (FvMatrix::keepCoefficients)
+    void assembleInertia(bool transient);
     void assembleEquation();
     StepInfo iterate(bool transient, int maxOuter);
     StepInfo solveCoupled(bool transient);

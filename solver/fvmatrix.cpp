@@ -64,9 +64,10 @@ FvMatrix<T> FvMatrix<T>::substitute(const std::vector<T>& phi0, double s) const 
 template <class T>
 void FvMatrix<T>::substitute(const std::vector<T>& phi0, double s, FvMatrix& M) const {
     // A (phi0 + s psi) - b = (s A) psi - (b - A phi0)
+    residual(phi0, M.source);
+    if (M.keepCoefficients) return;
     M.diag = diag;
     M.off = off;
-    residual(phi0, M.source);
     for (auto& d : M.diag) d *= s;
     for (auto& a : M.off) a *= s;
 }

@@ -7,6 +7,7 @@
 #pragma once
 #include "linear_solver.hpp"
 #include "mesh.hpp"
+#include <cmath>
 
 namespace unifsi {
 
@@ -32,21 +33,41 @@ public:
     std::vector<T> diag;      // per cell and component
     std::vector<double> off;  // per internal face: coefficient of phi_N in row P and of phi_P in row N
     std::vector<T> source;    // b
+    // A matrix assembled once: while true, the operators (fvm::) and the
+    // arithmetic below write only the source and leave diag and off as they
+    // are.  A segregated loop sets it after its first assembly for a time
+    // step size and scheme, since the coefficients depend on those, the mesh
+    // and the material only; every later loop then recomputes sources alone.
+    bool keepCoefficients = false;
 
     FvMatrix& operator+=(const FvMatrix& o) {
-        for (size_t i = 0; i < diag.size(); ++i) { diag[i] += o.diag[i]; source[i] += o.source[i]; }
+        for (size_t i = 0; i < source.size(); ++i) source[i] += o.source[i];
+        if (keepCoefficients) return *this;
+        for (size_t i = 0; i < diag.size(); ++i) diag[i] += o.diag[i];
         for (size_t f = 0; f < off.size(); ++f) off[f] += o.off[f];
         return *this;
     }
     FvMatrix& operator-=(const FvMatrix& o) {
-        for (size_t i = 0; i < diag.size(); ++i) { diag[i] -= o.diag[i]; source[i] -= o.source[i]; }
+        for (size_t i = 0; i < source.size(); ++i) source[i] -= o.source[i];
+        if (keepCoefficients) return *this;
+        for (size_t i = 0; i < diag.size(); ++i) diag[i] -= o.diag[i];
         for (size_t f = 0; f < off.size(); ++f) off[f] -= o.off[f];
         return *this;
     }
     FvMatrix& operator*=(double s) {
-        for (size_t i = 0; i < diag.size(); ++i) { diag[i] *= s; source[i] *= s; }
+        for (auto& b : source) b *= s;
+        if (keepCoefficients) return *this;
+        for (auto& d : diag) d *= s;
         for (double& a : off) a *= s;
         return *this;
+    }
+    // The sources (and, unless this matrix keeps its coefficients, the
+    // coefficients) of o, into the storage this matrix has.
+    void assign(const FvMatrix& o) {
+        source = o.source;
+        if (keepCoefficients) return;
+        diag = o.diag;
+        off = o.off;
     }
     // Adding an explicit volume-averaged field f: the term becomes A phi - b + V f.
     FvMatrix& operator+=(const std::vector<T>& f) {
@@ -58,11 +79,13 @@ public:
         return *this;
     }
 
-    // Every coefficient and source to zero (the storage is kept).
+    // Every coefficient and source to zero (the storage is kept; the
+    // coefficients are left alone while keepCoefficients).
     void clear() {
+        source.assign(mesh_->nCells(), zero<T>());
+        if (keepCoefficients) return;
         diag.assign(mesh_->nCells(), zero<T>());
         off.assign(mesh_->nInternalFaces(), 0.0);
-        source.assign(mesh_->nCells(), zero<T>());
     }
     std::vector<T> residual(const std::vector<T>& phi) const;  // b - A phi
     std::vector<T> value(const std::vector<T>& phi) const;     // (A phi - b)/V: the term per unit volume
@@ -84,6 +107,15 @@ public:
     double solve(std::vector<T>& phi, std::vector<LinearSolver>& solvers) const;
     // The same without the residual (the pressure corrections do not use it).
     void solveOnly(std::vector<T>& phi, std::vector<LinearSolver>& solvers) const;
+};
+
+// What a segregated loop's coefficients were assembled for (the time step's
+// coefficients, and whether inertia enters): equal keys, the same matrices.
+// Never equal before the first assembly (NaN).
+struct AssemblyKey {
+    double dt = NAN, c = NAN;
+    bool inertia = false;
+    bool operator==(const AssemblyKey& o) const { return dt == o.dt && c == o.c && inertia == o.inertia; }
 };
 
 template <class T> FvMatrix<T> operator+(FvMatrix<T> a, const FvMatrix<T>& b) { return a += b; }

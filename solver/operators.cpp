@@ -136,6 +136,7 @@ namespace fvm {
 template <class T>
 void Sp(const Mesh& m, double coeff, FvMatrix<T>& M) {
     M.clear();
+    if (M.keepCoefficients) return;
     for (int i = 0; i < m.nCells(); ++i) M.diag[i] = coeff * m.V[i] * ones<T>();
 }
 template <class T>
@@ -161,13 +162,16 @@ void laplacian(const Mesh& m, const std::vector<double>& Gamma, const std::vecto
                const BoundaryCoeffs<T>& bc, FvMatrix<T>& M) {
     M.clear();
     const T one = ones<T>();
+    const bool coefficients = !M.keepCoefficients;
     for (int f = 0; f < m.nInternalFaces(); ++f) {
         const FaceSplit fs = overRelaxed(m, f);
-        double a = Gamma[f] * fs.compact;  // orthogonal part, over-relaxed
         int P = m.owner[f], N = m.neighbour[f];
-        M.off[f] += a;
-        M.diag[P] -= a * one;
-        M.diag[N] -= a * one;
+        if (coefficients) {
+            double a = Gamma[f] * fs.compact;  // orthogonal part, over-relaxed
+            M.off[f] += a;
+            M.diag[P] -= a * one;
+            M.diag[N] -= a * one;
+        }
         // Deferred non-orthogonal correction: Gamma k.grad(phi)_f, explicit.
         if (fs.k.squaredNorm() > 1e-24 * m.Sf[f].squaredNorm()) {
             GradType<T> gf = m.w[f] * gradPhi[P] + (1.0 - m.w[f]) * gradPhi[N];
@@ -182,7 +186,7 @@ void laplacian(const Mesh& m, const std::vector<double>& Gamma, const std::vecto
     for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) {
         int b = f - m.nInternalFaces(), P = m.owner[f];
         double a = Gamma[f] * m.magSf[f];
-        M.diag[P] += a * bc.internal[b];
+        if (coefficients) M.diag[P] += a * bc.internal[b];
         M.source[P] -= a * bc.boundary[b];
     }
 }
@@ -192,7 +196,7 @@ void ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi, 
     M.clear();
     const T one = ones<T>();
     for (int i = 0; i < m.nCells(); ++i) {
-        M.diag[i] = rho * m.V[i] * s.c0() * one;
+        if (!M.keepCoefficients) M.diag[i] = rho * m.V[i] * s.c0() * one;
         M.source[i] = -rho * m.V[i] * phi.explicitPart(s, i);
     }
 }
@@ -219,7 +223,7 @@ void d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi
     const T one = ones<T>();
     const SecondDerivative k = SecondDerivative::of(s);
     for (int i = 0; i < m.nCells(); ++i) {
-        M.diag[i] = rho * m.V[i] * k.accelCoeff * k.rateCoeff * one;
+        if (!M.keepCoefficients) M.diag[i] = rho * m.V[i] * k.accelCoeff * k.rateCoeff * one;
         M.source[i] = -rho * m.V[i] *
                       (k.accelCoeff * SecondDerivative::rateExplicit(s, phi, rate, i) + SecondDerivative::accelExplicit(s, rate, i));
     }

@@ -1,4 +1,5 @@
 #include "velocity_pressure_solver.hpp"
+#include <limits>
 #include "anderson.hpp"
 #include <cmath>
 #include <cstring>
@@ -45,7 +46,8 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Elasticit
             double w = 1.0 / d.squaredNorm();
             A += w * d * d.transpose();
         }
-        lsq_[P].compute(A);
+        const Eigen::LDLT<Tensor2> ldlt(A);
+        lsq_[P] = {ldlt.transpositionsP().indices()[0] == 1, ldlt.matrixL()(1, 0), ldlt.vectorD()[0], ldlt.vectorD()[1]};
     }
     faceKind_.resize(nb);
     for (int b = 0; b < nb; ++b) {
@@ -188,7 +190,7 @@ void VelocityPressureSolver::pressureEquation(const FvMatrix<Vec2>& UEqn, bool i
     pEqn -= lapP_;
     fvc::div(m, w.flux, divFlux_);
     pEqn += divFlux_;
-    if (pressureLevelFree_) pEqn.diag[0] += pEqn.diag[0];  // OpenFOAM's setReference: p = 0 in cell 0
+    if (pressureLevelFree_ && !pEqn.keepCoefficients) pEqn.diag[0] += pEqn.diag[0];  // OpenFOAM's setReference: p = 0 in cell 0
 }
 
 // The velocity fluxes through normal-momentum traction faces, for the pressure
@@ -201,16 +203,26 @@ void VelocityPressureSolver::updateBoundaryVelocityFlux(const PressureWork& w) {
     }
 }
 
+void VelocityPressureSolver::keepCoefficients(bool keep) {
+    for (FvMatrix<Vec2>* M : {&divDevEqn_, &ddtU_, &UEqn_, &UEqnP_}) M->keepCoefficients = keep;
+    pEqn_.keepCoefficients = lapP_.keepCoefficients = keep;
+}
+
 // One pressure-velocity loop: the momentum predictor and the PISO pressure
 // corrections.  Returns the normalised initial residual of the momentum equation.
+// The matrices' coefficients depend on h, the scheme's coefficient and
+// whether inertia enters (besides the mesh and the material): assembled whole
+// at the first loop for them, later loops recompute the sources alone.
 double VelocityPressureSolver::outerLoop(bool inertia) {
     const Mesh& m = mesh_;
+    const AssemblyKey key{half_, inertia ? scheme_.c0() : 0.0, inertia};
+    keepCoefficients(key == assembledFor_);
     std::vector<Vec2>& gradp = gradp_;
     fvc::grad(m, p_, gradp);
     updateD();
     const FvMatrix<Vec2>& UEqn = UEqn_;
     momentumEquation(inertia, UEqn_);
-    UEqnP_ = UEqn;  // with the pressure gradient (the matrices keep their storage)
+    UEqnP_.assign(UEqn);  // with the pressure gradient (the matrices keep their storage)
     UEqnP_ += gradp;
     const double residual = UEqnP_.solve(U_.cells, Usolvers_);  // predictor
     if (!std::isfinite(residual))
@@ -228,6 +240,7 @@ double VelocityPressureSolver::outerLoop(bool inertia) {
         // start, not here: refreshing them after each correction made the
         // traction-balance beam grow at 4 outer loops, +67% amplitude in 3 s.)
     }
+    assembledFor_ = key;
     return residual;
 }
 
@@ -255,6 +268,8 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
     s.yScale.assign(s.yCell.size(), 1.0);
     s.evaluate = [this, inertia, n, nb](const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
                                         Eigen::VectorXd& yNew) {
+        keepCoefficients(false);  // assembled whole (the next loop too)
+        assembledFor_ = AssemblyKey();
         unpackUnknowns(x);
         if (inertia) {
             for (int i = 0; i < n; ++i) {
@@ -410,6 +425,21 @@ Tensor2 VelocityPressureSolver::cellGradient(const std::vector<Vec2>& phi, int P
         B += w * d * (phi[N] - phi[P]).transpose();
     }
     return lsq_[P].solve(B).transpose();
+}
+
+// X <- A^{-1} X: P, L^{-1}, D^{-1} (a zero pivot gives a zero row: Eigen's
+// pseudo-inverse), L^{-T}, P^T.
+Tensor2 VelocityPressureSolver::Ldlt2::solve(Tensor2 X) const {
+    if (swap) X.row(0).swap(X.row(1));
+    for (int j = 0; j < 2; ++j) X(1, j) -= X(0, j) * l;
+    const double tiny = std::numeric_limits<double>::min();
+    for (int i = 0; i < 2; ++i) {
+        const double d = i == 0 ? d0 : d1;
+        for (int j = 0; j < 2; ++j) X(i, j) = std::abs(d) > tiny ? X(i, j) / d : 0.0;
+    }
+    for (int j = 0; j < 2; ++j) X(0, j) -= X(1, j) * l;
+    if (swap) X.row(0).swap(X.row(1));
+    return X;
 }
 
 // The displacement flux of D* through each internal face, D*_f . S, with D*_f

@@ -96,7 +96,15 @@ private:
     // Normal-momentum traction faces: the displacement flux, its old part, the velocity flux
     std::vector<double> PhiB_, PhiStarB_, phiB_;
     std::vector<std::vector<int>> neighbours_;  // cell neighbours of each cell
-    std::vector<Eigen::LDLT<Tensor2>> lsq_;     // cellGradient's least-squares matrix per cell, factorised
+    // cellGradient's least-squares matrix per cell, factorised once (Eigen's
+    // LDLT of a 2x2: P A P^T = L D L^T, P a swap or none, L = [1 0; l 1]) and
+    // solved by hand in the order of Eigen's own solve (the same bits, 10x faster).
+    struct Ldlt2 {
+        bool swap;
+        double l, d0, d1;
+        Tensor2 solve(Tensor2 X) const;
+    };
+    std::vector<Ldlt2> lsq_;
     enum class FaceKind : char { fixed, traction, other };
     std::vector<FaceKind> faceKind_;            // the condition of each boundary face
     std::vector<Vec2> f_;
@@ -125,6 +133,8 @@ private:
     // The loop's matrices and fields, kept between loops and steps (no allocation in the time loop)
     FvMatrix<Vec2> divDevEqn_, ddtU_, UEqn_, UEqnP_;
     FvMatrix<double> pEqn_, lapP_;
+    AssemblyKey assembledFor_;  // what their coefficients hold (FvMatrix::keepCoefficients)
+    void keepCoefficients(bool keep);
     std::vector<Vec2> gradp_;
     std::vector<double> divFlux_;
     Strategy strategy_ = Strategy::segregated;
