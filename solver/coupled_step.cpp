@@ -206,8 +206,12 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
 // no more memory than the sparse LU (8 bytes an entry against 12 with the
 // index: at most 1.5 times its fill), the sparse LU otherwise; the band only
 // if no pivot is small and a test solve has a backward error at round-off
-// level (it does not pivot).  Measured on the 20x5 beam: the band solves
-// 2-4 times faster on 40x10 to 160x40; on 320x80 the sparse LU is chosen.
+// level (it does not pivot).  Measured on the 20x5 beam (reports/bench): the
+// band solves 2.6-3.5 times faster than the sparse LU on 40x10 and 80x20, 1.4
+// times on 160x40; on 320x80 the sparse LU is chosen.  (A nested-dissection
+// ordering does not change that: with the sparse LU it fills more than COLAMD,
+// and even without pivoting the 320x80 displacement system would hold 14.4
+// million entries against COLAMD's 20.4 -- measured, not kept.)
 void CoupledStep::factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>& Js) {
     const int n = static_cast<int>(Js.rows());
     // Band ordering: cell columns across the short side, the long side outer;

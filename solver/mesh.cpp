@@ -56,6 +56,7 @@ Mesh::Mesh(int nx, int ny, std::vector<Vec2> nodes, double depth)
     begin(Side::top);
     for (int i = 0; i < nx; ++i) addFace(node(i + 1, ny), node(i, ny), cell(i, ny - 1), -1);
     end(Side::top);
+    for (int f = 0; f < nInternal_ && !skewed_; ++f) skewed_ = skew[f].squaredNorm() > 1e-20 * magSf[f] * magSf[f];
 }
 
 // A face from node a to node b; its area vector is the edge turned clockwise

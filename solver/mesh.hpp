@@ -53,9 +53,11 @@ public:
     // Skewness vector: face centre minus the point where the line P-N crosses
     // the face (zero on boundary faces and on orthogonal, uniform grids).
     std::vector<Vec2> skew;
+    bool skewed() const { return skewed_; }  // any internal face's skew above round-off
 
 private:
     int nx_, ny_, nInternal_;
+    bool skewed_ = false;
     double depth_;
     std::vector<Vec2> nodes_;
     std::array<Patch, 4> patches_;

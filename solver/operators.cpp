@@ -79,9 +79,7 @@ void grad(const Mesh& m, const Field<T>& phi, std::vector<GradType<T>>& g) {
     static thread_local std::vector<T> phiF;  // kept between calls: no allocation in a time loop
     interpolate(m, phi, phiF);
     gaussGrad(m, phiF, g);
-    bool skewed = false;
-    for (int f = 0; f < m.nInternalFaces() && !skewed; ++f) skewed = m.skew[f].squaredNorm() > 1e-20 * m.magSf[f] * m.magSf[f];
-    if (!skewed) return;
+    if (!m.skewed()) return;
     for (int f = 0; f < m.nInternalFaces(); ++f) {
         GradType<T> gf = m.w[f] * g[m.owner[f]] + (1.0 - m.w[f]) * g[m.neighbour[f]];
         if constexpr (std::is_same<T, double>::value) phiF[f] += gf.dot(m.skew[f]);

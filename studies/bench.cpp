@@ -278,8 +278,9 @@ int main(int argc, char** argv) {
     md << "\n## The segregated loops against the solves they make\n\nOne segregated solve: a system of one unknown per "
           "cell, factorised (sparse LDL^T, the loops' LinearSolver), median of 5; solves per step: 2 per outer loop "
           "(displacement: its two components), 4 per outer loop (velocity-pressure: two components and two pressure "
-          "corrections). The rest of a step is the explicit operators and the assembly of the matrices and sources "
-          "(into storage kept between steps: no allocation).\n\n| formulation | mesh | solves/step | one solve µs | solves µs/step | µs/step segregated | "
+          "corrections). The rest of a step is the explicit operators and the sources of the equations "
+          "(the matrices' coefficients are assembled once per time step size, FvMatrix::keepCoefficients; "
+          "everything into storage kept between steps: no allocation).\n\n| formulation | mesh | solves/step | one solve µs | solves µs/step | µs/step segregated | "
           "solves' share |\n|---|---|---|---|---|---|---|\n";
     for (const auto& m : meshes) {
         const double one = segregatedSolveMicroseconds(scenePath, m);
