@@ -13,10 +13,10 @@ std::vector<T> FvMatrix<T>::residual(const std::vector<T>& phi) const {
 template <class T>
 void FvMatrix<T>::residual(const std::vector<T>& phi, std::vector<T>& r) const {
     const Mesh& m = *mesh_;
-    r = source;
+    r.resize(source.size());
     for (size_t i = 0; i < r.size(); ++i) {
-        if constexpr (std::is_same<T, double>::value) r[i] -= diag[i] * phi[i];
-        else r[i] -= diag[i].cwiseProduct(phi[i]);
+        if constexpr (std::is_same<T, double>::value) r[i] = source[i] - diag[i] * phi[i];
+        else r[i] = source[i] - diag[i].cwiseProduct(phi[i]);
     }
     for (int f = 0; f < m.nInternalFaces(); ++f) {
         int P = m.owner[f], N = m.neighbour[f];

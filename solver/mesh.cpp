@@ -56,7 +56,10 @@ Mesh::Mesh(int nx, int ny, std::vector<Vec2> nodes, double depth)
     begin(Side::top);
     for (int i = 0; i < nx; ++i) addFace(node(i + 1, ny), node(i, ny), cell(i, ny - 1), -1);
     end(Side::top);
-    for (int f = 0; f < nInternal_ && !skewed_; ++f) skewed_ = skew[f].squaredNorm() > 1e-20 * magSf[f] * magSf[f];
+    for (int f = 0; f < nInternal_; ++f) {
+        skewed_ = skewed_ || skew[f].squaredNorm() > 1e-20 * magSf[f] * magSf[f];
+        nonOrthogonal_ = nonOrthogonal_ || k[f].squaredNorm() > 1e-24 * Sf[f].squaredNorm();
+    }
 }
 
 // A face from node a to node b; its area vector is the edge turned clockwise
@@ -78,10 +81,15 @@ void Mesh::addFace(const Vec2& a, const Vec2& b, int P, int N) {
         w.push_back(dN / (dP + dN));
         d.push_back(C[N] - C[P]);
         skew.push_back(cf - (C[P] + (1.0 - w.back()) * d.back()));
+        const double c = S.squaredNorm() / S.dot(d.back());
+        compact.push_back(c);
+        k.push_back(S - d.back() * c);
     } else {
         w.push_back(1.0);
         d.push_back(cf - C[P]);
         skew.push_back(Vec2::Zero());
+        compact.push_back(0.0);
+        k.push_back(Vec2::Zero());
     }
 }
 

@@ -54,10 +54,16 @@ public:
     // the face (zero on boundary faces and on orthogonal, uniform grids).
     std::vector<Vec2> skew;
     bool skewed() const { return skewed_; }  // any internal face's skew above round-off
+    // The over-relaxed split of an internal face's area vector for the
+    // Laplacian, S = d |S|^2/(d.S) + k: the compact part's coefficient
+    // |S|^2/(d.S) and the non-orthogonal remainder k (deferred); 0 on boundary faces.
+    std::vector<double> compact;
+    std::vector<Vec2> k;
+    bool nonOrthogonal() const { return nonOrthogonal_; }  // any internal k above round-off
 
 private:
     int nx_, ny_, nInternal_;
-    bool skewed_ = false;
+    bool skewed_ = false, nonOrthogonal_ = false;
     double depth_;
     std::vector<Vec2> nodes_;
     std::array<Patch, 4> patches_;

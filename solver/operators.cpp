@@ -5,19 +5,12 @@ namespace unifsi {
 const char* schemeName(Scheme s) { return s == Scheme::euler ? "euler" : "bdf2"; }
 
 namespace {
-// The over-relaxed split of an internal face's area vector, S = Delta + k with
-// Delta = d |S|^2/(d.S) along P->N: the compact part's coefficient |S|^2/(d.S)
-// and the non-orthogonal remainder k (deferred).
+// The over-relaxed split of an internal face's area vector (Mesh::compact, Mesh::k).
 struct FaceSplit {
     double compact;
-    Vec2 k;
+    const Vec2& k;
 };
-inline FaceSplit overRelaxed(const Mesh& m, int f) {
-    const Vec2& S = m.Sf[f];
-    const Vec2& d = m.d[f];
-    double c = S.squaredNorm() / S.dot(d);
-    return {c, S - d * c};
-}
+inline FaceSplit overRelaxed(const Mesh& m, int f) { return {m.compact[f], m.k[f]}; }
 
 // phi_f (x) S_f: a vector for a scalar phi, a tensor (U S^T) for a vector.
 inline Vec2 outer(double phi, const Vec2& S) { return phi * S; }
@@ -161,7 +154,9 @@ void laplacian(const Mesh& m, const std::vector<double>& Gamma, const std::vecto
     M.clear();
     const T one = ones<T>();
     const bool coefficients = !M.keepCoefficients;
-    for (int f = 0; f < m.nInternalFaces(); ++f) {
+    // (With the coefficients kept, an orthogonal mesh leaves nothing to do on internal faces.)
+    const int nInternal = coefficients || m.nonOrthogonal() ? m.nInternalFaces() : 0;
+    for (int f = 0; f < nInternal; ++f) {
         const FaceSplit fs = overRelaxed(m, f);
         int P = m.owner[f], N = m.neighbour[f];
         if (coefficients) {
