@@ -1,5 +1,6 @@
 // unifsi: the command-line program.  `unifsi --help` documents it.
 #include "run.hpp"
+#include <cmath>
 #include <cstring>
 #include <iostream>
 
@@ -10,31 +11,47 @@ namespace {
 const char* usage = R"(unifsi - finite-volume solid mechanics for checking the unified FSI method
 
 Usage:
-  unifsi run SCENE.json [--set dotted.key=value ...] [--out DIR] [--quiet]
-  unifsi check SCENE.json [--set dotted.key=value ...]
+  unifsi run SCENE.json [--set dotted.key=value ...] [--out DIR] [--max-memory SIZE] [--quiet]
+  unifsi check SCENE.json [--set dotted.key=value ...] [--max-memory SIZE]
   unifsi --help | --version
 
 Commands:
   run     Validate the scene, run it, and write into DIR (default: runs/<scene name>):
             summary.json  the scene as run (every default filled in), program version,
-                          steps, wall time, outer iterations, and for each probe the
-                          min, max, mean, final value and dominant frequency of each
-                          component (x, y)
+                          the strategy used and why, steps, wall time, outer iterations
+                          (unconverged steps, worst residual), warnings, and for each
+                          probe the min, max, mean, final value and dominant frequency
+                          of each component (x, y)
             probes.csv    t and each probe's components, one row per recorded step
             fields.csv    final cell fields: x, y, Dx, Dy, sxx, syy, sxy, szz, p
-          Every file is written whole or not at all; summary.json is written last.
+          Every file is written whole or not at all; summary.json is written last,
+          and the previous result set in DIR is removed before the run starts
+          (DIR is locked: a second run into it at the same time is refused).
           Progress (step, time, %, time left) goes to stderr when it is a terminal.
-  check   Validate the scene and exit (0 if valid).
+  check   Validate the scene, estimate its memory, and exit (0 if valid); allocates
+          no solver matrices.
 
 Options:
-  --set key=value  Override a scene key before validation, e.g.
-                   --set mesh.nx=80 --set time.scheme=bdf2 --set time.end=0.5
-                   (the value is read as JSON, or as a string if it is not JSON)
-  --out DIR        Output directory (created if missing)
-  --quiet          No progress and no closing line
+  --set key=value   Override a scene key before validation, e.g.
+                    --set mesh.nx=80 --set time.scheme=bdf2 --set time.end=0.5
+                    (a value that starts like JSON -- a digit, -, ", [, {, true,
+                    false, null -- must be valid JSON; anything else is a string)
+  --out DIR         Output directory (created if missing)
+  --max-memory SIZE The most memory the run may need, e.g. 4G, 500M (default: half
+                    of this machine's memory); a scene whose estimate is above it
+                    is refused before anything is allocated
+  --quiet           No progress, no strategy line and no closing line (warnings and
+                    failures are still printed)
 
-Exit status: 0 success; 1 the run failed (diverged, solver failure); 2 bad input
-(the message names the scene key and the reason).
+Exit status:
+  0  success
+  1  the run failed: it diverged, or a step (or the static solve) did not converge
+     and the scene does not set solver.allow_unconverged; the results up to there
+     are written and summary.json says "verdict": "failed"
+  2  bad input: the scene or the command line (the message names the key and the
+     reason), or a scene whose memory estimate is above --max-memory
+  3  the results cannot be written: DIR cannot be created or written, is in use
+     by another run, or the disk is full
 
 Scene keys are documented in README.md, section "Scene keys".
 )";
@@ -42,6 +59,24 @@ Scene keys are documented in README.md, section "Scene keys".
 std::string stem(const std::string& path) {
     std::string s = path.substr(path.find_last_of('/') + 1);
     return s.substr(0, s.rfind('.'));
+}
+
+// "4G", "500M", "2048" (MB), "1.5G": bytes, or InputError.
+double parseSize(const std::string& text) {
+    size_t used = 0;
+    double x = 0;
+    try {
+        x = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    std::string unit = text.substr(used);
+    double scale = unit.empty() || unit == "M" || unit == "MB" ? 1048576.0 : unit == "G" || unit == "GB" ? 1073741824.0
+                   : unit == "K" || unit == "KB"                ? 1024.0
+                                                                : -1;
+    if (used == 0 || scale < 0 || !(x > 0) || !std::isfinite(x * scale))
+        throw unifsi::InputError("--max-memory: expected a size such as 4G or 500M, got \"" + text + "\"");
+    return x * scale;
 }
 
 }  // namespace
@@ -60,35 +95,50 @@ int main(int argc, char** argv) {
     try {
         if (cmd != "run" && cmd != "check") throw InputError("unknown command \"" + cmd + "\" (see unifsi --help)");
         std::string scenePath, out;
+        bool haveOut = false, quiet = false;
         std::vector<std::string> sets;
-        bool quiet = false;
+        Limits limits;
         for (int i = 2; i < argc; ++i) {
             std::string a = argv[i];
+            // An option's value is the next word, and never another option.
             auto value = [&](const char* opt) -> std::string {
                 if (i + 1 >= argc) throw InputError(std::string(opt) + " needs a value");
-                return argv[++i];
+                std::string v = argv[++i];
+                if (v.rfind("--", 0) == 0) throw InputError(std::string(opt) + " needs a value, got the option \"" + v + "\"");
+                if (v.empty()) throw InputError(std::string(opt) + " needs a value, got an empty one");
+                return v;
             };
             if (a == "--set") sets.push_back(value("--set"));
             else if (a.rfind("--set=", 0) == 0) sets.push_back(a.substr(6));
-            else if (a == "--out" && cmd == "run") out = value("--out");
+            else if (a == "--out" && cmd == "run") out = value("--out"), haveOut = true;
+            else if (a == "--max-memory") limits.maxMemoryBytes = parseSize(value("--max-memory"));
             else if (a == "--quiet" && cmd == "run") quiet = true;
-            else if (!a.empty() && a[0] == '-') throw InputError("unknown option \"" + a + "\" for " + cmd);
+            else if (!a.empty() && a[0] == '-') throw InputError("unknown option \"" + a + "\" for " + cmd + " (see unifsi --help)");
             else if (scenePath.empty()) scenePath = a;
             else throw InputError("only one scene file, got \"" + scenePath + "\" and \"" + a + "\"");
         }
         if (scenePath.empty()) throw InputError(cmd + ": no scene file given");
-        Scene scene = loadScene(scenePath, sets);
+        Scene scene = loadScene(scenePath, sets, limits);
+        const std::string choice =
+            scene.strategyReason.empty() ? std::string(scene.strategy == Strategy::coupled ? "coupled" : "segregated")
+                                         : "auto, " + scene.strategyReason;
         if (cmd == "check") {
-            std::cout << scenePath << ": valid (" << scene.mesh.nx * scene.mesh.ny << " cells, "
+            std::cout << scenePath << ": valid (" << long(scene.mesh.nx) * scene.mesh.ny << " cells, "
                       << (scene.time.steady ? std::string("static") : std::to_string(scene.time.steps) + " steps")
-                      << ")\n";
+                      << "; strategy " << choice << "; about " << long(scene.memoryEstimateBytes / 1048576.0 + 1)
+                      << " MB)\n";
+            for (const auto& w : scene.warnings) std::cerr << "unifsi: warning: " << w << "\n";
             return 0;
         }
-        if (out.empty()) out = "runs/" + stem(scenePath);
+        if (!haveOut) out = "runs/" + stem(scenePath);
+        ResultDir dir(out);  // before the run: unwritable or busy is found now
+        if (!quiet) std::cerr << "unifsi: strategy " << choice << "\n";
         RunResult r = runScene(scene, !quiet);
-        writeResults(out, scene, r);
-        if (!r.divergence.empty()) {
-            std::cerr << "unifsi: run failed: " << r.divergence << " (the results up to there are in " << out << "/)\n";
+        writeResults(dir, scene, r);
+        const Verdict v = verdictOf(scene, r);
+        for (const auto& line : v.lines) std::cerr << "unifsi: " << line << "\n";
+        if (v.failed) {
+            std::cerr << "unifsi: the results up to there are in " << out << "/ (summary.json: \"verdict\": \"failed\")\n";
             return 1;
         }
         if (!quiet)
@@ -98,8 +148,11 @@ int main(int argc, char** argv) {
     } catch (const InputError& e) {
         std::cerr << "unifsi: error: " << e.what() << "\n";
         return 2;
-    } catch (const DivergenceError& e) {
-        std::cerr << "unifsi: run failed: " << e.what() << "\n";
+    } catch (const IoError& e) {
+        std::cerr << "unifsi: cannot write the results: " << e.what() << "\n";
+        return 3;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "unifsi: run failed: out of memory (the estimate was too low: please report the scene)\n";
         return 1;
     } catch (const std::exception& e) {
         std::cerr << "unifsi: run failed: " << e.what() << "\n";

@@ -1,34 +1,93 @@
 #include "output.hpp"
 #include "types.hpp"
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <fcntl.h>
 #include <filesystem>
-#include <fstream>
+#include <sys/file.h>
 #include <unistd.h>
 
 namespace unifsi {
 
+namespace {
+std::string reason() { return std::strerror(errno); }
+
+// Everything to the fd, retrying short writes; false on an error (ENOSPC...).
+bool writeAll(int fd, const std::string& s) {
+    const char* p = s.data();
+    size_t left = s.size();
+    while (left > 0) {
+        ssize_t n = ::write(fd, p, left);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        p += n;
+        left -= static_cast<size_t>(n);
+    }
+    return true;
+}
+
+// "<name>.tmp<digits>": what writeFileAtomically leaves when its process is killed.
+bool isTemporary(const std::string& name) {
+    const size_t at = name.rfind(".tmp");
+    if (at == std::string::npos || at + 4 == name.size()) return false;
+    for (size_t i = at + 4; i < name.size(); ++i)
+        if (name[i] < '0' || name[i] > '9') return false;
+    return true;
+}
+}  // namespace
+
 void writeFileAtomically(const std::string& path, const std::string& content) {
     const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        if (!out) throw InputError("cannot write \"" + tmp + "\"");
-        out << content;
-        out.flush();
-        if (!out) {
-            std::remove(tmp.c_str());
-            throw InputError("writing \"" + tmp + "\" failed (disk full?)");
-        }
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) throw IoError("cannot write \"" + tmp + "\": " + reason());
+    const bool ok = writeAll(fd, content);
+    const std::string why = ok ? "" : reason();
+    if (::close(fd) != 0 || !ok) {
+        std::remove(tmp.c_str());
+        throw IoError("writing \"" + path + "\" failed: " + (ok ? reason() : why) + " (the file is not written)");
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const std::string r = reason();
         std::remove(tmp.c_str());
-        throw InputError("cannot rename \"" + tmp + "\" to \"" + path + "\"");
+        throw IoError("cannot rename \"" + tmp + "\" to \"" + path + "\": " + r);
     }
 }
 
 void makeDirectories(const std::string& dir) {
+    if (dir.empty()) throw IoError("an empty directory name");
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) throw InputError("cannot create directory \"" + dir + "\": " + ec.message());
+    if (ec) throw IoError("cannot create directory \"" + dir + "\": " + ec.message());
+    if (!std::filesystem::is_directory(dir, ec)) throw IoError("\"" + dir + "\" is not a directory");
+}
+
+ResultDir::ResultDir(const std::string& dir) : dir_(dir) {
+    makeDirectories(dir_);
+    const std::string lock = dir_ + "/.unifsi.lock";
+    lockFd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lockFd_ < 0) throw IoError("cannot write into \"" + dir_ + "\": " + reason());
+    if (::flock(lockFd_, LOCK_EX | LOCK_NB) != 0) {
+        const bool busy = errno == EWOULDBLOCK;
+        const std::string r = reason();
+        ::close(lockFd_);
+        lockFd_ = -1;
+        throw IoError(busy ? "\"" + dir_ + "\" is in use by another run (give this one another --out)"
+                           : "cannot lock \"" + lock + "\": " + r);
+    }
+    // Holding the lock, every temporary file here is a killed run's.
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(dir_, ec))
+        if (isTemporary(e.path().filename().string())) std::filesystem::remove(e.path(), ec);
+    for (const char* f : kResultFiles) {
+        const std::string p = dir_ + "/" + f;
+        if (std::remove(p.c_str()) != 0 && errno != ENOENT)
+            throw IoError("cannot remove the previous result \"" + p + "\": " + reason());
+    }
+}
+
+ResultDir::~ResultDir() {
+    if (lockFd_ >= 0) ::close(lockFd_);  // releases the lock
 }
 
 }  // namespace unifsi

@@ -1,9 +1,39 @@
 // Result files are written whole or not at all: to a temporary file beside
-// the target, then renamed over it.
+// the target, then renamed over it.  A run's directory holds one run's
+// result set only (ResultDir).  Failures are IoError (exit status 3).
 #pragma once
 #include <string>
 
 namespace unifsi {
+
 void writeFileAtomically(const std::string& path, const std::string& content);
 void makeDirectories(const std::string& dir);
+
+// The files a run writes into its directory, summary.json last: its presence
+// means the others are whole and of the same run.
+inline constexpr const char* kResultFiles[] = {"summary.json", "cache-key", "probes.csv", "fields.csv"};
+
+// A run's output directory, held while the run lasts.  Opening it creates the
+// directory if missing, takes an exclusive lock (a second run into the same
+// directory is refused at once, not interleaved), removes the temporary files
+// a killed run left there, and removes the previous result set -- summary.json
+// first -- before anything new is written.  So a run killed at any moment
+// leaves either no summary.json, or a whole result set of one run; and an
+// unwritable directory is found before the run, not after it.
+class ResultDir {
+public:
+    explicit ResultDir(const std::string& dir);
+    ~ResultDir();
+    ResultDir(const ResultDir&) = delete;
+    ResultDir& operator=(const ResultDir&) = delete;
+    const std::string& path() const { return dir_; }
+    void write(const std::string& name, const std::string& content) const {
+        writeFileAtomically(dir_ + "/" + name, content);
+    }
+
+private:
+    std::string dir_;
+    int lockFd_ = -1;
+};
+
 }  // namespace unifsi

@@ -112,12 +112,15 @@ RunResult runScene(const Scene& s, bool progress) {
     };
     const double size = s.mesh.extent();
     auto start = std::chrono::steady_clock::now();
-    long outerSum = 0;
+    long outerSum = 0, stepNumber = 0;
     auto account = [&](const StepInfo& info) {
         outerSum += info.outer;
         r.maxOuter = std::max(r.maxOuter, info.outer);
         r.worstResidual = std::max(r.worstResidual, info.residual);
-        if (!info.converged) ++r.unconvergedSteps;
+        if (!info.converged) {
+            if (r.unconvergedSteps++ == 0) r.firstUnconvergedStep = stepNumber;
+            r.worstUnconvergedResidual = std::max(r.worstUnconvergedResidual, info.residual);
+        }
     };
     if (s.time.steady) {
         account(form->solveSteady());
@@ -137,6 +140,7 @@ RunResult runScene(const Scene& s, bool progress) {
                 for (long k = 0; k < s.probeEvery - 1; ++k) account(StepInfo{1, 0.0, true});
                 n += s.probeEvery - 1;
             }
+            stepNumber = n;
             const long before = heapAllocations();
             account(form->advance());
             if (n > 2) r.laterStepAllocations += heapAllocations() - before;
@@ -194,8 +198,19 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
         j["wall_time_per_later_step_us"] = 1e6 * (r.wallSeconds - r.firstStepsSeconds) / (r.steps - 2);
         if (!r.propagated) j["heap_allocations_per_later_step"] = double(r.laterStepAllocations) / (r.steps - 2);
     }
+    j["strategy"] = {{"requested", s.strategyChoice},
+                     {"used", s.strategy == Strategy::coupled ? "coupled" : "segregated"},
+                     {"estimated_memory_mb", s.memoryEstimateBytes / 1048576.0},
+                     {"memory_limit_mb", s.maxMemoryBytes / 1048576.0}};
+    if (!s.strategyReason.empty()) j["strategy"]["reason"] = s.strategyReason;
     j["outer_iterations"] = {{"mean", r.meanOuter}, {"max", r.maxOuter}, {"unconverged", r.unconvergedSteps},
                              {"worst_residual", r.worstResidual}};
+    if (r.unconvergedSteps > 0) {
+        j["outer_iterations"]["first_unconverged_step"] = r.firstUnconvergedStep;
+        j["outer_iterations"]["worst_unconverged_residual"] = r.worstUnconvergedResidual;
+    }
+    j["warnings"] = s.warnings;
+    j["verdict"] = verdictOf(s, r).failed ? "failed" : "ok";
     if (std::isfinite(r.fundamentalFrequency)) j["fundamental_frequency_hz"] = r.fundamentalFrequency;
     if (!r.divergence.empty()) j["diverged"] = r.divergence;
     if (std::isfinite(r.pressureDrift))
@@ -225,8 +240,7 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
     return j;
 }
 
-void writeResults(const std::string& dir, const Scene& s, const RunResult& r) {
-    makeDirectories(dir);
+void writeResults(const ResultDir& dir, const Scene& s, const RunResult& r) {
     std::ostringstream csv;
     csv.precision(12);
     csv << "t";
@@ -237,10 +251,42 @@ void writeResults(const std::string& dir, const Scene& s, const RunResult& r) {
         for (const auto& p : r.probes) csv << ',' << p.values[i].x() << ',' << p.values[i].y();
         csv << '\n';
     }
-    writeFileAtomically(dir + "/probes.csv", csv.str());
-    if (!r.fieldsCsv.empty()) writeFileAtomically(dir + "/fields.csv", r.fieldsCsv);
+    dir.write("probes.csv", csv.str());
+    if (!r.fieldsCsv.empty()) dir.write("fields.csv", r.fieldsCsv);
     // The summary last: its presence means the run finished and the rest is whole.
-    writeFileAtomically(dir + "/summary.json", summaryOf(s, r).dump(2) + "\n");
+    dir.write("summary.json", summaryOf(s, r).dump(2) + "\n");
+}
+
+Verdict verdictOf(const Scene& s, const RunResult& r) {
+    Verdict v;
+    for (const auto& w : s.warnings) v.lines.push_back("warning: " + w);
+    if (!r.divergence.empty()) {
+        v.failed = true;
+        v.lines.push_back("run failed: " + r.divergence);
+    }
+    if (r.unconvergedSteps > 0) {
+        const bool piso = s.formulation == FormulationKind::velocityPressure && !s.time.steady;
+        std::ostringstream o;
+        o.precision(3);
+        if (s.time.steady)
+            o << "the static solve did not converge: residual " << r.worstUnconvergedResidual << " after " << r.maxOuter
+              << " outer iterations (solver.tolerance " << s.tolerance << ", solver.max_outer " << s.maxOuter << ")";
+        else
+            o << r.unconvergedSteps << " of " << r.steps << " steps did not converge (first: step "
+              << r.firstUnconvergedStep << "; worst residual " << r.worstUnconvergedResidual << ", against "
+              << (piso ? (s.piso.tolerance > 0 ? "piso.tolerance " : "piso.residual_limit ") : "solver.tolerance ")
+              << (piso ? (s.piso.tolerance > 0 ? s.piso.tolerance : s.piso.residualLimit) : s.tolerance) << ")";
+        o << ": the answer carries the loops' splitting error";
+        if (s.allowUnconverged) {
+            o << " (solver.allow_unconverged: reported, not failed)";
+        } else {
+            v.failed = v.unconvergedRefused = true;
+            o << "; use solver.strategy \"coupled\" (the converged equations), more "
+              << (piso ? "piso.outer" : "solver.max_outer") << ", or solver.allow_unconverged to keep it";
+        }
+        v.lines.push_back((s.allowUnconverged ? "warning: " : "run failed: ") + o.str());
+    }
+    return v;
 }
 
 }  // namespace unifsi

@@ -3,6 +3,7 @@
 // record the probes, and write summary.json, probes.csv and fields.csv.
 #pragma once
 #include "formulation.hpp"
+#include "output.hpp"
 #include "scene.hpp"
 #include <cmath>
 #include <memory>
@@ -28,6 +29,8 @@ struct RunResult {
     int maxOuter = 0;
     long unconvergedSteps = 0;
     double worstResidual = 0;
+    long firstUnconvergedStep = -1;    // 0: the static solve
+    double worstUnconvergedResidual = 0;
     std::string fieldsCsv;  // final cell fields
     double fundamentalFrequency = std::nan("");
     std::string divergence;  // why the run stopped early (empty: it ran to the end)  // output.fundamental_frequency [Hz]
@@ -43,6 +46,17 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& scene, const Mesh& mes
 // then and the reason in `divergence`.
 RunResult runScene(const Scene& scene, bool progress);
 nlohmann::json summaryOf(const Scene& scene, const RunResult& r);
-void writeResults(const std::string& dir, const Scene& scene, const RunResult& r);
+// Writes probes.csv, fields.csv and summary.json (last) into a directory
+// opened for this run (output.hpp: locked, the previous result set removed).
+void writeResults(const ResultDir& dir, const Scene& scene, const RunResult& r);
+
+// What a user must be told about a finished run (one function, so that the
+// program and the study drivers judge a run alike).
+struct Verdict {
+    bool failed = false;             // diverged, or unconverged without solver.allow_unconverged
+    bool unconvergedRefused = false; // unconverged without solver.allow_unconverged
+    std::vector<std::string> lines;  // the messages, each a sentence for stderr
+};
+Verdict verdictOf(const Scene& scene, const RunResult& r);
 
 }  // namespace unifsi

@@ -1,19 +1,68 @@
 // Scene reading and validation: the only place that knows the scene keys.
-// README.md, section "Scene keys", documents each of them.
+// README.md, section "Scene keys", documents each of them.  One reader per
+// section of the scene (below the Reader class), called in order by parseScene.
 #include "scene.hpp"
+#include "resources.hpp"
+#include "stability_map.hpp"
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
+#include <sys/stat.h>
+#include <unordered_set>
 
 namespace unifsi {
 
 namespace {
 
-std::string show(const json& v) { return v.dump(); }
+// A value as a message shows it: at most 80 characters (a scene may hold a
+// huge array), invalid UTF-8 replaced.
+std::string show(const json& v) {
+    std::string s = v.dump(-1, ' ', false, json::error_handler_t::replace);
+    return s.size() <= 80 ? s : s.substr(0, 77) + "...";
+}
+std::string show(double x) { return show(json(x)); }
 const json& emptyObject() {
     static const json empty = json::object();
     return empty;
+}
+
+// Where a string is not valid UTF-8 (RFC 3629), or npos.
+size_t invalidUtf8(const std::string& s) {
+    size_t i = 0;
+    while (i < s.size()) {
+        const unsigned char c = s[i];
+        int n = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
+        if (n < 0 || (n == 1 && c < 0xC2) || (n == 3 && c > 0xF4)) return i;
+        if (n > 0 && i + n >= s.size()) return i;
+        unsigned cp = n == 0 ? c : c & (0x3F >> n);
+        for (int k = 1; k <= n; ++k) {
+            const unsigned char d = s[i + k];
+            if ((d >> 6) != 0x2) return i;
+            cp = (cp << 6) | (d & 0x3F);
+        }
+        if ((n == 2 && (cp < 0x800 || (cp >= 0xD800 && cp <= 0xDFFF))) || (n == 3 && (cp < 0x10000 || cp > 0x10FFFF)))
+            return i;
+        i += n + 1;
+    }
+    return std::string::npos;
+}
+
+// The nesting depth of a JSON value, without recursion (a value built in
+// code, not read by parseJsonText, may be arbitrarily deep).
+int depthOf(const json& j, int stopAt) {
+    std::vector<std::pair<const json*, int>> stack{{&j, 1}};
+    int deepest = 0;
+    while (!stack.empty()) {
+        auto [v, d] = stack.back();
+        stack.pop_back();
+        deepest = std::max(deepest, d);
+        if (deepest > stopAt) return deepest;
+        if (v->is_structured())
+            for (const auto& c : *v) stack.push_back({&c, d + 1});
+    }
+    return deepest;
 }
 
 // A JSON object being read: every read is recorded so that finish() can
@@ -47,16 +96,23 @@ public:
         if (!has(k)) { used_.insert(k); out_[k] = def; return def; }
         return number(k);
     }
-    long integer(const std::string& k) {
+    // An integer in [lo, hi], checked before any conversion (a JSON integer
+    // may exceed every C++ type: it must be refused, not wrapped).
+    long integer(const std::string& k, long lo, long hi) {
         const json& v = raw(k);
         if (!v.is_number_integer()) fail(k, "must be an integer, got " + show(v));
-        long x = v.get<long>();
+        const bool inRange = v.is_number_unsigned()
+                                 ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(hi) &&
+                                       static_cast<std::int64_t>(v.get<std::uint64_t>()) >= lo
+                                 : v.get<std::int64_t>() >= lo && v.get<std::int64_t>() <= hi;
+        if (!inRange) fail(k, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + show(v));
+        long x = static_cast<long>(v.get<std::int64_t>());
         out_[k] = x;
         return x;
     }
-    long integer(const std::string& k, long def) {
+    long integer(const std::string& k, long lo, long hi, long def) {
         if (!has(k)) { used_.insert(k); out_[k] = def; return def; }
-        return integer(k);
+        return integer(k, lo, hi);
     }
     bool boolean(const std::string& k, bool def) {
         if (!has(k)) { used_.insert(k); out_[k] = def; return def; }
@@ -68,8 +124,10 @@ public:
     std::string string(const std::string& k) {
         const json& v = raw(k);
         if (!v.is_string()) fail(k, "must be a string, got " + show(v));
+        const std::string& s = v.get_ref<const std::string&>();
+        if (invalidUtf8(s) != std::string::npos) fail(k, "is not valid UTF-8 text");
         out_[k] = v;
-        return v.get<std::string>();
+        return s;
     }
     std::string string(const std::string& k, const std::string& def) {
         if (!has(k)) { used_.insert(k); out_[k] = def; return def; }
@@ -79,7 +137,7 @@ public:
         std::string s = string(k);
         for (const auto& o : options)
             if (s == o) return s;
-        fail(k, "must be one of " + list(options) + ", got \"" + s + "\"");
+        fail(k, "must be one of " + list(options) + ", got " + show(json(s)));
     }
     std::string choice(const std::string& k, const std::vector<std::string>& options, const std::string& def) {
         if (!has(k)) { used_.insert(k); out_[k] = def; return def; }
@@ -89,8 +147,10 @@ public:
         const json& v = raw(k);
         if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
             fail(k, "must be an array of two numbers, got " + show(v));
-        out_[k] = v;
-        return Vec2(v[0].get<double>(), v[1].get<double>());
+        Vec2 x(v[0].get<double>(), v[1].get<double>());
+        if (!x.allFinite()) fail(k, "must be finite");
+        out_[k] = {x.x(), x.y()};
+        return x;
     }
     Vec2 vec2(const std::string& k, const Vec2& def) {
         if (!has(k)) { used_.insert(k); out_[k] = {def.x(), def.y()}; return def; }
@@ -100,6 +160,12 @@ public:
         const json& v = raw(k);
         if (!v.is_object()) fail(k, "must be an object, got " + show(v));
         return Reader(v, key(k), out_[k]);
+    }
+    // An optional section: an empty one when absent (its defaults are filled).
+    Reader section(const std::string& k) {
+        if (has(k)) return object(k);
+        used_.insert(k);
+        return Reader(emptyObject(), key(k), out_[k]);
     }
     void finish() const {
         for (auto it = j_.begin(); it != j_.end(); ++it)
@@ -123,256 +189,414 @@ private:
 void positive(Reader& r, const std::string& k, double x) {
     if (!(x > 0)) r.fail(k, "must be > 0 (got " + show(x) + ")");
 }
+// A length in metres: the geometry is computed in double precision, and a
+// value outside [1e-9, 1e9] m loses the cells' size in round-off or overflows
+// their areas.
+void length(Reader& r, const std::string& k, double x) {
+    positive(r, k, x);
+    if (x < 1e-9 || x > 1e9) r.fail(k, "must be in [1e-9, 1e9] m (got " + show(x) + ")");
+}
+
+// --- one reader per section -------------------------------------------------
+
+void readMesh(Reader& top, Scene& s) {
+    Reader m = top.object("mesh");
+    s.mesh.type = m.choice("type", {"rectangle", "annulus"});
+    if (s.mesh.type == "rectangle") {
+        s.mesh.origin = m.vec2("origin", Vec2(0, 0));
+        s.mesh.length = m.number("length");
+        length(m, "length", s.mesh.length);
+        s.mesh.height = m.number("height");
+        length(m, "height", s.mesh.height);
+    } else {  // a quarter annulus: i along the radius, j along the angle
+        s.mesh.innerRadius = m.number("inner_radius");
+        length(m, "inner_radius", s.mesh.innerRadius);
+        s.mesh.thickness = m.number("thickness");
+        length(m, "thickness", s.mesh.thickness);
+        s.mesh.grading = m.number("grading", 1.0);
+        if (!(s.mesh.grading >= 0.05 && s.mesh.grading <= 20))
+            m.fail("grading", "the ratio of the outermost to the innermost radial cell must be in [0.05, 20], got " +
+                                  show(s.mesh.grading));
+    }
+    s.mesh.depth = m.number("depth", 1.0);
+    length(m, "depth", s.mesh.depth);
+    s.mesh.nx = static_cast<int>(m.integer("nx", 1, 100000));
+    s.mesh.ny = static_cast<int>(m.integer("ny", 1, 100000));
+    if (double(s.mesh.nx) * s.mesh.ny > 2e7)
+        m.fail("nx", "nx*ny must be at most 2e7 cells (got " + show(double(s.mesh.nx) * s.mesh.ny) + ")");
+    s.mesh.skew = m.number("skew", 0.0);
+    if (s.mesh.skew < 0 || s.mesh.skew > 0.1)
+        m.fail("skew", "must be in [0, 0.1] (larger values fold the cells), got " + show(s.mesh.skew));
+    if (s.mesh.type == "rectangle") {
+        // The cells' size must be resolvable beside the coordinates' magnitude.
+        const double cell = std::min(s.mesh.length / s.mesh.nx, s.mesh.height / s.mesh.ny);
+        const double far = std::max(std::abs(s.mesh.origin.x()) + s.mesh.length, std::abs(s.mesh.origin.y()) + s.mesh.height);
+        if (!(cell >= 1e-9 * far))
+            m.fail("origin", "is too far from 0 for cells of " + show(cell) + " m (the coordinates would lose the cells' size "
+                             "in round-off): keep |origin| below 1e9 times the cell size");
+    } else if (s.mesh.thickness / s.mesh.nx < 1e-9 * (s.mesh.innerRadius + s.mesh.thickness)) {
+        m.fail("thickness", "is too thin for " + std::to_string(s.mesh.nx) + " cells beside inner_radius (round-off)");
+    }
+    m.finish();
+}
+
+void readMaterial(Reader& top, Scene& s) {
+    Reader m = top.object("material");
+    s.material.E = m.number("E");
+    positive(m, "E", s.material.E);
+    if (s.material.E > 1e15) m.fail("E", "must be at most 1e15 Pa (got " + show(s.material.E) + ")");
+    s.material.nu = m.number("nu");
+    if (!(s.material.nu > -1.0 && s.material.nu <= 0.5))
+        m.fail("nu", "must be in (-1, 0.5] (got " + show(s.material.nu) + ")");
+    if (s.material.nu < 0.5 && s.material.nu > 0.5 - 1e-12)
+        m.fail("nu", "is within 1e-12 of 0.5: give 0.5 (incompressible) or at most 0.5 - 1e-12 (lambda would lose every digit)");
+    s.material.rho = m.number("rho");
+    positive(m, "rho", s.material.rho);
+    if (s.material.rho < 1e-6 || s.material.rho > 1e6) m.fail("rho", "must be in [1e-6, 1e6] kg/m^3 (got " + show(s.material.rho) + ")");
+    m.finish();
+    std::string plane = top.choice("plane", {"strain", "stress"});
+    s.material.plane = plane == "strain" ? Plane::strain : Plane::stress;
+    if (s.formulation == FormulationKind::displacement && s.material.plane == Plane::strain && s.material.nu >= 0.5)
+        m.fail("nu", "nu = 0.5 in plane strain makes lambda infinite: the displacement formulation cannot "
+                     "represent an incompressible solid (use \"velocity-pressure\")");
+}
+
+void readBoundaries(Reader& top, Scene& s) {
+    Reader b = top.object("boundaries");
+    // Loads and imposed displacements beyond these are outside small-strain
+    // elasticity by orders of magnitude, and their products overflow.
+    const double maxLoad = 1e3 * s.material.E, maxDisplacement = 1e3 * s.mesh.extent();
+    for (int side = 0; side < 4; ++side) {
+        const char* name = sideName(static_cast<Side>(side));
+        Reader p = b.object(name);
+        BoundarySpec& bs = s.boundaries[side];
+        bs.type = p.choice("type", {"fixed", "traction", "symmetry"});
+        if (bs.type == "fixed") {
+            bs.displacement = p.vec2("displacement", Vec2(0, 0));
+            if (bs.displacement.norm() > maxDisplacement)
+                p.fail("displacement", "is more than 1000 times the domain's size (" + show(maxDisplacement) + " m)");
+        }
+        if (bs.type == "traction") {
+            bs.traction = p.vec2("traction", Vec2(0, 0));
+            bs.pressure = p.number("pressure", 0.0);
+            if (bs.traction.norm() > maxLoad)
+                p.fail("traction", "is more than 1000 times E (" + show(maxLoad) + " Pa): far outside small-strain elasticity");
+            if (std::abs(bs.pressure) > maxLoad)
+                p.fail("pressure", "is more than 1000 times E (" + show(maxLoad) + " Pa): far outside small-strain elasticity");
+        }
+        p.finish();
+    }
+    b.finish();
+}
+
+void readTime(Reader& top, Scene& s) {
+    Reader t = top.object("time");
+    std::string scheme = t.choice("scheme", {"euler", "bdf2", "static"});
+    s.time.steady = scheme == "static";
+    if (!s.time.steady) {
+        s.time.scheme = scheme == "euler" ? Scheme::euler : Scheme::bdf2;
+        s.time.dt = t.number("dt");
+        positive(t, "dt", s.time.dt);
+        s.time.end = t.number("end");
+        positive(t, "end", s.time.end);
+        const double n = s.time.end / s.time.dt;
+        if (!(n <= 2e9))
+            t.fail("dt", "gives more than 2e9 steps (end / dt = " + show(n) + "): a larger dt or a shorter end");
+        s.time.steps = std::lround(n);
+        if (s.time.steps < 1 || std::abs(n - s.time.steps) > 1e-6 * std::max(1.0, n))
+            t.fail("dt", "does not fit: end / dt = " + show(n) + " must be a whole number of steps");
+    } else {
+        for (const char* k : {"dt", "end"})
+            if (t.has(k)) t.fail(k, "has no meaning for scheme \"static\" (remove it)");
+    }
+    t.finish();
+}
+
+// The velocity-pressure formulation's own keys; refused for the other.
+void readVelocityPressure(Reader& top, Scene& s) {
+    if (s.formulation != FormulationKind::velocityPressure) {
+        for (const char* k : {"piso", "pressure_bc"})
+            if (top.has(k)) top.fail(k, "belongs to the \"velocity-pressure\" formulation only");
+        return;
+    }
+    bool anyTraction = false;
+    for (const auto& b : s.boundaries) anyTraction = anyTraction || b.type == "traction";
+    if (anyTraction || top.has("pressure_bc")) {
+        std::string pb = top.choice("pressure_bc", {"normal-momentum", "traction-balance"});
+        s.pressureBC = pb == "normal-momentum" ? PressureBC::normalMomentum : PressureBC::tractionBalance;
+        // With every pressure condition of Neumann type the level of p is free
+        // (pinned in one cell) and the incompressible answer is wrong.
+        if (s.pressureBC == PressureBC::normalMomentum && s.material.plane == Plane::strain && s.material.nu >= 0.5)
+            top.fail("pressure_bc", "\"normal-momentum\" with nu = 0.5 in plane strain leaves the pressure level "
+                                    "undetermined (every pressure condition is then of Neumann type) and its answer is "
+                                    "wrong: use \"traction-balance\", or nu < 0.5");
+    } else {
+        top.markUsed("pressure_bc");
+    }
+    Reader c = top.section("piso");
+    s.piso.correctors = static_cast<int>(c.integer("correctors", 1, 100, 2));
+    s.piso.outer = static_cast<int>(c.integer("outer", 1, 100000, 4));
+    s.piso.tolerance = c.number("tolerance", 0.0);
+    if (s.piso.tolerance < 0 || s.piso.tolerance >= 1) c.fail("tolerance", "must be in [0, 1) (0: run every outer loop)");
+    s.piso.residualLimit = c.number("residual_limit", 0.1);
+    if (!(s.piso.residualLimit > 0 && s.piso.residualLimit <= 1)) c.fail("residual_limit", "must be in (0, 1]");
+    c.finish();
+}
+
+// Solver controls (numerical, with documented defaults).  The strategy's
+// "auto" is resolved later, once the memory is estimated (chooseStrategy).
+void readSolver(Reader& top, Scene& s) {
+    const bool vp = s.formulation == FormulationKind::velocityPressure;
+    Reader c = top.section("solver");
+    if (vp && !s.time.steady)
+        for (const char* k : {"tolerance", "max_outer"})
+            if (c.has(k)) c.fail(k, "a transient velocity-pressure run uses piso.outer and piso.tolerance");
+    // The static segregated loop converges slowly (bending): its residual
+    // must go lower for the same accuracy in displacement.
+    s.tolerance = c.number("tolerance", s.time.steady ? 1e-9 : 1e-6);
+    if (!(s.tolerance > 0 && s.tolerance < 1)) c.fail("tolerance", "must be in (0, 1), got " + show(s.tolerance));
+    s.maxOuter = static_cast<int>(c.integer("max_outer", 1, 100000000, s.time.steady ? 20000 : 100));
+    std::string ls = c.choice("linear_solver", {"direct", "cg"}, "direct");
+    s.linearSolver = ls == "direct" ? LinearMethod::direct : LinearMethod::cg;
+    s.strategyChoice = c.choice("strategy", {"auto", "segregated", "coupled"}, "auto");
+    s.strategy = s.strategyChoice == "segregated" ? Strategy::segregated : Strategy::coupled;
+    const double mb = c.number("coupled_memory_mb", 2048.0);
+    if (!(mb >= 1 && mb <= 1e7)) c.fail("coupled_memory_mb", "must be in [1, 1e7] MB, got " + show(mb));
+    if (c.has("coupled_memory_mb") && s.strategyChoice != "auto") c.fail("coupled_memory_mb", "needs solver.strategy = \"auto\"");
+    s.coupledMemoryLimitBytes = mb * 1048576.0;
+    if (c.has("factorisation") && s.strategyChoice == "segregated")
+        c.fail("factorisation", "needs solver.strategy = \"coupled\" or \"auto\"");
+    std::string fa = c.choice("factorisation", {"auto", "band", "sparse"}, "auto");
+    s.factorisation = fa == "band" ? Factorisation::band : fa == "sparse" ? Factorisation::sparse : Factorisation::automatic;
+    s.propagate = c.boolean("propagate", false);
+    if (s.propagate && s.strategyChoice == "segregated") c.fail("propagate", "needs solver.strategy = \"coupled\" or \"auto\"");
+    if (s.propagate && s.time.steady) c.fail("propagate", "has no meaning for a static solve");
+    s.allowUnconverged = c.boolean("allow_unconverged", false);
+    c.finish();
+}
+
+// Probe names become CSV column headers: printable, no separators or quotes.
+void checkProbeName(Reader& p, const std::string& name) {
+    if (name.empty() || name.size() > 64) p.fail("name", "must be 1 to 64 characters long");
+    for (unsigned char ch : name)
+        if (ch < 0x21 || ch == 0x7F || ch == ',' || ch == '"' || ch == '\'')
+            p.fail("name", show(json(name)) + " must hold no spaces, control characters, commas or quotes");
+}
+
+// The names and points; whether each point lies in the mesh is checked once
+// the mesh exists (locateProbes).
+void readProbes(Reader& top, Scene& s) {
+    if (!top.has("probes")) {
+        top.markUsed("probes");
+        top.out()["probes"] = json::array();
+        return;
+    }
+    const json& list = top.raw("probes");
+    if (!list.is_array()) top.fail("probes", "must be an array of {\"name\", \"point\"} objects");
+    if (list.size() > 10000) top.fail("probes", "at most 10000 probes (got " + std::to_string(list.size()) + ")");
+    json& out = top.out()["probes"] = json::array();
+    std::unordered_set<std::string> names;
+    for (size_t i = 0; i < list.size(); ++i) {
+        json one;
+        Reader p(list[i], "probes[" + std::to_string(i) + "]", one);
+        ProbeSpec ps{p.string("name"), p.vec2("point")};
+        checkProbeName(p, ps.name);
+        if (!names.insert(ps.name).second) p.fail("name", show(json(ps.name)) + " is used twice");
+        p.finish();
+        s.probes.push_back(ps);
+        out.push_back(one);
+    }
+}
+
+void readOutput(Reader& top, Scene& s) {
+    Reader o = top.section("output");
+    s.probeEvery = static_cast<int>(o.integer("probe_every", 1, 2000000000, 1));
+    s.fundamentalFrequency = o.boolean("fundamental_frequency", false);
+    if (s.fundamentalFrequency && !(s.time.steady && s.formulation == FormulationKind::displacement))
+        o.fail("fundamental_frequency", "is computed by static runs of the displacement formulation only");
+    if (s.propagate && s.probeEvery < 2)
+        top.fail("solver.propagate", "takes the steps between recorded ones at once: needs output.probe_every >= 2");
+    o.finish();
+}
+
+// Without inertia, rigid-body motion must be prevented.
+void checkConstrained(Reader& top, const Scene& s) {
+    if (!s.time.steady) return;
+    // A fixed side does it; so do symmetry planes that are not parallel:
+    // one vertical and one horizontal side of a rectangle, the two straight
+    // edges (bottom, top) of an annulus quarter.
+    bool anyFixed = false;
+    auto sym = [&](Side side) { return s.boundaries[static_cast<int>(side)].type == "symmetry"; };
+    for (const auto& b : s.boundaries) anyFixed = anyFixed || b.type == "fixed";
+    const bool planes = s.mesh.type == "annulus" ? sym(Side::bottom) && sym(Side::top)
+                                                  : (sym(Side::left) || sym(Side::right)) && (sym(Side::bottom) || sym(Side::top));
+    if (!anyFixed && !planes)
+        top.fail("boundaries", "a static solve needs a \"fixed\" boundary, or symmetry on two sides that are not parallel "
+                               "(rigid-body motion is otherwise free)");
+}
+
+std::string megabytes(double bytes) {
+    std::ostringstream o;
+    const double mb = bytes / 1048576.0;
+    o.setf(std::ios::fixed);
+    o.precision(mb < 10 ? 1 : 0);
+    o << mb << " MB";
+    return o.str();
+}
+
+// solver.strategy "auto": the block-coupled solve (the converged equations of
+// each step) wherever its memory estimate fits under solver.coupled_memory_mb
+// and the run's limit, the segregated loops above.  Then the run's own
+// estimate against the limit, before anything is allocated.
+void chooseStrategy(Reader& top, Scene& s, const Limits& limits) {
+    s.maxMemoryBytes = limits.maxMemoryBytes > 0 ? limits.maxMemoryBytes : defaultMemoryLimitBytes();
+    if (s.strategyChoice == "auto") {
+        const double coupled = estimateMemoryBytes(s, Strategy::coupled);
+        const double limit = std::min(s.coupledMemoryLimitBytes, s.maxMemoryBytes);
+        s.strategy = coupled <= limit ? Strategy::coupled : Strategy::segregated;
+        s.strategyReason = std::string(s.strategy == Strategy::coupled ? "coupled" : "segregated") +
+                           ": the coupled solve needs about " + megabytes(coupled) + (coupled <= limit ? ", within " : ", over ") +
+                           megabytes(limit) + (limit < s.coupledMemoryLimitBytes ? " (--max-memory)" : " (solver.coupled_memory_mb)");
+        if (s.strategy == Strategy::segregated && s.propagate)
+            top.fail("solver.propagate", "needs the coupled strategy, and \"auto\" chose the segregated loops (" + s.strategyReason + ")");
+        // Controls of the loops that the coupled solve does not have: say so
+        // rather than ignore them silently.
+        std::vector<std::string> loops;
+        if (s.strategy == Strategy::coupled) {
+            if (s.input.contains("piso")) loops.push_back("piso");
+            if (s.input.contains("solver"))
+                for (const char* k : {"tolerance", "max_outer", "linear_solver"})
+                    if (s.input["solver"].contains(k)) loops.push_back(std::string("solver.") + k);
+        }
+        if (!loops.empty()) {
+            std::string keys;
+            for (const auto& k : loops) keys += (keys.empty() ? "" : ", ") + k;
+            s.warnings.push_back(keys + " set, but solver.strategy \"auto\" chose the coupled solve, which has no outer "
+                                 "loops: they have no effect (set solver.strategy \"segregated\" for the loops)");
+        }
+    }
+    s.memoryEstimateBytes = estimateMemoryBytes(s, s.strategy);
+    if (s.memoryEstimateBytes > s.maxMemoryBytes)
+        top.fail("mesh", "this run needs about " + megabytes(s.memoryEstimateBytes) + " (" +
+                             (s.strategy == Strategy::coupled ? "coupled" : "segregated") + " strategy, " +
+                             std::to_string(long(s.mesh.nx) * s.mesh.ny) + " cells" +
+                             (s.time.steady ? "" : ", " + std::to_string(s.time.steps / s.probeEvery + 1) + " recorded steps") +
+                             "), more than the limit of " + megabytes(s.maxMemoryBytes) +
+                             " (--max-memory; default half of this machine's memory): fewer cells, fewer recorded steps"
+                             " (output.probe_every), or a larger --max-memory");
+}
+
+void locateProbes(Reader& top, const Scene& s) {
+    if (s.probes.empty()) return;
+    const Mesh mesh = buildMesh(s.mesh);
+    for (size_t i = 0; i < s.probes.size(); ++i)
+        if (mesh.findCell(s.probes[i].point) < 0)
+            top.fail("probes[" + std::to_string(i) + "].point",
+                     "(" + show(s.probes[i].point.x()) + ", " + show(s.probes[i].point.y()) + ") is outside the domain");
+}
+
+// The JSON text reader's checks, applied as the parser builds the tree.
+struct ParseGuard {
+    std::string what;
+    std::vector<std::unordered_set<std::string>> keys;  // per open object
+    bool operator()(int depth, json::parse_event_t event, json& parsed) {
+        using E = json::parse_event_t;
+        if ((event == E::object_start || event == E::array_start) && depth >= kMaxDepth)
+            throw InputError(what + ": nested more than " + std::to_string(kMaxDepth) + " levels deep");
+        if (event == E::object_start) keys.emplace_back();
+        if (event == E::object_end && !keys.empty()) keys.pop_back();
+        if (event == E::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second)
+            throw InputError(what + ": the key " + show(parsed) + " appears twice in one object");
+        return true;
+    }
+};
 
 }  // namespace
 
-Scene parseScene(const json& j) {
+json parseJsonText(const std::string& text, const std::string& what) {
+    try {
+        ParseGuard guard{what, {}};
+        return json::parse(text, std::ref(guard));
+    } catch (const json::exception& e) {
+        std::string m = e.what();
+        if (m.size() > 300) m = m.substr(0, 300) + "...";
+        // nlohmann's messages are ASCII but quote the offending bytes: keep them printable.
+        for (char& ch : m)
+            if (static_cast<unsigned char>(ch) >= 0x80 || static_cast<unsigned char>(ch) < 0x20) ch = '?';
+        throw InputError(what + " is not valid JSON: " + m);
+    }
+}
+
+Scene parseScene(const json& j, const Limits& limits) {
+    if (depthOf(j, kMaxDepth) > kMaxDepth)
+        throw InputError("scene: nested more than " + std::to_string(kMaxDepth) + " levels deep");
     Scene s;
     s.input = j;
     Reader top(j, "", s.resolved);
     s.title = top.string("title", "");
     if (top.has("description")) top.string("description");
     else top.markUsed("description");
-
     std::string form = top.choice("formulation", {"displacement", "velocity-pressure"});
     s.formulation = form == "displacement" ? FormulationKind::displacement : FormulationKind::velocityPressure;
-    const bool vp = s.formulation == FormulationKind::velocityPressure;
-
-    {  // mesh
-        Reader m = top.object("mesh");
-        s.mesh.type = m.choice("type", {"rectangle", "annulus"});
-        if (s.mesh.type == "rectangle") {
-            s.mesh.origin = m.vec2("origin", Vec2(0, 0));
-            s.mesh.length = m.number("length");
-            positive(m, "length", s.mesh.length);
-            s.mesh.height = m.number("height");
-            positive(m, "height", s.mesh.height);
-        } else {  // a quarter annulus: i along the radius, j along the angle
-            s.mesh.innerRadius = m.number("inner_radius");
-            positive(m, "inner_radius", s.mesh.innerRadius);
-            s.mesh.thickness = m.number("thickness");
-            positive(m, "thickness", s.mesh.thickness);
-            s.mesh.grading = m.number("grading", 1.0);
-            if (!(s.mesh.grading >= 0.05 && s.mesh.grading <= 20))
-                m.fail("grading", "the ratio of the outermost to the innermost radial cell must be in [0.05, 20], got " +
-                                      show(s.mesh.grading));
-        }
-        s.mesh.depth = m.number("depth", 1.0);
-        positive(m, "depth", s.mesh.depth);
-        for (const char* k : {"nx", "ny"}) {
-            long n = m.integer(k);
-            if (n < 1) m.fail(k, "must be at least 1 cell (got " + std::to_string(n) + ")");
-            if (n > 100000) m.fail(k, "must be at most 100000 (got " + std::to_string(n) + ")");
-            (std::string(k) == "nx" ? s.mesh.nx : s.mesh.ny) = static_cast<int>(n);
-        }
-        if (double(s.mesh.nx) * s.mesh.ny > 2e7) m.fail("nx", "nx*ny must be at most 2e7 cells");
-        s.mesh.skew = m.number("skew", 0.0);
-        if (s.mesh.skew < 0 || s.mesh.skew > 0.1)
-            m.fail("skew", "must be in [0, 0.1] (larger values fold the cells), got " + show(s.mesh.skew));
-        m.finish();
-    }
-
-    {  // material and plane
-        Reader m = top.object("material");
-        s.material.E = m.number("E");
-        positive(m, "E", s.material.E);
-        s.material.nu = m.number("nu");
-        if (!(s.material.nu > -1.0 && s.material.nu <= 0.5))
-            m.fail("nu", "must be in (-1, 0.5] (got " + show(s.material.nu) + ")");
-        s.material.rho = m.number("rho");
-        positive(m, "rho", s.material.rho);
-        m.finish();
-        std::string plane = top.choice("plane", {"strain", "stress"});
-        s.material.plane = plane == "strain" ? Plane::strain : Plane::stress;
-        if (s.formulation == FormulationKind::displacement && s.material.plane == Plane::strain &&
-            s.material.nu >= 0.5)
-            m.fail("nu", "nu = 0.5 in plane strain makes lambda infinite: the displacement formulation cannot "
-                         "represent an incompressible solid (use \"velocity-pressure\")");
-    }
-
-    {  // boundaries
-        Reader b = top.object("boundaries");
-        for (int side = 0; side < 4; ++side) {
-            const char* name = sideName(static_cast<Side>(side));
-            Reader p = b.object(name);
-            BoundarySpec& bs = s.boundaries[side];
-            bs.type = p.choice("type", {"fixed", "traction", "symmetry"});
-            if (bs.type == "fixed") bs.displacement = p.vec2("displacement", Vec2(0, 0));
-            if (bs.type == "traction") {
-                bs.traction = p.vec2("traction", Vec2(0, 0));
-                bs.pressure = p.number("pressure", 0.0);
-            }
-            p.finish();
-        }
-        b.finish();
-    }
-
-    {  // time
-        Reader t = top.object("time");
-        std::string scheme = t.choice("scheme", {"euler", "bdf2", "static"});
-        s.time.steady = scheme == "static";
-        if (!s.time.steady) {
-            s.time.scheme = scheme == "euler" ? Scheme::euler : Scheme::bdf2;
-            s.time.dt = t.number("dt");
-            positive(t, "dt", s.time.dt);
-            s.time.end = t.number("end");
-            positive(t, "end", s.time.end);
-            double n = s.time.end / s.time.dt;
-            s.time.steps = std::lround(n);
-            if (s.time.steps < 1 || std::abs(n - s.time.steps) > 1e-6 * std::max(1.0, n))
-                t.fail("dt", "does not fit: end / dt = " + show(n) + " must be a whole number of steps");
-            if (s.time.steps > 2000000000L) t.fail("dt", "gives more than 2e9 steps");
-        } else {
-            for (const char* k : {"dt", "end"})
-                if (t.has(k)) t.fail(k, "has no meaning for scheme \"static\" (remove it)");
-        }
-        t.finish();
-    }
-
-    {  // the velocity-pressure formulation's own keys; refused for the other
-        if (vp) {
-            bool anyTraction = false;
-            for (const auto& b : s.boundaries) anyTraction = anyTraction || b.type == "traction";
-            if (anyTraction || top.has("pressure_bc")) {
-                std::string pb = top.choice("pressure_bc", {"normal-momentum", "traction-balance"});
-                s.pressureBC = pb == "normal-momentum" ? PressureBC::normalMomentum : PressureBC::tractionBalance;
-            } else {
-                top.markUsed("pressure_bc");
-            }
-            Reader c = top.has("piso") ? top.object("piso") : Reader(emptyObject(), "piso", top.out()["piso"]);
-            if (!top.has("piso")) top.markUsed("piso");
-            s.piso.correctors = static_cast<int>(c.integer("correctors", 2));
-            if (s.piso.correctors < 1 || s.piso.correctors > 100) c.fail("correctors", "must be in [1, 100]");
-            s.piso.outer = static_cast<int>(c.integer("outer", 4));
-            if (s.piso.outer < 1 || s.piso.outer > 100000) c.fail("outer", "must be in [1, 100000]");
-            s.piso.tolerance = c.number("tolerance", 0.0);
-            if (s.piso.tolerance < 0 || s.piso.tolerance >= 1) c.fail("tolerance", "must be in [0, 1) (0: run every outer loop)");
-            c.finish();
-        } else {
-            for (const char* k : {"piso", "pressure_bc"})
-                if (top.has(k)) top.fail(k, "belongs to the \"velocity-pressure\" formulation only");
-        }
-    }
-
-    {  // solver controls (numerical, with documented defaults)
-        Reader c = top.has("solver") ? top.object("solver") : Reader(emptyObject(), "solver", top.out()["solver"]);
-        if (!top.has("solver")) top.markUsed("solver");
-        // The static segregated loop converges slowly (bending): its residual
-        // must go lower for the same accuracy in displacement.
-        if (vp && !s.time.steady)
-            for (const char* k : {"tolerance", "max_outer"})
-                if (c.has(k)) c.fail(k, "a transient velocity-pressure run uses piso.outer and piso.tolerance");
-        s.tolerance = c.number("tolerance", s.time.steady ? 1e-9 : 1e-6);
-        if (!(s.tolerance > 0 && s.tolerance < 1)) c.fail("tolerance", "must be in (0, 1), got " + show(s.tolerance));
-        s.maxOuter = static_cast<int>(c.integer("max_outer", s.time.steady ? 20000 : 100));
-        if (s.maxOuter < 1) c.fail("max_outer", "must be at least 1");
-        std::string ls = c.choice("linear_solver", {"direct", "cg"}, "direct");
-        s.linearSolver = ls == "direct" ? LinearMethod::direct : LinearMethod::cg;
-        // segregated: the paper's loops; coupled: one sparse system per step (no outer loops)
-        std::string st = c.choice("strategy", {"segregated", "coupled"}, "segregated");
-        s.strategy = st == "coupled" ? Strategy::coupled : Strategy::segregated;
-        if (c.has("factorisation") && s.strategy != Strategy::coupled)
-            c.fail("factorisation", "needs solver.strategy = \"coupled\"");
-        std::string fa = c.choice("factorisation", {"auto", "band", "sparse"}, "auto");
-        s.factorisation = fa == "band" ? Factorisation::band : fa == "sparse" ? Factorisation::sparse : Factorisation::automatic;
-        s.propagate = c.boolean("propagate", false);
-        if (s.propagate && s.strategy != Strategy::coupled) c.fail("propagate", "needs solver.strategy = \"coupled\"");
-        if (s.propagate && s.time.steady) c.fail("propagate", "has no meaning for a static solve");
-        c.finish();
-    }
-
-    {  // probes
-        const Mesh mesh = buildMesh(s.mesh);
-        if (top.has("probes")) {
-            const json& list = top.raw("probes");
-            if (!list.is_array()) top.fail("probes", "must be an array of {\"name\", \"point\"} objects");
-            json& out = top.out()["probes"] = json::array();
-            for (size_t i = 0; i < list.size(); ++i) {
-                json one;
-                Reader p(list[i], "probes[" + std::to_string(i) + "]", one);
-                ProbeSpec ps{p.string("name"), p.vec2("point")};
-                if (ps.name.empty() || ps.name.find_first_of(",\" \n") != std::string::npos)
-                    p.fail("name", "must be non-empty, without spaces, commas or quotes");
-                for (const auto& q : s.probes)
-                    if (q.name == ps.name) p.fail("name", "\"" + ps.name + "\" is used twice");
-                if (mesh.findCell(ps.point) < 0)
-                    p.fail("point", "(" + show(ps.point.x()) + ", " + show(ps.point.y()) + ") is outside the domain");
-                p.finish();
-                s.probes.push_back(ps);
-                out.push_back(one);
-            }
-        } else {
-            top.markUsed("probes");
-            top.out()["probes"] = json::array();
-        }
-    }
-
-    {  // output
-        Reader o = top.has("output") ? top.object("output") : Reader(emptyObject(), "output", top.out()["output"]);
-        if (!top.has("output")) top.markUsed("output");
-        s.probeEvery = static_cast<int>(o.integer("probe_every", 1));
-        if (s.probeEvery < 1) o.fail("probe_every", "must be at least 1");
-        s.fundamentalFrequency = o.boolean("fundamental_frequency", false);
-        if (s.fundamentalFrequency && !(s.time.steady && s.formulation == FormulationKind::displacement))
-            o.fail("fundamental_frequency", "is computed by static runs of the displacement formulation only");
-        if (s.propagate && s.probeEvery < 2)
-            top.fail("solver.propagate", "takes the steps between recorded ones at once: needs output.probe_every >= 2");
-        o.finish();
-    }
-
-    // Consistency: without inertia, rigid-body motion must be prevented.
-    if (s.time.steady) {
-        // A fixed side does it; so do symmetry planes that are not parallel:
-        // one vertical and one horizontal side of a rectangle, the two straight
-        // edges (bottom, top) of an annulus quarter.
-        bool anyFixed = false;
-        auto sym = [&](Side side) { return s.boundaries[static_cast<int>(side)].type == "symmetry"; };
-        for (const auto& b : s.boundaries) anyFixed = anyFixed || b.type == "fixed";
-        const bool planes = s.mesh.type == "annulus" ? sym(Side::bottom) && sym(Side::top)
-                                                      : (sym(Side::left) || sym(Side::right)) && (sym(Side::bottom) || sym(Side::top));
-        if (!anyFixed && !planes)
-            top.fail("boundaries", "a static solve needs a \"fixed\" boundary, or symmetry on two sides that are not parallel "
-                                   "(rigid-body motion is otherwise free)");
-    }
+    readMesh(top, s);
+    readMaterial(top, s);
+    readBoundaries(top, s);
+    readTime(top, s);
+    readVelocityPressure(top, s);
+    readSolver(top, s);
+    readProbes(top, s);
+    readOutput(top, s);
+    checkConstrained(top, s);
     top.finish();
+    chooseStrategy(top, s, limits);
+    locateProbes(top, s);
+    for (auto& w : knownGrowth(s)) s.warnings.push_back(std::move(w));
     return s;
 }
 
 void applyOverride(json& j, const std::string& a) {
+    const std::string shown = a.size() > 80 ? a.substr(0, 77) + "..." : a;
     size_t eq = a.find('=');
-    if (eq == std::string::npos || eq == 0) throw InputError("--set " + a + ": expected dotted.key=value");
+    if (eq == std::string::npos || eq == 0) throw InputError("--set " + shown + ": expected dotted.key=value");
     std::string path = a.substr(0, eq), text = a.substr(eq + 1);
+    if (invalidUtf8(a) != std::string::npos) throw InputError("--set: the assignment is not valid UTF-8 text");
     json value;
-    try {
-        value = json::parse(text);
-    } catch (const json::parse_error&) {
-        value = text;  // a bare word is a string
-    }
-    json* node = &j;
-    std::stringstream ss(path);
-    std::string part;
+    // JSON if it parses as JSON, else a bare word taken as a string.
+    const bool looksJson = !text.empty() && (std::string("{[\"-0123456789").find(text[0]) != std::string::npos ||
+                                             text == "true" || text == "false" || text == "null");
+    if (looksJson) value = parseJsonText(text, "--set " + path);
+    else value = text;
     std::vector<std::string> parts;
-    while (std::getline(ss, part, '.')) parts.push_back(part);
+    size_t start = 0;
+    while (true) {  // every part, the empty ones too ("mesh." and "a..b" are errors)
+        size_t dot = path.find('.', start);
+        parts.push_back(path.substr(start, dot - start));
+        if (dot == std::string::npos) break;
+        start = dot + 1;
+    }
+    if (parts.size() > static_cast<size_t>(kMaxDepth)) throw InputError("--set " + shown + ": the key is nested too deep");
+    json* node = &j;
     for (size_t i = 0; i < parts.size(); ++i) {
-        if (parts[i].empty()) throw InputError("--set " + a + ": empty key in \"" + path + "\"");
+        if (parts[i].empty()) throw InputError("--set " + shown + ": empty key in \"" + path + "\"");
         if (node->is_null()) *node = json::object();  // a new section
-        if (!node->is_object()) throw InputError("--set " + a + ": \"" + parts[i - 1] + "\" is not an object");
+        if (!node->is_object()) throw InputError("--set " + shown + ": \"" + parts[i - 1] + "\" is not an object");
         if (i + 1 == parts.size()) (*node)[parts[i]] = value;
         else node = &(*node)[parts[i]];
     }
 }
 
-Scene loadScene(const std::string& path, const std::vector<std::string>& overrides) {
-    std::ifstream in(path);
+Scene loadScene(const std::string& path, const std::vector<std::string>& overrides, const Limits& limits) {
+    struct stat st{};
+    if (::stat(path.c_str(), &st) != 0) throw InputError("cannot read scene file \"" + path + "\" (no such file)");
+    if (S_ISDIR(st.st_mode)) throw InputError("scene \"" + path + "\" is a directory, not a JSON file");
+    if (st.st_size > 64L * 1048576) throw InputError("scene \"" + path + "\" is larger than 64 MB");
+    std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError("cannot read scene file \"" + path + "\"");
-    json j;
-    try {
-        j = json::parse(in);
-    } catch (const json::parse_error& e) {
-        throw InputError("scene \"" + path + "\" is not valid JSON: " + e.what());
-    }
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw InputError("cannot read scene file \"" + path + "\"");
+    json j = parseJsonText(text, "scene \"" + path + "\"");
     for (const auto& o : overrides) applyOverride(j, o);
-    return parseScene(j);
+    return parseScene(j, limits);
 }
 
 Mesh buildMesh(const MeshSpec& m) {

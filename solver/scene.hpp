@@ -47,6 +47,14 @@ struct ProbeSpec {
     Vec2 point;
 };
 
+// Limits that come from the command line, not from the scene.
+struct Limits {
+    // The most memory a run may need (its estimate, resources.hpp); above it
+    // the scene is refused before anything is allocated.  0: half of this
+    // machine's physical memory.
+    double maxMemoryBytes = 0;
+};
+
 struct Scene {
     json input;      // the scene as given (after --set)
     json resolved;   // the scene as run: input with every default filled in
@@ -59,7 +67,15 @@ struct Scene {
     double tolerance;
     int maxOuter;
     LinearMethod linearSolver;
-    Strategy strategy = Strategy::segregated;
+    Strategy strategy = Strategy::segregated;  // as run: "auto" resolved (below)
+    std::string strategyChoice;  // solver.strategy as given: "auto", "segregated" or "coupled"
+    std::string strategyReason;  // why "auto" chose what it chose (empty otherwise)
+    double coupledMemoryLimitBytes = 0;  // solver.coupled_memory_mb: auto's threshold
+    double memoryEstimateBytes = 0;      // of the run as it will be run
+    double maxMemoryBytes = 0;           // the limit it was checked against
+    bool allowUnconverged = false;       // solver.allow_unconverged
+    // Settings inside a region the stability map measured as growing (stability_map.hpp).
+    std::vector<std::string> warnings;
     Factorisation factorisation = Factorisation::automatic;  // coupled: band or sparse LU
     bool propagate = false;  // coupled: the steps between recorded ones at once
     // velocity-pressure formulation only
@@ -70,9 +86,16 @@ struct Scene {
     bool fundamentalFrequency = false;  // static displacement runs: the mesh's fundamental frequency too
 };
 
-// Parse and validate; throws InputError naming the offending key.
-Scene parseScene(const json& j);
-Scene loadScene(const std::string& path, const std::vector<std::string>& overrides = {});
+// Parse and validate; throws InputError naming the offending key.  The
+// memory the run needs is estimated (and refused above limits.maxMemoryBytes)
+// before the mesh is built to locate the probes.
+Scene parseScene(const json& j, const Limits& limits = {});
+Scene loadScene(const std::string& path, const std::vector<std::string>& overrides = {}, const Limits& limits = {});
+// JSON text read with the scene reader's rules: nesting at most kMaxDepth
+// deep, no key twice in one object, finite numbers, valid UTF-8 (InputError
+// naming `what` otherwise).
+inline constexpr int kMaxDepth = 64;
+json parseJsonText(const std::string& text, const std::string& what);
 // Apply "dotted.key=value" (value read as JSON, or as a string if it is not JSON).
 void applyOverride(json& j, const std::string& assignment);
 Mesh buildMesh(const MeshSpec& spec);

@@ -33,4 +33,11 @@ struct InputError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// Thrown when a result cannot be written (an unwritable or busy output
+// directory, a full disk): its own exit status (3), so that a script can tell
+// it from a bad scene (2) or a failed run (1).
+struct IoError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 }  // namespace unifsi

@@ -464,7 +464,8 @@ StepInfo VelocityPressureSolver::iterate(bool inertia, double tolerance, int max
         }
     }
     info.outer = std::min(info.outer, maxOuter);
-    if (tolerance <= 0) info.converged = true;  // a fixed number of loops, as the paper
+    // A fixed number of loops, as the paper: judged by the last loop's residual.
+    if (tolerance <= 0) info.converged = info.residual <= piso_.residualLimit;
     finishStep();
     return info;
 }

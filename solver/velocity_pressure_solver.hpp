@@ -41,6 +41,10 @@ struct PisoControls {
     int correctors = 2;      // pressure corrections per outer loop
     int outer = 4;           // pressure-velocity loops per time step (at most)
     double tolerance = 0.0;  // stop the outer loops when the momentum residual is below (0: never)
+    // With a fixed number of loops (tolerance 0): a step whose last loop's
+    // momentum residual exceeds this is unconverged (the last loop still
+    // changes the answer by about that fraction of the equation's scale).
+    double residualLimit = 0.1;
 };
 
 class VelocityPressureSolver : public Formulation {

@@ -226,6 +226,8 @@ int main(int argc, char** argv) {
                                                  "--set", "time.end=" + fmt(m.steps * 1e-4, 10),
                                                  "--set", "output.probe_every=" + std::to_string(m.steps)};
                 for (const auto& s : c.sets) args.insert(args.end(), {"--set", s});
+                // The segregated loops' splitting error is measured here, not refused.
+                if (c.strategy == "segregated") args.insert(args.end(), {"--set", "solver.allow_unconverged=true"});
                 const double mb = runChild(exe, args);
                 if (mb < 0) {
                     std::fprintf(stderr, "bench: the run in %s failed\n", dir.c_str());

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <csignal>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <sstream>
@@ -25,6 +27,15 @@ inline std::string readFile(const std::string& path) {
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
+}
+
+// A study's solver section: the strategy, and for the segregated loops
+// solver.allow_unconverged (the studies measure their splitting error: an
+// unconverged step is the quantity, reported in their tables, not a failure).
+inline json solverOf(const std::string& strategy) {
+    json j = {{"strategy", strategy}};
+    if (strategy == "segregated") j["allow_unconverged"] = true;
+    return j;
 }
 
 inline json loadJson(const std::string& path) {
@@ -115,9 +126,13 @@ public:
                 continue;
             }
             std::fflush(nullptr);
+            const pid_t parent = ::getpid();
             pid_t pid = fork();
             if (pid < 0) throw InputError("cannot start a run in a child process (fork failed)");
             if (pid == 0) {
+                // The child dies with the study: a killed study leaves no run still writing.
+                ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+                if (::getppid() != parent) _exit(1);  // the parent died before prctl
                 int rc = 0;
                 try {
                     runOne(r);
@@ -141,11 +156,22 @@ public:
 
 private:
     std::string dir_;
+    // A run that diverged is a result (the studies of stability report it);
+    // one that did not converge without solver.allow_unconverged is not
+    // cached and counts as failed: a study sets that key where it measures
+    // the loops' splitting error.
     void runOne(const Run& r) const {
         Scene scene = parseScene(r.scene);
+        ResultDir dir(folder(r.name));  // locked; the previous result set removed first
         RunResult result = runScene(scene, true);
-        writeResults(folder(r.name), scene, result);
-        writeFileAtomically(folder(r.name) + "/cache-key", key(r));
+        writeResults(dir, scene, result);
+        const Verdict v = verdictOf(scene, result);
+        if (v.unconvergedRefused) {
+            std::string why;
+            for (const auto& l : v.lines) why += (why.empty() ? "" : "; ") + l;
+            throw DivergenceError(why);
+        }
+        dir.write("cache-key", key(r));
     }
     // The library sources that compute a run (not the study's own tables and
     // plots, nor the tests and documents), and the scene.

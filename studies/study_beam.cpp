@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
             scene["formulation"] = "velocity-pressure";
             scene["pressure_bc"] = "normal-momentum";
             scene["piso"] = {{"correctors", 2}, {"outer", 4}};
+            scene["solver"] = solverOf("segregated");  // the paper's algorithm: its fixed loops
             double end = std::ceil(6.0 / b.analyticFreq * 10) / 10;  // 6 periods, to 0.1 s
             double dt = 1e-4;
             if (quick) {  // just over one period (two up-crossings), coarse

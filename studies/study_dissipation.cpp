@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
             json j = vp;
             j["pressure_bc"] = c.name.rfind("nm", 0) == 0 ? "normal-momentum" : "traction-balance";
             j["time"] = {{"scheme", c.scheme}, {"dt", c.dt}, {"end", c.end}};
-            j["solver"] = {{"strategy", c.strategy}};
+            j["solver"] = solverOf(c.strategy);
             if (c.propagate) j["solver"]["propagate"] = true;
             j["output"] = {{"probe_every", c.probeEvery}};
             runs.push_back({c.name, j});

@@ -306,7 +306,7 @@ int main(int argc, char** argv) {
                     if (v.formulation == "velocity-pressure" && st.id != "coupled" && st.id != "piso-2x4" && C == 0.01) continue;
                     for (const char* scheme : {"euler", "bdf2"}) {
                         json j = timeScene(v, scheme, dt, steps * dt, 0.3);
-                        j["solver"] = {{"strategy", st.strategy}};
+                        j["solver"] = solverOf(st.strategy);
                         j["output"] = {{"probe_every", every}};
                         std::string sid = st.id;
                         if (st.strategy == "segregated") {
@@ -343,7 +343,7 @@ int main(int argc, char** argv) {
                         // run is the same problem in other units (a scaling check).
                         const double tau = 1e6 * c.E / E;
                         j["boundaries"]["right"]["traction"] = {0, tau};
-                        j["solver"] = {{"strategy", "segregated"}};
+                        j["solver"] = solverOf("segregated");
                         if (v.formulation == "velocity-pressure") j["piso"] = {{"correctors", st.correctors}, {"outer", st.outer}};
                         // 1.5 s of the beam (at Courant number 1 for the modulus sweep: the same number of steps, 1.5 s scaled)
                         const double end = c.sweep == "young_at_courant_1" ? std::ceil(Tsim / (dx / c0)) * c.dt : Tsim;
@@ -355,13 +355,15 @@ int main(int argc, char** argv) {
                                           c.dt, c.nu, j, lim, false});
                     }
             }
-        // Incompressible (nu = 0.5): the velocity-pressure formulation only.
+        // Incompressible (nu = 0.5): the velocity-pressure formulation with
+        // traction balance only (the scene reader refuses normal momentum there:
+        // every pressure condition would be of Neumann type, the level free).
         for (const Variant& v : variants) {
-            if (v.formulation != "velocity-pressure") continue;
+            if (v.formulation != "velocity-pressure" || v.pressureBC == "normal-momentum") continue;
             for (const char* strategy : {"coupled", "segregated"})
                 for (const char* scheme : {"euler", "bdf2"}) {
                     json j = timeScene(v, scheme, 1e-4, quick ? 0.02 : Tsim, 0.5);
-                    j["solver"] = {{"strategy", strategy}};
+                    j["solver"] = solverOf(strategy);
                     tcases.push_back({v.id + "-" + strategy + "-" + scheme + "-nu0.5", "poisson_0.5", "", 1e-4 * c0 / dx, 1e-4, 0.5, j,
                                       3 * maxAnalytic, false});
                 }
@@ -377,7 +379,7 @@ int main(int argc, char** argv) {
                 tcases.push_back({v.id + "-coupled-" + scheme + "-1e6steps", "long", "", 1e-4 * c0 / dx, 1e-4, 0.3, j, 3 * maxAnalytic, true});
                 // ...and the segregated loops (the paper's 2x4; displacement to 1e-6), stepped.
                 json g = timeScene(v, scheme, 1e-4, longSteps * 1e-4, 0.3);
-                g["solver"] = {{"strategy", "segregated"}};
+                g["solver"] = solverOf("segregated");
                 g["output"] = {{"probe_every", 30}};
                 tcases.push_back({v.id + "-segregated-" + scheme + "-1e6steps", "long", "", 1e-4 * c0 / dx, 1e-4, 0.3, g, 3 * maxAnalytic, true});
             }
@@ -388,7 +390,7 @@ int main(int argc, char** argv) {
                 for (const char* strategy : {"coupled", "segregated"})
                     for (const char* scheme : {"euler", "bdf2"}) {
                         json j = timeScene(v, scheme, 1e-7, 0.01, 0.3);
-                        j["solver"] = {{"strategy", strategy}};
+                        j["solver"] = solverOf(strategy);
                         j["output"] = {{"probe_every", 100}};
                         tcases.push_back({v.id + "-" + strategy + "-" + scheme + "-dt1e-7", "tiny_dt", "", 1e-7 * c0 / dx, 1e-7, 0.3, j,
                                           3 * maxAnalytic, false});
@@ -588,9 +590,9 @@ int main(int argc, char** argv) {
             d << "\n**3. Incompressible (nu = 0.5).** The displacement formulation refuses it (lambda is infinite). The velocity-"
                  "pressure coupled equations are stable with both conditions and schemes (radius in the Poisson sweep). Segregated "
                  "(2x4): traction balance with Euler " << runState("vp-traction-balance-segregated-euler-nu0.5") << ", with BDF2 "
-              << runState("vp-traction-balance-segregated-bdf2-nu0.5") << "; normal momentum " << runState("vp-normal-momentum-segregated-euler-nu0.5")
-              << ": with every pressure condition of Neumann type the pressure level is free (pinned in one cell) and the loop "
-                 "does not converge (residual " << res("vp-normal-momentum-segregated-euler-nu0.5") << ").\n";
+              << runState("vp-traction-balance-segregated-bdf2-nu0.5") << ". Normal momentum is refused by the scene reader at "
+                 "nu = 0.5 in plane strain: with every pressure condition of Neumann type the pressure level is free (pinned in one "
+                 "cell), and the version that still ran it diverged at t = 0.0003 s with the loop unconverged (residual 0.95).\n";
             {
                 int n = 0;
                 std::string bad;

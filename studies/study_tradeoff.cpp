@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
             if (!v.pressureBC.empty()) j["pressure_bc"] = v.pressureBC;
             j["mesh"]["nx"] = nx;
             j["mesh"]["ny"] = ny;
-            j["solver"] = {{"strategy", v.strategy}};
+            j["solver"] = solverOf(v.strategy);
             if (v.formulation == "velocity-pressure" && v.strategy == "segregated") j["piso"] = {{"correctors", 2}, {"outer", 4}};
             j["time"] = {{"scheme", scheme}, {"dt", dt}, {"end", T}};
             j["output"] = {{"probe_every", 1}};

@@ -16,6 +16,7 @@ TEST_CASE("a diverging run stops with the reason and keeps its records", "[diver
     j["formulation"] = "velocity-pressure";
     j["pressure_bc"] = "normal-momentum";
     j["piso"] = {{"outer", 1}, {"correctors", 1}};
+    j["solver"] = {{"strategy", "segregated"}, {"allow_unconverged", true}};
     Scene s = parseScene(j);
     RunResult r = runScene(s, false);
     INFO(r.divergence);
@@ -28,6 +29,7 @@ TEST_CASE("a diverging run stops with the reason and keeps its records", "[diver
     // The program: exit status 1, and the partial results written.
     const int rc = std::system("./unifsi run ../studies/scenes/beam20x5.json --quiet --set formulation=velocity-pressure "
                                "--set pressure_bc=normal-momentum --set piso.outer=1 --set piso.correctors=1 "
+                               "--set solver.strategy=segregated --set solver.allow_unconverged=true "
                                "--set mesh.nx=20 --set mesh.ny=5 --set time.end=1 --out test-diverged 2>/dev/null");
     CHECK(WEXITSTATUS(rc) == 1);
     std::ifstream sum("test-diverged/summary.json");

@@ -50,13 +50,13 @@ TEST_CASE("malformed scenes: each message names the key and the reason", "[scene
     CHECK_THAT(errorOf({"time.dt=3e-3"}), Contains("time.dt: does not fit"));
     CHECK_THAT(errorOf({"time.scheme=\"rk4\""}), Contains("time.scheme: must be one of"));
     CHECK_THAT(errorOf({"solver.strategy=\"monolithic\""}), Contains("solver.strategy: must be one of"));
-    CHECK_THAT(errorOf({"solver.propagate=true"}), Contains("solver.propagate: needs solver.strategy"));
+    CHECK_THAT(errorOf({"solver.strategy=\"segregated\"", "solver.propagate=true"}), Contains("solver.propagate: needs solver.strategy"));
     CHECK_THAT(errorOf({"solver.strategy=\"coupled\"", "solver.propagate=true"}), Contains("needs output.probe_every >= 2"));
     CHECK_THAT(errorOf({"solver.propagate=1"}), Contains("solver.propagate: must be true or false"));
-    CHECK_THAT(errorOf({"solver.factorisation=\"band\""}), Contains("solver.factorisation: needs solver.strategy"));
+    CHECK_THAT(errorOf({"solver.strategy=\"segregated\"", "solver.factorisation=\"band\""}), Contains("solver.factorisation: needs solver.strategy"));
     CHECK_THAT(errorOf({"solver.strategy=\"coupled\"", "solver.factorisation=\"lu\""}),
                Contains("solver.factorisation: must be one of"));
-    CHECK_THAT(errorOf({"mesh.nx=0"}), Contains("mesh.nx: must be at least 1 cell"));
+    CHECK_THAT(errorOf({"mesh.nx=0"}), Contains("mesh.nx: must be in [1, 100000], got 0"));
     CHECK_THAT(errorOf({"mesh.ny=2.5"}), Contains("mesh.ny: must be an integer"));
     CHECK_THAT(errorOf({"probes=[{\"name\":\"p\",\"point\":[25,0]}]"}), Contains("probes[0].point"));
     CHECK_THAT(errorOf({"probes=[{\"name\":\"p\",\"point\":[25,0]}]"}), Contains("outside the domain"));
@@ -69,7 +69,7 @@ TEST_CASE("malformed scenes: each message names the key and the reason", "[scene
                Contains("a static solve needs a \"fixed\" boundary, or symmetry"));
     CHECK_THAT(errorOf({"time={\"scheme\":\"static\",\"dt\":1e-4}"}), Contains("time.dt: has no meaning"));
     CHECK_THAT(errorOf({"mesh.length=[20]"}), Contains("mesh.length: must be a number"));
-    CHECK_THAT(errorOf({"solver.max_outer=0"}), Contains("solver.max_outer: must be at least 1"));
+    CHECK_THAT(errorOf({"solver.max_outer=0"}), Contains("solver.max_outer: must be in [1, 100000000]"));
     // the velocity-pressure formulation's keys
     CHECK_THAT(errorOf({"formulation=\"velocity-pressure\""}), Contains("pressure_bc: is required"));
     CHECK_THAT(errorOf({"formulation=\"velocity-pressure\"", "pressure_bc=\"zero\""}), Contains("pressure_bc: must be one of"));

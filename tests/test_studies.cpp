@@ -131,16 +131,19 @@ TEST_CASE("study_stability --quick writes the stability map", "[study][stability
     for (const auto& f : t.rows) {
         REQUIRE(f.size() >= 12);
         INFO(f[0] << " " << f[1] << " " << f[2] << " " << f[4]);
-        if (f[9].empty()) {  // refused: the displacement formulation at nu = 0.5 in plane strain
+        // Refused at nu = 0.5 in plane strain: the displacement formulation
+        // (lambda infinite) and the normal-momentum condition (pressure level free).
+        if (f[9].empty()) {
             ++refused;
-            CHECK(f[2] == "displacement");
+            CHECK(f[1] == "0.5");
+            CHECK((f[2] == "displacement" || f[3] == "normal-momentum"));
             continue;
         }
         // Euler on the displacement formulation damps every mode (radius < 1).
         if (f[2] == "displacement" && f[4] == "euler") CHECK(std::stod(f[9]) < 1.0);
         CHECK(std::stod(f[9]) > 0.0);
     }
-    CHECK(refused == 2);
+    CHECK(refused == 4);
     // The time runs: the coupled equations stay bounded at Courant number 10;
     // the paper's segregated 2x4 loops with normal momentum diverge there.
     const Csv r = readCsv("test-stability/runs.csv");

@@ -1,0 +1,52 @@
+#include "resources.hpp"
+#include "scene.hpp"
+#include <algorithm>
+#include <cmath>
+#include <unistd.h>
+
+namespace unifsi {
+
+// The model, fitted to the peak resident memory (/usr/bin/time, maxrss) of
+// the 20x5 beam's runs on meshes 40x10 to 1600x20 and 100x100 to 200x200,
+// both formulations, static, Euler and BDF2 (studies: README "Memory"):
+//  - segregated: about 2.0 (displacement) and 2.7 (velocity-pressure) kB per
+//    cell besides the program's 6 MB: fields, matrices, factors of one unknown
+//    per cell;
+//  - coupled: the probed step matrices and their LU.  Per cell 11-16 kB
+//    (displacement, static or Euler), 17-23 (BDF2: a second system for its
+//    start-up step), 30-54 and 48-78 (velocity-pressure), growing slowly with
+//    the short side of the mesh m (the factor's fill): a * max(1, (m/20)^0.25).
+// Both times 1.2, so that the estimate is above every measured peak.
+double estimateMemoryBytes(const Scene& s, Strategy strategy) {
+    const double kB = 1024.0, N = double(s.mesh.nx) * s.mesh.ny, m = std::min(s.mesh.nx, s.mesh.ny);
+    const bool vp = s.formulation == FormulationKind::velocityPressure;
+    const bool bdf2 = !s.time.steady && s.time.scheme == Scheme::bdf2;
+    double perCell;
+    if (strategy == Strategy::segregated) {
+        perCell = (vp ? 2.7 : 2.0) * kB;
+    } else {
+        const double a = vp ? (bdf2 ? 53 : 36) : (bdf2 ? 19 : 13);
+        perCell = a * kB * std::max(1.0, std::pow(m / 20.0, 0.25));
+    }
+    double bytes = 8.0 * 1048576 + 1.2 * N * perCell;
+    // solver.propagate: the step map's dense power, its square and a copy
+    // (the history: about 8 values a cell, 12 for velocity-pressure).
+    if (strategy == Strategy::coupled && s.propagate) {
+        const double history = (vp ? 12.0 : 8.0) * N;
+        bytes += 3 * history * history * 8;
+    }
+    // The recorded probe series (t and two components a probe), and their
+    // copies in the summary's analysis; the final fields as text.
+    const double records = s.time.steady ? 1 : double(s.time.steps) / s.probeEvery + 2;
+    bytes += 2 * records * (8 + 16.0 * s.probes.size()) + 200 * N;
+    return bytes;
+}
+
+double physicalMemoryBytes() {
+    const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGE_SIZE);
+    return pages > 0 && size > 0 ? double(pages) * double(size) : 4.0 * 1073741824.0;
+}
+
+double defaultMemoryLimitBytes() { return 0.5 * physicalMemoryBytes(); }
+
+}  // namespace unifsi

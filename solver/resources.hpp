@@ -1,0 +1,18 @@
+// What a run will need, estimated from its scene before anything is
+// allocated: the memory of each strategy (for solver.strategy "auto" and the
+// --max-memory refusal).
+#pragma once
+#include "formulation.hpp"
+
+namespace unifsi {
+
+struct Scene;
+
+// Peak resident memory of the run in bytes, for the given strategy: a model
+// fitted to measured peaks (README "Memory"), with a margin of 20% over them.
+double estimateMemoryBytes(const Scene& s, Strategy strategy);
+// This machine's physical memory, and the default limit (half of it).
+double physicalMemoryBytes();
+double defaultMemoryLimitBytes();
+
+}  // namespace unifsi

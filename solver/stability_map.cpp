@@ -1,0 +1,56 @@
+#include "stability_map.hpp"
+#include "scene.hpp"
+#include <cmath>
+#include <sstream>
+
+namespace unifsi {
+
+double courantNumber(const Scene& s) {
+    if (s.time.steady) return 0.0;
+    const MeshSpec& m = s.mesh;
+    double h;
+    if (m.type == "annulus") {  // the thinnest radial cell and the inner arc's cell
+        const double radial = m.thickness / m.nx * std::min(1.0, m.grading);
+        h = std::min(radial, m.innerRadius * (M_PI / 2) / m.ny);
+    } else {
+        h = std::min(m.length / m.nx, m.height / m.ny);
+    }
+    return s.time.dt * s.material.dilatationalSpeed() / h;
+}
+
+namespace {
+std::string num(double x) {
+    std::ostringstream o;
+    o.precision(2);
+    o << x;
+    return o.str();
+}
+}  // namespace
+
+std::vector<std::string> knownGrowth(const Scene& s) {
+    std::vector<std::string> w;
+    if (s.time.steady || s.formulation != FormulationKind::velocityPressure) return w;
+    const double C = courantNumber(s);
+    if (!std::isfinite(C)) return w;  // incompressible: its own rules (scene.cpp)
+    const bool bdf2 = s.time.scheme == Scheme::bdf2, nm = s.pressureBC == PressureBC::normalMomentum;
+    const std::string at = "Courant number " + num(C) + ": ";
+    // The fixed PISO loops' splitting error grows where their iteration does
+    // not contract (stability map, section 2).
+    if (s.strategy == Strategy::segregated && s.piso.tolerance <= 0 && C >= 10)
+        w.push_back(at + "the stability map (reports/stability/README.md) measured every fixed PISO loop count "
+                         "(1x1, the paper's 2x4, 2x20) growing or diverging at Courant numbers 10 and 100 (worst momentum "
+                         "residual 0.38-0.49 at 10); use solver.strategy \"coupled\" or a smaller time.dt");
+    // The operator's growing complex pair (section 1; issue 19): a scheme hides
+    // it while its damping per step exceeds |Im omega| dt.  Thresholds measured
+    // and predicted on the 20x5 beam's 20x5 cells (dx = 1 m, c = 1927 m/s).
+    const double threshold = nm ? (bdf2 ? 0.29 : 0.027) : (bdf2 ? 0.11 : 0.001);
+    if (C < threshold)
+        w.push_back(at + "the velocity-pressure operator has a slowly growing complex pair (" +
+                    std::string(nm ? "normal-momentum: 3533 +- 45i" : "traction-balance: 2388 +- 0.73i") +
+                    " rad/s on the 20x5 beam's 20x5 cells) that " + (bdf2 ? "BDF2" : "Euler") +
+                    "'s damping hides only above Courant number about " + num(threshold) +
+                    " there (reports/stability/README.md): a long run may grow");
+    return w;
+}
+
+}  // namespace unifsi
