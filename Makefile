@@ -5,11 +5,13 @@
 
 CXX      ?= g++
 CXXFLAGS ?= -O2 -g0
-CXXFLAGS += -std=c++17 -Wall -Wextra -MMD -MP -isystem /usr/include/eigen3 -Isolver -Ianalytic
+# `override`: a CXXFLAGS given on the command line (make asan, make fuzz) keeps these.
+override CXXFLAGS += -std=c++17 -Wall -Wextra -MMD -MP -isystem /usr/include/eigen3 -Isolver -Ianalytic
 LDLIBS   := -lgsl -lgslcblas -lm
 
 BUILD    := build
 PACKAGES := g++ make libeigen3-dev libgsl-dev nlohmann-json3-dev catch2 gnuplot-nox
+FUZZ_PACKAGES := clang libfuzzer-14-dev
 
 LIB_SRC  := $(wildcard solver/*.cpp) $(wildcard analytic/*.cpp)
 LIB_SRC  := $(filter-out solver/main.cpp,$(LIB_SRC))
@@ -19,7 +21,7 @@ TEST_OBJ := $(TEST_SRC:%.cpp=$(BUILD)/obj/%.o)
 STUDY_SRC:= $(wildcard studies/*.cpp)
 STUDY_BIN:= $(STUDY_SRC:studies/%.cpp=$(BUILD)/%)
 
-.PHONY: all deps test help clean clean-reports study-beam study-dissipation study-cylinder study-stability study-tradeoff bench FORCE
+.PHONY: all deps deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-stability study-tradeoff bench FORCE
 # Keep the object files of the study programs (make would delete them as intermediates).
 .SECONDARY:
 
@@ -34,13 +36,16 @@ help:
 	@echo "make study-stability  step-map spectra and time runs (the stability map) into reports/stability/"
 	@echo "make study-tradeoff  wall time against error per formulation, scheme, dt and mesh (Pareto) into reports/tradeoff/"
 	@echo "make bench        time a step per formulation, strategy and mesh into reports/bench/"
+	@echo "make asan         build everything with AddressSanitizer and UBSan into build-asan/ and run the tests"
+	@echo "make fuzz         fuzz the scene reader with libFuzzer (FUZZ_SECONDS=600); corpus in tests/fuzz/corpus"
+	@echo "make faults       kill -9 runs and a study at random moments (FAULT_TRIALS=20 each) and check the results"
 	@echo "make deps         install missing Debian packages ($(PACKAGES))"
 	@echo "make clean        remove build/;  make clean-reports  remove generated reports"
 
 # Install only what dpkg says is missing; `apt-get update` once, first, because
 # the package lists of a new machine are empty.
-deps:
-	@missing=""; for p in $(PACKAGES); do \
+deps deps-fuzz:
+	@missing=""; for p in $(if $(filter deps-fuzz,$@),$(FUZZ_PACKAGES),$(PACKAGES)); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -110,8 +115,35 @@ study-tradeoff: all
 bench: all
 	$(BUILD)/bench
 
+# AddressSanitizer and UndefinedBehaviorSanitizer over the whole test suite,
+# in a build of its own; any report stops the run (exit status non-zero).
+ASAN_CXXFLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+asan: deps
+	$(MAKE) BUILD=build-asan CXXFLAGS="$(ASAN_CXXFLAGS)" build-asan/tests build-asan/unifsi $(STUDY_BIN:$(BUILD)/%=build-asan/%)
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 ./tests
+
+# libFuzzer on the scene reader (tests/fuzz/fuzz_scene.cpp) for FUZZ_SECONDS;
+# the corpus it grows is merged (minimised) into tests/fuzz/corpus, which
+# `make test` replays (tests/test_fuzz_corpus.cpp).
+FUZZ_SECONDS ?= 600
+FUZZ_CXXFLAGS := -O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+fuzz: deps deps-fuzz
+	$(MAKE) BUILD=build-fuzz CXX=clang++ CXXFLAGS="$(FUZZ_CXXFLAGS)" build-fuzz/fuzz_scene
+	mkdir -p build-fuzz/corpus
+	build-fuzz/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+	  -dict=tests/fuzz/scene.dict -artifact_prefix=build-fuzz/ build-fuzz/corpus tests/fuzz/corpus
+	build-fuzz/fuzz_scene -merge=1 tests/fuzz/corpus build-fuzz/corpus
+
+$(BUILD)/fuzz_scene: $(BUILD)/obj/tests/fuzz/fuzz_scene.o $(BUILD)/libunifsi.a
+	$(CXX) $(CXXFLAGS) -fsanitize=fuzzer $^ -o $@ $(LDLIBS)
+
+# kill -9 at random moments of runs and of a study (tests/faults.sh).
+FAULT_TRIALS ?= 20
+faults: all
+	bash tests/faults.sh $(FAULT_TRIALS)
+
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) build-asan build-fuzz
 
 clean-reports:
 	rm -rf reports/beam reports/dissipation reports/cylinder reports/stability reports/tradeoff reports/index.md

@@ -1,4 +1,6 @@
 #include "mesh.hpp"
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace unifsi {
@@ -99,19 +101,82 @@ Side Mesh::sideOfFace(int f) const {
     throw std::logic_error("sideOfFace: not a boundary face");
 }
 
+namespace {
+// Whether x lies in the quadrilateral q (counter-clockwise), within tol.
+bool inside(const Vec2* const q[4], const Vec2& x, double tol) {
+    for (int k = 0; k < 4; ++k) {
+        Vec2 e = *q[(k + 1) % 4] - *q[k];
+        if (cross(e, x - *q[k]) < -tol * e.norm()) return false;
+    }
+    return true;
+}
+}  // namespace
+
+// The first cell (in index order) that holds x.
 int Mesh::findCell(const Vec2& x) const {
     const double tol = 1e-9 * std::sqrt(V[0] / depth_);
     for (int j = 0; j < ny_; ++j)
         for (int i = 0; i < nx_; ++i) {
             const Vec2* q[4] = {&node(i, j), &node(i + 1, j), &node(i + 1, j + 1), &node(i, j + 1)};
-            bool inside = true;
-            for (int k = 0; k < 4 && inside; ++k) {
-                Vec2 e = *q[(k + 1) % 4] - *q[k];
-                inside = cross(e, x - *q[k]) >= -tol * e.norm();
-            }
-            if (inside) return cell(i, j);
+            if (inside(q, x, tol)) return cell(i, j);
         }
     return -1;
+}
+
+std::vector<int> Mesh::findCells(const std::vector<Vec2>& points) const {
+    std::vector<int> found(points.size(), -1);
+    if (points.size() < 4) {
+        for (size_t p = 0; p < points.size(); ++p) found[p] = findCell(points[p]);
+        return found;
+    }
+    const double tol = 1e-9 * std::sqrt(V[0] / depth_);
+    Vec2 lo = nodes_[0], hi = nodes_[0];
+    for (const Vec2& n : nodes_) lo = lo.cwiseMin(n), hi = hi.cwiseMax(n);
+    const Vec2 pad = Vec2::Constant(1e-6 * (hi - lo).maxCoeff());
+    lo -= pad;
+    hi += pad;
+    const int gx = nx_, gy = ny_;  // about one cell a bucket on a structured block
+    const Vec2 size = (hi - lo).cwiseQuotient(Vec2(gx, gy));
+    auto bucket = [&](const Vec2& x, int& bi, int& bj) {
+        bi = std::clamp(static_cast<int>((x.x() - lo.x()) / size.x()), 0, gx - 1);
+        bj = std::clamp(static_cast<int>((x.y() - lo.y()) / size.y()), 0, gy - 1);
+    };
+    // Each cell in every bucket its bounding box (widened by the tolerance) meets: CSR lists.
+    std::vector<std::array<int, 4>> range(nCells());
+    std::vector<int> start(static_cast<size_t>(gx) * gy + 1, 0);
+    for (int j = 0; j < ny_; ++j)
+        for (int i = 0; i < nx_; ++i) {
+            Vec2 a = node(i, j), b = a;
+            for (const Vec2* n : {&node(i + 1, j), &node(i + 1, j + 1), &node(i, j + 1)}) a = a.cwiseMin(*n), b = b.cwiseMax(*n);
+            auto& r = range[cell(i, j)];
+            bucket(a - pad, r[0], r[1]);
+            bucket(b + pad, r[2], r[3]);
+            for (int v = r[1]; v <= r[3]; ++v)
+                for (int u = r[0]; u <= r[2]; ++u) ++start[static_cast<size_t>(v) * gx + u + 1];
+        }
+    for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+    std::vector<int> cells(start.back()), fill(start.begin(), start.end() - 1);
+    for (int c = 0; c < nCells(); ++c) {  // in index order: each list is sorted
+        const auto& r = range[c];
+        for (int v = r[1]; v <= r[3]; ++v)
+            for (int u = r[0]; u <= r[2]; ++u) cells[fill[static_cast<size_t>(v) * gx + u]++] = c;
+    }
+    for (size_t p = 0; p < points.size(); ++p) {
+        const Vec2& x = points[p];
+        if (!(x.x() >= lo.x() && x.x() <= hi.x() && x.y() >= lo.y() && x.y() <= hi.y())) continue;
+        int bi, bj;
+        bucket(x, bi, bj);
+        const size_t b = static_cast<size_t>(bj) * gx + bi;
+        for (int k = start[b]; k < start[b + 1]; ++k) {
+            const int c = cells[k], i = c % nx_, j = c / nx_;
+            const Vec2* q[4] = {&node(i, j), &node(i + 1, j), &node(i + 1, j + 1), &node(i, j + 1)};
+            if (inside(q, x, tol)) {
+                found[p] = c;
+                break;
+            }
+        }
+    }
+    return found;
 }
 
 Mesh rectangleMesh(double x0, double y0, double lx, double ly, int nx, int ny, double depth,

@@ -39,6 +39,9 @@ public:
 
     // Index of the cell that contains point x (boundary included), or -1.
     int findCell(const Vec2& x) const;
+    // findCell of many points at once (the same answers), through a grid of
+    // buckets over the cells' bounding boxes: linear in cells + points.
+    std::vector<int> findCells(const std::vector<Vec2>& points) const;
 
     // Cell data
     std::vector<Vec2> C;    // centroids

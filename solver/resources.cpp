@@ -7,16 +7,16 @@
 namespace unifsi {
 
 // The model, fitted to the peak resident memory (/usr/bin/time, maxrss) of
-// the 20x5 beam's runs on meshes 40x10 to 1600x20 and 100x100 to 200x200,
-// both formulations, static, Euler and BDF2 (studies: README "Memory"):
-//  - segregated: about 2.0 (displacement) and 2.7 (velocity-pressure) kB per
+// the 20x5 beam's runs on meshes 80x20 to 1600x20 and 100x100 to 200x200,
+// both formulations, static, Euler and BDF2 (README, "Memory"):
+//  - segregated: 1.1-2.2 (displacement) and 1.7-2.8 (velocity-pressure) kB per
 //    cell besides the program's 6 MB: fields, matrices, factors of one unknown
 //    per cell;
-//  - coupled: the probed step matrices and their LU.  Per cell 11-16 kB
-//    (displacement, static or Euler), 17-23 (BDF2: a second system for its
-//    start-up step), 30-54 and 48-78 (velocity-pressure), growing slowly with
-//    the short side of the mesh m (the factor's fill): a * max(1, (m/20)^0.25).
-// Both times 1.2, so that the estimate is above every measured peak.
+//  - coupled: the probed step matrices and their LU.  Per cell 9-16 kB
+//    (displacement, static or Euler), 15-29 (BDF2: a second system for its
+//    start-up step), 22-61 and 34-109 (velocity-pressure), growing with the
+//    short side of the mesh m (the factor's fill): a * max(1, (m/20)^0.25).
+// Both times 1.2: the estimate is 1.04 to 3 times every measured peak.
 double estimateMemoryBytes(const Scene& s, Strategy strategy) {
     const double kB = 1024.0, N = double(s.mesh.nx) * s.mesh.ny, m = std::min(s.mesh.nx, s.mesh.ny);
     const bool vp = s.formulation == FormulationKind::velocityPressure;

@@ -104,7 +104,10 @@ RunResult runScene(const Scene& s, bool progress) {
     const Mesh mesh = buildMesh(s.mesh);
     auto form = makeFormulation(s, mesh);
     RunResult r;
-    for (const auto& p : s.probes) r.probes.push_back({p.name, p.point, mesh.findCell(p.point), {}});
+    std::vector<Vec2> points;
+    for (const auto& p : s.probes) points.push_back(p.point);
+    const std::vector<int> cells = mesh.findCells(points);
+    for (size_t k = 0; k < s.probes.size(); ++k) r.probes.push_back({s.probes[k].name, s.probes[k].point, cells[k], {}});
     auto record = [&] {
         form->prepareOutput();
         r.t.push_back(form->time());

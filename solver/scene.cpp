@@ -489,8 +489,11 @@ void chooseStrategy(Reader& top, Scene& s, const Limits& limits) {
 void locateProbes(Reader& top, const Scene& s) {
     if (s.probes.empty()) return;
     const Mesh mesh = buildMesh(s.mesh);
+    std::vector<Vec2> points;
+    for (const auto& p : s.probes) points.push_back(p.point);
+    const std::vector<int> cells = mesh.findCells(points);
     for (size_t i = 0; i < s.probes.size(); ++i)
-        if (mesh.findCell(s.probes[i].point) < 0)
+        if (cells[i] < 0)
             top.fail("probes[" + std::to_string(i) + "].point",
                      "(" + show(s.probes[i].point.x()) + ", " + show(s.probes[i].point.y()) + ") is outside the domain");
 }

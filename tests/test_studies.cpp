@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -13,7 +14,8 @@ namespace {
 // Runs build/<study> --quick into build/<dir> (the tests run in build/; the
 // studies read studies/scenes/ from the top).
 void runQuick(const std::string& study, const std::string& dir) {
-    const std::string cmd = "cd .. && rm -rf build/" + dir + " && build/" + study + " --quick --out build/" + dir + " 2>/dev/null";
+    const std::string b = std::filesystem::current_path().filename().string();  // build/ (build-asan/ for make asan)
+    const std::string cmd = "cd .. && rm -rf " + b + "/" + dir + " && " + b + "/" + study + " --quick --out " + b + "/" + dir + " 2>/dev/null";
     REQUIRE(std::system(cmd.c_str()) == 0);
 }
 
