@@ -348,29 +348,46 @@ void readVelocityPressure(Reader& top, Scene& s) {
 void readSolver(Reader& top, Scene& s) {
     const bool vp = s.formulation == FormulationKind::velocityPressure;
     Reader c = top.section("solver");
-    if (vp && !s.time.steady)
-        for (const char* k : {"tolerance", "max_outer"})
+    // The resolved scene holds only the keys that apply, so that it reads
+    // back as the same scene (summary.json's "scene" reruns as it is).
+    if (vp && !s.time.steady) {
+        for (const char* k : {"tolerance", "max_outer"}) {
             if (c.has(k)) c.fail(k, "a transient velocity-pressure run uses piso.outer and piso.tolerance");
-    // The static segregated loop converges slowly (bending): its residual
-    // must go lower for the same accuracy in displacement.
-    s.tolerance = c.number("tolerance", s.time.steady ? 1e-9 : 1e-6);
-    if (!(s.tolerance > 0 && s.tolerance < 1)) c.fail("tolerance", "must be in (0, 1), got " + show(s.tolerance));
-    s.maxOuter = static_cast<int>(c.integer("max_outer", 1, 100000000, s.time.steady ? 20000 : 100));
+            c.markUsed(k);
+        }
+        s.tolerance = 1e-6;  // unused: the PISO loops have their own controls
+        s.maxOuter = 100;
+    } else {
+        // The static segregated loop converges slowly (bending): its residual
+        // must go lower for the same accuracy in displacement.
+        s.tolerance = c.number("tolerance", s.time.steady ? 1e-9 : 1e-6);
+        if (!(s.tolerance > 0 && s.tolerance < 1)) c.fail("tolerance", "must be in (0, 1), got " + show(s.tolerance));
+        s.maxOuter = static_cast<int>(c.integer("max_outer", 1, 100000000, s.time.steady ? 20000 : 100));
+    }
     std::string ls = c.choice("linear_solver", {"direct", "cg"}, "direct");
     s.linearSolver = ls == "direct" ? LinearMethod::direct : LinearMethod::cg;
     s.strategyChoice = c.choice("strategy", {"auto", "segregated", "coupled"}, "auto");
     s.strategy = s.strategyChoice == "segregated" ? Strategy::segregated : Strategy::coupled;
-    const double mb = c.number("coupled_memory_mb", 2048.0);
-    if (!(mb >= 1 && mb <= 1e7)) c.fail("coupled_memory_mb", "must be in [1, 1e7] MB, got " + show(mb));
-    if (c.has("coupled_memory_mb") && s.strategyChoice != "auto") c.fail("coupled_memory_mb", "needs solver.strategy = \"auto\"");
-    s.coupledMemoryLimitBytes = mb * 1048576.0;
-    if (c.has("factorisation") && s.strategyChoice == "segregated")
-        c.fail("factorisation", "needs solver.strategy = \"coupled\" or \"auto\"");
-    std::string fa = c.choice("factorisation", {"auto", "band", "sparse"}, "auto");
-    s.factorisation = fa == "band" ? Factorisation::band : fa == "sparse" ? Factorisation::sparse : Factorisation::automatic;
-    s.propagate = c.boolean("propagate", false);
-    if (s.propagate && s.strategyChoice == "segregated") c.fail("propagate", "needs solver.strategy = \"coupled\" or \"auto\"");
-    if (s.propagate && s.time.steady) c.fail("propagate", "has no meaning for a static solve");
+    if (s.strategyChoice == "auto") {
+        const double mb = c.number("coupled_memory_mb", 2048.0);
+        if (!(mb >= 1 && mb <= 1e7)) c.fail("coupled_memory_mb", "must be in [1, 1e7] MB, got " + show(mb));
+        s.coupledMemoryLimitBytes = mb * 1048576.0;
+    } else if (c.has("coupled_memory_mb")) {
+        c.fail("coupled_memory_mb", "needs solver.strategy = \"auto\"");
+    } else {
+        c.markUsed("coupled_memory_mb");
+    }
+    if (s.strategyChoice == "segregated") {
+        for (const char* k : {"factorisation", "propagate"}) {
+            if (c.has(k)) c.fail(k, "needs solver.strategy = \"coupled\" or \"auto\"");
+            c.markUsed(k);
+        }
+    } else {
+        std::string fa = c.choice("factorisation", {"auto", "band", "sparse"}, "auto");
+        s.factorisation = fa == "band" ? Factorisation::band : fa == "sparse" ? Factorisation::sparse : Factorisation::automatic;
+        s.propagate = c.boolean("propagate", false);
+        if (s.propagate && s.time.steady) c.fail("propagate", "has no meaning for a static solve");
+    }
     s.allowUnconverged = c.boolean("allow_unconverged", false);
     c.finish();
 }

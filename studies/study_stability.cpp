@@ -588,7 +588,7 @@ int main(int argc, char** argv) {
                 return std::string(r->grows ? "bounded but growing" : "bounded");
             };
             d << "\n**3. Incompressible (nu = 0.5).** The displacement formulation refuses it (lambda is infinite). The velocity-"
-                 "pressure coupled equations are stable with both conditions and schemes (radius in the Poisson sweep). Segregated "
+                 "pressure coupled equations with traction balance are stable with both schemes (radius in the Poisson sweep). Segregated "
                  "(2x4): traction balance with Euler " << runState("vp-traction-balance-segregated-euler-nu0.5") << ", with BDF2 "
               << runState("vp-traction-balance-segregated-bdf2-nu0.5") << ". Normal momentum is refused by the scene reader at "
                  "nu = 0.5 in plane strain: with every pressure condition of Neumann type the pressure level is free (pinned in one "

@@ -18,6 +18,24 @@ using namespace unifsi;
 
 namespace {
 
+// The lecturer's scene, static, on nx x ny cells: no solver key at all.
+json teacherBeam(int nx, int ny) {
+    json j = json::parse(R"({
+      "title": "Steel cantilever 2 m x 0.1 m",
+      "formulation": "displacement",
+      "mesh": {"type": "rectangle", "origin": [0, -0.05], "length": 2, "height": 0.1},
+      "material": {"E": 210e9, "nu": 0.3, "rho": 7850},
+      "plane": "stress",
+      "boundaries": {"left": {"type": "fixed"}, "right": {"type": "traction", "traction": [0, 1e4]},
+                     "bottom": {"type": "traction"}, "top": {"type": "traction"}},
+      "time": {"scheme": "static"},
+      "probes": [{"name": "tip", "point": [2, 0]}]
+    })");
+    j["mesh"]["nx"] = nx;
+    j["mesh"]["ny"] = ny;
+    return j;
+}
+
 std::string slurp(const std::string& path) {
     std::ifstream in(path);
     std::stringstream ss;
@@ -37,17 +55,7 @@ void writeScene(const std::string& path, const json& j) { std::ofstream(path) <<
 }  // namespace
 
 TEST_CASE("the teacher's static beam with defaults: coupled, within 1% of Timoshenko on 400x20", "[defaults]") {
-    json j = json::parse(R"({
-      "title": "Steel cantilever 2 m x 0.1 m",
-      "formulation": "displacement",
-      "mesh": {"type": "rectangle", "origin": [0, -0.05], "length": 2, "height": 0.1, "nx": 400, "ny": 20},
-      "material": {"E": 210e9, "nu": 0.3, "rho": 7850},
-      "plane": "stress",
-      "boundaries": {"left": {"type": "fixed"}, "right": {"type": "traction", "traction": [0, 1e4]},
-                     "bottom": {"type": "traction"}, "top": {"type": "traction"}},
-      "time": {"scheme": "static"},
-      "probes": [{"name": "tip", "point": [2, 0]}]
-    })");
+    const json j = teacherBeam(400, 20);
     const Scene s = parseScene(j);
     CHECK(s.strategyChoice == "auto");
     CHECK(s.strategy == Strategy::coupled);
@@ -66,17 +74,7 @@ TEST_CASE("the teacher's static beam with defaults: coupled, within 1% of Timosh
 
 TEST_CASE("the teacher's transient beam with defaults keeps its vibration: damping per period as the scheme's theory", "[defaults]") {
     // dt = 2.5e-4 s, 2000 steps (10 periods of the 20.6 Hz fundamental), 200x10 cells.
-    json base = json::parse(R"({
-      "title": "Steel cantilever 2 m x 0.1 m",
-      "formulation": "displacement",
-      "mesh": {"type": "rectangle", "origin": [0, -0.05], "length": 2, "height": 0.1, "nx": 200, "ny": 10},
-      "material": {"E": 210e9, "nu": 0.3, "rho": 7850},
-      "plane": "stress",
-      "boundaries": {"left": {"type": "fixed"}, "right": {"type": "traction", "traction": [0, 1e4]},
-                     "bottom": {"type": "traction"}, "top": {"type": "traction"}},
-      "time": {"scheme": "static"},
-      "probes": [{"name": "tip", "point": [2, 0]}]
-    })");
+    const json base = teacherBeam(200, 10);
     // The level the step response oscillates about: the same mesh's static deflection.
     const double level = runScene(parseScene(base), false).probes[0].values.back().y();
     for (const char* scheme : {"euler", "bdf2"}) {
@@ -104,17 +102,8 @@ TEST_CASE("the teacher's transient beam with defaults keeps its vibration: dampi
 
 TEST_CASE("an unconverged segregated solve fails loudly: stderr, exit status 1, the results kept", "[defaults][unconverged]") {
     // The teacher's beam on 40x2 cells with the loops capped at 200 iterations.
-    json j = json::parse(R"({
-      "formulation": "displacement",
-      "mesh": {"type": "rectangle", "origin": [0, -0.05], "length": 2, "height": 0.1, "nx": 40, "ny": 2},
-      "material": {"E": 210e9, "nu": 0.3, "rho": 7850},
-      "plane": "stress",
-      "boundaries": {"left": {"type": "fixed"}, "right": {"type": "traction", "traction": [0, 1e4]},
-                     "bottom": {"type": "traction"}, "top": {"type": "traction"}},
-      "time": {"scheme": "static"},
-      "solver": {"strategy": "segregated", "max_outer": 200},
-      "probes": [{"name": "tip", "point": [2, 0]}]
-    })");
+    json j = teacherBeam(40, 2);
+    j["solver"] = {{"strategy", "segregated"}, {"max_outer", 200}};
     writeScene("unconverged.json", j);
     std::string err;
     CHECK(program("run unconverged.json --quiet --out unconverged-run", err) == 1);

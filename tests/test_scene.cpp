@@ -106,3 +106,23 @@ TEST_CASE("the program exits 2 with the message on bad input, 0 on a valid scene
     CHECK(WEXITSTATUS(std::system("./unifsi check good_scene.json --bogus 2>/dev/null")) == 2);
     CHECK(WEXITSTATUS(std::system("./unifsi check good_scene.json >/dev/null")) == 0);
 }
+
+TEST_CASE("the resolved scene (summary.json's \"scene\") reads back as the same scene", "[scene]") {
+    json vp = validScene();
+    vp["formulation"] = "velocity-pressure";
+    vp["pressure_bc"] = "traction-balance";
+    json seg = validScene();
+    seg["solver"] = {{"strategy", "segregated"}};
+    json coupled = vp;
+    coupled["solver"] = {{"strategy", "coupled"}, {"propagate", true}};
+    coupled["output"] = {{"probe_every", 5}};
+    json statik = validScene();
+    statik["time"] = {{"scheme", "static"}};
+    for (const json& j : {validScene(), vp, seg, coupled, statik}) {
+        const Scene a = parseScene(j);
+        INFO(a.resolved.dump());
+        const Scene b = parseScene(a.resolved);
+        CHECK(b.resolved == a.resolved);
+        CHECK(b.strategy == a.strategy);
+    }
+}
