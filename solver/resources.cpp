@@ -17,7 +17,7 @@ namespace unifsi {
 //    start-up step), 22-61 and 34-109 (velocity-pressure), growing with the
 //    short side of the mesh m (the factor's fill): a * max(1, (m/20)^0.25).
 // Both times 1.2: the estimate is 1.04 to 3 times every measured peak.
-double estimateMemoryBytes(const Scene& s, Strategy strategy) {
+double estimateMemoryBytes(const Scene& s, Strategy strategy, bool withRecords) {
     const double kB = 1024.0, N = double(s.mesh.nx) * s.mesh.ny, m = std::min(s.mesh.nx, s.mesh.ny);
     const bool vp = s.formulation == FormulationKind::velocityPressure;
     const bool bdf2 = !s.time.steady && s.time.scheme == Scheme::bdf2;
@@ -35,10 +35,11 @@ double estimateMemoryBytes(const Scene& s, Strategy strategy) {
         const double history = (vp ? 12.0 : 8.0) * N;
         bytes += 3 * history * history * 8;
     }
-    // The recorded probe series (t and two components a probe), and their
-    // copies in the summary's analysis; the final fields as text.
+    // The final fields as text; the recorded probe series (t and two
+    // components a probe), and their copies in the summary's analysis.
+    bytes += 200 * N;
     const double records = s.time.steady ? 1 : double(s.time.steps) / s.probeEvery + 2;
-    bytes += 2 * records * (8 + 16.0 * s.probes.size()) + 200 * N;
+    if (withRecords) bytes += 2 * records * (8 + 16.0 * s.probes.size());
     return bytes;
 }
 

@@ -10,7 +10,9 @@ struct Scene;
 
 // Peak resident memory of the run in bytes, for the given strategy: a model
 // fitted to measured peaks (README "Memory"), with a margin of 20% over them.
-double estimateMemoryBytes(const Scene& s, Strategy strategy);
+// withRecords false: the solver's own part only (what solver.strategy "auto"
+// compares with solver.coupled_memory_mb), without the recorded probe series.
+double estimateMemoryBytes(const Scene& s, Strategy strategy, bool withRecords = true);
 // This machine's physical memory, and the default limit (half of it).
 double physicalMemoryBytes();
 double defaultMemoryLimitBytes();

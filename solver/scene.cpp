@@ -468,12 +468,17 @@ std::string megabytes(double bytes) {
 void chooseStrategy(Reader& top, Scene& s, const Limits& limits) {
     s.maxMemoryBytes = limits.maxMemoryBytes > 0 ? limits.maxMemoryBytes : defaultMemoryLimitBytes();
     if (s.strategyChoice == "auto") {
-        const double coupled = estimateMemoryBytes(s, Strategy::coupled);
-        const double limit = std::min(s.coupledMemoryLimitBytes, s.maxMemoryBytes);
-        s.strategy = coupled <= limit ? Strategy::coupled : Strategy::segregated;
+        // The solver's own memory against solver.coupled_memory_mb; the whole
+        // run's (with its recorded series) against --max-memory.
+        const double solver = estimateMemoryBytes(s, Strategy::coupled, false);
+        const double total = estimateMemoryBytes(s, Strategy::coupled, true);
+        const bool fits = solver <= s.coupledMemoryLimitBytes, runFits = total <= s.maxMemoryBytes;
+        s.strategy = fits && runFits ? Strategy::coupled : Strategy::segregated;
         s.strategyReason = std::string(s.strategy == Strategy::coupled ? "coupled" : "segregated") +
-                           ": the coupled solve needs about " + megabytes(coupled) + (coupled <= limit ? ", within " : ", over ") +
-                           megabytes(limit) + (limit < s.coupledMemoryLimitBytes ? " (--max-memory)" : " (solver.coupled_memory_mb)");
+                           ": the coupled solve needs about " + megabytes(solver) + (fits ? ", within " : ", over ") +
+                           megabytes(s.coupledMemoryLimitBytes) + " (solver.coupled_memory_mb)" +
+                           (runFits ? "" : ", and the run with it " + megabytes(total) + ", over " +
+                                               megabytes(s.maxMemoryBytes) + " (--max-memory)");
         if (s.strategy == Strategy::segregated && s.propagate)
             top.fail("solver.propagate", "needs the coupled strategy, and \"auto\" chose the segregated loops (" + s.strategyReason + ")");
         // Controls of the loops that the coupled solve does not have: say so

@@ -152,6 +152,14 @@ TEST_CASE("auto falls back to the segregated loops above solver.coupled_memory_m
     const Scene s = parseScene(j);
     CHECK(s.strategy == Strategy::segregated);
     CHECK_THAT(s.strategyReason, Catch::Matchers::Contains("over 5.0 MB (solver.coupled_memory_mb)"));
+    // --max-memory below the coupled run but above the segregated one.
+    j["solver"] = json::object();
+    Limits small;
+    small.maxMemoryBytes = 12.0 * 1048576;
+    const Scene m = parseScene(j, small);
+    CHECK(m.strategy == Strategy::segregated);
+    CHECK_THAT(m.strategyReason, Catch::Matchers::Contains("over 12 MB (--max-memory)"));
+    CHECK(m.memoryEstimateBytes <= small.maxMemoryBytes);
     // The estimate is above the measured peak of the same run (README, "Memory"):
     // 40x10 coupled Euler, displacement, measured 7.8 MB; segregated 5.8 MB.
     j["solver"] = json::object();
