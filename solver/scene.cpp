@@ -22,7 +22,10 @@ std::string show(const json& v) {
     std::string s = v.dump(-1, ' ', false, json::error_handler_t::replace);
     return s.size() <= 80 ? s : s.substr(0, 77) + "...";
 }
-std::string show(double x) { return show(json(x)); }
+std::string show(double x) {
+    if (std::isfinite(x)) return show(json(x));
+    return x > 0 ? "infinity" : x < 0 ? "-infinity" : "NaN";  // JSON would print null
+}
 const json& emptyObject() {
     static const json empty = json::object();
     return empty;

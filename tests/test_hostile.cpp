@@ -127,7 +127,7 @@ std::vector<Case> catalogue() {
          "mesh.grading: the ratio"},
         {"dt-zero", c + "--set time.dt=0", "", 2, "time.dt: must be > 0"},
         {"dt-does-not-fit", c + "--set time.dt=3e-3", "", 2, "time.dt: does not fit"},
-        {"end-huge", c + "--set time.end=1e308", "", 2, "time.dt: gives more than 2e9 steps"},
+        {"end-huge", c + "--set time.end=1e308", "", 2, "time.dt: gives more than 2e9 steps (end / dt = infinity)"},
         {"traction-overflow", c + "--set boundaries.right.traction=[0,1e300]", "", 2, "boundaries.right.traction: is more than 1000 times E"},
         {"pressure-overflow", c + "--set boundaries.right.pressure=-1e300", "", 2, "boundaries.right.pressure: is more than 1000 times E"},
         {"displacement-huge", c + "--set 'boundaries.left.displacement=[1e9,0]'", "", 2, "boundaries.left.displacement: is more than 1000 times"},
