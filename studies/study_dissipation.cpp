@@ -89,13 +89,16 @@ int main(int argc, char** argv) {
         vp["pressure_bc"] = "normal-momentum";
 
         std::vector<Run> runs;
-        // Figure 4: the two formulations at the paper's settings.
+        // Figure 4: the two formulations at the paper's settings: the segregated
+        // loops (displacement to solver.tolerance 1e-6; the paper's 2x4 PISO).
         json df4 = base;
         df4["time"]["end"] = T4;
+        df4["solver"] = solverOf("segregated");
         runs.push_back({"fig4-displacement", df4});
         json vp4 = vp;
         vp4["time"]["end"] = T4;
         vp4["piso"] = {{"correctors", 2}, {"outer", 4}};
+        vp4["solver"] = solverOf("segregated");
         runs.push_back({"fig4-vp-4loops", vp4});
         // Figures 5-7: converged (coupled) velocity-pressure runs, with the
         // paper's normal-momentum pressure condition (nm) and with traction
