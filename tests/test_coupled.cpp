@@ -31,7 +31,7 @@ double historyDifference(const json& a, const json& b) {
 
 TEST_CASE("coupled displacement formulation = converged segregated loops", "[coupled]") {
     json seg = beamScene(40, 10, "strain", 0.05);
-    seg["solver"] = {{"tolerance", 1e-11}, {"max_outer", 2000}};
+    seg["solver"] = {{"strategy", "segregated"}, {"tolerance", 1e-11}, {"max_outer", 2000}};
     for (const char* scheme : {"euler", "bdf2"}) {
         seg["time"]["scheme"] = scheme;
         json cpl = seg;
@@ -46,6 +46,7 @@ TEST_CASE("coupled velocity-pressure formulation = converged PISO loops", "[coup
     json seg = beamScene(40, 10, "strain", 0.03);
     seg["formulation"] = "velocity-pressure";
     seg["piso"] = {{"outer", 200}, {"tolerance", 1e-10}};
+    seg["solver"] = {{"strategy", "segregated"}};
     for (const char* pbc : {"normal-momentum", "traction-balance"})
         for (const char* scheme : {"euler", "bdf2"}) {
             seg["pressure_bc"] = pbc;
@@ -68,7 +69,7 @@ TEST_CASE("coupled static solves equal the segregated ones", "[coupled][static]"
     };
     json seg = beamScene(40, 10, "strain", 1.0);
     seg["time"] = {{"scheme", "static"}};
-    seg["solver"] = {{"tolerance", 1e-11}};
+    seg["solver"] = {{"strategy", "segregated"}, {"tolerance", 1e-11}};
     json cpl = seg;
     cpl["solver"] = {{"strategy", "coupled"}};
     const double ds = tip(seg), dc = tip(cpl);

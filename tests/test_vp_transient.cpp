@@ -13,6 +13,7 @@ json beam(const std::string& formulation, const std::string& pressureBC, int nx 
     json j = test::beamScene(nx, ny, "strain", end);
     j["formulation"] = formulation;
     if (formulation == "velocity-pressure") j["pressure_bc"] = pressureBC;
+    j["solver"] = {{"strategy", "segregated"}};  // the paper's loops (2x4 PISO; displacement to 1e-6)
     return j;
 }
 double frequency(const json& scene) {
