@@ -3,6 +3,7 @@
 // checks its exit status (2 bad input, 3 cannot write) and a fragment of its
 // message -- never a crash, a hang, or a silent default.
 #include "beam_scene.hpp"
+#include "output.hpp"
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <fcntl.h>
@@ -231,4 +232,21 @@ TEST_CASE("a second run into a directory in use is refused with exit status 3", 
     // Released, the same run succeeds.
     CHECK(run("run {} --quiet --out " + out, validText(), "busy").status == 0);
     CHECK(std::filesystem::exists(out + "/summary.json"));
+}
+
+TEST_CASE("opening a run's directory removes the previous result set and a killed run's temporary files", "[io]") {
+    const std::string out = dir + "/old-set";
+    std::filesystem::create_directories(out);
+    for (const char* f : {"summary.json", "probes.csv", "fields.csv", "cache-key", "probes.csv.tmp12345", "notes.txt"})
+        std::ofstream(out + "/" + f) << "old\n";
+    {
+        ResultDir d(out);
+        for (const char* f : {"summary.json", "probes.csv", "fields.csv", "cache-key", "probes.csv.tmp12345"})
+            CHECK_FALSE(std::filesystem::exists(out + "/" + f));
+        CHECK(std::filesystem::exists(out + "/notes.txt"));  // not a result file: left alone
+        CHECK_THROWS_AS(ResultDir(out), IoError);            // held: a second run is refused
+        d.write("summary.json", "{}\n");
+    }
+    ResultDir again(out);  // released when the first closed
+    CHECK_FALSE(std::filesystem::exists(out + "/summary.json"));
 }
