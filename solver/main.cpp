@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     try {
         if (cmd != "run" && cmd != "check") throw InputError("unknown command \"" + cmd + "\" (see unifsi --help)");
         std::string scenePath, out;
-        bool haveOut = false, quiet = false;
+        bool quiet = false;
         std::vector<std::string> sets;
         Limits limits;
         for (int i = 2; i < argc; ++i) {
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
             };
             if (a == "--set") sets.push_back(value("--set"));
             else if (a.rfind("--set=", 0) == 0) sets.push_back(a.substr(6));
-            else if (a == "--out" && cmd == "run") out = value("--out"), haveOut = true;
+            else if (a == "--out" && cmd == "run") out = value("--out");  // never empty (value refuses it)
             else if (a == "--max-memory") limits.maxMemoryBytes = parseSize(value("--max-memory"));
             else if (a == "--quiet" && cmd == "run") quiet = true;
             else if (!a.empty() && a[0] == '-') throw InputError("unknown option \"" + a + "\" for " + cmd + " (see unifsi --help)");
@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
             for (const auto& w : scene.warnings) std::cerr << "unifsi: warning: " << w << "\n";
             return 0;
         }
-        if (!haveOut) out = "runs/" + stem(scenePath);
+        if (out.empty()) out = "runs/" + stem(scenePath);
         ResultDir dir(out);  // before the run: unwritable or busy is found now
         if (!quiet) std::cerr << "unifsi: strategy " << choice << "\n";
         RunResult r = runScene(scene, !quiet);
