@@ -42,6 +42,8 @@ public:
     // Displacement at point x inside cell `cell` (linear reconstruction).
     virtual Vec2 displacementAt(int cell, const Vec2& x) const = 0;
     virtual const VectorField& displacement() const = 0;
+    // The velocity where it is an unknown (velocity-pressure), else null.
+    virtual const VectorField* velocity() const { return nullptr; }
     virtual std::vector<Tensor2> stress() const = 0;  // in-plane, per cell
     // The solid pressure p = -tr(sigma)/3 (3D trace) per cell: the unknown of
     // the velocity-pressure formulation, derived from the stress otherwise.

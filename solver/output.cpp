@@ -84,6 +84,15 @@ ResultDir::ResultDir(const std::string& dir) : dir_(dir) {
         if (std::remove(p.c_str()) != 0 && errno != ENOENT)
             throw IoError("cannot remove the previous result \"" + p + "\": " + reason());
     }
+    // The previous frames: the .vts files (and temporaries) of fields/, only those.
+    const std::string frames = dir_ + "/fields";
+    if (std::filesystem::is_directory(frames, ec))
+        for (const auto& e : std::filesystem::directory_iterator(frames, ec)) {
+            const std::string name = e.path().filename().string();
+            if (name.size() > 4 && (name.compare(name.size() - 4, 4, ".vts") == 0 || isTemporary(name)))
+                if (!std::filesystem::remove(e.path(), ec) && ec)
+                    throw IoError("cannot remove the previous result \"" + e.path().string() + "\": " + ec.message());
+        }
 }
 
 ResultDir::~ResultDir() {

@@ -11,7 +11,8 @@ void makeDirectories(const std::string& dir);
 
 // The files a run writes into its directory, summary.json last: its presence
 // means the others are whole and of the same run.
-inline constexpr const char* kResultFiles[] = {"summary.json", "cache-key", "probes.csv", "fields.csv"};
+// The VTK frames (fields.pvd and fields/*.vts) belong to the set too.
+inline constexpr const char* kResultFiles[] = {"summary.json", "cache-key", "probes.csv", "fields.csv", "fields.pvd"};
 
 // A run's output directory, held while the run lasts.  Opening it creates the
 // directory if missing, takes an exclusive lock (a second run into the same

@@ -2,8 +2,10 @@
 #include "allocations.hpp"
 #include "displacement_solver.hpp"
 #include "velocity_pressure_solver.hpp"
+#include "fields.hpp"
 #include "output.hpp"
 #include "signal.hpp"
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -61,23 +63,59 @@ private:
     clock::time_point start_, last_;
 };
 
-// Final cell fields.  szz: plane strain nu (sxx + syy) for a compressible solid
-// (then -tr/3 with it is p), recovered from p otherwise; plane stress 0.
-std::string fieldsCsv(const Mesh& mesh, const Elasticity& mat, const Formulation& form) {
-    std::ostringstream o;
-    o.precision(10);
-    o << "x,y,Dx,Dy,sxx,syy,sxy,szz,p\n";
-    const std::vector<Tensor2> sig = form.stress();
-    const std::vector<double> p = form.pressure();
-    const VectorField& D = form.displacement();
-    for (int i = 0; i < mesh.nCells(); ++i) {
-        const Tensor2& s = sig[i];
-        double szz = mat.plane == Plane::strain ? -3.0 * p[i] - s.trace() : 0.0;
-        o << mesh.C[i].x() << ',' << mesh.C[i].y() << ',' << D.cells[i].x() << ',' << D.cells[i].y() << ','
-          << s(0, 0) << ',' << s(1, 1) << ',' << s(0, 1) << ',' << szz << ',' << p[i] << '\n';
-    }
-    return o.str();
+Constraints constraintsOf(const Scene& s) {
+    Constraints c;
+    for (int side = 0; side < 4; ++side)
+        c[side] = s.boundaries[side].type == "fixed"      ? Constraint::fixed
+                  : s.boundaries[side].type == "symmetry" ? Constraint::symmetry
+                                                          : Constraint::none;
+    return c;
 }
+
+// The columns a probe's quantities add, in probes.csv order.
+std::vector<std::string> probeColumns(const Scene& s, const ProbeSpec& p) {
+    std::vector<std::string> c;
+    const bool polar = s.mesh.type == "annulus";
+    if (polar) c.insert(c.end(), {"Dr", "Dt"});
+    if (p.U) c.insert(c.end(), {"Ux", "Uy"});
+    if (p.sigma) {
+        c.insert(c.end(), {"sxx", "syy", "sxy", "szz", "vonmises"});
+        if (polar) c.insert(c.end(), {"srr", "stt", "srt"});
+    }
+    if (p.p) c.push_back("p");
+    return c;
+}
+
+// The VTK frames of a run, written as it goes: each .vts whole, then the
+// collection rewritten to list it (so a run stopped at any moment leaves a
+// .pvd whose every file exists).
+class FrameWriter {
+public:
+    FrameWriter(const ResultDir* dir, const Scene& s, const Mesh& mesh)
+        : dir_(dir), scene_(s), mesh_(mesh), sides_(constraintsOf(s)) {
+        if (dir_) makeDirectories(dir_->path() + "/fields");
+    }
+    void write(Formulation& form, long step) {
+        if (!dir_ || (!frames_.empty() && lastStep_ == step)) return;
+        form.prepareOutput();
+        const FieldFrame fr = fieldFrame(mesh_, scene_.material, form, sides_, scene_.mesh.type == "annulus", step);
+        char name[40];
+        std::snprintf(name, sizeof name, "fields/step_%010ld.vts", step);
+        dir_->write(name, vtsText(mesh_, fr));
+        frames_.emplace_back(fr.t, name);
+        dir_->write("fields.pvd", pvdText(frames_));
+        lastStep_ = step;
+    }
+    long count() const { return static_cast<long>(frames_.size()); }
+
+private:
+    const ResultDir* dir_;
+    const Scene& scene_;
+    const Mesh& mesh_;
+    Constraints sides_;
+    std::vector<std::pair<double, std::string>> frames_;
+    long lastStep_ = -1;
+};
 
 }  // namespace
 
@@ -100,19 +138,72 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
     return std::make_unique<DisplacementSolver>(mesh, s.material, displacementBCs(s), ts, c);
 }
 
-RunResult runScene(const Scene& s, bool progress) {
+RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
     const Mesh mesh = buildMesh(s.mesh);
     auto form = makeFormulation(s, mesh);
     RunResult r;
     std::vector<Vec2> points;
     for (const auto& p : s.probes) points.push_back(p.point);
     const std::vector<int> cells = mesh.findCells(points);
-    for (size_t k = 0; k < s.probes.size(); ++k) r.probes.push_back({s.probes[k].name, s.probes[k].point, cells[k], {}});
+    bool needStress = false;
+    for (size_t k = 0; k < s.probes.size(); ++k) {
+        const std::vector<std::string> columns = probeColumns(s, s.probes[k]);
+        r.probes.push_back({s.probes[k].name, s.probes[k].point, cells[k], {}, columns, std::vector<std::vector<double>>(columns.size())});
+        needStress = needStress || s.probes[k].sigma || s.probes[k].p;
+    }
+    const Constraints sides = constraintsOf(s);
+    const bool polar = s.mesh.type == "annulus";
+    std::vector<double> sxx, syy, sxy, szz, vm, pr, ux, uy;  // per cell, for the probes that ask
     auto record = [&] {
         form->prepareOutput();
         r.t.push_back(form->time());
-        for (auto& p : r.probes) p.values.push_back(form->displacementAt(p.cell, p.point));
+        if (needStress) {
+            const std::vector<Tensor2> sig = form->stress();
+            pr = form->pressure();
+            const size_t n = sig.size();
+            sxx.resize(n), syy.resize(n), sxy.resize(n), szz.resize(n), vm.resize(n);
+            for (size_t i = 0; i < n; ++i) {
+                sxx[i] = sig[i](0, 0), syy[i] = sig[i](1, 1), sxy[i] = sig[i](0, 1);
+                szz[i] = outOfPlaneStress(s.material.plane, sig[i], pr[i]);
+                vm[i] = vonMises(sig[i], szz[i]);
+            }
+        }
+        if (const VectorField* U = form->velocity()) {
+            ux.resize(U->cells.size()), uy.resize(U->cells.size());
+            for (size_t i = 0; i < ux.size(); ++i) ux[i] = U->cells[i].x(), uy[i] = U->cells[i].y();
+        }
+        for (auto& p : r.probes) {
+            const Vec2 D = pointDisplacement(mesh, *form, sides, p.cell, p.point);
+            p.values.push_back(D);
+            const double th = std::atan2(p.point.y(), p.point.x());
+            Tensor2 sig;
+            double zz = 0;
+            if (std::find(p.columns.begin(), p.columns.end(), "sxx") != p.columns.end()) {
+                sig << pointValue(mesh, sxx, p.cell, p.point), pointValue(mesh, sxy, p.cell, p.point),
+                    pointValue(mesh, sxy, p.cell, p.point), pointValue(mesh, syy, p.cell, p.point);
+                zz = pointValue(mesh, szz, p.cell, p.point);
+            }
+            for (size_t k = 0; k < p.columns.size(); ++k) {
+                const std::string& c = p.columns[k];
+                const Polar ps = c.size() == 3 && c[0] == 's' && polar ? polarStress(sig, th) : Polar{0, 0, 0};
+                const double v = c == "Dr"    ? D.x() * std::cos(th) + D.y() * std::sin(th)
+                                 : c == "Dt"  ? -D.x() * std::sin(th) + D.y() * std::cos(th)
+                                 : c == "Ux"  ? pointValue(mesh, ux, p.cell, p.point)
+                                 : c == "Uy"  ? pointValue(mesh, uy, p.cell, p.point)
+                                 : c == "sxx" ? sig(0, 0)
+                                 : c == "syy" ? sig(1, 1)
+                                 : c == "sxy" ? sig(0, 1)
+                                 : c == "szz" ? zz
+                                 : c == "vonmises" ? vonMises(sig, zz)
+                                 : c == "srr" ? ps.rr
+                                 : c == "stt" ? ps.tt
+                                 : c == "srt" ? ps.rt
+                                              : pointValue(mesh, pr, p.cell, p.point);
+                p.series[k].push_back(v);
+            }
+        }
     };
+    FrameWriter frames(dir, s, mesh);
     const double size = s.mesh.extent();
     auto start = std::chrono::steady_clock::now();
     long outerSum = 0, stepNumber = 0;
@@ -131,6 +222,7 @@ RunResult runScene(const Scene& s, bool progress) {
         record();
     } else {
         record();  // t = 0, at rest
+        if (s.fieldsEvery > 0) frames.write(*form, 0);
         Progress bar(progress, s.time.steps);
         long n = 1;
         try {
@@ -157,6 +249,7 @@ RunResult runScene(const Scene& s, bool progress) {
                         throw DivergenceError("the run diverged: probe \"" + p.name + "\" moved more than 1000 times the domain size at t = " +
                                               std::to_string(form->time()) + " s");
             }
+            if (s.fieldsEvery > 0 && n % s.fieldsEvery == 0) frames.write(*form, n);
             bar.update(n, form->time());
         }
         r.steps = s.time.steps;
@@ -172,7 +265,9 @@ RunResult runScene(const Scene& s, bool progress) {
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.meanOuter = double(outerSum) / std::max(1L, s.time.steady ? 1L : r.steps);
     form->prepareOutput();
-    r.fieldsCsv = fieldsCsv(mesh, s.material, *form);
+    frames.write(*form, r.steps);  // the final fields (unless just written)
+    r.frames = frames.count();
+    r.fieldsCsv = fieldsCsv(mesh, fieldFrame(mesh, s.material, *form, sides, polar, r.steps));
     if (auto* vp = dynamic_cast<const VelocityPressureSolver*>(form.get()); vp && s.material.compressibility() > 0) {
         std::vector<double> pc = vp->constitutivePressure();
         double drift = 0, scale = 0;
@@ -212,6 +307,7 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
         j["outer_iterations"]["first_unconverged_step"] = r.firstUnconvergedStep;
         j["outer_iterations"]["worst_unconverged_residual"] = r.worstUnconvergedResidual;
     }
+    j["field_frames"] = r.frames;
     j["warnings"] = s.warnings;
     j["verdict"] = verdictOf(s, r).failed ? "failed" : "ok";
     if (std::isfinite(r.fundamentalFrequency)) j["fundamental_frequency_hz"] = r.fundamentalFrequency;
@@ -222,9 +318,9 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
     for (const auto& p : r.probes) {
         json pj;
         pj["point"] = {p.point.x(), p.point.y()};
-        for (int c = 0; c < 2; ++c) {
+        for (size_t c = 0; c < 2 + p.columns.size(); ++c) {
             std::vector<double> x(p.values.size());
-            for (size_t i = 0; i < x.size(); ++i) x[i] = p.values[i][c];
+            for (size_t i = 0; i < x.size(); ++i) x[i] = c < 2 ? p.values[i][c] : p.series[c - 2][i];
             SignalStats st = analyseSignal(r.t, x);
             json cj = {{"min", st.min}, {"max", st.max}, {"mean", st.mean}, {"final", x.back()},
                        {"periods", st.periods}};
@@ -235,7 +331,7 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
             if (e.peak.size() >= 2)
                 cj["envelope"] = {{"peaks", e.peak.size()}, {"first_t", e.t.front()}, {"first", e.peak.front()},
                                   {"last_t", e.t.back()}, {"last", e.peak.back()}};
-            pj[c == 0 ? "x" : "y"] = cj;
+            pj[c == 0 ? "x" : c == 1 ? "y" : p.columns[c - 2]] = cj;
         }
         probes[p.name] = pj;
     }
@@ -247,11 +343,17 @@ void writeResults(const ResultDir& dir, const Scene& s, const RunResult& r) {
     std::ostringstream csv;
     csv.precision(12);
     csv << "t";
-    for (const auto& p : r.probes) csv << ',' << p.name << "_x," << p.name << "_y";
+    for (const auto& p : r.probes) {
+        csv << ',' << p.name << "_x," << p.name << "_y";
+        for (const auto& c : p.columns) csv << ',' << p.name << '_' << c;
+    }
     csv << '\n';
     for (size_t i = 0; i < r.t.size(); ++i) {
         csv << r.t[i];
-        for (const auto& p : r.probes) csv << ',' << p.values[i].x() << ',' << p.values[i].y();
+        for (const auto& p : r.probes) {
+            csv << ',' << p.values[i].x() << ',' << p.values[i].y();
+            for (const auto& c : p.series) csv << ',' << c[i];
+        }
         csv << '\n';
     }
     dir.write("probes.csv", csv.str());

@@ -14,7 +14,10 @@ struct ProbeSeries {
     std::string name;
     Vec2 point;
     int cell;
-    std::vector<Vec2> values;
+    std::vector<Vec2> values;  // D
+    // What probes[].quantity adds: columns named <probe>_<column> in probes.csv.
+    std::vector<std::string> columns;
+    std::vector<std::vector<double>> series;  // per column, per recorded time
 };
 
 struct RunResult {
@@ -32,6 +35,7 @@ struct RunResult {
     long firstUnconvergedStep = -1;    // 0: the static solve
     double worstUnconvergedResidual = 0;
     std::string fieldsCsv;  // final cell fields
+    long frames = 0;        // VTK frames written (fields/*.vts)
     double fundamentalFrequency = std::nan("");
     std::string divergence;  // why the run stopped early (empty: it ran to the end)  // output.fundamental_frequency [Hz]
     // velocity-pressure only: max |p + K tr(grad D)| over the cells at the end,
@@ -43,8 +47,10 @@ struct RunResult {
 std::unique_ptr<Formulation> makeFormulation(const Scene& scene, const Mesh& mesh);
 // progress: print step, time, % and time left on stderr (when it is a terminal).
 // A run that diverges stops there: its result holds what was recorded until
-// then and the reason in `divergence`.
-RunResult runScene(const Scene& scene, bool progress);
+// then and the reason in `divergence`.  With a directory, the VTK frames
+// (output.fields_every; the final one always) are written into it as the run
+// goes: fields/step_NNNNNNNNNN.vts and fields.pvd, each whole.
+RunResult runScene(const Scene& scene, bool progress, const ResultDir* dir = nullptr);
 nlohmann::json summaryOf(const Scene& scene, const RunResult& r);
 // Writes probes.csv, fields.csv and summary.json (last) into a directory
 // opened for this run (output.hpp: locked, the previous result set removed).

@@ -405,6 +405,31 @@ void checkProbeName(Reader& p, const std::string& name) {
 
 // The names and points; whether each point lies in the mesh is checked once
 // the mesh exists (locateProbes).
+// probes[].quantity: ["D"] (default), and any of "sigma", "p", "U" (the
+// velocity, an unknown of the velocity-pressure formulation only).
+void readProbeQuantities(Reader& p, const Scene& s, ProbeSpec& ps) {
+    if (!p.has("quantity")) {
+        p.markUsed("quantity");
+        p.out()["quantity"] = json::array({"D"});
+        return;
+    }
+    const json& q = p.raw("quantity");
+    if (!q.is_array() || q.empty()) p.fail("quantity", "must be a non-empty array of \"D\", \"sigma\", \"p\", \"U\", got " + show(q));
+    std::set<std::string> seen;
+    for (const json& v : q) {
+        const std::string w = v.is_string() ? v.get<std::string>() : "";
+        if (w != "D" && w != "sigma" && w != "p" && w != "U")
+            p.fail("quantity", "each entry must be one of \"D\", \"sigma\", \"p\", \"U\", got " + show(v));
+        if (!seen.insert(w).second) p.fail("quantity", show(v) + " is listed twice");
+        if (w == "U" && s.formulation != FormulationKind::velocityPressure)
+            p.fail("quantity", "\"U\" (the velocity) is an unknown of the velocity_pressure formulation only");
+        ps.sigma = ps.sigma || w == "sigma";
+        ps.p = ps.p || w == "p";
+        ps.U = ps.U || w == "U";
+    }
+    p.out()["quantity"] = q;
+}
+
 void readProbes(Reader& top, Scene& s) {
     if (!top.has("probes")) {
         top.markUsed("probes");
@@ -422,6 +447,7 @@ void readProbes(Reader& top, Scene& s) {
         ProbeSpec ps{p.string("name"), p.vec2("point")};
         checkProbeName(p, ps.name);
         if (!names.insert(ps.name).second) p.fail("name", show(json(ps.name)) + " is used twice");
+        readProbeQuantities(p, s, ps);
         p.finish();
         s.probes.push_back(ps);
         out.push_back(one);
@@ -431,6 +457,10 @@ void readProbes(Reader& top, Scene& s) {
 void readOutput(Reader& top, Scene& s) {
     Reader o = top.section("output");
     s.probeEvery = static_cast<int>(o.integer("probe_every", 1, 2000000000, 1));
+    s.fieldsEvery = o.integer("fields_every", 0, 2000000000, 0);
+    if (s.propagate && s.fieldsEvery % s.probeEvery != 0)
+        o.fail("fields_every", "must be a multiple of output.probe_every with solver.propagate (the steps between "
+                               "recorded ones are taken at once), got " + std::to_string(s.fieldsEvery));
     s.fundamentalFrequency = o.boolean("fundamental_frequency", false);
     if (s.fundamentalFrequency && !(s.time.steady && s.formulation == FormulationKind::displacement))
         o.fail("fundamental_frequency", "is computed by static runs of the displacement formulation only");

@@ -45,6 +45,9 @@ struct TimeSpec {
 struct ProbeSpec {
     std::string name;
     Vec2 point;
+    // probes[].quantity: what is recorded besides D (always recorded: the
+    // divergence check watches it).
+    bool sigma = false, p = false, U = false;
 };
 
 // Limits that come from the command line, not from the scene.
@@ -83,6 +86,7 @@ struct Scene {
     PressureBC pressureBC = PressureBC::normalMomentum;
     std::vector<ProbeSpec> probes;
     int probeEvery;
+    long fieldsEvery = 0;  // output.fields_every: VTK frames every N steps (0: the final fields only)
     bool fundamentalFrequency = false;  // static displacement runs: the mesh's fundamental frequency too
 };
 

@@ -76,6 +76,7 @@ public:
     const std::vector<Tensor2>& gradD() const { return devSigma_.grad(); }
     std::vector<Tensor2> stress() const override;  // dev(sigma) - p I, per cell (in plane)
     const VectorField& displacement() const override { return D_; }
+    const VectorField* velocity() const override { return &U_; }
     std::vector<double> pressure() const override { return p_.cells; }
     // -K div(D) from the cell displacement gradient: what p should be for a
     // compressible solid (its difference from p is the drift reported by studies).

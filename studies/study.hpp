@@ -77,6 +77,37 @@ inline Series readProbes(const std::string& path) {
     return s;
 }
 
+// fields.csv read back: its columns by name (comment and blank lines skipped).
+struct CellTable {
+    std::vector<std::string> names;
+    std::vector<std::vector<double>> columns;
+    const std::vector<double>& column(const std::string& name) const {
+        for (size_t i = 0; i < names.size(); ++i)
+            if (names[i] == name) return columns[i];
+        throw InputError("fields.csv: no column " + name);
+    }
+};
+
+inline CellTable readFieldsCsv(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError("cannot read " + path);
+    CellTable t;
+    std::string line, v;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::stringstream ls(line);
+        if (t.names.empty()) {
+            while (std::getline(ls, v, ',')) t.names.push_back(v);
+            t.columns.resize(t.names.size());
+            continue;
+        }
+        size_t k = 0;
+        for (; k < t.names.size() && std::getline(ls, v, ','); ++k) t.columns[k].push_back(std::stod(v));
+        if (k != t.names.size()) throw InputError(path + ": a row with " + std::to_string(k) + " values, not " + std::to_string(t.names.size()));
+    }
+    return t;
+}
+
 // A planned run: a name (its folder), and the scene to run.
 struct Run {
     std::string name;
@@ -163,7 +194,7 @@ private:
     void runOne(const Run& r) const {
         Scene scene = parseScene(r.scene);
         ResultDir dir(folder(r.name));  // locked; the previous result set removed first
-        RunResult result = runScene(scene, true);
+        RunResult result = runScene(scene, true, &dir);
         writeResults(dir, scene, result);
         const Verdict v = verdictOf(scene, result);
         if (v.unconvergedRefused) {

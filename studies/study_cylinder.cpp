@@ -40,35 +40,19 @@ struct CellError {
     double l2u = 0, maxu = 0, l2t = 0, maxt = 0, l2p = 0, maxp = 0;
 };
 
+// The cells of one run (fields.csv: the polar components about the centre).
 struct Fields {
-    std::vector<double> x, y, Dx, Dy, sxx, syy, sxy, szz, p;
+    std::vector<double> x, y, Dr, srr, stt, szz, p;
 };
 
 Fields readFields(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot read " + path);
-    std::string line;
-    std::getline(in, line);
-    Fields f;
-    while (std::getline(in, line)) {
-        std::stringstream ss(line);
-        std::string v;
-        std::vector<double> r;
-        while (std::getline(ss, v, ',')) r.push_back(std::stod(v));
-        if (r.size() != 9) throw std::runtime_error(path + ": a row without 9 values");
-        f.x.push_back(r[0]); f.y.push_back(r[1]); f.Dx.push_back(r[2]); f.Dy.push_back(r[3]);
-        f.sxx.push_back(r[4]); f.syy.push_back(r[5]); f.sxy.push_back(r[6]); f.szz.push_back(r[7]); f.p.push_back(r[8]);
-    }
-    return f;
+    const CellTable t = readFieldsCsv(path);
+    return {t.column("x"), t.column("y"), t.column("Dr"), t.column("srr"), t.column("stt"), t.column("szz"), t.column("p")};
 }
 
 // Polar components at cell i: radius, u_r, sigma_rr, sigma_tt.
 struct Polar { double r, ur, srr, stt; };
-Polar polar(const Fields& f, size_t i) {
-    const double r = std::hypot(f.x[i], f.y[i]), c = f.x[i] / r, s = f.y[i] / r;
-    return {r, f.Dx[i] * c + f.Dy[i] * s, f.sxx[i] * c * c + f.syy[i] * s * s + 2 * f.sxy[i] * s * c,
-            f.sxx[i] * s * s + f.syy[i] * c * c - 2 * f.sxy[i] * s * c};
-}
+Polar polar(const Fields& f, size_t i) { return {std::hypot(f.x[i], f.y[i]), f.Dr[i], f.srr[i], f.stt[i]}; }
 
 // Volume-weighted L2 and max errors, each relative to the largest analytic magnitude.
 CellError errors(const Fields& f, const Mesh& mesh, const an::LameCylinder& c) {

@@ -1,0 +1,37 @@
+// Cell values to points: the probes, and the mesh nodes that the VTK files
+// carry (ParaView's Warp By Vector moves the nodes by their displacement).
+//
+// A finite-volume run knows a value per cell, its gradient, and a value per
+// boundary face.  Inside the domain a point takes the owner cell's linear
+// reconstruction; on the boundary it takes the boundary face values, so that
+// what a condition imposes holds exactly there: a point on a fixed side has
+// the prescribed displacement, one on a symmetry plane no normal displacement.
+#pragma once
+#include "formulation.hpp"
+#include <array>
+
+namespace unifsi {
+
+// What a side imposes on the displacement at its points.
+enum class Constraint { none, fixed, symmetry };
+using Constraints = std::array<Constraint, 4>;  // by Side
+
+// The displacement at x, a point of cell `cell` (after form.prepareOutput()):
+// on a fixed or symmetry side, the face value with the side's constraint;
+// elsewhere the cell's linear reconstruction.
+Vec2 pointDisplacement(const Mesh& mesh, const Formulation& form, const Constraints& sides, int cell, const Vec2& x);
+
+// The displacement at every node, index i + (nx+1) j (mesh.hpp): the mean of
+// the adjacent cells' linear reconstructions inside; on the boundary, the
+// mean of the adjacent boundary faces' values moved to the node by the owner
+// cell's gradient, then the sides' constraints (fixed first, then symmetry).
+// Exact for a linear field.
+std::vector<Vec2> nodeDisplacements(const Mesh& mesh, const Formulation& form, const Constraints& sides);
+
+// A cell field at x in cell `cell`: the cell value plus a least-squares
+// gradient over the structured neighbours (the eight around it, or fewer at
+// the boundary) -- second order for a smooth field.  For fields with no
+// boundary values (stresses, pressure, velocity).
+double pointValue(const Mesh& mesh, const std::vector<double>& f, int cell, const Vec2& x);
+
+}  // namespace unifsi
