@@ -55,14 +55,15 @@ deps deps-fuzz:
 
 # The program version (git describe; "-modified" when the code differs from
 # the commit -- regenerated reports do not count) and the hash of the library sources
-# that compute a run (solver/, analytic/: the studies' cache key) live in one
+# that compute a run (solver/, analytic/, but not solver/plot.*, which only draws
+# finished runs: the studies' cache key) live in one
 # generated file, rewritten only when they change, so that a new commit does
 # not rebuild everything.
 $(BUILD)/version.cpp: FORCE
 	@mkdir -p $(BUILD)
 	@v=$$(git describe --always 2>/dev/null || echo unknown); \
 	git diff --quiet HEAD -- solver analytic studies tests Makefile 2>/dev/null || v="$$v-modified"; \
-	h=$$(cat solver/*.cpp solver/*.hpp analytic/*.cpp analytic/*.hpp | sha1sum | cut -c1-16); \
+	h=$$(cat $$(ls solver/*.cpp solver/*.hpp analytic/*.cpp analytic/*.hpp | grep -v '^solver/plot\.') | sha1sum | cut -c1-16); \
 	line="const char* unifsiVersion() { return \"$$v\"; } const char* unifsiSourceHash() { return \"$$h\"; }"; \
 	[ -f $@ ] && [ "$$(cat $@)" = "$$line" ] || echo "$$line" > $@
 

@@ -1,4 +1,5 @@
 // unifsi: the command-line program.  `unifsi --help` documents it.
+#include "plot.hpp"
 #include "run.hpp"
 #include <cmath>
 #include <cstring>
@@ -13,6 +14,8 @@ const char* usage = R"(unifsi - finite-volume solid mechanics for checking the u
 Usage:
   unifsi run SCENE.json [--set dotted.key=value ...] [--out DIR] [--max-memory SIZE] [--quiet]
   unifsi check SCENE.json [--set dotted.key=value ...] [--max-memory SIZE]
+  unifsi plot RUN_DIR [RUN_DIR ...] [--kind field|probes|animation|all] [--field NAME]
+              [--scale S] [--time T] [--format png|svg] [--out PATH] [--label TEXT ...]
   unifsi --help | --version
 
 Commands:
@@ -23,13 +26,39 @@ Commands:
                           probe the min, max, mean, final value and dominant frequency
                           of each component (x, y)
             probes.csv    t and each probe's components, one row per recorded step
-            fields.csv    final cell fields: x, y, Dx, Dy, sxx, syy, sxy, szz, p
+            fields.csv    final cell fields, one row per cell, a blank line after each
+                          grid row (gnuplot pm3d): x, y, Dx, Dy [m], (Ux, Uy [m/s]),
+                          sxx, syy, sxy, szz, p, vonmises [Pa], (annulus: Dr, Dt, srr,
+                          stt, srt); the first line gives the time and the units
+            fields.pvd    the VTK frames for ParaView (fields/step_N.vts: cell fields,
+                          D at the undeformed nodes for Warp By Vector): the final one,
+                          and every output.fields_every steps from step 0 if set
           Every file is written whole or not at all; summary.json is written last,
           and the previous result set in DIR is removed before the run starts
           (DIR is locked: a second run into it at the same time is refused).
           Progress (step, time, %, time left) goes to stderr when it is a terminal.
   check   Validate the scene, estimate its memory, and exit (0 if valid); allocates
           no solver matrices.
+  plot    Pictures of finished runs, with gnuplot, into RUN_DIR/plots/ (or --out):
+            field      the deformed mesh coloured by --field, with the undeformed
+                       outline and a colour bar in units; several RUN_DIRs are drawn
+                       side by side on one colour scale (e.g. two formulations)
+            probes     each probe's recorded components against time, with units,
+                       and the analytic reference where the scene has one (the
+                       cantilever's static deflection and 2x it, Lame's cylinder);
+                       a static run's values as points beside the reference
+            animation  an animated GIF of the deformed mesh over the VTK frames
+            all        (default) each of them that the run allows
+          --field      Dx Dy Dmag Dr Dt Ux Uy sxx syy sxy szz p vonmises srr stt srt
+                       (default vonmises; Dr Dt srr stt srt on an annulus, U for the
+                       velocity-pressure formulation)
+          --scale S    displacement magnification (default: the largest displacement
+                       drawn as a tenth of the domain, rounded to 1, 2 or 5 x 10^k)
+          --time T     the frame nearest time T [s] (default: the last)
+          --format     png (default) or svg; animations are GIF
+          --out PATH   the file (one --kind) or the directory (all)
+          --label TEXT the title of each side-by-side panel, in order
+          --frames N   an animation's most frames, evenly picked (default 150)
 
 Options:
   --set key=value   Override a scene key before validation, e.g.
@@ -79,6 +108,52 @@ double parseSize(const std::string& text) {
     return x * scale;
 }
 
+// An option's value is the next word, and never another option.
+std::string optionValue(int argc, char** argv, int& i, const char* opt) {
+    if (i + 1 >= argc) throw unifsi::InputError(std::string(opt) + " needs a value");
+    std::string v = argv[++i];
+    if (v.rfind("--", 0) == 0) throw unifsi::InputError(std::string(opt) + " needs a value, got the option \"" + v + "\"");
+    if (v.empty()) throw unifsi::InputError(std::string(opt) + " needs a value, got an empty one");
+    return v;
+}
+
+double nonNegative(const std::string& text, const char* opt) {
+    size_t used = 0;
+    double x = -1;
+    try {
+        x = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || !(x >= 0) || !std::isfinite(x))
+        throw unifsi::InputError(std::string(opt) + ": expected a number >= 0, got \"" + text + "\"");
+    return x;
+}
+
+int plotCommand(int argc, char** argv) {
+    using namespace unifsi;
+    PlotOptions o;
+    for (int i = 2; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--kind") o.kind = optionValue(argc, argv, i, "--kind");
+        else if (a == "--field") o.field = optionValue(argc, argv, i, "--field");
+        else if (a == "--format") o.format = optionValue(argc, argv, i, "--format");
+        else if (a == "--out") o.out = optionValue(argc, argv, i, "--out");
+        else if (a == "--label") o.labels.push_back(optionValue(argc, argv, i, "--label"));
+        else if (a == "--scale") o.scale = nonNegative(optionValue(argc, argv, i, "--scale"), "--scale");
+        else if (a == "--time") o.time = nonNegative(optionValue(argc, argv, i, "--time"), "--time");
+        else if (a == "--frames") {
+            const double n = nonNegative(optionValue(argc, argv, i, "--frames"), "--frames");
+            if (n < 2 || n > 10000 || n != std::floor(n)) throw InputError("--frames: expected an integer in [2, 10000]");
+            o.maxFrames = static_cast<int>(n);
+        } else if (a == "--quiet") o.quiet = true;
+        else if (!a.empty() && a[0] == '-') throw InputError("unknown option \"" + a + "\" for plot (see unifsi --help)");
+        else o.runs.push_back(a);
+    }
+    plotRuns(o);
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -93,6 +168,7 @@ int main(int argc, char** argv) {
     }
     std::string cmd = argv[1];
     try {
+        if (cmd == "plot") return plotCommand(argc, argv);
         if (cmd != "run" && cmd != "check") throw InputError("unknown command \"" + cmd + "\" (see unifsi --help)");
         std::string scenePath, out;
         bool quiet = false;
@@ -133,7 +209,7 @@ int main(int argc, char** argv) {
         if (out.empty()) out = "runs/" + stem(scenePath);
         ResultDir dir(out);  // before the run: unwritable or busy is found now
         if (!quiet) std::cerr << "unifsi: strategy " << choice << "\n";
-        RunResult r = runScene(scene, !quiet);
+        RunResult r = runScene(scene, !quiet, &dir);
         writeResults(dir, scene, r);
         const Verdict v = verdictOf(scene, r);
         for (const auto& line : v.lines) std::cerr << "unifsi: " << line << "\n";

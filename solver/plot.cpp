@@ -1,0 +1,586 @@
+#include "plot.hpp"
+#include "beam.hpp"
+#include "fields.hpp"
+#include "lame.hpp"
+#include "output.hpp"
+#include "scene.hpp"
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace unifsi {
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace an = analytic;
+
+struct Run {
+    std::string dir;
+    Scene scene;
+    std::vector<std::pair<double, std::string>> frames;  // from fields.pvd
+};
+
+Run loadRun(const std::string& dir) {
+    Run r;
+    r.dir = dir;
+    const std::string summary = dir + "/summary.json";
+    std::ifstream in(summary);
+    if (!in) throw InputError("plot: \"" + dir + "\" holds no finished run (no summary.json)");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const json j = parseJsonText(ss.str(), summary);
+    if (!j.contains("scene")) throw InputError("plot: " + summary + " has no scene");
+    try {
+        r.scene = parseScene(j.at("scene"));
+    } catch (const InputError& e) {
+        throw InputError("plot: the scene in " + summary + " is not one this program runs: " + e.what());
+    }
+    if (fs::exists(dir + "/fields.pvd")) r.frames = readPvd(dir + "/fields.pvd");
+    return r;
+}
+
+// A field's label (gnuplot enhanced text), unit, and whether it takes both signs.
+struct FieldInfo {
+    std::string label, plain, unit;
+    bool signedValues;
+};
+
+FieldInfo fieldInfo(const std::string& f) {
+    static const std::vector<std::pair<std::string, FieldInfo>> known = {
+        {"Dx", {"D_x", "Dx", "m", true}},      {"Dy", {"D_y", "Dy", "m", true}},
+        {"Dr", {"D_r", "Dr", "m", true}},      {"Dt", {"D_θ", "Dθ", "m", true}},
+        {"Dmag", {"|D|", "|D|", "m", false}},  {"Ux", {"U_x", "Ux", "m/s", true}},
+        {"Uy", {"U_y", "Uy", "m/s", true}},    {"sxx", {"σ_{xx}", "σxx", "Pa", true}},
+        {"syy", {"σ_{yy}", "σyy", "Pa", true}}, {"sxy", {"σ_{xy}", "σxy", "Pa", true}},
+        {"szz", {"σ_{zz}", "σzz", "Pa", true}}, {"p", {"p", "p", "Pa", true}},
+        {"vonmises", {"von Mises stress", "von Mises stress", "Pa", false}},
+        {"srr", {"σ_{rr}", "σrr", "Pa", true}}, {"stt", {"σ_{θθ}", "σθθ", "Pa", true}},
+        {"srt", {"σ_{rθ}", "σrθ", "Pa", true}}};
+    for (const auto& [name, info] : known)
+        if (name == f) return info;
+    std::string all;
+    for (const auto& k : known) all += (all.empty() ? "" : "|") + k.first;
+    throw InputError("plot: --field " + f + ": unknown (one of " + all + ")");
+}
+
+// A readable unit for values up to `maxAbs`: (factor to multiply by, unit).
+std::pair<double, std::string> scaledUnit(const std::string& unit, double maxAbs) {
+    if (unit == "Pa") {
+        if (maxAbs >= 1e9) return {1e-9, "GPa"};
+        if (maxAbs >= 1e6) return {1e-6, "MPa"};
+        if (maxAbs >= 1e3) return {1e-3, "kPa"};
+        return {1, "Pa"};
+    }
+    if (unit == "m") {
+        if (maxAbs >= 1 || maxAbs == 0) return {1, "m"};
+        if (maxAbs >= 1e-3) return {1e3, "mm"};
+        return {1e6, "µm"};
+    }
+    if (maxAbs < 1e-3 && maxAbs > 0) return {1e3, "mm/s"};
+    return {1, unit};
+}
+
+std::string gq(const std::string& s) {  // a gnuplot double-quoted string
+    std::string o = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') o += '\\';
+        if (c == '\n') { o += "\\n"; continue; }
+        o += c;
+    }
+    return o + "\"";
+}
+
+std::string number(double x, int digits = 4) {
+    std::ostringstream o;
+    o.precision(digits);
+    o << x;
+    return o.str();
+}
+
+// Values of a field per cell of a frame (Dmag derived).
+std::vector<double> fieldValues(const VtsGrid& g, const std::string& field, const std::string& where) {
+    if (field == "Dmag") {
+        const FieldColumn *x = g.frame.find("Dx"), *y = g.frame.find("Dy");
+        std::vector<double> v(x->values.size());
+        for (size_t i = 0; i < v.size(); ++i) v[i] = std::hypot(x->values[i], y->values[i]);
+        return v;
+    }
+    const FieldColumn* c = g.frame.find(field);
+    if (!c) {
+        std::string have;
+        for (const auto& k : g.frame.cells) have += (have.empty() ? "" : ", ") + k.name;
+        throw InputError("plot: --field " + field + ": " + where + " has no such field (it has " + have + ")");
+    }
+    return c->values;
+}
+
+class TempDir {
+public:
+    TempDir() {
+        char tmpl[] = "/tmp/unifsi-plot-XXXXXX";
+        if (!::mkdtemp(tmpl)) throw IoError("plot: cannot create a temporary directory in /tmp");
+        path_ = tmpl;
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path_, ec);
+    }
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+};
+
+std::string shellQuoted(const std::string& s) {
+    std::string o = "'";
+    for (char c : s) o += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return o + "'";
+}
+
+// Runs gnuplot on `script`, which writes `target`.tmp; renamed to target
+// only if gnuplot succeeded (a figure is whole or absent).
+void runGnuplot(const TempDir& tmp, const std::string& script, const std::string& tmpOut, const std::string& target) {
+    const std::string file = tmp.path() + "/plot.gp", err = tmp.path() + "/gnuplot.err";
+    writeFileAtomically(file, script);
+    const int rc = std::system(("gnuplot " + shellQuoted(file) + " 2> " + shellQuoted(err)).c_str());
+    std::ifstream e(err);
+    std::stringstream es;
+    es << e.rdbuf();
+    std::string msg = es.str();
+    const bool failed = rc != 0 || msg.find("error") != std::string::npos || msg.find("rror:") != std::string::npos;
+    if (failed || !fs::exists(tmpOut)) {
+        std::error_code ec;
+        fs::remove(tmpOut, ec);
+        if (msg.size() > 600) msg = msg.substr(0, 600) + "...";
+        throw IoError("plot: gnuplot failed on " + target + (rc == 127 * 256 ? " (is gnuplot installed?)" : "") +
+                      (msg.empty() ? "" : ": " + msg));
+    }
+    if (std::rename(tmpOut.c_str(), target.c_str()) != 0) throw IoError("plot: cannot write " + target);
+}
+
+std::string terminal(const std::string& format, int w, int h) {
+    const std::string size = " size " + std::to_string(w) + "," + std::to_string(h);
+    if (format == "svg") return "set terminal svg" + size + " enhanced font 'DejaVu Sans,12' background rgb 'white'\n";
+    if (format == "gif") return "set terminal gif animate delay 8 loop 0 optimize" + size + " font 'DejaVu Sans,11'\n";
+    return "set terminal pngcairo" + size + " enhanced font 'DejaVu Sans,11'\n";
+}
+
+// One panel's data: the deformed nodes (pm3d grid, colour of the cell above
+// and to the right of each node: corners2color c3), the mesh lines across,
+// and the undeformed outline.
+struct Panel {
+    std::string grid, cross, outline;
+};
+
+Panel writePanel(const TempDir& tmp, const std::string& tag, const VtsGrid& g, const std::vector<double>& v,
+                 double scale, double factor) {
+    const int nx = g.nx, ny = g.ny;
+    auto X = [&](int i, int j) { return g.nodes[i + (nx + 1) * j] + scale * g.frame.nodeD[i + (nx + 1) * j]; };
+    std::ostringstream grid, cross, outline;
+    grid.precision(9), cross.precision(9), outline.precision(9);
+    for (int j = 0; j <= ny; ++j) {
+        for (int i = 0; i <= nx; ++i) {
+            const Vec2 x = X(i, j);
+            grid << x.x() << ' ' << x.y() << ' ' << factor * v[std::min(i, nx - 1) + nx * std::min(j, ny - 1)] << '\n';
+        }
+        grid << '\n';
+    }
+    for (int i = 0; i <= nx; ++i) {
+        for (int j = 0; j <= ny; ++j) cross << X(i, j).x() << ' ' << X(i, j).y() << '\n';
+        cross << "\n\n";
+    }
+    auto node = [&](int i, int j) { const Vec2& x = g.nodes[i + (nx + 1) * j]; outline << x.x() << ' ' << x.y() << '\n'; };
+    for (int i = 0; i <= nx; ++i) node(i, 0);
+    for (int j = 1; j <= ny; ++j) node(nx, j);
+    for (int i = nx - 1; i >= 0; --i) node(i, ny);
+    for (int j = ny - 1; j >= 0; --j) node(0, j);
+    Panel p{tmp.path() + "/" + tag + "-grid.dat", tmp.path() + "/" + tag + "-cross.dat", tmp.path() + "/" + tag + "-outline.dat"};
+    writeFileAtomically(p.grid, grid.str());
+    writeFileAtomically(p.cross, cross.str());
+    writeFileAtomically(p.outline, outline.str());
+    return p;
+}
+
+std::string panelPlot(const Panel& p, double scale, bool meshLines) {
+    // The legend's entries are lines (a pm3d entry has no sample to show).
+    std::string s = "splot " + gq(p.grid) + " using 1:2:(0):3 with pm3d notitle, \\\n  1/0 with lines lc rgb '#303030' title " +
+                    gq("deformed mesh, displacement ×" + number(scale, 3)) + ", \\\n  " + gq(p.outline) +
+                    " using 1:2:(0) with lines lc rgb 'black' dt 2 lw 1.5 title 'undeformed outline'";
+    if (meshLines)
+        s += ", \\\n  " + gq(p.grid) + " using 1:2:(0) with lines lc rgb '#303030' lw 0.4 notitle, \\\n  " +
+             gq(p.cross) + " using 1:2:(0) with lines lc rgb '#303030' lw 0.4 notitle";
+    return s + "\n";
+}
+
+std::string palette(bool signedValues) {
+    return signedValues ? "set palette defined (0 '#2140a8', 0.25 '#6fa0e0', 0.5 '#f7f7f7', 0.75 '#f08060', 1 '#a81b1b')\n"
+                        : "set palette defined (0 '#fcfdbf', 0.3 '#fc8961', 0.6 '#b73779', 1 '#1a0c40')\n";
+}
+
+size_t nearestFrame(const Run& r, double t) {
+    if (r.frames.empty())
+        throw InputError("plot: " + r.dir + " has no field frames (fields.pvd): rerun it with this version");
+    if (t < 0) return r.frames.size() - 1;
+    size_t best = 0;
+    for (size_t k = 1; k < r.frames.size(); ++k)
+        if (std::abs(r.frames[k].first - t) < std::abs(r.frames[best].first - t)) best = k;
+    return best;
+}
+
+std::string formulationLabel(const Scene& s) {
+    if (s.formulation == FormulationKind::displacement) return "displacement formulation";
+    return std::string("velocity-pressure, ") +
+           (s.pressureBC == PressureBC::tractionBalance ? "traction balance" : "normal momentum");
+}
+
+// Bounding box of a set of deformed panels, with a margin.
+struct Box {
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    void add(const VtsGrid& g, double scale) {
+        for (size_t i = 0; i < g.nodes.size(); ++i) {
+            const Vec2 x = g.nodes[i] + scale * g.frame.nodeD[i];
+            const Vec2 u = g.nodes[i];
+            x0 = std::min({x0, x.x(), u.x()}), x1 = std::max({x1, x.x(), u.x()});
+            y0 = std::min({y0, x.y(), u.y()}), y1 = std::max({y1, x.y(), u.y()});
+        }
+    }
+    std::string ranges() const {
+        const double m = 0.04 * std::max(x1 - x0, y1 - y0);
+        return "set xrange [" + number(x0 - m, 8) + ":" + number(x1 + m, 8) + "]\nset yrange [" + number(y0 - m, 8) + ":" +
+               number(y1 + m, 8) + "]\n";
+    }
+};
+
+double automaticScale(const std::vector<const VtsGrid*>& grids) {
+    double maxD = 0, size = 0;
+    for (const VtsGrid* g : grids) {
+        Box b;
+        b.add(*g, 0.0);
+        size = std::max({size, b.x1 - b.x0, b.y1 - b.y0});
+        for (const Vec2& d : g->frame.nodeD) maxD = std::max(maxD, d.norm());
+    }
+    if (!(maxD > 0) || !std::isfinite(maxD)) return 1.0;
+    // The largest displacement drawn as a tenth of the domain, rounded down to 1, 2 or 5 x 10^k.
+    const double s = 0.1 * size / maxD, e = std::pow(10.0, std::floor(std::log10(s))), m = s / e;
+    return (m >= 5 ? 5 : m >= 2 ? 2 : 1) * e;
+}
+
+std::string header(const std::string& format, const std::string& out, int w, int h) {
+    return terminal(format, w, h) + "set output " + gq(out) + "\nset encoding utf8\n";
+}
+
+// The figure's size: panels stacked (wide domains) or side by side.
+struct Layout {
+    int rows, cols, w, h;
+};
+Layout layoutFor(const VtsGrid& g, size_t panels) {
+    Box b;
+    b.add(g, 0.0);
+    const double aspect = (b.y1 - b.y0) / std::max(1e-300, b.x1 - b.x0);
+    Layout l{1, 1, 1000, 0};
+    if (aspect < 0.67) l.rows = static_cast<int>(panels);
+    else l.cols = static_cast<int>(panels);
+    l.w = l.cols == 1 ? 1000 : std::min(1800, 620 * l.cols);
+    const double panelW = double(l.w) / l.cols;
+    l.h = static_cast<int>(std::clamp(l.rows * (panelW * std::max(aspect, 0.18) * 0.8 + 170.0) + 50.0, 380.0, 1600.0));
+    return l;
+}
+
+std::string fieldFigure(const std::vector<Run>& runs, const PlotOptions& o, const std::string& target, const TempDir& tmp,
+                        const std::string& format) {
+    const FieldInfo info = fieldInfo(o.field);
+    std::vector<VtsGrid> grids;
+    std::vector<double> times;
+    for (const Run& r : runs) {
+        const size_t k = nearestFrame(r, o.time);
+        grids.push_back(readVts(r.dir + "/" + r.frames[k].second));
+        times.push_back(r.frames[k].first);
+    }
+    std::vector<const VtsGrid*> gp;
+    for (const auto& g : grids) gp.push_back(&g);
+    const double scale = o.scale >= 0 ? o.scale : automaticScale(gp);
+    double lo = 1e300, hi = -1e300;
+    std::vector<std::vector<double>> values;
+    for (size_t k = 0; k < grids.size(); ++k) {
+        values.push_back(fieldValues(grids[k], o.field, runs[k].dir));
+        for (double v : values.back()) lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    const double maxAbs = std::max(std::abs(lo), std::abs(hi));
+    const auto [factor, unit] = scaledUnit(info.unit, maxAbs);
+    Box box;
+    for (const auto& g : grids) box.add(g, scale);
+    const Layout l = layoutFor(grids[0], grids.size());
+    const std::string tmpOut = target + ".tmp" + std::to_string(::getpid());
+    std::string s = header(format, tmpOut, l.w, l.h);
+    s += "set view map\nset size ratio -1\nset pm3d map corners2color c3\nset style fill solid\n" + palette(info.signedValues);
+    if (info.signedValues && maxAbs > 0) s += "set cbrange [" + number(-maxAbs * factor, 8) + ":" + number(maxAbs * factor, 8) + "]\n";
+    else if (hi > lo) s += "set cbrange [" + number(lo * factor, 8) + ":" + number(hi * factor, 8) + "]\n";
+    s += "set cblabel " + gq(info.label + " [" + unit + "]") + "\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n";
+    s += box.ranges() + "set key at screen 0.5, screen 0.05 center center horizontal maxrows 1 noenhanced\n";
+    const bool meshLines = grids[0].nx * grids[0].ny <= 4000;
+    if (runs.size() > 1) {
+        s += "set multiplot layout " + std::to_string(l.rows) + "," + std::to_string(l.cols) + " title " +
+             gq(info.plain + " of " + runs[0].scene.title) + " noenhanced\n";
+    }
+    for (size_t k = 0; k < grids.size(); ++k) {
+        const Panel p = writePanel(tmp, "p" + std::to_string(k), grids[k], values[k], scale, factor);
+        std::string label = k < o.labels.size() ? o.labels[k] : formulationLabel(runs[k].scene);
+        std::string title = runs.size() > 1 ? label + ", t = " + number(times[k], 5) + " s"
+                                            : runs[k].scene.title + "\n" + info.plain + ", " + label + ", t = " +
+                                                  number(times[k], 5) + " s";
+        s += "set title " + gq(title) + " noenhanced\n" + panelPlot(p, scale, meshLines);
+    }
+    if (runs.size() > 1) s += "unset multiplot\n";
+    runGnuplot(tmp, s, tmpOut, target);
+    return target;
+}
+
+std::string animation(const Run& r, const PlotOptions& o, const std::string& target, const TempDir& tmp) {
+    const FieldInfo info = fieldInfo(o.field);
+    if (r.frames.size() < 2)
+        throw InputError("plot: an animation needs several field frames; " + r.dir + " has " + std::to_string(r.frames.size()) +
+                         " (set output.fields_every)");
+    std::vector<size_t> pick;
+    const size_t n = r.frames.size(), m = std::min<size_t>(n, std::max(2, o.maxFrames));
+    for (size_t k = 0; k < m; ++k) pick.push_back(k * (n - 1) / (m - 1));
+    std::vector<VtsGrid> grids;
+    for (size_t k : pick) grids.push_back(readVts(r.dir + "/" + r.frames[k].second));
+    std::vector<const VtsGrid*> gp;
+    for (const auto& g : grids) gp.push_back(&g);
+    const double scale = o.scale >= 0 ? o.scale : automaticScale(gp);
+    double lo = 1e300, hi = -1e300;
+    std::vector<std::vector<double>> values;
+    Box box;
+    for (const auto& g : grids) {
+        values.push_back(fieldValues(g, o.field, r.dir));
+        for (double v : values.back()) lo = std::min(lo, v), hi = std::max(hi, v);
+        box.add(g, scale);
+    }
+    const double maxAbs = std::max(std::abs(lo), std::abs(hi));
+    const auto [factor, unit] = scaledUnit(info.unit, maxAbs);
+    const Layout l = layoutFor(grids[0], 1);
+    const std::string tmpOut = target + ".tmp" + std::to_string(::getpid());
+    std::string s = header("gif", tmpOut, std::min(l.w, 900), std::min(l.h, 700));
+    s += "set view map\nset size ratio -1\nset pm3d map corners2color c3\n" + palette(info.signedValues);
+    if (info.signedValues && maxAbs > 0) s += "set cbrange [" + number(-maxAbs * factor, 8) + ":" + number(maxAbs * factor, 8) + "]\n";
+    else if (hi > lo) s += "set cbrange [" + number(lo * factor, 8) + ":" + number(hi * factor, 8) + "]\n";
+    s += "set cblabel " + gq(info.plain + " [" + unit + "]") + " noenhanced\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n" +
+         box.ranges() + "set key at screen 0.5, screen 0.05 center center horizontal maxrows 1 noenhanced\n";
+    const bool meshLines = grids[0].nx * grids[0].ny <= 4000;
+    for (size_t k = 0; k < grids.size(); ++k) {
+        const Panel p = writePanel(tmp, "f" + std::to_string(k), grids[k], values[k], scale, factor);
+        s += "set title " + gq(r.scene.title + "\n" + info.plain + ", " + formulationLabel(r.scene) + ", t = " +
+                                   number(r.frames[pick[k]].first, 5) + " s") +
+             " noenhanced\n" + panelPlot(p, scale, meshLines);
+    }
+    runGnuplot(tmp, s, tmpOut, target);
+    return target;
+}
+
+// probes.csv: header and columns.
+struct ProbeTable {
+    std::vector<std::string> names;  // after t
+    std::vector<std::vector<double>> rows;
+};
+ProbeTable readProbeTable(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError("plot: cannot read " + path);
+    ProbeTable t;
+    std::string line, v;
+    std::getline(in, line);
+    std::stringstream h(line);
+    std::getline(h, v, ',');
+    while (std::getline(h, v, ',')) t.names.push_back(v);
+    while (std::getline(in, line)) {
+        std::stringstream ls(line);
+        std::vector<double> row;
+        while (std::getline(ls, v, ',')) row.push_back(std::strtod(v.c_str(), nullptr));
+        if (row.size() == t.names.size() + 1) t.rows.push_back(row);
+    }
+    return t;
+}
+
+std::string columnUnit(const std::string& c) {
+    if (c == "x" || c == "y" || c == "Dr" || c == "Dt") return "m";
+    if (c == "Ux" || c == "Uy") return "m/s";
+    return "Pa";
+}
+
+// The analytic value of a probe column where the scene is a case with one.
+struct Reference {
+    double value;
+    std::string label;
+};
+std::vector<Reference> references(const Scene& s, const ProbeSpec& p, const std::string& c) {
+    std::vector<Reference> out;
+    const auto& b = s.boundaries;
+    auto is = [&](Side side, const char* type) { return b[static_cast<int>(side)].type == type; };
+    auto free = [&](Side side) {
+        const BoundarySpec& x = b[static_cast<int>(side)];
+        return x.type == "traction" && x.traction.norm() == 0 && x.pressure == 0;
+    };
+    const double E = s.material.E, nu = s.material.nu;
+    if (s.mesh.type == "rectangle" && is(Side::left, "fixed") && b[0].displacement.norm() == 0 && is(Side::right, "traction") &&
+        free(Side::bottom) && free(Side::top) && b[1].traction.x() == 0 && b[1].pressure == 0 && c == "y" &&
+        std::abs(p.point.x() - (s.mesh.origin.x() + s.mesh.length)) < 1e-9 * s.mesh.length) {
+        const an::PlaneMaterial m = s.material.plane == Plane::strain ? an::planeStrainEquivalent(E, nu) : an::PlaneMaterial{E, nu};
+        const double d = an::cantileverEndDeflection(b[1].traction.y(), s.mesh.length, s.mesh.height, m.E, m.nu);
+        out.push_back({d, "static deflection δ (Eq. 19)"});
+        if (!s.time.steady) out.push_back({2 * d, "2δ: the peak of a load applied at once"});
+    }
+    if (s.mesh.type == "annulus" && s.material.plane == Plane::strain && is(Side::left, "traction") &&
+        b[0].traction.norm() == 0 && free(Side::right) && is(Side::bottom, "symmetry") && is(Side::top, "symmetry")) {
+        const an::LameCylinder l(s.mesh.innerRadius, s.mesh.thickness, b[0].pressure, E, nu);
+        const double r = p.point.norm(), th = std::atan2(p.point.y(), p.point.x());
+        const std::string tag = s.time.steady ? "Lamé (Eq. 17)" : "Lamé, static (Eq. 17)";
+        const double v = c == "Dr" ? l.radialDisplacement(r) : c == "x" ? l.radialDisplacement(r) * std::cos(th)
+                         : c == "y" ? l.radialDisplacement(r) * std::sin(th) : c == "srr" ? l.sigmaRR(r)
+                         : c == "stt" ? l.sigmaTT(r) : c == "szz" ? l.sigmaZZ(r) : c == "p" ? l.solidPressure(r)
+                         : c == "srt" || c == "Dt" ? 0.0 : std::nan("");
+        if (std::isfinite(v)) out.push_back({v, tag});
+    }
+    return out;
+}
+
+std::string probesFigure(const Run& r, const PlotOptions& o, const std::string& target, const TempDir& tmp,
+                         const std::string& format) {
+    (void)o;
+    if (r.scene.probes.empty()) throw InputError("plot: " + r.dir + "'s scene has no probes");
+    const ProbeTable t = readProbeTable(r.dir + "/probes.csv");
+    if (t.rows.empty()) throw InputError("plot: " + r.dir + "/probes.csv has no rows");
+    const bool steady = r.scene.time.steady || t.rows.size() == 1;
+    // Panels: per probe, its displacements, then (if recorded) its stresses, velocities.
+    struct Group { std::string probe, unit; std::vector<std::string> columns; };
+    std::vector<Group> groups;
+    for (const auto& p : r.scene.probes) {
+        for (const char* unit : {"m", "m/s", "Pa"}) {
+            Group g{p.name, unit, {}};
+            for (const auto& n : t.names)
+                if (n.rfind(p.name + "_", 0) == 0 && n.size() > p.name.size() + 1) {
+                    const std::string c = n.substr(p.name.size() + 1);
+                    if (columnUnit(c) == unit) g.columns.push_back(c);
+                }
+            if (!g.columns.empty()) groups.push_back(g);
+        }
+    }
+    const std::string data = tmp.path() + "/probes.dat";
+    {
+        std::ostringstream d;
+        d.precision(12);
+        for (const auto& row : t.rows) {
+            for (size_t i = 0; i < row.size(); ++i) d << (i ? " " : "") << row[i];
+            d << '\n';
+        }
+        writeFileAtomically(data, d.str());
+    }
+    auto columnIndex = [&](const std::string& name) {
+        for (size_t i = 0; i < t.names.size(); ++i)
+            if (t.names[i] == name) return static_cast<int>(i) + 2;  // gnuplot columns from 1, t first
+        return -1;
+    };
+    const int rows = static_cast<int>(groups.size());
+    const std::string tmpOut = target + ".tmp" + std::to_string(::getpid());
+    std::string s = header(format, tmpOut, 1000, std::min(2400, 140 + 330 * rows));
+    s += "set multiplot layout " + std::to_string(rows) + ",1 title " + gq(r.scene.title) + " noenhanced\n";
+    s += "set key outside right top vertical noenhanced\nset grid\nset lmargin at screen 0.09\nset rmargin at screen 0.6\n";
+    static const char* colours[] = {"#1f5fa8", "#c0392b", "#27864a", "#8e44ad", "#d98a00", "#2c3e50", "#16a085", "#7f8c8d"};
+    for (const Group& g : groups) {
+        double maxAbs = 0;
+        for (const auto& c : g.columns) {
+            const int k = columnIndex(g.probe + "_" + c) - 1;
+            for (const auto& row : t.rows) maxAbs = std::max(maxAbs, std::abs(row[k]));
+            for (const auto& ref : references(r.scene, *std::find_if(r.scene.probes.begin(), r.scene.probes.end(),
+                                                                     [&](const ProbeSpec& p) { return p.name == g.probe; }),
+                                              c))
+                maxAbs = std::max(maxAbs, std::abs(ref.value));
+        }
+        const auto [factor, unit] = scaledUnit(g.unit, maxAbs);
+        const ProbeSpec& probe = *std::find_if(r.scene.probes.begin(), r.scene.probes.end(),
+                                               [&](const ProbeSpec& p) { return p.name == g.probe; });
+        s += "set title " + gq("probe \"" + g.probe + "\" at (" + number(probe.point.x(), 6) + ", " +
+                                   number(probe.point.y(), 6) + ") m") + " noenhanced\n";
+        s += "set ylabel " + gq((g.unit == "Pa" ? "stress [" : g.unit == "m" ? "displacement [" : "velocity [") + unit + "]") + "\n";
+        std::vector<std::string> parts;
+        int colour = 0;
+        if (steady) {
+            // One value per column: points at the columns' positions, the references beside.
+            std::string tics;
+            for (size_t i = 0; i < g.columns.size(); ++i) tics += (i ? ", " : "") + gq(g.columns[i]) + " " + std::to_string(i);
+            s += "set xtics (" + tics + ")\nset xrange [-0.5:" + number(g.columns.size() - 0.5) + "]\nset xlabel 'component'\n";
+            std::ostringstream pts, refs;
+            pts.precision(12), refs.precision(12);
+            for (size_t i = 0; i < g.columns.size(); ++i) {
+                pts << i << ' ' << factor * t.rows.back()[columnIndex(g.probe + "_" + g.columns[i]) - 1] << '\n';
+                for (const auto& ref : references(r.scene, probe, g.columns[i])) refs << i << ' ' << factor * ref.value << '\n';
+            }
+            const std::string pf = tmp.path() + "/pts-" + g.probe + g.unit + ".dat", rf = tmp.path() + "/refs-" + g.probe + g.unit + ".dat";
+            writeFileAtomically(pf, pts.str());
+            writeFileAtomically(rf, refs.str() + "\n");
+            parts.push_back(gq(pf) + " using 1:2 with points pt 7 ps 1.6 lc rgb '#1f5fa8' title 'computed'");
+            if (!refs.str().empty()) parts.push_back(gq(rf) + " using 1:2 with points pt 2 ps 2.2 lw 2 lc rgb '#c0392b' title 'analytic'");
+        } else {
+            s += "unset xtics\nset xtics\nset autoscale x\nset xlabel 't [s]'\n";
+            for (const auto& c : g.columns) {
+                const char* col = colours[colour++ % 8];
+                parts.push_back(gq(data) + " using 1:($" + std::to_string(columnIndex(g.probe + "_" + c)) + "*" +
+                                number(factor, 17) + ") with lines lw 1.5 lc rgb '" + col + "' title " + gq(c));
+                for (const auto& ref : references(r.scene, probe, c))
+                    parts.push_back(number(factor * ref.value, 12) + " with lines dt 2 lw 1.5 lc rgb '" + col + "' title " +
+                                    gq(c + ": " + ref.label));
+            }
+        }
+        s += "plot ";
+        for (size_t i = 0; i < parts.size(); ++i) s += (i ? ", \\\n  " : "") + parts[i];
+        s += "\n";
+    }
+    s += "unset multiplot\n";
+    runGnuplot(tmp, s, tmpOut, target);
+    return target;
+}
+
+}  // namespace
+
+std::vector<std::string> plotRuns(const PlotOptions& o) {
+    if (o.runs.empty()) throw InputError("plot: no run directory given (see unifsi --help)");
+    if (o.kind != "field" && o.kind != "probes" && o.kind != "animation" && o.kind != "all")
+        throw InputError("plot: --kind " + o.kind + ": must be field, probes, animation or all");
+    if (o.format != "png" && o.format != "svg") throw InputError("plot: --format " + o.format + ": must be png or svg");
+    fieldInfo(o.field);  // an unknown field is refused before anything is read
+    if (o.labels.size() > o.runs.size()) throw InputError("plot: more --label than run directories");
+    std::vector<Run> runs;
+    for (const auto& d : o.runs) runs.push_back(loadRun(d));
+    const bool several = runs.size() > 1;
+    if (several && (o.kind == "probes" || o.kind == "animation"))
+        throw InputError("plot: --kind " + o.kind + " takes one run directory (several are drawn side by side with --kind field)");
+    const TempDir tmp;
+    std::vector<std::string> written;
+    // Where: --out is the file for one kind, the directory for all; else RUN/plots/.
+    const bool toDir = o.kind == "all" || o.out.empty();
+    const std::string dir = o.out.empty() ? runs[0].dir + "/plots" : o.kind == "all" ? o.out : "";
+    if (toDir) makeDirectories(dir);
+    auto target = [&](const std::string& name, const std::string& ext) {
+        return toDir ? dir + "/" + name + "." + ext : o.out;
+    };
+    std::string format = o.format;
+    if (!toDir && o.out.size() > 4 && o.out.substr(o.out.size() - 4) == ".svg") format = "svg";
+    const std::string base = several ? "compare-" + o.field : o.field;
+    auto done = [&](const std::string& f) {
+        written.push_back(f);
+        if (!o.quiet) std::fprintf(stderr, "unifsi: wrote %s\n", f.c_str());
+    };
+    if (o.kind == "field" || o.kind == "all") done(fieldFigure(runs, o, target(base, format), tmp, format));
+    if (o.kind == "probes" || (o.kind == "all" && !several && !runs[0].scene.probes.empty()))
+        done(probesFigure(runs[0], o, target("probes", format), tmp, format));
+    if (o.kind == "animation" || (o.kind == "all" && !several && runs[0].frames.size() > 1))
+        done(animation(runs[0], o, target(o.field, "gif"), tmp));
+    return written;
+}
+
+}  // namespace unifsi
