@@ -12,6 +12,9 @@ LDLIBS   := -lgsl -lgslcblas -lm
 BUILD    := build
 PACKAGES := g++ make libeigen3-dev libgsl-dev nlohmann-json3-dev catch2 gnuplot-nox
 FUZZ_PACKAGES := clang libfuzzer-14-dev
+# The tests read the VTK files back with VTK's own reader (its Python module:
+# 75 packages, against several hundred for libvtk9-dev and its -dev tree).
+TEST_PACKAGES := python3-vtk9
 
 LIB_SRC  := $(wildcard solver/*.cpp) $(wildcard analytic/*.cpp)
 LIB_SRC  := $(filter-out solver/main.cpp,$(LIB_SRC))
@@ -39,13 +42,16 @@ help:
 	@echo "make asan         build everything with AddressSanitizer and UBSan into build-asan/ and run the tests"
 	@echo "make fuzz         fuzz the scene reader with libFuzzer (FUZZ_SECONDS=600); corpus in tests/fuzz/corpus"
 	@echo "make faults       kill -9 runs and a study at random moments (FAULT_TRIALS=20 each) and check the results"
-	@echo "make deps         install missing Debian packages ($(PACKAGES))"
+	@echo "make deps         install missing Debian packages ($(PACKAGES); make test also $(TEST_PACKAGES))"
 	@echo "make clean        remove build/;  make clean-reports  remove generated reports"
 
 # Install only what dpkg says is missing; `apt-get update` once, first, because
 # the package lists of a new machine are empty.
+# The goals that run the tests need TEST_PACKAGES too: one list, so one
+# `apt-get update`.
+DEPS_PACKAGES := $(PACKAGES) $(if $(filter test asan,$(MAKECMDGOALS)),$(TEST_PACKAGES))
 deps deps-fuzz:
-	@missing=""; for p in $(if $(filter deps-fuzz,$@),$(FUZZ_PACKAGES),$(PACKAGES)); do \
+	@missing=""; for p in $(if $(filter deps-fuzz,$@),$(FUZZ_PACKAGES),$(DEPS_PACKAGES)); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
