@@ -422,7 +422,7 @@ void readProbeQuantities(Reader& p, const Scene& s, ProbeSpec& ps) {
             p.fail("quantity", "each entry must be one of \"D\", \"sigma\", \"p\", \"U\", got " + show(v));
         if (!seen.insert(w).second) p.fail("quantity", show(v) + " is listed twice");
         if (w == "U" && s.formulation != FormulationKind::velocityPressure)
-            p.fail("quantity", "\"U\" (the velocity) is an unknown of the velocity_pressure formulation only");
+            p.fail("quantity", "\"U\" (the velocity) is an unknown of the velocity-pressure formulation only");
         ps.sigma = ps.sigma || w == "sigma";
         ps.p = ps.p || w == "p";
         ps.U = ps.U || w == "U";

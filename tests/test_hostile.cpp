@@ -195,6 +195,23 @@ std::vector<Case> catalogue() {
         {"max-memory-word", c + "--max-memory lots", "", 2, "--max-memory: expected a size"},
         {"max-memory-negative", c + "--max-memory -1G", "", 2, "--max-memory: expected a size"},
         {"max-memory-zero", c + "--max-memory 0", "", 2, "--max-memory: expected a size"},
+        // probe quantities and field frames
+        {"probe-quantity-word", c + "--set 'probes=[{\"name\":\"a\",\"point\":[1,0],\"quantity\":[\"stress\"]}]'", "", 2, "probes[0].quantity: each entry must be one of"},
+        {"probe-quantity-empty", c + "--set 'probes=[{\"name\":\"a\",\"point\":[1,0],\"quantity\":[]}]'", "", 2, "probes[0].quantity: must be a non-empty array"},
+        {"probe-quantity-twice", c + "--set 'probes=[{\"name\":\"a\",\"point\":[1,0],\"quantity\":[\"p\",\"p\"]}]'", "", 2, "is listed twice"},
+        {"probe-velocity-displacement", c + "--set 'probes=[{\"name\":\"a\",\"point\":[1,0],\"quantity\":[\"U\"]}]'", "", 2, "velocity-pressure formulation only"},
+        {"fields-every-negative", c + "--set output.fields_every=-1", "", 2, "output.fields_every: must be in [0, 2000000000]"},
+        {"fields-every-propagate", c + "--set solver.strategy=coupled --set solver.propagate=true --set output.probe_every=10 --set output.fields_every=15", "", 2, "output.fields_every: must be a multiple of output.probe_every"},
+        // unifsi plot
+        {"plot-no-run", "plot " + dir + "/no-such-run", "", 2, "holds no finished run"},
+        {"plot-no-dir", "plot --field sxx", "", 2, "no run directory given"},
+        {"plot-unknown-field", "plot " + dir + " --field sigma", "", 2, "--field sigma: unknown"},
+        {"plot-unknown-kind", "plot " + dir + " --kind movie", "", 2, "--kind movie: must be field"},
+        {"plot-bad-format", "plot " + dir + " --format jpeg", "", 2, "--format jpeg: must be png or svg"},
+        {"plot-negative-scale", "plot " + dir + " --scale -2", "", 2, "--scale: expected a number >= 0, got \"-2\""},
+        {"plot-scale-word", "plot " + dir + " --scale big", "", 2, "--scale: expected a number >= 0"},
+        {"plot-frames-one", "plot " + dir + " --frames 1", "", 2, "--frames: expected an integer in [2, 10000]"},
+        {"plot-unknown-option", "plot " + dir + " --colour red", "", 2, "unknown option \"--colour\" for plot"},
         // the output directory (exit status 3)
         {"out-is-a-file", "run {} --quiet --out " + dir + "/a-file", "", 3, "cannot write the results"},
         {"out-under-proc", "run {} --quiet --out /proc/version/x", "", 3, "cannot create directory"},
