@@ -24,7 +24,7 @@ TEST_OBJ := $(TEST_SRC:%.cpp=$(BUILD)/obj/%.o)
 STUDY_SRC:= $(wildcard studies/*.cpp)
 STUDY_BIN:= $(STUDY_SRC:studies/%.cpp=$(BUILD)/%)
 
-.PHONY: all deps deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-stability study-tradeoff bench FORCE
+.PHONY: all deps deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-stability study-tradeoff bench bench-output FORCE
 # Keep the object files of the study programs (make would delete them as intermediates).
 .SECONDARY:
 
@@ -39,6 +39,7 @@ help:
 	@echo "make study-stability  step-map spectra and time runs (the stability map) into reports/stability/"
 	@echo "make study-tradeoff  wall time against error per formulation, scheme, dt and mesh (Pareto) into reports/tradeoff/"
 	@echo "make bench        time a step per formulation, strategy and mesh into reports/bench/"
+	@echo "make bench-output the cost of the VTK frames (output.fields_every) into reports/bench/output_cost.md"
 	@echo "make asan         build everything with AddressSanitizer and UBSan into build-asan/ and run the tests"
 	@echo "make fuzz         fuzz the scene reader with libFuzzer (FUZZ_SECONDS=600); corpus in tests/fuzz/corpus"
 	@echo "make faults       kill -9 runs and a study at random moments (FAULT_TRIALS=20 each) and check the results"
@@ -121,6 +122,10 @@ study-tradeoff: all
 
 bench: all
 	$(BUILD)/bench
+
+# The cost of the VTK frames (reports/bench/output_cost.md).
+bench-output: all
+	$(BUILD)/bench_output
 
 # AddressSanitizer and UndefinedBehaviorSanitizer over the whole test suite,
 # in a build of its own; any report stops the run (exit status non-zero).

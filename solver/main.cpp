@@ -16,6 +16,7 @@ Usage:
   unifsi check SCENE.json [--set dotted.key=value ...] [--max-memory SIZE]
   unifsi plot RUN_DIR [RUN_DIR ...] [--kind field|probes|animation|all] [--field NAME]
               [--scale S] [--time T] [--format png|svg] [--out PATH] [--label TEXT ...]
+              [--difference] [--frames N] [--quiet]
   unifsi --help | --version
 
 Commands:
@@ -54,10 +55,13 @@ Commands:
                        velocity-pressure formulation)
           --scale S    displacement magnification (default: the largest displacement
                        drawn as a tenth of the domain, rounded to 1, 2 or 5 x 10^k)
-          --time T     the frame nearest time T [s] (default: the last)
+          --time T     the frame nearest time T [s] (default: the last); once per
+                       RUN_DIR for side-by-side panels at different times
           --format     png (default) or svg; animations are GIF
           --out PATH   the file (one --kind) or the directory (all)
           --label TEXT the title of each side-by-side panel, in order
+          --difference two runs on one mesh: a third panel, the second's field
+                       minus the first's (on its own colour scale)
           --frames N   an animation's most frames, evenly picked (default 150)
 
 Options:
@@ -141,12 +145,13 @@ int plotCommand(int argc, char** argv) {
         else if (a == "--out") o.out = optionValue(argc, argv, i, "--out");
         else if (a == "--label") o.labels.push_back(optionValue(argc, argv, i, "--label"));
         else if (a == "--scale") o.scale = nonNegative(optionValue(argc, argv, i, "--scale"), "--scale");
-        else if (a == "--time") o.time = nonNegative(optionValue(argc, argv, i, "--time"), "--time");
+        else if (a == "--time") o.times.push_back(nonNegative(optionValue(argc, argv, i, "--time"), "--time"));
         else if (a == "--frames") {
             const double n = nonNegative(optionValue(argc, argv, i, "--frames"), "--frames");
             if (n < 2 || n > 10000 || n != std::floor(n)) throw InputError("--frames: expected an integer in [2, 10000]");
             o.maxFrames = static_cast<int>(n);
         } else if (a == "--quiet") o.quiet = true;
+        else if (a == "--difference") o.difference = true;
         else if (!a.empty() && a[0] == '-') throw InputError("unknown option \"" + a + "\" for plot (see unifsi --help)");
         else o.runs.push_back(a);
     }

@@ -46,23 +46,22 @@ Run loadRun(const std::string& dir) {
     return r;
 }
 
-// A field's label (gnuplot enhanced text), unit, and whether it takes both signs.
+// A field's label (gnuplot enhanced text), its plain name, and its unit.
 struct FieldInfo {
     std::string label, plain, unit;
-    bool signedValues;
 };
 
 FieldInfo fieldInfo(const std::string& f) {
     static const std::vector<std::pair<std::string, FieldInfo>> known = {
-        {"Dx", {"D_x", "Dx", "m", true}},      {"Dy", {"D_y", "Dy", "m", true}},
-        {"Dr", {"D_r", "Dr", "m", true}},      {"Dt", {"D_θ", "Dθ", "m", true}},
-        {"Dmag", {"|D|", "|D|", "m", false}},  {"Ux", {"U_x", "Ux", "m/s", true}},
-        {"Uy", {"U_y", "Uy", "m/s", true}},    {"sxx", {"σ_{xx}", "σxx", "Pa", true}},
-        {"syy", {"σ_{yy}", "σyy", "Pa", true}}, {"sxy", {"σ_{xy}", "σxy", "Pa", true}},
-        {"szz", {"σ_{zz}", "σzz", "Pa", true}}, {"p", {"p", "p", "Pa", true}},
-        {"vonmises", {"von Mises stress", "von Mises stress", "Pa", false}},
-        {"srr", {"σ_{rr}", "σrr", "Pa", true}}, {"stt", {"σ_{θθ}", "σθθ", "Pa", true}},
-        {"srt", {"σ_{rθ}", "σrθ", "Pa", true}}};
+        {"Dx", {"D_x", "Dx", "m"}},      {"Dy", {"D_y", "Dy", "m"}},
+        {"Dr", {"D_r", "Dr", "m"}},      {"Dt", {"D_θ", "Dθ", "m"}},
+        {"Dmag", {"|D|", "|D|", "m"}},  {"Ux", {"U_x", "Ux", "m/s"}},
+        {"Uy", {"U_y", "Uy", "m/s"}},    {"sxx", {"σ_{xx}", "σxx", "Pa"}},
+        {"syy", {"σ_{yy}", "σyy", "Pa"}}, {"sxy", {"σ_{xy}", "σxy", "Pa"}},
+        {"szz", {"σ_{zz}", "σzz", "Pa"}}, {"p", {"p", "p", "Pa"}},
+        {"vonmises", {"von Mises stress", "von Mises stress", "Pa"}},
+        {"srr", {"σ_{rr}", "σrr", "Pa"}}, {"stt", {"σ_{θθ}", "σθθ", "Pa"}},
+        {"srt", {"σ_{rθ}", "σrθ", "Pa"}}};
     for (const auto& [name, info] : known)
         if (name == f) return info;
     std::string all;
@@ -219,9 +218,21 @@ std::string panelPlot(const Panel& p, double scale, bool meshLines) {
     return s + "\n";
 }
 
-std::string palette(bool signedValues) {
-    return signedValues ? "set palette defined (0 '#2140a8', 0.25 '#6fa0e0', 0.5 '#f7f7f7', 0.75 '#f08060', 1 '#a81b1b')\n"
-                        : "set palette defined (0 '#fcfdbf', 0.3 '#fc8961', 0.6 '#b73779', 1 '#1a0c40')\n";
+// The palette and colour range of values in [lo, hi] (times factor): a
+// diverging palette centred on zero for values of both signs, a sequential
+// one otherwise (the strongest colour at the largest magnitude).
+std::string colours(double lo, double hi, double factor) {
+    const std::string range = "set cbrange [";
+    if (lo < 0 && hi > 0) {
+        const double m = std::max(-lo, hi) * factor;
+        return "set palette defined (0 '#2140a8', 0.25 '#6fa0e0', 0.5 '#f7f7f7', 0.75 '#f08060', 1 '#a81b1b')\n" + range +
+               number(-m, 8) + ":" + number(m, 8) + "]\n";
+    }
+    const bool negative = hi <= 0 && lo < 0;
+    std::string s = negative ? "set palette defined (0 '#1a0c40', 0.4 '#b73779', 0.7 '#fc8961', 1 '#fcfdbf')\n"
+                             : "set palette defined (0 '#fcfdbf', 0.3 '#fc8961', 0.6 '#b73779', 1 '#1a0c40')\n";
+    if (hi > lo) s += range + number(lo * factor, 8) + ":" + number(hi * factor, 8) + "]\n";
+    return s;
 }
 
 size_t nearestFrame(const Run& r, double t) {
@@ -298,8 +309,10 @@ std::string fieldFigure(const std::vector<Run>& runs, const PlotOptions& o, cons
     const FieldInfo info = fieldInfo(o.field);
     std::vector<VtsGrid> grids;
     std::vector<double> times;
-    for (const Run& r : runs) {
-        const size_t k = nearestFrame(r, o.time);
+    for (size_t i = 0; i < runs.size(); ++i) {
+        const Run& r = runs[i];
+        const double t = o.times.empty() ? -1.0 : o.times.size() == 1 ? o.times[0] : o.times[i];
+        const size_t k = nearestFrame(r, t);
         grids.push_back(readVts(r.dir + "/" + r.frames[k].second));
         times.push_back(r.frames[k].first);
     }
@@ -316,26 +329,44 @@ std::string fieldFigure(const std::vector<Run>& runs, const PlotOptions& o, cons
     const auto [factor, unit] = scaledUnit(info.unit, maxAbs);
     Box box;
     for (const auto& g : grids) box.add(g, scale);
-    const Layout l = layoutFor(grids[0], grids.size());
+    // --difference: a last panel with the second run's field minus the first's.
+    const bool difference = o.difference;
+    if (difference && (runs.size() != 2 || grids[0].nx != grids[1].nx || grids[0].ny != grids[1].ny))
+        throw InputError("plot: --difference takes two runs on the same mesh");
+    const Layout l = layoutFor(grids[0], grids.size() + (difference ? 1 : 0));
     const std::string tmpOut = target + ".tmp" + std::to_string(::getpid());
     std::string s = header(format, tmpOut, l.w, l.h);
-    s += "set view map\nset size ratio -1\nset pm3d map corners2color c3\nset style fill solid\n" + palette(info.signedValues);
-    if (info.signedValues && maxAbs > 0) s += "set cbrange [" + number(-maxAbs * factor, 8) + ":" + number(maxAbs * factor, 8) + "]\n";
-    else if (hi > lo) s += "set cbrange [" + number(lo * factor, 8) + ":" + number(hi * factor, 8) + "]\n";
+    s += "set view map\nset size ratio -1\nset pm3d map corners2color c3\nset style fill solid\n" + colours(lo, hi, factor);
     s += "set cblabel " + gq(info.label + " [" + unit + "]") + "\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n";
     s += box.ranges() + "set key at screen 0.5, screen 0.05 center center horizontal maxrows 1 noenhanced\n";
     const bool meshLines = grids[0].nx * grids[0].ny <= 4000;
     if (runs.size() > 1) {
-        s += "set multiplot layout " + std::to_string(l.rows) + "," + std::to_string(l.cols) + " title " +
-             gq(info.plain + " of " + runs[0].scene.title) + " noenhanced\n";
+        // The panels inside margins that leave the bottom to the legend.
+        s += "set multiplot layout " + std::to_string(l.rows) + "," + std::to_string(l.cols) +
+             " margins 0.08,0.86,0.14,0.9 spacing 0.1,0.12 title " + gq(info.plain + " of " + runs[0].scene.title) +
+             " noenhanced\n";
     }
+    auto when = [&](size_t k) { return runs[k].scene.time.steady ? std::string("static") : "t = " + number(times[k], 5) + " s"; };
+    std::vector<std::string> labels;
+    for (size_t k = 0; k < grids.size(); ++k) labels.push_back(k < o.labels.size() ? o.labels[k] : formulationLabel(runs[k].scene));
     for (size_t k = 0; k < grids.size(); ++k) {
+        if (k > 0) s += "unset key\n";  // one legend: the first panel's
+        // Side by side, one colour bar (the last panel's) for the shared scale.
+        if (l.cols > 1 && k + 1 < grids.size()) s += "unset colorbox\n";
+        else s += "set colorbox\n";
         const Panel p = writePanel(tmp, "p" + std::to_string(k), grids[k], values[k], scale, factor);
-        std::string label = k < o.labels.size() ? o.labels[k] : formulationLabel(runs[k].scene);
-        std::string title = runs.size() > 1 ? label + ", t = " + number(times[k], 5) + " s"
-                                            : runs[k].scene.title + "\n" + info.plain + ", " + label + ", t = " +
-                                                  number(times[k], 5) + " s";
+        std::string title = runs.size() > 1 ? labels[k] + ", " + when(k)
+                                            : runs[k].scene.title + "\n" + info.plain + ", " + labels[k] + ", " + when(k);
         s += "set title " + gq(title) + " noenhanced\n" + panelPlot(p, scale, meshLines);
+    }
+    if (difference) {
+        std::vector<double> d(values[1].size());
+        double dlo = 1e300, dhi = -1e300;
+        for (size_t i = 0; i < d.size(); ++i) d[i] = values[1][i] - values[0][i], dlo = std::min(dlo, d[i]), dhi = std::max(dhi, d[i]);
+        const auto [dfactor, dunit] = scaledUnit(info.unit, std::max(std::abs(dlo), std::abs(dhi)));
+        const Panel p = writePanel(tmp, "diff", grids[1], d, scale, dfactor);
+        s += "set colorbox\n" + colours(dlo, dhi, dfactor) + "set cblabel " + gq("difference [" + dunit + "]") + "\nset title " +
+             gq(labels[1] + " minus " + labels[0]) + " noenhanced\n" + panelPlot(p, scale, meshLines);
     }
     if (runs.size() > 1) s += "unset multiplot\n";
     runGnuplot(tmp, s, tmpOut, target);
@@ -368,9 +399,7 @@ std::string animation(const Run& r, const PlotOptions& o, const std::string& tar
     const Layout l = layoutFor(grids[0], 1);
     const std::string tmpOut = target + ".tmp" + std::to_string(::getpid());
     std::string s = header("gif", tmpOut, std::min(l.w, 900), std::min(l.h, 700));
-    s += "set view map\nset size ratio -1\nset pm3d map corners2color c3\n" + palette(info.signedValues);
-    if (info.signedValues && maxAbs > 0) s += "set cbrange [" + number(-maxAbs * factor, 8) + ":" + number(maxAbs * factor, 8) + "]\n";
-    else if (hi > lo) s += "set cbrange [" + number(lo * factor, 8) + ":" + number(hi * factor, 8) + "]\n";
+    s += "set view map\nset size ratio -1\nset pm3d map corners2color c3\n" + colours(lo, hi, factor);
     s += "set cblabel " + gq(info.plain + " [" + unit + "]") + " noenhanced\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n" +
          box.ranges() + "set key at screen 0.5, screen 0.05 center center horizontal maxrows 1 noenhanced\n";
     const bool meshLines = grids[0].nx * grids[0].ny <= 4000;
@@ -554,6 +583,8 @@ std::vector<std::string> plotRuns(const PlotOptions& o) {
     if (o.format != "png" && o.format != "svg") throw InputError("plot: --format " + o.format + ": must be png or svg");
     fieldInfo(o.field);  // an unknown field is refused before anything is read
     if (o.labels.size() > o.runs.size()) throw InputError("plot: more --label than run directories");
+    if (o.times.size() > 1 && o.times.size() != o.runs.size())
+        throw InputError("plot: --time: give one time, or one per run directory (" + std::to_string(o.runs.size()) + ")");
     std::vector<Run> runs;
     for (const auto& d : o.runs) runs.push_back(loadRun(d));
     const bool several = runs.size() > 1;

@@ -18,8 +18,10 @@ struct PlotOptions {
     std::string out;                // file (one figure) or directory (all); default RUN/plots/
     std::vector<std::string> labels;  // panel titles for several runs
     double scale = -1;              // displacement magnification; < 0: automatic
-    double time = -1;               // the frame nearest this time; < 0: the last
+    // The frame nearest this time (one for all runs, or one per run); none: the last.
+    std::vector<double> times;
     int maxFrames = 150;            // animation: at most this many frames (evenly picked)
+    bool difference = false;        // two runs on one mesh: a third panel, the second minus the first
     bool quiet = false;
 };
 

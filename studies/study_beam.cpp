@@ -12,6 +12,7 @@
 // paper does not say, but its predicted values match plane strain and not
 // plane stress (see reports/beam/README.md).
 #include "beam.hpp"
+#include "plot.hpp"
 #include "study.hpp"
 #include <cmath>
 #include <cstring>
@@ -83,10 +84,9 @@ int main(int argc, char** argv) {
             // response) and Eq. 20, both with the plane-stress E as printed.
             b.analyticMax = 2 * analytic::cantileverEndDeflection(tau, b.L, h, E, nu);
             b.analyticFreq = analytic::eulerBernoulliFrequency(E, rho, b.L, h);
-            json scene = loadJson("studies/scenes/beam" + b.id + ".json");
-            scene["formulation"] = "velocity-pressure";
-            scene["pressure_bc"] = "normal-momentum";
-            scene["piso"] = {{"correctors", 2}, {"outer", 4}};
+            // The paper's settings ship as scenes (the velocity-pressure formulation,
+            // normal momentum, 2 correctors x 4 outer loops, BDF2, dt = 1e-4 s).
+            json scene = loadJson("studies/scenes/beam" + b.id + "_vp.json");
             scene["solver"] = solverOf("segregated");  // the paper's algorithm: its fixed loops
             double end = std::ceil(6.0 / b.analyticFreq * 10) / 10;  // 6 periods, to 0.1 s
             double dt = 1e-4;
@@ -135,10 +135,36 @@ int main(int argc, char** argv) {
                     runs.push_back({extName("transient", b.id, plane, ny), j});
                 }
             }
+        // 1c. The pictures: the 20x5 beam over its first half period in both
+        //     formulations (and both pressure conditions), VTK frames every
+        //     2.5 ms; the 40x5 beam over two periods.
+        const std::size_t extendedEnd = runs.size();
+        {
+            const double dtp = quick ? 5e-4 : 1e-4;
+            auto picture = [&](const std::string& name, json j, double end, long framesEvery) {
+                if (quick) j["mesh"]["nx"] = j["mesh"]["nx"].get<int>() / 2, j["mesh"]["ny"] = 5;
+                j["time"] = {{"scheme", "bdf2"}, {"dt", dtp}, {"end", end}};
+                j["output"] = {{"probe_every", 5}, {"fields_every", std::max(1L, framesEvery)}};
+                runs.push_back({name, j});
+            };
+            json disp = loadJson("studies/scenes/beam20x5.json");
+            disp["solver"] = {{"strategy", "coupled"}};
+            picture("picture-20x5-displacement", disp, 0.4, std::lround(2.5e-3 / dtp));
+            json nm = loadJson("studies/scenes/beam20x5_vp.json");
+            nm["solver"] = solverOf("segregated");
+            picture("picture-20x5-vp-normal-momentum", nm, 0.4, std::lround(2.5e-3 / dtp));
+            json tb = nm;
+            tb["pressure_bc"] = "traction-balance";
+            picture("picture-20x5-vp-traction-balance", tb, 0.4, std::lround(2.5e-3 / dtp));
+            json longBeam = loadJson("studies/scenes/beam40x5.json");
+            longBeam["solver"] = {{"strategy", "coupled"}};
+            picture("picture-40x5-displacement", longBeam, 2.4, std::lround(2.4e-2 / dtp));
+        }
         // 2. Run (or reuse) them.
         makeDirectories(out + "/runs");
         Runner runner(out + "/runs");
         runner.runAll(runs, args.jobs);
+        const std::vector<Run> pictureRuns(runs.begin() + extendedEnd, runs.end());
         runs.resize(table2Runs);
 
         // 3. Table 2: predicted against analytic, beside the paper's predicted values.
@@ -287,6 +313,50 @@ int main(int argc, char** argv) {
                                                  {"static_", fmt(beams[i].analyticMax / 2, 6)},
                                                  {"maximum", fmt(beams[i].analyticMax, 6)}});
         }
+        // 4b. The pictures, each at the first maximum of its run's tip deflection.
+        {
+            auto firstMaximum = [&](const std::string& name) {
+                const Series p = runner.probes(name);
+                const std::vector<double>& y = p.column("tip_y");
+                const double top = *std::max_element(y.begin(), y.end());
+                for (size_t k = 1; k + 1 < y.size(); ++k)
+                    if (y[k] >= y[k - 1] && y[k] >= y[k + 1] && y[k] > 0.5 * top) return p.t[k];
+                return p.t.back();
+            };
+            const std::string disp = runner.folder(pictureRuns[0].name), nm = runner.folder(pictureRuns[1].name),
+                              tb = runner.folder(pictureRuns[2].name), longBeam = runner.folder(pictureRuns[3].name);
+            const double tDisp = firstMaximum(pictureRuns[0].name), tNm = firstMaximum(pictureRuns[1].name),
+                         tTb = firstMaximum(pictureRuns[2].name);
+            std::fprintf(stderr, "study_beam: first maxima of the pictures' runs: %.4g s (displacement), %.4g s (normal momentum), %.4g s (traction balance)\n", tDisp, tNm, tTb);
+            for (const char* format : {"png", "svg"}) {
+                PlotOptions o;
+                o.quiet = true;
+                o.kind = "field";
+                o.format = format;
+                o.field = "sxx";
+                o.runs = {disp, nm};
+                o.times = {tDisp, tNm};
+                o.labels = {"displacement formulation (coupled, BDF2)", "velocity-pressure, normal momentum (the paper's settings)"};
+                o.out = out + "/fig_deformed_sxx." + format;
+                plotRuns(o);
+                // The two conditions at one moment, and their difference: where
+                // they part is the boundary cells' pressure.
+                o.field = "p";
+                o.runs = {tb, nm};
+                o.times = {tNm};
+                o.difference = true;
+                o.labels = {"velocity-pressure, traction balance", "velocity-pressure, normal momentum (the paper's)"};
+                o.out = out + "/fig_pressure_conditions." + format;
+                plotRuns(o);
+            }
+            PlotOptions a;
+            a.quiet = true;
+            a.kind = "animation";
+            a.field = "sxx";
+            a.runs = {longBeam};
+            a.out = out + "/anim_beam40x5.gif";
+            plotRuns(a);
+        }
         // 5. What the numbers say, and the index.
         std::ostringstream readme;
         readme << "# Beam study (Table 2, Figures 8 and 9)\n\n"
@@ -308,6 +378,12 @@ int main(int argc, char** argv) {
                   "shear and rotary inertia: large for the stubby 10x5 beam, about 1% for the 40x5), and the mesh error of "
                   "dx = 0.5 m (1-3% on the maximum, about 1% on the frequency). For the frequency of the 20x5 beam the "
                   "first two nearly cancel, which is why the paper's 1% looks like agreement.\n";
+        readme << "\n**Pictures.** `fig_deformed_sxx.png`: the 20x5 beam at the first maximum of its end deflection (displacement "
+                  "magnified), coloured by the bending stress sigma_xx, in the displacement formulation (coupled, BDF2, dt = 1e-4 s) and "
+                  "in the paper's velocity-pressure settings; `fig_pressure_conditions.png`: the pressure of the velocity-pressure "
+                  "formulation at the first maximum of the normal-momentum run with the two pressure conditions on the traction boundaries, and their difference (normal momentum minus traction balance); `anim_beam40x5.gif`: "
+                  "the 40x5 beam's first two periods. The runs' VTK frames (every 2.5 ms; `runs/picture-*/fields.pvd`) open in ParaView; "
+                  "`build/unifsi plot` redraws any of them (`--field`, `--time`, `--scale`).\n";
         writeFileAtomically(out + "/README.md", readme.str());
         if (!quick) {
             std::string reports = out.substr(0, out.find_last_of('/'));
@@ -316,6 +392,9 @@ int main(int argc, char** argv) {
                         {"fig8_beam10x5.png", "Figure 8: end displacement of the 10x5 beam against time, with the analytic static deflection and maximum (also .svg, data .csv)"},
                         {"fig9_beam40x5.png", "Figure 9: the same for the 40x5 beam (also .svg, data .csv)"},
                         {"table2_extended.md", "Table 2 extended: static deflection, maximum and frequency of the three beams in both planes on refined meshes, Richardson values, beam-theory and Timoshenko references, and where the paper's difference comes from (also .csv)"},
+                        {"fig_deformed_sxx.png", "the deformed 20x5 beam at its first maximum coloured by sigma_xx, the displacement and the velocity-pressure formulations side by side (also .svg; ParaView files in runs/picture-20x5-*/fields.pvd)"},
+                        {"fig_pressure_conditions.png", "the velocity-pressure pressure field of the 20x5 beam at its first maximum, the traction-balance and the normal-momentum conditions side by side, and their difference (also .svg)"},
+                        {"anim_beam40x5.gif", "the 40x5 beam's first two periods, coloured by sigma_xx (animated GIF)"},
                         {"README.md", "what the beam study shows, and why plane strain"}});
         }
         std::cerr << "study_beam: results in " << out << "/\n";

@@ -1,6 +1,7 @@
 // A shortened run of each study: the outputs exist, have the documented
 // format, and hold finite numbers in a plausible range.
 #include "time_schemes.hpp"
+#include "fields.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -69,8 +70,11 @@ TEST_CASE("study_beam --quick writes Table 2 in the documented format", "[study]
         CHECK(std::stod(f[11]) > 0);  // the beam-theory reference
     }
     CHECK(e.rows.size() == 18);
-    for (const char* f : {"table2.md", "table2.tex", "table2_extended.md", "fig8_beam10x5.csv", "fig9_beam40x5.csv", "README.md"})
+    for (const char* f : {"table2.md", "table2.tex", "table2_extended.md", "fig8_beam10x5.csv", "fig9_beam40x5.csv", "README.md",
+                          "fig_deformed_sxx.png", "fig_deformed_sxx.svg", "fig_pressure_conditions.png", "anim_beam40x5.gif"})
         CHECK(exists(std::string("test-reports/beam/") + f));
+    // The pictures' runs leave their VTK frames (every 2.5 ms of 0.4 s: 161 frames).
+    CHECK(unifsi::readPvd("test-reports/beam/runs/picture-20x5-displacement/fields.pvd").size() == 161);
 }
 
 TEST_CASE("study_dissipation --quick writes the loss table in the documented format", "[study]") {
@@ -121,6 +125,7 @@ TEST_CASE("study_cylinder --quick writes the convergence and interface tables", 
     CHECK(t.rows.size() == 6);
     CHECK(readCsv("test-cylinder/convergence.csv").rows.size() == 12);  // 3 variants x 2 grids x 2 meshes
     CHECK(exists("test-cylinder/README.md"));
+    CHECK(exists("test-cylinder/fig_hoop_stress.png"));
 }
 
 TEST_CASE("study_stability --quick writes the stability map", "[study][stability]") {
