@@ -12,6 +12,7 @@ LDLIBS   := -lgsl -lgslcblas -lm
 BUILD    := build
 PACKAGES := g++ make libeigen3-dev libgsl-dev nlohmann-json3-dev catch2 gnuplot-nox
 FUZZ_PACKAGES := clang libfuzzer-14-dev
+PARAVIEW_PACKAGES := paraview python3-paraview xvfb xauth
 # The tests read the VTK files back with VTK's own reader (its Python module:
 # 75 packages, against several hundred for libvtk9-dev and its -dev tree).
 TEST_PACKAGES := python3-vtk9
@@ -24,7 +25,7 @@ TEST_OBJ := $(TEST_SRC:%.cpp=$(BUILD)/obj/%.o)
 STUDY_SRC:= $(wildcard studies/*.cpp)
 STUDY_BIN:= $(STUDY_SRC:studies/%.cpp=$(BUILD)/%)
 
-.PHONY: all deps deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-stability study-tradeoff bench bench-output FORCE
+.PHONY: all deps deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-stability study-tradeoff bench bench-output render-paraview deps-paraview FORCE
 # Keep the object files of the study programs (make would delete them as intermediates).
 .SECONDARY:
 
@@ -40,6 +41,7 @@ help:
 	@echo "make study-tradeoff  wall time against error per formulation, scheme, dt and mesh (Pareto) into reports/tradeoff/"
 	@echo "make bench        time a step per formulation, strategy and mesh into reports/bench/"
 	@echo "make bench-output the cost of the VTK frames (output.fields_every) into reports/bench/output_cost.md"
+	@echo "make render-paraview  ParaView (offscreen, installed if missing) renders a run's frames: reports/beam/paraview_beam20x5.png"
 	@echo "make asan         build everything with AddressSanitizer and UBSan into build-asan/ and run the tests"
 	@echo "make fuzz         fuzz the scene reader with libFuzzer (FUZZ_SECONDS=600); corpus in tests/fuzz/corpus"
 	@echo "make faults       kill -9 runs and a study at random moments (FAULT_TRIALS=20 each) and check the results"
@@ -51,8 +53,8 @@ help:
 # The goals that run the tests need TEST_PACKAGES too: one list, so one
 # `apt-get update`.
 DEPS_PACKAGES := $(PACKAGES) $(if $(filter test asan,$(MAKECMDGOALS)),$(TEST_PACKAGES))
-deps deps-fuzz:
-	@missing=""; for p in $(if $(filter deps-fuzz,$@),$(FUZZ_PACKAGES),$(DEPS_PACKAGES)); do \
+deps deps-fuzz deps-paraview:
+	@missing=""; for p in $(if $(filter deps-fuzz,$@),$(FUZZ_PACKAGES),$(if $(filter deps-paraview,$@),$(PARAVIEW_PACKAGES),$(DEPS_PACKAGES))); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -122,6 +124,13 @@ study-tradeoff: all
 
 bench: all
 	$(BUILD)/bench
+
+# ParaView itself on a run's VTK frames, without a display (Xvfb): the 20x5
+# beam of study-beam's pictures at its first maximum (reports/beam/paraview_beam20x5.png).
+# Installs ParaView (about 260 packages) the first time.
+render-paraview: deps-paraview
+	@test -f reports/beam/runs/picture-20x5-displacement/fields.pvd || $(MAKE) study-beam
+	xvfb-run -a pvbatch studies/render_paraview.py reports/beam/runs/picture-20x5-displacement sxx reports/beam/paraview_beam20x5.png 2 0.1495
 
 # The cost of the VTK frames (reports/bench/output_cost.md).
 bench-output: all
