@@ -161,15 +161,16 @@ std::string vtsText(const Mesh& mesh, const FieldFrame& fr) {
     return x.str() + data.bytes + "\n</AppendedData>\n</VTKFile>\n";
 }
 
-std::string pvdText(const std::vector<std::pair<double, std::string>>& frames) {
+std::string pvdEntry(double t, const std::string& file) {
     std::ostringstream x;
     x.precision(17);
-    x << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\""
-      << (littleEndian() ? "LittleEndian" : "BigEndian") << "\">\n<Collection>\n";
-    for (const auto& [t, file] : frames)
-        x << "<DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
-    x << "</Collection>\n</VTKFile>\n";
+    x << "<DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
     return x.str();
+}
+
+std::string pvdText(const std::string& entries) {
+    return std::string("<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"") +
+           (littleEndian() ? "LittleEndian" : "BigEndian") + "\">\n<Collection>\n" + entries + "</Collection>\n</VTKFile>\n";
 }
 
 namespace {

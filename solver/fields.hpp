@@ -50,8 +50,10 @@ Polar polarStress(const Tensor2& sigma, double theta);
 // row, so that gnuplot's pm3d contours it as it is.  Full precision.
 std::string fieldsCsv(const Mesh& mesh, const FieldFrame& frame);
 std::string vtsText(const Mesh& mesh, const FieldFrame& frame);
-// The collection: (time, file name relative to the .pvd) per frame.
-std::string pvdText(const std::vector<std::pair<double, std::string>>& frames);
+// The collection: its entries, one per frame (time, file name relative to
+// the .pvd), kept as text by the writer so that adding a frame formats one.
+std::string pvdEntry(double t, const std::string& file);
+std::string pvdText(const std::string& entries);
 
 // Reading back what vtsText and pvdText wrote (for `unifsi plot`); IoError
 // for a file that is not one of them.

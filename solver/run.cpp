@@ -86,35 +86,48 @@ std::vector<std::string> probeColumns(const Scene& s, const ProbeSpec& p) {
     return c;
 }
 
-// The VTK frames of a run, written as it goes: each .vts whole, then the
-// collection rewritten to list it (so a run stopped at any moment leaves a
-// .pvd whose every file exists).
+// The VTK frames of a run, written as it goes: each .vts whole, and the
+// collection rewritten to list the frames so far (so a run stopped at any
+// moment leaves a .pvd whose every file exists).
 class FrameWriter {
 public:
     FrameWriter(const ResultDir* dir, const Scene& s, const Mesh& mesh)
         : dir_(dir), scene_(s), mesh_(mesh), sides_(constraintsOf(s)) {
         if (dir_) makeDirectories(dir_->path() + "/fields");
     }
-    void write(Formulation& form, long step) {
-        if (!dir_ || (!frames_.empty() && lastStep_ == step)) return;
+    // final: the run's last frame (written, or listed if it was written just before).
+    void write(Formulation& form, long step, bool final = false) {
+        if (!dir_) return;
+        if (lastStep_ == step) {
+            if (final) dir_->write("fields.pvd", pvdText(entries_));
+            return;
+        }
         form.prepareOutput();
         const FieldFrame fr = fieldFrame(mesh_, scene_.material, form, sides_, scene_.mesh.type == "annulus", step);
         char name[40];
         std::snprintf(name, sizeof name, "fields/step_%010ld.vts", step);
         dir_->write(name, vtsText(mesh_, fr));
-        frames_.emplace_back(fr.t, name);
-        dir_->write("fields.pvd", pvdText(frames_));
+        entries_ += pvdEntry(fr.t, name);
+        ++count_;
         lastStep_ = step;
+        // The collection at most once a second (renaming over a file makes the
+        // file system flush it: a cost per frame), and at the end.
+        const auto now = std::chrono::steady_clock::now();
+        if (final || now - listed_ > std::chrono::seconds(1)) {
+            dir_->write("fields.pvd", pvdText(entries_));
+            listed_ = now;
+        }
     }
-    long count() const { return static_cast<long>(frames_.size()); }
+    long count() const { return count_; }
 
 private:
     const ResultDir* dir_;
     const Scene& scene_;
     const Mesh& mesh_;
     Constraints sides_;
-    std::vector<std::pair<double, std::string>> frames_;
-    long lastStep_ = -1;
+    std::string entries_;  // the collection's, one line per frame
+    long count_ = 0, lastStep_ = -1;
+    std::chrono::steady_clock::time_point listed_{};
 };
 
 }  // namespace
@@ -265,7 +278,7 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.meanOuter = double(outerSum) / std::max(1L, s.time.steady ? 1L : r.steps);
     form->prepareOutput();
-    frames.write(*form, r.steps);  // the final fields (unless just written)
+    frames.write(*form, r.steps, true);  // the final fields (unless just written), and the whole collection
     r.frames = frames.count();
     r.fieldsCsv = fieldsCsv(mesh, fieldFrame(mesh, s.material, *form, sides, polar, r.steps));
     if (auto* vp = dynamic_cast<const VelocityPressureSolver*>(form.get()); vp && s.material.compressibility() > 0) {

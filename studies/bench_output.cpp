@@ -5,7 +5,7 @@
 // steps), run as `unifsi run` processes without frames (output.fields_every
 // 0: the final frame only) and with a frame every 100 steps (301 frames),
 // alternately, several times; the wall time of each process, median and
-// spread.  Output: reports/bench/output_cost.md and .csv.
+// spread.  Output: reports/output/output_cost.md and .csv.
 #include "study.hpp"
 #include <chrono>
 #include <cmath>
@@ -43,7 +43,7 @@ double timedRun(const std::string& exe, const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string out = "reports/bench";
+    std::string out = "reports/output";
     int reps = 5;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
             std::printf("usage: bench_output [--reps N] [--out DIR]\n"
                         "The cost of the VTK frames: the 20x5 beam on 40x10, 30 000 steps, without frames and with one\n"
                         "every 100 steps, both formulations, N times each (default 5); writes DIR/output_cost.md and .csv\n"
-                        "(default DIR reports/bench).\n");
+                        "(default DIR reports/output).\n");
             return 0;
         } else if (a == "--reps" && i + 1 < argc) {
             reps = std::atoi(argv[++i]);
@@ -108,14 +108,17 @@ int main(int argc, char** argv) {
                << ") | " << fmt(added, 3) << "% | " << frames << " | " << bytes << " |\n";
         }
         md << "\nThe target (issue 16): under 10% added. A frame costs the derived fields (stress, node displacements) "
-              "and one file of about 50-60 kB written and renamed. A profile of the velocity-pressure run with frames "
-              "(`perf record`, 60 000 samples) puts the frame code itself (fieldFrame, the file writes in the kernel and "
-              "libc) at about 2.5% of the samples; the rest of the difference between the medians is the spread of "
-              "the runs on this shared 2-core machine (compare the min-max columns).\n";
+              "and one new file of 50-60 kB written and renamed into place; the collection (fields.pvd) is rewritten at "
+              "most once a second and at the end, because renaming over an existing file makes ext4 flush it (rewriting "
+              "it with every frame cost 4-10% on the displacement run: 2% of its profile in rename alone). The spread of "
+              "the runs on this shared 2-core machine (the min-max columns) is of the size of the difference.\n";
         writeFileAtomically(out + "/output_cost.csv", csv.str());
         writeFileAtomically(out + "/output_cost.md", md.str());
         std::error_code ec;
         std::filesystem::remove_all(tmp, ec);
+        if (out == "reports/output")
+            writeIndex("reports", "output", "make bench-output",
+                       {{"output_cost.md", "the wall time the VTK frames add: the 20x5 beam on 40x10, 30 000 steps, a frame every 100 steps, both formulations (also .csv)"}});
         std::fprintf(stderr, "bench_output: results in %s/output_cost.md\n", out.c_str());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "bench_output: error: %s\n", e.what());

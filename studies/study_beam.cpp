@@ -395,6 +395,7 @@ int main(int argc, char** argv) {
                         {"fig_deformed_sxx.png", "the deformed 20x5 beam at its first maximum coloured by sigma_xx, the displacement and the velocity-pressure formulations side by side (also .svg; ParaView files in runs/picture-20x5-*/fields.pvd)"},
                         {"fig_pressure_conditions.png", "the velocity-pressure pressure field of the 20x5 beam at its first maximum, the traction-balance and the normal-momentum conditions side by side, and their difference (also .svg)"},
                         {"anim_beam40x5.gif", "the 40x5 beam's first two periods, coloured by sigma_xx (animated GIF)"},
+                        {"paraview_beam20x5.png", "the same 20x5 beam rendered by ParaView itself from the run's fields.pvd (Warp By Vector x2, sigma_xx; made by `make render-paraview`)"},
                         {"README.md", "what the beam study shows, and why plane strain"}});
         }
         std::cerr << "study_beam: results in " << out << "/\n";
