@@ -24,12 +24,16 @@ TEST_SRC := $(wildcard tests/*.cpp)
 TEST_OBJ := $(TEST_SRC:%.cpp=$(BUILD)/obj/%.o)
 STUDY_SRC:= $(wildcard studies/*.cpp)
 STUDY_BIN:= $(STUDY_SRC:studies/%.cpp=$(BUILD)/%)
+# The classroom exercises: studies/exercises/NN-name/exercise.cpp -> build/exercises/NN-name.
+EXERCISE_SRC   := $(wildcard studies/exercises/*/exercise.cpp)
+EXERCISE_NAMES := $(patsubst studies/exercises/%/exercise.cpp,%,$(EXERCISE_SRC))
+EXERCISE_BIN   := $(EXERCISE_NAMES:%=$(BUILD)/exercises/%)
 
-.PHONY: all deps deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-stability study-tradeoff bench bench-output render-paraview deps-paraview FORCE
+.PHONY: all exercises answers deps deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-stability study-tradeoff bench bench-output render-paraview deps-paraview FORCE
 # Keep the object files of the study programs (make would delete them as intermediates).
 .SECONDARY:
 
-all: deps $(BUILD)/unifsi $(STUDY_BIN)
+all: deps $(BUILD)/unifsi $(STUDY_BIN) $(EXERCISE_BIN)
 
 help:
 	@echo "make              build build/unifsi and the study drivers"
@@ -40,8 +44,11 @@ help:
 	@echo "make study-stability  step-map spectra and time runs (the stability map) into reports/stability/"
 	@echo "make study-tradeoff  wall time against error per formulation, scheme, dt and mesh (Pareto) into reports/tradeoff/"
 	@echo "make bench        time a step per formulation, strategy and mesh into reports/bench/"
-	@echo "make bench-output the cost of the VTK frames (output.fields_every) into reports/bench/output_cost.md"
+	@echo "make bench-output the cost of the VTK frames (output.fields_every) into reports/output/output_cost.md"
 	@echo "make render-paraview  ParaView (offscreen, installed if missing) renders a run's frames: reports/beam/paraview_beam20x5.png"
+	@echo "make exercise-NN  run classroom exercise NN (studies/exercises/NN-*/worksheet.md) into reports/exercises/"
+	@echo "                  SET='key=value ...' a variant, SCENE=my.json your own scene, ANSWERS=1 the answer key"
+	@echo "make exercises    all the exercises;  make answers  all of them with their answer keys"
 	@echo "make asan         build everything with AddressSanitizer and UBSan into build-asan/ and run the tests"
 	@echo "make fuzz         fuzz the scene reader with libFuzzer (FUZZ_SECONDS=600); corpus in tests/fuzz/corpus"
 	@echo "make faults       kill -9 runs and a study at random moments (FAULT_TRIALS=20 each) and check the results"
@@ -101,6 +108,27 @@ $(BUILD)/tests: $(TEST_OBJ) $(BUILD)/libunifsi.a
 $(BUILD)/%: $(BUILD)/obj/studies/%.o $(BUILD)/libunifsi.a
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
+$(BUILD)/obj/studies/exercises/%: CXXFLAGS += -Istudies -Istudies/exercises
+$(BUILD)/exercises/%: $(BUILD)/obj/studies/exercises/%/exercise.o $(BUILD)/libunifsi.a
+	@mkdir -p $(dir $@)
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+
+# make exercise-NN [SET='key=value ...'] [SCENE=my.json] [ANSWERS=1]: one
+# exercise into reports/exercises/NN-name/ (answers.md with ANSWERS=1);
+# make exercises: all of them; make answers: all of them with their keys.
+EXERCISE_FLAGS = $(foreach s,$(SET),--set '$(s)') $(if $(SCENE),--scene '$(SCENE)') $(if $(ANSWERS),--answers)
+exercise-%: all
+	@d=$$(cd studies/exercises && ls -d $*-* 2>/dev/null | head -n1); \
+	if [ -z "$$d" ]; then echo "make: no exercise $* (the exercises: $(EXERCISE_NAMES))"; exit 2; fi; \
+	echo "$(BUILD)/exercises/$$d --out reports/exercises/$$d $(EXERCISE_FLAGS)"; \
+	$(BUILD)/exercises/$$d --out reports/exercises/$$d $(EXERCISE_FLAGS)
+
+exercises: all
+	@for d in $(EXERCISE_NAMES); do $(BUILD)/exercises/$$d --out reports/exercises/$$d $(EXERCISE_FLAGS) || exit 1; done
+
+answers: all
+	@for d in $(EXERCISE_NAMES); do $(BUILD)/exercises/$$d --out reports/exercises/$$d --answers || exit 1; done
+
 # The test binary prints "N passed, N failed" as its last line.
 test: deps $(BUILD)/tests $(BUILD)/unifsi $(STUDY_BIN)
 	cd $(BUILD) && ./tests
@@ -132,7 +160,7 @@ render-paraview: deps-paraview
 	@test -f reports/beam/runs/picture-20x5-displacement/fields.pvd || $(MAKE) study-beam
 	xvfb-run -a pvbatch studies/render_paraview.py reports/beam/runs/picture-20x5-displacement sxx reports/beam/paraview_beam20x5.png 2 0.1495
 
-# The cost of the VTK frames (reports/bench/output_cost.md).
+# The cost of the VTK frames (reports/output/output_cost.md).
 bench-output: all
 	$(BUILD)/bench_output
 

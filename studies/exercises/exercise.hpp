@@ -1,0 +1,127 @@
+// What every exercise driver needs (studies/exercises/NN-name/exercise.cpp):
+// the command line `make exercise-NN` passes (--out, --quick, --answers,
+// --set, --scene), the exercise's scenes with a student's overrides applied
+// last, and the answer key written only when asked for.
+#pragma once
+#include "study.hpp"
+#include <cstdio>
+#include <iostream>
+
+namespace unifsi::exercise {
+
+using study::Run;
+using study::Runner;
+using study::fmt;
+
+struct Args {
+    std::string out;                 // reports/exercises/NN-name
+    std::string scene;               // --scene: the student's own base scene (else the exercise's)
+    std::vector<std::string> sets;   // --set key=value, applied to every run, last
+    bool quick = false;              // small and short: what the tests run
+    bool answers = false;            // also write answers.md (the teacher's key)
+};
+
+// -1 to go on, or the exit status (0 after --help, 2 for a bad argument).
+inline int parseArgs(int argc, char** argv, const char* name, const char* usage, Args& a) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc || std::string(argv[i + 1]).rfind("--", 0) == 0) {
+                std::fprintf(stderr, "%s: %s needs a value\n", name, arg.c_str());
+                return {};
+            }
+            return argv[++i];
+        };
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(usage, stdout);
+            return 0;
+        } else if (arg == "--out") {
+            if ((a.out = value()).empty()) return 2;
+        } else if (arg == "--scene") {
+            if ((a.scene = value()).empty()) return 2;
+        } else if (arg == "--set") {
+            const std::string v = value();
+            if (v.empty()) return 2;
+            a.sets.push_back(v);
+        } else if (arg == "--quick") {
+            a.quick = true;
+        } else if (arg == "--answers") {
+            a.answers = true;
+        } else {
+            std::fprintf(stderr, "%s: unknown argument %s (see --help)\n", name, arg.c_str());
+            return 2;
+        }
+    }
+    return -1;
+}
+
+// The exercise's base scene: --scene if given, else its own file.
+inline json baseScene(const Args& a, const std::string& ownScene) { return study::loadJson(a.scene.empty() ? ownScene : a.scene); }
+
+// A run of the exercise, the student's --set applied last (so that a
+// variant needs no edited file).  A bad --set is an InputError naming it.
+inline Run run(const Args& a, const std::string& name, json scene) {
+    for (const auto& s : a.sets) applyOverride(scene, s);
+    return {name, std::move(scene)};
+}
+
+// Runs them (cached by scene and program), one at a time.
+inline Runner runAll(const Args& a, const std::vector<Run>& runs) {
+    makeDirectories(a.out + "/runs");
+    Runner r(a.out + "/runs");
+    r.runAll(runs, 1);
+    return r;
+}
+
+// The key, only with --answers (make answers / ANSWERS=1).
+inline void writeAnswers(const Args& a, const std::string& text) {
+    if (a.answers) writeFileAtomically(a.out + "/answers.md", text);
+}
+
+// reports/index.md lists every exercise that has results in reports/exercises/
+// (its worksheet's title, its tables, its key when generated).
+inline void indexExercises() {
+    namespace fs = std::filesystem;
+    std::vector<std::pair<std::string, std::string>> captions;
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator("reports/exercises", ec))
+        if (e.is_directory()) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    for (const auto& n : names) {
+        std::ifstream w("studies/exercises/" + n + "/worksheet.md");
+        std::string title;
+        std::getline(w, title);
+        if (title.rfind("# ", 0) == 0) title = title.substr(2);
+        for (const auto& f : fs::directory_iterator("reports/exercises/" + n, ec)) {
+            const std::string file = f.path().filename().string();
+            if (f.path().extension() == ".md" || f.path().extension() == ".png")
+                captions.push_back({n + "/" + file, title + (file == "answers.md" ? ": the answer key" : ": " + file.substr(0, file.size() - 3))});
+        }
+    }
+    std::sort(captions.begin(), captions.end());
+    study::writeIndex("reports", "exercises", "make exercises (make answers: with the keys)", captions);
+}
+
+// The exercise's main, with its errors reported as the studies report theirs.
+template <class Body>
+int mainOf(int argc, char** argv, const char* name, const char* usage, std::string defaultOut, Body body) {
+    Args a;
+    a.out = std::move(defaultOut);
+    if (int rc = parseArgs(argc, argv, name, usage, a); rc >= 0) return rc;
+    try {
+        makeDirectories(a.out);
+        body(a);
+        if (a.out.rfind("reports/exercises/", 0) == 0) indexExercises();
+        std::fprintf(stderr, "%s: results in %s/%s\n", name, a.out.c_str(), a.answers ? " (with answers.md)" : "");
+        return 0;
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "%s: error: %s\n", name, e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: error: %s\n", name, e.what());
+        return 1;
+    }
+}
+
+}  // namespace unifsi::exercise

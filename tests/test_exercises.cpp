@@ -1,0 +1,113 @@
+// The classroom exercises in their quick form (build/exercises/NN-name
+// --quick --answers): each writes its tables and its answer key, and the key's
+// central numbers agree with the theory the worksheet teaches.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+// Runs the exercise from the top folder (it reads its scene from there) into build/test-exercises/NAME.
+std::string runExercise(const std::string& name) {
+    const std::string b = std::filesystem::current_path().filename().string();  // build/ (build-asan/ for make asan)
+    const std::string out = b + "/test-exercises/" + name;
+    const std::string cmd = "cd .. && rm -rf " + out + " && " + b + "/exercises/" + name + " --quick --answers --out " + out + " 2>/dev/null";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    REQUIRE(std::filesystem::exists("test-exercises/" + name + "/answers.md"));
+    return "test-exercises/" + name;
+}
+
+// A CSV by header name: rows of fields.
+struct Table {
+    std::vector<std::string> names;
+    std::vector<std::vector<std::string>> rows;
+    std::string at(size_t row, const std::string& column) const {
+        for (size_t k = 0; k < names.size(); ++k)
+            if (names[k] == column) return rows.at(row).at(k);
+        FAIL("no column " << column);
+        return "";
+    }
+    double number(size_t row, const std::string& column) const { return std::stod(at(row, column)); }
+};
+Table readTable(const std::string& path) {
+    std::ifstream in(path);
+    REQUIRE(in.good());
+    Table t;
+    std::string line, f;
+    std::getline(in, line);
+    for (std::stringstream h(line); std::getline(h, f, ',');) t.names.push_back(f);
+    while (std::getline(in, line)) {
+        std::vector<std::string> r;
+        for (std::stringstream s(line); std::getline(s, f, ',');) r.push_back(f);
+        t.rows.push_back(r);
+    }
+    return t;
+}
+
+}  // namespace
+
+TEST_CASE("exercise 01: the observed order and Richardson's value against Eq. 19", "[exercise]") {
+    const std::string dir = runExercise("01-cantilever");
+    const Table t = readTable(dir + "/deflection.csv");
+    REQUIRE(t.rows.size() == 3);  // ny = 8, 16, 32
+    const double d1 = t.number(0, "tip_deflection_m"), d2 = t.number(1, "tip_deflection_m"), d3 = t.number(2, "tip_deflection_m");
+    const double p = std::log2((d2 - d1) / (d3 - d2)), richardson = d3 + (d3 - d2) / (std::pow(2.0, p) - 1);
+    // Eq. 19 for this beam (plane stress, L = 10, h = 1, E = 4e9, nu = 0.3, tau = 1e5):
+    // 4 tau L^3/(E h^2) [1 + 3/4 (1 + nu)(h/L)^2].
+    const double timoshenko = 4 * 1e5 * 1000 / 4e9 * (1 + 0.75 * 1.3 * 0.01);
+    INFO("observed order " << p << ", Richardson " << richardson << " m, Eq. 19 " << timoshenko << " m");
+    // Second-order method, lowered by the clamped corners' singularity (measured 1.62).
+    CHECK(p > 1.2);
+    CHECK(p < 2.2);
+    // Eq. 19 lets the clamped section warp; the scene clamps it whole: 0.43% stiffer, measured.
+    CHECK(std::abs(richardson / timoshenko - 1) < 0.01);
+    CHECK(t.number(2, "observed_order") == Approx(p).epsilon(1e-3));
+}
+
+TEST_CASE("exercise 04: Euler's loss per period within 1 point of its amplification factor, BDF2's below the resolution",
+          "[exercise]") {
+    const std::string dir = runExercise("04-damping");
+    const Table t = readTable(dir + "/damping.csv");
+    REQUIRE(t.rows.size() == 8);  // 2 formulations x 2 schemes x 2 steps
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+        const double measured = t.number(r, "measured_loss_per_period_pct"), predicted = t.number(r, "predicted_loss_per_period_pct");
+        INFO(t.at(r, "formulation") << ", " << t.at(r, "scheme") << ", dt " << t.at(r, "dt_s") << ": measured " << measured
+                                    << "%, predicted " << predicted << "%");
+        CHECK(std::abs(measured - predicted) < 1.0);  // the tolerance, in points
+        if (t.at(r, "scheme") == "euler") {
+            CHECK(predicted > 2.0);  // the damping being measured is large...
+            CHECK(std::abs(measured / predicted - 1) < 0.15);  // ...and measured to 15% of itself (worst 14% at 5e-4, vp)
+        } else {
+            CHECK(predicted < 0.05);  // BDF2: (omega dt)^3, far below what the envelope resolves
+        }
+    }
+}
+
+TEST_CASE("exercise 06: the displacement formulation locks at nu = 0.499, the velocity-pressure one does not", "[exercise]") {
+    const std::string dir = runExercise("06-locking");
+    const Table t = readTable(dir + "/locking.csv");
+    std::map<std::string, double> ratio;
+    for (size_t r = 0; r < t.rows.size(); ++r) ratio[t.at(r, "formulation") + " " + t.at(r, "nu")] = t.number(r, "ratio");
+    INFO("displacement " << ratio["displacement 0.499"] << ", velocity-pressure " << ratio["velocity-pressure 0.499"]);
+    CHECK(ratio["displacement 0.499"] < 0.5);                          // locked (measured 0.37)
+    CHECK(std::abs(ratio["velocity-pressure 0.499"] - 1) < 0.03);     // beam theory (measured 1.007)
+    CHECK(std::abs(ratio["displacement 0.3"] - 1) < 0.05);            // no locking at nu = 0.3 (measured 1.034)
+}
+
+TEST_CASE("exercise 08: the solid's pressure and the mean hoop stress against Lame", "[exercise]") {
+    const std::string dir = runExercise("08-interface");
+    const Table t = readTable(dir + "/interface.csv");
+    REQUIRE(t.rows.size() == 6);  // 2 formulations x h/r_i = 0.05, 0.5, 2
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+        INFO(t.at(r, "formulation") << ", h/r_i " << t.at(r, "h_over_ri"));
+        // 8 radial cells: the cylinder study's mesh error at this resolution is a few 1e-3 to 2e-2 (thickest tube).
+        CHECK(t.number(r, "ps_over_pfi") / t.number(r, "ps_over_pfi_exact") == Approx(1).epsilon(0.03));
+        CHECK(t.number(r, "hoop_mean_over_thin_wall") == Approx(1).epsilon(0.03));
+    }
+}
