@@ -111,3 +111,31 @@ TEST_CASE("exercise 08: the solid's pressure and the mean hoop stress against La
         CHECK(t.number(r, "hoop_mean_over_thin_wall") == Approx(1).epsilon(0.03));
     }
 }
+
+TEST_CASE("exercise 02: the paper's predicted maxima are plane-strain values", "[exercise]") {
+    const std::string dir = runExercise("02-plane");
+    const Table t = readTable(dir + "/table2.csv");
+    REQUIRE(t.rows.size() == 6);  // 3 beams x 2 planes
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+        INFO(t.at(r, "beam") << ", plane " << t.at(r, "plane"));
+        const double d = std::abs(t.number(r, "diff_pct")), df = std::abs(t.number(r, "freq_diff_pct"));
+        if (t.at(r, "plane") == "strain") {
+            CHECK(d < 5.0);   // measured 1.4-4.1% (the rest: 2 cells per metre, and 2 x static against a dynamic peak)
+            CHECK(df < 2.0);  // measured 0.15-1.35%
+        } else {
+            CHECK(d > 9.0);   // plane stress misses by about nu^2 = 9% and more (measured 10.4-12.3%)
+        }
+    }
+}
+
+TEST_CASE("exercise 09: the front travels at sqrt((lambda + 2 mu)/rho) and smears with dx and the Courant number",
+          "[exercise]") {
+    const std::string dir = runExercise("09-waves");
+    const Table t = readTable(dir + "/waves.csv");
+    REQUIRE(t.rows.size() == 3);  // quick: 50 and 100 cells at C = 0.5, 100 cells at C = 4
+    // E = 4e9, nu = 0.3, rho = 1450: lambda + 2 mu = E (1 - nu)/((1 + nu)(1 - 2 nu)).
+    const double c = std::sqrt(4e9 * 0.7 / (1.3 * 0.4) / 1450);
+    for (size_t r = 0; r < t.rows.size(); ++r) CHECK(t.number(r, "measured_speed_m_s") == Approx(c).epsilon(0.03));  // measured 0.8-2.2%
+    CHECK(t.number(1, "front_width_m") < t.number(0, "front_width_m"));  // finer mesh, sharper front
+    CHECK(t.number(2, "front_width_m") > 2 * t.number(1, "front_width_m"));  // C = 4 smears (measured 3.3x)
+}
