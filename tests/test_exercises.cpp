@@ -139,3 +139,23 @@ TEST_CASE("exercise 09: the front travels at sqrt((lambda + 2 mu)/rho) and smear
     CHECK(t.number(1, "front_width_m") < t.number(0, "front_width_m"));  // finer mesh, sharper front
     CHECK(t.number(2, "front_width_m") > 2 * t.number(1, "front_width_m"));  // C = 4 smears (measured 3.3x)
 }
+
+TEST_CASE("exercise 07: both pressure conditions near the displacement formulation, traction balance nearer Hooke's law",
+          "[exercise]") {
+    const std::string dir = runExercise("07-pressure");
+    const Table t = readTable(dir + "/pressure.csv");
+    REQUIRE(t.rows.size() == 3);  // quick: the two conditions and the displacement formulation on 40x10
+    const double nm = t.number(0, "tip_deflection_m"), tb = t.number(1, "tip_deflection_m"), d = t.number(2, "tip_deflection_m");
+    CHECK(t.at(0, "case") == "normal-momentum");
+    // The three formulations' tip deflections within the 40x10 mesh error (measured: -4.1%, -1.9%).
+    CHECK(nm / d == Approx(1).epsilon(0.06));
+    CHECK(tb / d == Approx(1).epsilon(0.06));
+    // Pressures within 6% of the displacement formulation's max |p| (measured 2.6-5.2%), and the traction
+    // balance's drift from Hooke's law below the normal momentum's (measured 0.11 against 0.34).
+    for (size_t r = 0; r < 2; ++r) {
+        CHECK(t.number(r, "boundary_p_diff_rel") < 0.06);
+        CHECK(t.number(r, "interior_p_diff_rel") < 0.06);
+    }
+    CHECK(t.number(1, "pressure_drift_rel") < t.number(0, "pressure_drift_rel"));
+    CHECK(std::filesystem::exists(dir + "/fig_pressure.png"));
+}
