@@ -159,3 +159,19 @@ TEST_CASE("exercise 07: both pressure conditions near the displacement formulati
     CHECK(t.number(1, "pressure_drift_rel") < t.number(0, "pressure_drift_rel"));
     CHECK(std::filesystem::exists(dir + "/fig_pressure.png"));
 }
+
+TEST_CASE("exercise 05: the paper's 2x4 loops diverge at Courant number 3.9, the coupled solve stays bounded", "[exercise]") {
+    const std::string dir = runExercise("05-stability");
+    const Table t = readTable(dir + "/stability.csv");
+    REQUIRE(t.rows.size() == 4);  // quick: dt = 1e-3, 3e-3 s, segregated and coupled
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+        INFO("dt " << t.at(r, "dt_s") << ", " << t.at(r, "strategy"));
+        if (t.at(r, "strategy") == "coupled") {
+            CHECK(t.at(r, "diverged") == "no");
+            // The coupled solve's maximum: twice the static deflection of the 40x10 mesh, 0.600-0.601 m at every dt.
+            CHECK(t.number(r, "max_tip_m") == Approx(0.6).epsilon(0.01));
+        } else {
+            CHECK(t.at(r, "diverged") == "yes");  // measured: at steps 35 and 23
+        }
+    }
+}
