@@ -3,6 +3,7 @@
 // results back from summary.json / probes.csv, write outputs whole.
 #pragma once
 #include "output.hpp"
+#include "plot.hpp"
 #include "run.hpp"
 #include <algorithm>
 #include <chrono>
@@ -252,6 +253,26 @@ inline std::string fmt(double x, int digits = 4) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*g", digits, x);
     return buf;
+}
+
+// A report's field picture (unifsi plot --kind field): the runs side by side
+// on one colour scale, quiet.
+inline PlotOptions fieldPicture(const std::string& field, std::vector<std::string> runs, std::vector<std::string> labels) {
+    PlotOptions o;
+    o.quiet = true;
+    o.kind = "field";
+    o.field = field;
+    o.runs = std::move(runs);
+    o.labels = std::move(labels);
+    return o;
+}
+// Drawn as outStem.png and outStem.svg.
+inline void drawPicture(PlotOptions o, const std::string& outStem) {
+    for (const char* format : {"png", "svg"}) {
+        o.format = format;
+        o.out = outStem + "." + format;
+        plotRuns(o);
+    }
 }
 
 // Run gnuplot on a script with variables set; a missing gnuplot is reported, not fatal.

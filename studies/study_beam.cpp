@@ -12,7 +12,6 @@
 // paper does not say, but its predicted values match plane strain and not
 // plane stress (see reports/beam/README.md).
 #include "beam.hpp"
-#include "plot.hpp"
 #include "study.hpp"
 #include <cmath>
 #include <cstring>
@@ -328,27 +327,16 @@ int main(int argc, char** argv) {
             const double tDisp = firstMaximum(pictureRuns[0].name), tNm = firstMaximum(pictureRuns[1].name),
                          tTb = firstMaximum(pictureRuns[2].name);
             std::fprintf(stderr, "study_beam: first maxima of the pictures' runs: %.4g s (displacement), %.4g s (normal momentum), %.4g s (traction balance)\n", tDisp, tNm, tTb);
-            for (const char* format : {"png", "svg"}) {
-                PlotOptions o;
-                o.quiet = true;
-                o.kind = "field";
-                o.format = format;
-                o.field = "sxx";
-                o.runs = {disp, nm};
-                o.times = {tDisp, tNm};
-                o.labels = {"displacement formulation (coupled, BDF2)", "velocity-pressure, normal momentum (the paper's settings)"};
-                o.out = out + "/fig_deformed_sxx." + format;
-                plotRuns(o);
-                // The two conditions at one moment, and their difference: where
-                // they part is the boundary cells' pressure.
-                o.field = "p";
-                o.runs = {tb, nm};
-                o.times = {tNm};
-                o.difference = true;
-                o.labels = {"velocity-pressure, traction balance", "velocity-pressure, normal momentum (the paper's)"};
-                o.out = out + "/fig_pressure_conditions." + format;
-                plotRuns(o);
-            }
+            PlotOptions sxx = fieldPicture("sxx", {disp, nm}, {"displacement formulation (coupled, BDF2)",
+                                                               "velocity-pressure, normal momentum (the paper's settings)"});
+            sxx.times = {tDisp, tNm};
+            drawPicture(sxx, out + "/fig_deformed_sxx");
+            // The two conditions at one moment, and their difference: where
+            // they part is the boundary cells' pressure.
+            PlotOptions p = fieldPicture("p", {tb, nm}, {"velocity-pressure, traction balance", "velocity-pressure, normal momentum (the paper's)"});
+            p.times = {tNm};
+            p.difference = true;
+            drawPicture(p, out + "/fig_pressure_conditions");
             PlotOptions a;
             a.quiet = true;
             a.kind = "animation";

@@ -8,7 +8,6 @@
 // its own equations (the velocity-pressure one solves for U and p, it does not
 // copy the displacement solution).
 #include "lame.hpp"
-#include "plot.hpp"
 #include "study.hpp"
 #include <cmath>
 #include <cstring>
@@ -237,18 +236,10 @@ int main(int argc, char** argv) {
         // The hoop stress map, both formulations side by side (16x32, orthogonal).
         {
             const int nr = quick ? nrs.back() : 16;
-            for (const char* format : {"png", "svg"}) {
-                PlotOptions o;
-                o.quiet = true;
-                o.kind = "field";
-                o.field = "stt";
-                o.format = format;
-                o.runs = {runner.folder(convName(variants[0], "orthogonal", nr)), runner.folder(convName(variants[1], "orthogonal", nr))};
-                o.labels = {variants[0].id + ", " + std::to_string(nr) + "x" + std::to_string(2 * nr),
-                            variants[1].id + ", " + std::to_string(nr) + "x" + std::to_string(2 * nr)};
-                o.out = out + "/fig_hoop_stress." + format;
-                plotRuns(o);
-            }
+            const std::string m = std::to_string(nr) + "x" + std::to_string(2 * nr);
+            drawPicture(fieldPicture("stt", {runner.folder(convName(variants[0], "orthogonal", nr)), runner.folder(convName(variants[1], "orthogonal", nr))},
+                                     {variants[0].id + ", " + m, variants[1].id + ", " + m}),
+                        out + "/fig_hoop_stress");
         }
         // What the numbers say.
         {
