@@ -1,6 +1,18 @@
 #include "displacement_bc.hpp"
+#include <algorithm>
+#include <cmath>
 
 namespace unifsi {
+
+double LoadHistory::factor(double t) const {
+    switch (kind) {
+        case Kind::ramp: return duration > 0 ? std::min(1.0, std::max(0.0, t / duration)) : 1.0;
+        case Kind::removed: return t < at ? 1.0 : 0.0;
+        case Kind::harmonic: return std::sin(2 * M_PI * frequency * t + phase);
+        case Kind::held: break;
+    }
+    return 1.0;
+}
 
 FaceGeometry FaceGeometry::of(const Mesh& m, int f) {
     FaceGeometry g;

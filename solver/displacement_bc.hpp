@@ -26,10 +26,26 @@ struct FaceGeometry {
     static FaceGeometry of(const Mesh& m, int f);
 };
 
+// How a prescribed load varies in time (boundaries.<side>.history): the
+// factor g(t) that multiplies it.  held: 1 from t = 0 on (the step load the
+// paper applies); ramp: t/duration up to 1; removed: 1 before `at`, 0 from it
+// on (at = 0: a body released from a loaded state); harmonic: sin(2 pi f t +
+// phase).  A static solve takes the full load (g = 1).
+struct LoadHistory {
+    enum class Kind { held, ramp, removed, harmonic } kind = Kind::held;
+    double duration = 0, at = 0, frequency = 0, phase = 0;  // s, s, Hz, rad
+    double factor(double t) const;
+    bool constant() const { return kind == Kind::held; }
+};
+
 class DisplacementBC {
 public:
     virtual ~DisplacementBC() = default;
     virtual const char* type() const = 0;
+    // The time at which the condition is evaluated next (a step's t^{n+1}):
+    // a load with a history takes its factor from it.
+    virtual void setTime(double) {}
+    virtual bool timeDependent() const { return false; }
     // The prescribed traction on a traction face (zero vector elsewhere).
     virtual Vec2 traction(const FaceGeometry&) const { return Vec2::Zero(); }
     virtual void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke& law, double pb,
@@ -43,7 +59,7 @@ using TractionOfPoint = std::function<Vec2(const Vec2& x, const Vec2& n)>;
 using BodyForce = std::function<Vec2(const Vec2& x, double t)>;  // per unit volume
 
 std::unique_ptr<DisplacementBC> fixedBC(VectorOfPoint displacement);
-std::unique_ptr<DisplacementBC> tractionBC(TractionOfPoint traction);
+std::unique_ptr<DisplacementBC> tractionBC(TractionOfPoint traction, LoadHistory history = {});
 std::unique_ptr<DisplacementBC> symmetryBC();
 
 // Boundary gradient whose normal derivative is (Db - D_P')/dn, D_P' being

@@ -132,7 +132,7 @@ StepInfo DisplacementSolver::solveCoupled(bool transient) {
     }
     if (!(transient && historyInY_)) packHistory(transient);
     if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(transient), controls_.factorisation);
-    else if (bodyForce_) coupled_[k]->updateConstants();
+    else if (bodyForce_ || loadsVary()) coupled_[k]->updateConstants();
     coupled_[k]->advance(y, x);
     unpackUnknowns(x);
     historyInY_ = transient;
@@ -172,7 +172,7 @@ void DisplacementSolver::unpackHistory() {
 // Steps whose fields nobody reads, at once with the coupled step's power
 // (constant step only: after the start, without a time-dependent load).
 void DisplacementSolver::advanceMany(long steps) {
-    if (controls_.strategy != Strategy::coupled || !coupled_[2] || bodyForce_ || time_ == 0.0)
+    if (controls_.strategy != Strategy::coupled || !coupled_[2] || bodyForce_ || loadsVary() || time_ == 0.0)
         return Formulation::advanceMany(steps);
     if (!historyInY_) packHistory(true);
     coupled_[2]->advanceMany(coupledY_, steps);
@@ -220,6 +220,7 @@ void DisplacementSolver::updateBodyForce() {
 StepInfo DisplacementSolver::advance() {
     scheme_.start = time_ == 0.0;
     time_ += scheme_.dt;
+    for (auto& bc : bcs_) bc->setTime(time_);  // implicit: the loads at t^{n+1}
     updateBodyForce();  // implicit: the force at t^{n+1}
     if (controls_.strategy == Strategy::coupled) return solveCoupled(true);  // the history is its output
     StepInfo info = iterate(true, controls_.maxOuter);
@@ -239,6 +240,17 @@ StepInfo DisplacementSolver::advance() {
 // on this loop: measured on the 40x10 beam, no convergence in 300 loops
 // where the plain loop converges steadily in ~5000.)
 StepInfo DisplacementSolver::solveSteady() { return iterate(false, controls_.maxOuter); }
+
+// D^0 and V^0: the history the first step reads (its one-step start needs
+// no older level).
+void DisplacementSolver::setInitialState(const VectorField& D, const std::vector<Vec2>& V) {
+    D_ = D;
+    Dhist_.old = Dhist_.oldOld = D.cells;
+    Vhist_.old = Vhist_.oldOld = V;
+    historyInY_ = false;
+    divSigma_.correctBoundary(D_);
+    stale_ = false;
+}
 
 Vec2 DisplacementSolver::displacementAt(int cell, const Vec2& x) const {
     return D_.cells[cell] + gradD()[cell] * (x - mesh_.C[cell]);

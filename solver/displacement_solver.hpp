@@ -34,6 +34,7 @@ public:
     const char* name() const override { return "displacement"; }
     StepInfo advance() override;
     StepInfo solveSteady() override;
+    void setInitialState(const VectorField& D, const std::vector<Vec2>& V) override;
     Vec2 displacementAt(int cell, const Vec2& x) const override;
 
     const VectorField& D() const { return D_; }
@@ -53,6 +54,11 @@ private:
     const Mesh& mesh_;
     Elasticity mat_;
     DisplacementBCs bcs_;
+    bool loadsVary() const {  // a load with a history: the coupled step's constants change every step
+        for (const auto& bc : bcs_)
+            if (bc->timeDependent()) return true;
+        return false;
+    }
     TimeScheme scheme_;
     SolverControls controls_;
     BodyForce bodyForce_;

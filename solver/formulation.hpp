@@ -3,6 +3,7 @@
 #pragma once
 #include "mesh.hpp"
 #include <stdexcept>
+#include <string>
 
 namespace unifsi {
 
@@ -39,6 +40,13 @@ public:
         for (long i = 0; i < steps; ++i) advance();
     }
     virtual StepInfo solveSteady() = 0;  // the static problem (no inertia)
+    // Start the transient at t = 0 from displacement D (cells and boundary
+    // faces, as another formulation's displacement()) and velocity V (per
+    // cell) instead of rest.  Formulations that cannot are refused by the scene.
+    virtual void setInitialState(const VectorField& D, const std::vector<Vec2>& V) {
+        (void)D, (void)V;
+        throw std::logic_error(std::string(name()) + ": no initial state other than rest");
+    }
     // Displacement at point x inside cell `cell` (linear reconstruction).
     virtual Vec2 displacementAt(int cell, const Vec2& x) const = 0;
     virtual const VectorField& displacement() const = 0;

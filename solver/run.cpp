@@ -29,7 +29,7 @@ DisplacementBCs displacementBCs(const Scene& s) {
         } else if (b.type == "traction") {
             Vec2 t = b.traction;
             double p = b.pressure;
-            bcs[side] = tractionBC([t, p](const Vec2&, const Vec2& n) { return Vec2(t - p * n); });
+            bcs[side] = tractionBC([t, p](const Vec2&, const Vec2& n) { return Vec2(t - p * n); }, b.history);
         } else {
             bcs[side] = symmetryBC();
         }
@@ -134,9 +134,15 @@ private:
 
 std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
     TimeScheme ts{s.time.scheme, s.time.steady ? 1.0 : s.time.dt};
+    // body_force: rho g per unit volume (none: no body-force term at all).
+    BodyForce body;
+    if (s.bodyForce.norm() > 0) {
+        const Vec2 f = s.material.rho * s.bodyForce;
+        body = [f](const Vec2&, double) { return f; };
+    }
     if (s.formulation == FormulationKind::velocityPressure) {
         auto vp = std::make_unique<VelocityPressureSolver>(mesh, s.material, displacementBCs(s), ts, s.linearSolver,
-                                                           s.piso, s.pressureBC);
+                                                           s.piso, s.pressureBC, body);
         vp->setSteadyControls(s.tolerance, s.maxOuter);
         vp->setStrategy(s.strategy);
         vp->setFactorisation(s.factorisation);
@@ -148,7 +154,7 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
     c.linear = s.linearSolver;
     c.strategy = s.strategy;
     c.factorisation = s.factorisation;
-    return std::make_unique<DisplacementSolver>(mesh, s.material, displacementBCs(s), ts, c);
+    return std::make_unique<DisplacementSolver>(mesh, s.material, displacementBCs(s), ts, c, body);
 }
 
 RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
@@ -234,7 +240,25 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
         r.steps = 0;
         record();
     } else {
-        record();  // t = 0, at rest
+        if (!s.initial.atRest()) {
+            // initial.displacement "static": the static solution of the scene's
+            // loads at full value (a second formulation, solved once).
+            VectorField D0{std::vector<Vec2>(mesh.nCells(), Vec2::Zero()), std::vector<Vec2>(mesh.nBoundaryFaces(), Vec2::Zero())};
+            const std::vector<Vec2> V0(mesh.nCells(), s.initial.velocity);
+            if (s.initial.fromStatic) {
+                Scene st = s;
+                st.time.steady = true;
+                auto statics = makeFormulation(st, mesh);
+                const StepInfo info = statics->solveSteady();
+                if (!info.converged)
+                    throw DivergenceError("the static solve of initial.displacement \"static\" did not converge (residual " +
+                                          std::to_string(info.residual) + ")");
+                statics->prepareOutput();
+                D0 = statics->displacement();
+            }
+            form->setInitialState(D0, V0);
+        }
+        record();  // t = 0: at rest, or the initial state
         if (s.fieldsEvery > 0) frames.write(*form, 0);
         Progress bar(progress, s.time.steps);
         long n = 1;

@@ -2,6 +2,7 @@
 // README.md, section "Scene keys", documents each of them.  One reader per
 // section of the scene (below the Reader class), called in order by parseScene.
 #include "scene.hpp"
+#include <cstring>
 #include "resources.hpp"
 #include "stability_map.hpp"
 #include <cmath>
@@ -264,6 +265,55 @@ void readMaterial(Reader& top, Scene& s) {
                      "represent an incompressible solid (use \"velocity-pressure\")");
 }
 
+// boundaries.<side>.history: how a traction varies in time (displacement_bc.hpp).
+void readHistory(Reader& side, LoadHistory& h) {
+    Reader r = side.section("history");
+    const std::string type = r.choice("type", {"held", "ramp", "removed", "harmonic"}, "held");
+    using K = LoadHistory::Kind;
+    h.kind = type == "ramp" ? K::ramp : type == "removed" ? K::removed : type == "harmonic" ? K::harmonic : K::held;
+    if (h.kind == K::ramp) {
+        h.duration = r.number("duration");
+        positive(r, "duration", h.duration);
+    } else if (h.kind == K::removed) {
+        h.at = r.number("at");
+        if (!(h.at >= 0)) r.fail("at", "must be >= 0 s (got " + show(h.at) + ")");
+    } else if (h.kind == K::harmonic) {
+        h.frequency = r.number("frequency");
+        positive(r, "frequency", h.frequency);
+        h.phase = r.number("phase", 0.0) * M_PI / 180;  // given in degrees
+    }
+    for (const char* k : {"duration", "at", "frequency", "phase"})
+        if (r.has(k) && !((h.kind == K::ramp && !std::strcmp(k, "duration")) || (h.kind == K::removed && !std::strcmp(k, "at")) ||
+                          (h.kind == K::harmonic && (!std::strcmp(k, "frequency") || !std::strcmp(k, "phase")))))
+            r.fail(k, "does not belong to a \"" + type + "\" history");
+    r.finish();
+}
+
+// body_force and initial: what the loads' histories and the start need.
+void readBodyAndStart(Reader& top, Scene& s) {
+    s.bodyForce = top.vec2("body_force", Vec2(0, 0));
+    if (s.material.rho * s.bodyForce.norm() * s.mesh.extent() > 1e3 * s.material.E)
+        top.fail("body_force", "loads the domain with more than 1000 times E: far outside small-strain elasticity");
+    if (s.time.steady) {
+        if (top.has("initial")) top.fail("initial", "is the start of a transient run: a static scene has none");
+        top.markUsed("initial");
+        for (int side = 0; side < 4; ++side)
+            if (!s.boundaries[side].history.constant())
+                top.fail(std::string("boundaries.") + sideName(static_cast<Side>(side)) + ".history",
+                         "a static solve takes the full load: a history needs a transient time scheme");
+        return;
+    }
+    Reader i = top.section("initial");
+    s.initial.fromStatic = i.choice("displacement", {"rest", "static"}, "rest") == "static";
+    s.initial.velocity = i.vec2("velocity", Vec2(0, 0));
+    if (s.initial.velocity.norm() > 1e3 * s.mesh.extent() / s.time.dt)
+        i.fail("velocity", "moves the body by more than 1000 domain sizes in one step");
+    if (!s.initial.atRest() && s.formulation == FormulationKind::velocityPressure)
+        i.fail(s.initial.fromStatic ? "displacement" : "velocity",
+               "a start other than rest is implemented for the displacement formulation only");
+    i.finish();
+}
+
 void readBoundaries(Reader& top, Scene& s) {
     Reader b = top.object("boundaries");
     // Loads and imposed displacements beyond these are outside small-strain
@@ -286,6 +336,7 @@ void readBoundaries(Reader& top, Scene& s) {
                 p.fail("traction", "is more than 1000 times E (" + show(maxLoad) + " Pa): far outside small-strain elasticity");
             if (std::abs(bs.pressure) > maxLoad)
                 p.fail("pressure", "is more than 1000 times E (" + show(maxLoad) + " Pa): far outside small-strain elasticity");
+            readHistory(p, bs.history);
         }
         p.finish();
     }
@@ -600,6 +651,7 @@ Scene parseScene(const json& j, const Limits& limits) {
     readMaterial(top, s);
     readBoundaries(top, s);
     readTime(top, s);
+    readBodyAndStart(top, s);
     readVelocityPressure(top, s);
     readSolver(top, s);
     readProbes(top, s);

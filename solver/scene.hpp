@@ -3,6 +3,7 @@
 // an unknown key, a wrong type, a value out of range or an inconsistent
 // combination is an InputError naming the key.
 #pragma once
+#include "displacement_bc.hpp"
 #include "linear_solver.hpp"
 #include "material.hpp"
 #include "mesh.hpp"
@@ -33,6 +34,16 @@ struct BoundarySpec {
     Vec2 displacement{0, 0};  // fixed
     Vec2 traction{0, 0};      // traction: t = traction - pressure n
     double pressure = 0;
+    LoadHistory history;      // traction: how t varies in time (held by default)
+};
+
+// The state a transient run starts from (initial.*): at rest by default;
+// or the static solution of the scene's loads (held at full value), and a
+// uniform velocity.
+struct InitialSpec {
+    bool fromStatic = false;
+    Vec2 velocity{0, 0};
+    bool atRest() const { return !fromStatic && velocity.norm() == 0; }
 };
 
 struct TimeSpec {
@@ -66,6 +77,8 @@ struct Scene {
     MeshSpec mesh;
     Elasticity material;
     std::array<BoundarySpec, 4> boundaries;  // by Side
+    Vec2 bodyForce{0, 0};  // body_force: an acceleration [m/s^2] (gravity), the force rho g per volume
+    InitialSpec initial;
     TimeSpec time;
     double tolerance;
     int maxOuter;

@@ -15,15 +15,17 @@ namespace {
 
 class TractionBC : public DisplacementBC {
 public:
-    explicit TractionBC(TractionOfPoint t) : t_(std::move(t)) {}
+    TractionBC(TractionOfPoint t, LoadHistory h) : t_(std::move(t)), history_(h) {}
     const char* type() const override { return "traction"; }
-    Vec2 traction(const FaceGeometry& g) const override { return t_(g.x, g.n); }
+    void setTime(double t) override { factor_ = history_.factor(t); }
+    bool timeDependent() const override { return !history_.constant(); }
+    Vec2 traction(const FaceGeometry& g) const override { return factor_ * t_(g.x, g.n); }
     void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke& law, double pb, Vec2& Db,
                   Tensor2& Gb) const override {
         const Tensor2 nn = g.n * g.n.transpose();
         const Tensor2 Gt = GP * (Tensor2::Identity() - nn);
         const double mu = law.mu, lambda = law.lambda;
-        Vec2 rhs = t_(g.x, g.n) + pb * g.n - mu * Gt.transpose() * g.n - lambda * Gt.trace() * g.n;
+        Vec2 rhs = traction(g) + pb * g.n - mu * Gt.transpose() * g.n - lambda * Gt.trace() * g.n;
         Vec2 gn = (Tensor2::Identity() - nn) * rhs / mu + nn * rhs / (2.0 * mu + lambda);
         Gb = Gt + gn * g.n.transpose();
         Db = DP + Gb * g.d;
@@ -37,10 +39,14 @@ public:
 
 private:
     TractionOfPoint t_;
+    LoadHistory history_;
+    double factor_ = 1.0;  // g(t) of the step being solved (1: the static solve)
 };
 
 }  // namespace
 
-std::unique_ptr<DisplacementBC> tractionBC(TractionOfPoint t) { return std::make_unique<TractionBC>(std::move(t)); }
+std::unique_ptr<DisplacementBC> tractionBC(TractionOfPoint t, LoadHistory h) {
+    return std::make_unique<TractionBC>(std::move(t), h);
+}
 
 }  // namespace unifsi

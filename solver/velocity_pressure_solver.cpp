@@ -325,7 +325,7 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     packHistory(inertia);
     // The probes disturb the fields; all of them are set from x and y below.
     if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(inertia), factorisation_);
-    else if (bodyForce_) coupled_[k]->updateConstants();
+    else if (bodyForce_ || loadsVary()) coupled_[k]->updateConstants();
     coupled_[k]->advance(y, x);
     unpackUnknowns(x);
     if (inertia) {
@@ -390,7 +390,7 @@ void VelocityPressureSolver::unpackHistory() {
 // Steps whose fields nobody reads, at once with the coupled step's power
 // (constant step only: after the start, without a time-dependent load).
 void VelocityPressureSolver::advanceMany(long steps) {
-    if (strategy_ != Strategy::coupled || !coupled_[2] || bodyForce_ || time_ == 0.0)
+    if (strategy_ != Strategy::coupled || !coupled_[2] || bodyForce_ || loadsVary() || time_ == 0.0)
         return Formulation::advanceMany(steps);
     packHistory(true);
     coupled_[2]->advanceMany(coupledY_, steps);
@@ -473,6 +473,7 @@ StepInfo VelocityPressureSolver::iterate(bool inertia, double tolerance, int max
 StepInfo VelocityPressureSolver::advance() {
     scheme_.start = time_ == 0.0;
     time_ += scheme_.dt;
+    for (auto& bc : bcs_) bc->setTime(time_);  // implicit: the loads at t^{n+1}
     if (bodyForce_)
         for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(mesh_.C[i], time_);
     half_ = 0.5 * scheme_.dt;

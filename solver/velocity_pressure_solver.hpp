@@ -86,6 +86,11 @@ private:
     const Mesh& mesh_;
     Elasticity mat_;
     DisplacementBCs bcs_;
+    bool loadsVary() const {  // a load with a history: the coupled step's constants change every step
+        for (const auto& bc : bcs_)
+            if (bc->timeDependent()) return true;
+        return false;
+    }
     TimeScheme scheme_;
     PisoControls piso_;
     PressureBC pressureBC_;

@@ -202,6 +202,16 @@ std::vector<Case> catalogue() {
         {"probe-velocity-displacement", c + "--set 'probes=[{\"name\":\"a\",\"point\":[1,0],\"quantity\":[\"U\"]}]'", "", 2, "velocity-pressure formulation only"},
         {"fields-every-negative", c + "--set output.fields_every=-1", "", 2, "output.fields_every: must be in [0, 2000000000]"},
         {"fields-every-propagate", c + "--set solver.strategy=coupled --set solver.propagate=true --set output.probe_every=10 --set output.fields_every=15", "", 2, "output.fields_every: must be a multiple of output.probe_every"},
+        // load histories, body force, initial state
+        {"history-static", c + "--set 'time={\"scheme\":\"static\"}' --set 'boundaries.right.history={\"type\":\"ramp\",\"duration\":1}'", "", 2, "boundaries.right.history: a static solve takes the full load"},
+        {"history-wrong-key", c + "--set 'boundaries.right.history={\"type\":\"held\",\"duration\":1}'", "", 2, "boundaries.right.history.duration: does not belong to a \"held\" history"},
+        {"history-ramp-no-duration", c + "--set 'boundaries.right.history={\"type\":\"ramp\"}'", "", 2, "boundaries.right.history.duration: is required"},
+        {"history-negative-frequency", c + "--set 'boundaries.right.history={\"type\":\"harmonic\",\"frequency\":-3}'", "", 2, "boundaries.right.history.frequency: must be > 0"},
+        {"history-on-fixed", c + "--set 'boundaries.left.history={\"type\":\"held\"}'", "", 2, "boundaries.left.history: unknown key"},
+        {"initial-static-scene", c + "--set 'time={\"scheme\":\"static\"}' --set initial.displacement=static", "", 2, "initial: is the start of a transient run"},
+        {"initial-word", c + "--set initial.displacement=deformed", "", 2, "initial.displacement: must be one of \"rest\", \"static\""},
+        {"initial-vp", c + "--set formulation=velocity-pressure --set pressure_bc=traction-balance --set initial.velocity=[1,0]", "", 2, "initial.velocity: a start other than rest is implemented for the displacement formulation only"},
+        {"body-force-huge", c + "--set 'body_force=[0,-1e12]'", "", 2, "body_force: loads the domain with more than 1000 times E"},
         // unifsi plot
         {"plot-no-run", "plot " + dir + "/no-such-run", "", 2, "holds no finished run"},
         {"plot-no-dir", "plot --field sxx", "", 2, "no run directory given"},
