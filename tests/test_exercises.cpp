@@ -175,3 +175,20 @@ TEST_CASE("exercise 05: the paper's 2x4 loops diverge at Courant number 3.9, the
         }
     }
 }
+
+TEST_CASE("exercise 03: the free vibration's frequency equals the eigen-solve's and follows Timoshenko, not Euler-Bernoulli",
+          "[exercise]") {
+    const std::string dir = runExercise("03-vibration");
+    const Table t = readTable(dir + "/frequency.csv");
+    REQUIRE(t.rows.size() == 3);  // quick: L/h = 2, 10, 40
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+        const double L = t.number(r, "L_over_h");
+        INFO("L/h " << L);
+        // Time domain against the eigen-solve of the same system: 5 periods of a multi-mode signal (measured <= 0.31%).
+        CHECK(t.number(r, "free_vibration_hz") == Approx(t.number(r, "eigen_hz")).epsilon(0.005));
+        // Timoshenko within the mesh error of 8 cells through the height (measured -1.1 to -1.3%).
+        CHECK(std::abs(t.number(r, "eigen_vs_timoshenko_pct")) < 2.0);
+    }
+    CHECK(t.number(0, "eigen_vs_eb_pct") < -10);  // L/h = 2: Euler-Bernoulli far too stiff (measured -15.7%)
+    CHECK(std::abs(t.number(2, "eigen_vs_eb_pct")) < 2.0);  // L/h = 40: the theories agree
+}

@@ -55,8 +55,14 @@ inline int parseArgs(int argc, char** argv, const char* name, const char* usage,
     return -1;
 }
 
-// The exercise's base scene: --scene if given, else its own file.
-inline json baseScene(const Args& a, const std::string& ownScene) { return study::loadJson(a.scene.empty() ? ownScene : a.scene); }
+// The exercise's base scene: --scene if given, else its own file; with the
+// student's --set applied, so that what an exercise derives from it (cells
+// along from cells through the height...) follows the variant.
+inline json baseScene(const Args& a, const std::string& ownScene) {
+    json j = study::loadJson(a.scene.empty() ? ownScene : a.scene);
+    for (const auto& s : a.sets) applyOverride(j, s);
+    return j;
+}
 
 // A run of the exercise, the student's --set applied last (so that a
 // variant needs no edited file).  A bad --set is an InputError naming it.
