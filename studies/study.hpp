@@ -57,6 +57,15 @@ struct Series {
     }
 };
 
+// A CSV field as a double: strtod, which (unlike std::stod) takes subnormal
+// values such as 1e-320 -- a probe far ahead of a wave front has them.
+inline double csvNumber(const std::string& v, const std::string& path) {
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (end == v.c_str() || (*end != '\0' && *end != '\r')) throw InputError(path + ": \"" + v + "\" is not a number");
+    return x;
+}
+
 inline Series readProbes(const std::string& path) {
     std::ifstream in(path);
     if (!in) throw InputError("cannot read " + path);
@@ -72,8 +81,8 @@ inline Series readProbes(const std::string& path) {
         std::stringstream ls(line);
         std::string v;
         std::getline(ls, v, ',');
-        s.t.push_back(std::stod(v));
-        for (size_t i = 0; i < s.names.size() && std::getline(ls, v, ','); ++i) s.columns[i].push_back(std::stod(v));
+        s.t.push_back(csvNumber(v, path));
+        for (size_t i = 0; i < s.names.size() && std::getline(ls, v, ','); ++i) s.columns[i].push_back(csvNumber(v, path));
     }
     return s;
 }
@@ -103,7 +112,7 @@ inline CellTable readFieldsCsv(const std::string& path) {
             continue;
         }
         size_t k = 0;
-        for (; k < t.names.size() && std::getline(ls, v, ','); ++k) t.columns[k].push_back(std::stod(v));
+        for (; k < t.names.size() && std::getline(ls, v, ','); ++k) t.columns[k].push_back(csvNumber(v, path));
         if (k != t.names.size()) throw InputError(path + ": a row with " + std::to_string(k) + " values, not " + std::to_string(t.names.size()));
     }
     return t;

@@ -192,3 +192,25 @@ TEST_CASE("exercise 03: the free vibration's frequency equals the eigen-solve's 
     CHECK(t.number(0, "eigen_vs_eb_pct") < -10);  // L/h = 2: Euler-Bernoulli far too stiff (measured -15.7%)
     CHECK(std::abs(t.number(2, "eigen_vs_eb_pct")) < 2.0);  // L/h = 40: the theories agree
 }
+
+TEST_CASE("exercise 10: a run reaches the 1% budget, and the Pareto front is the runs no other run beats", "[exercise]") {
+    const std::string dir = runExercise("10-budget");
+    const Table t = readTable(dir + "/budget.csv");
+    REQUIRE(t.rows.size() == 8);  // quick: 2 schemes x 50, 200 cells x Courant 0.5, 2
+    bool underBudget = false;
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+        underBudget = underBudget || t.number(r, "arrival_error_pct") < 1.0;
+        // The front's definition, checked independently of the driver.
+        bool dominated = false;
+        for (size_t o = 0; o < t.rows.size(); ++o) {
+            const double w = t.number(o, "wall_s"), e = t.number(o, "arrival_error_pct");
+            const double wr = t.number(r, "wall_s"), er = t.number(r, "arrival_error_pct");
+            dominated = dominated || (w <= wr && e < er) || (w < wr && e <= er);
+        }
+        CHECK((t.at(r, "pareto") == "yes") == !dominated);
+    }
+    CHECK(underBudget);  // measured: Euler on 200 cells at Courant 0.5, 0.25%
+    // Refining at a fixed Courant number reduces the arrival error for both schemes (the smearing shrinks with dx).
+    CHECK(t.number(2, "arrival_error_pct") < t.number(0, "arrival_error_pct"));  // euler 200 vs 50 cells, C = 0.5
+    CHECK(t.number(6, "arrival_error_pct") < t.number(4, "arrival_error_pct"));  // bdf2
+}
