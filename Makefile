@@ -5,14 +5,24 @@
 
 CXX      ?= g++
 CXXFLAGS ?= -O2 -g0
-# `override`: a CXXFLAGS given on the command line (make asan, make fuzz) keeps these.
-override CXXFLAGS += -std=c++17 -Wall -Wextra -MMD -MP -isystem /usr/include/eigen3 -Isolver -Ianalytic
-LDLIBS   := -lgsl -lgslcblas -lm
+# Eigen's headers: Debian's place, or /usr/local, or Homebrew's (macOS); and
+# Homebrew's include and library folders when `brew` exists.
+BREW      := $(shell brew --prefix 2>/dev/null)
+EIGEN_INC := $(firstword $(wildcard /usr/include/eigen3 /usr/local/include/eigen3 $(BREW)/include/eigen3) /usr/include/eigen3)
+# `override`: a CXXFLAGS given on the command line (make CXXFLAGS=-O3, make asan, make fuzz) keeps these.
+override CXXFLAGS += -std=c++17 -Wall -Wextra -MMD -MP -isystem $(EIGEN_INC) $(if $(BREW),-isystem $(BREW)/include) -Isolver -Ianalytic
+LDLIBS   := $(if $(BREW),-L$(BREW)/lib) -lgsl -lgslcblas -lm
+
+# Builds use every core unless a -j is given (GNU make 4.3 and later honour this).
+ifeq (,$(filter -j%,$(MAKEFLAGS)))
+MAKEFLAGS += -j$(shell nproc 2>/dev/null || sysctl -n hw.ncpu 2>/dev/null || echo 2)
+endif
 
 BUILD    := build
 PACKAGES := g++ make libeigen3-dev libgsl-dev nlohmann-json3-dev catch2 gnuplot-nox
 FUZZ_PACKAGES := clang libfuzzer-14-dev
 PARAVIEW_PACKAGES := paraview python3-paraview xvfb xauth
+PANDOC_PACKAGES := pandoc
 # The tests read the VTK files back with VTK's own reader (its Python module:
 # 75 packages, against several hundred for libvtk9-dev and its -dev tree).
 TEST_PACKAGES := python3-vtk9
@@ -29,7 +39,7 @@ EXERCISE_SRC   := $(wildcard studies/exercises/*/exercise.cpp)
 EXERCISE_NAMES := $(patsubst studies/exercises/%/exercise.cpp,%,$(EXERCISE_SRC))
 EXERCISE_BIN   := $(EXERCISE_NAMES:%=$(BUILD)/exercises/%)
 
-.PHONY: all exercises answers deps deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-stability study-tradeoff bench bench-output render-paraview deps-paraview FORCE
+.PHONY: all exercises answers worksheets deps check-deps deps-pandoc deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-stability study-tradeoff bench bench-output render-paraview deps-paraview FORCE
 # Keep the object files of the study programs (make would delete them as intermediates).
 .SECONDARY:
 
@@ -49,6 +59,7 @@ help:
 	@echo "make exercise-NN  run classroom exercise NN (studies/exercises/NN-*/worksheet.md) into reports/exercises/"
 	@echo "                  SET='key=value ...' a variant, SCENE=my.json your own scene, ANSWERS=1 the answer key"
 	@echo "make exercises    all the exercises;  make answers  all of them with their answer keys"
+	@echo "make worksheets   the worksheets as printable HTML with their figures (installs pandoc)"
 	@echo "make asan         build everything with AddressSanitizer and UBSan into build-asan/ and run the tests"
 	@echo "make fuzz         fuzz the scene reader with libFuzzer (FUZZ_SECONDS=600); corpus in tests/fuzz/corpus"
 	@echo "make faults       kill -9 runs and a study at random moments (FAULT_TRIALS=20 each) and check the results"
@@ -60,14 +71,38 @@ help:
 # The goals that run the tests need TEST_PACKAGES too: one list, so one
 # `apt-get update`.
 DEPS_PACKAGES := $(PACKAGES) $(if $(filter test asan,$(MAKECMDGOALS)),$(TEST_PACKAGES))
-deps deps-fuzz deps-paraview:
-	@missing=""; for p in $(if $(filter deps-fuzz,$@),$(FUZZ_PACKAGES),$(if $(filter deps-paraview,$@),$(PARAVIEW_PACKAGES),$(DEPS_PACKAGES))); do \
-	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
-	done; \
-	if [ -n "$$missing" ]; then \
-	  echo "deps: installing$$missing"; \
-	  apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y $$missing; \
+deps deps-fuzz deps-paraview deps-pandoc:
+	@pkgs="$(if $(filter deps-fuzz,$@),$(FUZZ_PACKAGES),$(if $(filter deps-paraview,$@),$(PARAVIEW_PACKAGES),$(if $(filter deps-pandoc,$@),$(PANDOC_PACKAGES),$(DEPS_PACKAGES))))"; \
+	if command -v dpkg-query >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1; then \
+	  missing=""; for p in $$pkgs; do \
+	    dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	  done; \
+	  if [ -n "$$missing" ]; then \
+	    if [ "$$(id -u)" = 0 ]; then sudo=""; elif command -v sudo >/dev/null 2>&1; then sudo="sudo"; \
+	    else echo "deps: missing:$$missing -- install them as root: apt-get install$$missing"; exit 1; fi; \
+	    echo "deps: installing$$missing"; \
+	    $$sudo apt-get update && $$sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y $$missing; \
+	  fi; \
+	elif [ "$@" = deps ]; then \
+	  $(MAKE) --no-print-directory check-deps; \
+	else \
+	  echo "deps: $@ installs Debian packages ($$pkgs); without apt-get, install their equivalents by hand"; exit 1; \
 	fi
+
+# Without dpkg and apt-get (macOS, other Linux): check what the build needs
+# and say what to install, instead of failing later with a cryptic error.
+check-deps:
+	@bad=""; \
+	command -v $(CXX) >/dev/null 2>&1 || bad="$$bad\n  a C++17 compiler ($(CXX)): Xcode's command line tools (xcode-select --install), or g++/clang++"; \
+	for h in "Eigen/Core:Eigen (brew install eigen; dnf install eigen3-devel)" \
+	         "gsl/gsl_errno.h:GSL (brew install gsl; dnf install gsl-devel)" \
+	         "nlohmann/json.hpp:nlohmann-json (brew install nlohmann-json; dnf install json-devel)" \
+	         "catch2/catch.hpp:Catch2 version 2, for make test only (dnf install catch2-devel; Homebrew has only version 3)"; do \
+	  header=$${h%%:*}; what=$${h#*:}; \
+	  printf '#include <%s>\n' "$$header" | $(CXX) $(CXXFLAGS) -x c++ -fsyntax-only - >/dev/null 2>&1 || bad="$$bad\n  $$what"; \
+	done; \
+	command -v gnuplot >/dev/null 2>&1 || bad="$$bad\n  gnuplot, for the figures (brew install gnuplot; dnf install gnuplot)"; \
+	if [ -n "$$bad" ]; then printf "deps: this system has no apt-get; missing:$$bad\n"; exit 1; fi
 
 # The program version (git describe; "-modified" when the code differs from
 # the commit -- regenerated reports do not count) and the hash of the library sources
@@ -129,8 +164,24 @@ exercises: all
 answers: all
 	@for d in $(EXERCISE_NAMES); do $(BUILD)/exercises/$$d --out reports/exercises/$$d --answers || exit 1; done
 
+# The worksheets as printable HTML pages (pandoc, installed by this target
+# only), each with the figures of its reference run when they exist:
+# reports/exercises/NN-name/worksheet.html.
+worksheets: deps-pandoc
+	@for d in $(EXERCISE_NAMES); do \
+	  out=reports/exercises/$$d; mkdir -p $$out; \
+	  title=$$(head -n1 studies/exercises/$$d/worksheet.md | sed 's/^# //'); \
+	  { cat studies/exercises/$$d/worksheet.md; \
+	    if ls $$out/fig_*.png >/dev/null 2>&1; then \
+	      printf '\n## Figures of the reference run\n\n'; \
+	      for f in $$out/fig_*.png; do printf '![%s](%s)\n\n' "$$(basename $$f .png)" "$$(basename $$f)"; done; \
+	    fi; } | pandoc --standalone --self-contained --resource-path=$$out:studies/exercises/$$d \
+	      --metadata pagetitle="$$title" -t html5 -o $$out/worksheet.html.tmp && mv $$out/worksheet.html.tmp $$out/worksheet.html \
+	    && echo "worksheets: $$out/worksheet.html" || exit 1; \
+	done
+
 # The test binary prints "N passed, N failed" as its last line.
-test: deps $(BUILD)/tests $(BUILD)/unifsi $(STUDY_BIN)
+test: deps $(BUILD)/tests $(BUILD)/unifsi $(STUDY_BIN) $(EXERCISE_BIN)
 	cd $(BUILD) && ./tests
 
 study-beam: all
@@ -168,7 +219,7 @@ bench-output: all
 # in a build of its own; any report stops the run (exit status non-zero).
 ASAN_CXXFLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
 asan: deps
-	$(MAKE) BUILD=build-asan CXXFLAGS="$(ASAN_CXXFLAGS)" build-asan/tests build-asan/unifsi $(STUDY_BIN:$(BUILD)/%=build-asan/%)
+	$(MAKE) BUILD=build-asan CXXFLAGS="$(ASAN_CXXFLAGS)" build-asan/tests build-asan/unifsi $(STUDY_BIN:$(BUILD)/%=build-asan/%) $(EXERCISE_BIN:$(BUILD)/%=build-asan/%)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 ./tests
 
 # libFuzzer on the scene reader (tests/fuzz/fuzz_scene.cpp) for FUZZ_SECONDS;
