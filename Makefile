@@ -99,7 +99,7 @@ check-deps:
 	         "nlohmann/json.hpp:nlohmann-json (brew install nlohmann-json; dnf install json-devel)" \
 	         "catch2/catch.hpp:Catch2 version 2, for make test only (dnf install catch2-devel; Homebrew has only version 3)"; do \
 	  header=$${h%%:*}; what=$${h#*:}; \
-	  printf '#include <%s>\n' "$$header" | $(CXX) $(CXXFLAGS) -x c++ -fsyntax-only - >/dev/null 2>&1 || bad="$$bad\n  $$what"; \
+	  printf '#include <%s>\n' "$$header" | $(CXX) $(filter-out -MMD -MP,$(CXXFLAGS)) -x c++ -fsyntax-only - >/dev/null 2>&1 || bad="$$bad\n  $$what"; \
 	done; \
 	command -v gnuplot >/dev/null 2>&1 || bad="$$bad\n  gnuplot, for the figures (brew install gnuplot; dnf install gnuplot)"; \
 	if [ -n "$$bad" ]; then printf "deps: this system has no apt-get; missing:$$bad\n"; exit 1; fi
