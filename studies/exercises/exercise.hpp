@@ -4,6 +4,7 @@
 // last, and the answer key written only when asked for.
 #pragma once
 #include "study.hpp"
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -77,6 +78,32 @@ inline Runner runAll(const Args& a, const std::vector<Run>& runs) {
     Runner r(a.out + "/runs");
     r.runAll(runs, 1);
     return r;
+}
+
+// The exercise's table as CSV and Markdown: DIR/stem.csv and DIR/stem.md.
+inline void writeTable(const Args& a, const std::string& stem, const std::ostringstream& csv, const std::ostringstream& md) {
+    writeFileAtomically(a.out + "/" + stem + ".csv", csv.str());
+    writeFileAtomically(a.out + "/" + stem + ".md", md.str());
+}
+
+// A figure by the exercise's own gnuplot script (studies/exercises/NAME/plot.gp)
+// with its variables, as DIR/figStem.png and .svg.
+inline void drawFigure(const Args& a, const std::string& exercise, const std::string& figStem,
+                       std::vector<std::pair<std::string, std::string>> vars) {
+    for (const char* term : {"png", "svg"}) {
+        auto v = vars;
+        v.push_back({"out", a.out + "/" + figStem + "." + term});
+        v.push_back({"term", term});
+        study::gnuplot("studies/exercises/" + exercise + "/plot.gp", v);
+    }
+}
+
+// The first time a sampled series reaches `level` (linear between the samples), or NaN.
+inline double firstCrossing(const std::vector<double>& t, const std::vector<double>& s, double level) {
+    for (size_t k = 1; k < t.size(); ++k)
+        if ((s[k] - level) * (s[k - 1] - level) <= 0 && s[k] != s[k - 1])
+            return t[k - 1] + (t[k] - t[k - 1]) * (level - s[k - 1]) / (s[k] - s[k - 1]);
+    return NAN;
 }
 
 // The key, only with --answers (make answers / ANSWERS=1).

@@ -119,8 +119,7 @@ int main(int argc, char** argv) {
             pts << (c.formulation == "displacement" ? "d" : "v") << c.scheme << ' ' << w << ' ' << 100 * m.perPeriod << ' '
                 << 100 * predicted << '\n';
         }
-        writeFileAtomically(a.out + "/damping.csv", csv.str());
-        writeFileAtomically(a.out + "/damping.md", md.str());
+        writeTable(a, "damping", csv, md);
         // The theory's curves, loss per period against omega dt.
         std::ostringstream curves;
         curves << "# omega_dt disp_euler disp_bdf2 vp_euler vp_bdf2 (loss per period, %)\n";
@@ -133,9 +132,7 @@ int main(int argc, char** argv) {
         }
         writeFileAtomically(a.out + "/theory.dat", curves.str());
         writeFileAtomically(a.out + "/measured.dat", pts.str());
-        for (const char* term : {"png", "svg"})
-            study::gnuplot("studies/exercises/04-damping/plot.gp", {{"theory", a.out + "/theory.dat"}, {"measured", a.out + "/measured.dat"},
-                                                                     {"out", a.out + "/fig_damping." + term}, {"term", term}});
+        drawFigure(a, "04-damping", "fig_damping", {{"theory", a.out + "/theory.dat"}, {"measured", a.out + "/measured.dat"}});
         const double w3 = 2 * M_PI * 3.3 * 1e-3;
         auto perPeriod = [](an::SchemeKind kind, double w) { return 1 - std::pow(an::schemeProperties(kind, w).amplitudePerStep, 2 * M_PI / w); };
         std::ostringstream k;

@@ -68,12 +68,9 @@ int main(int argc, char** argv) {
             dat << (cases[k].formulation == "displacement" ? "d" : "v") << cases[k].refine << ' ' << cases[k].nu << ' '
                 << 1 - 2 * cases[k].nu << ' ' << d / theory << '\n';
         }
-        writeFileAtomically(a.out + "/locking.csv", csv.str());
-        writeFileAtomically(a.out + "/locking.md", md.str());
+        writeTable(a, "locking", csv, md);
         writeFileAtomically(a.out + "/locking.dat", dat.str());
-        for (const char* term : {"png", "svg"})
-            study::gnuplot("studies/exercises/06-locking/plot.gp",
-                           {{"data", a.out + "/locking.dat"}, {"out", a.out + "/fig_locking." + term}, {"term", term}});
+        drawFigure(a, "06-locking", "fig_locking", {{"data", a.out + "/locking.dat"}});
         auto pick = [&](const std::string& f, double nu, int r) -> double {
             for (const Case& c : cases)
                 if (c.formulation == f && c.nu == nu && c.refine == r) return ratio[c.name];

@@ -82,8 +82,7 @@ int main(int argc, char** argv) {
             key[cases[k].id + " " + mesh + " tip"] = tip;
             if (k != ref) key[cases[k].id + " " + mesh + " boundary"] = bnd, key[cases[k].id + " " + mesh + " interior"] = in;
         }
-        writeFileAtomically(a.out + "/pressure.csv", csv.str());
-        writeFileAtomically(a.out + "/pressure.md", md.str());
+        writeTable(a, "pressure", csv, md);
         PlotOptions conditions = study::fieldPicture("p", {runner.folder(runs[1].name), runner.folder(runs[0].name)},
                                                      {"traction balance", "normal momentum (the paper's)"});
         conditions.difference = true;
