@@ -82,6 +82,12 @@ int main(int argc, char** argv) {
             runs.push_back(run(a, c.name(), j));
         }
         Runner runner = runAll(a, runs);
+        // What each run really was (a student's --set may have changed it).
+        for (size_t k = 0; k < cases.size(); ++k) {
+            const json& t = runs[k].scene["time"];
+            cases[k].dt = t["dt"].get<double>(), cases[k].end = t["end"].get<double>(), cases[k].scheme = t["scheme"].get<std::string>();
+            cases[k].formulation = runs[k].scene["formulation"].get<std::string>();
+        }
         std::ostringstream csv, md, pts;
         csv << "formulation,scheme,dt_s,frequency_hz,omega_dt,steps_per_period,measured_loss_per_period_pct,"
                "predicted_loss_per_period_pct,difference_points\n";

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
               "sizes) stops there: its steps are those it took.\n\n| dt [s] | Courant | strategy | max tip [m] | splitting error [%] | "
               "worst residual | unconverged steps | diverged |\n|---|---|---|---|---|---|---|---|\n";
         for (size_t k = 0; k < runs.size(); k += 2) {
-            const double dt = dts[k / 2], C = c * dt / dx;
+            const double dt = runs[k].scene["time"]["dt"].get<double>(), C = c * dt / dx;  // as run (after --set)
             const json seg = runner.summary(runs[k].name), cpl = runner.summary(runs[k + 1].name);
             const double maxC = cpl["probes"]["tip"]["y"]["max"].get<double>();
             for (const json* sj : {&seg, &cpl}) {

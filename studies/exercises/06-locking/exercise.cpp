@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
                     runs.push_back(run(a, name, j));
                 }
         Runner runner = runAll(a, runs);
+        for (size_t k = 0; k < cases.size(); ++k) cases[k].nu = runs[k].scene["material"]["nu"].get<double>();  // as run
         std::ostringstream csv, md, dat;
         csv << "formulation,mesh,nu,tip_deflection_m,beam_theory_m,ratio\n";
         md << "# Exercise 06: volumetric locking\n\nStatic cantilever in plane strain; the ratio is the computed tip "

@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
                 runs.push_back(run(a, std::string(f == std::string("displacement") ? "disp" : "vp") + "-h" + fmt(x, 3), j));
             }
         Runner runner = runAll(a, runs);
+        for (size_t k = 0; k < cases.size(); ++k)  // as run (after --set)
+            cases[k].ratio = runs[k].scene["mesh"]["thickness"].get<double>() / runs[k].scene["mesh"]["inner_radius"].get<double>();
         std::ostringstream csv, md, dat;
         csv << "formulation,h_over_ri,cells,ps_over_pfi_exact,ps_over_pfi,hoop_mean_over_thin_wall_exact,hoop_mean_over_thin_wall\n";
         md << "# Exercise 08: the solid's pressure at a pressurised tube\n\np_s = -(s_rr + s_tt + s_zz)/3, averaged over the wall "

@@ -47,6 +47,11 @@ int main(int argc, char** argv) {
             runs.push_back(run(a, k.scheme + "-nx" + std::to_string(k.nx) + "-C" + fmt(k.courant, 3), j));
         }
         Runner runner = runAll(a, runs);
+        for (size_t k = 0; k < cases.size(); ++k) {  // as run (after --set)
+            const json& j = runs[k].scene;
+            cases[k].nx = j["mesh"]["nx"].get<int>(), cases[k].scheme = j["time"]["scheme"].get<std::string>();
+            cases[k].courant = c * j["time"]["dt"].get<double>() / (j["mesh"]["length"].get<double>() / cases[k].nx);
+        }
         std::ostringstream csv, md, fronts;
         csv << "scheme,nx,dx_m,courant,dt_s,arrival_2.5_s,arrival_5_s,arrival_7.5_s,exact_5_s,delay_5_pct,measured_speed_m_s,"
                "speed_error_pct,front_width_m,overshoot_pct\n";
@@ -66,7 +71,7 @@ int main(int argc, char** argv) {
             for (double v : s5) peak = std::max(peak, std::abs(v));
             const double exact5 = 5 / c, speed = 5 / (t75 - t25), width = c * (t90 - t10), over = 100 * (peak / std::abs(sigma0) - 1);
             const Case& k = cases[r];
-            const double dt = k.courant * (L / k.nx) / c;
+            const double dt = runs[r].scene["time"]["dt"].get<double>();
             csv << k.scheme << ',' << k.nx << ',' << L / k.nx << ',' << k.courant << ',' << fmt(dt, 5) << ',' << fmt(t25, 6) << ','
                 << fmt(t5, 6) << ',' << fmt(t75, 6) << ',' << fmt(exact5, 6) << ',' << fmt(100 * (t5 / exact5 - 1), 4) << ','
                 << fmt(speed, 6) << ',' << fmt(100 * (speed / c - 1), 4) << ',' << fmt(width, 4) << ',' << fmt(over, 3) << '\n';

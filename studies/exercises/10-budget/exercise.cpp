@@ -53,6 +53,11 @@ int main(int argc, char** argv) {
                     runs.push_back(run(a, name, j));
                 }
         Runner runner = runAll(a, runs);
+        for (size_t k = 0; k < cases.size(); ++k) {  // as run (after --set)
+            const json& j = runs[k].scene;
+            cases[k].nx = j["mesh"]["nx"].get<int>(), cases[k].scheme = j["time"]["scheme"].get<std::string>();
+            cases[k].courant = c * j["time"]["dt"].get<double>() / (j["mesh"]["length"].get<double>() / cases[k].nx);
+        }
         for (Case& k : cases) {
             const study::Series p = runner.probes(k.name);
             k.error = 100 * std::abs(firstCrossing(p.t, p.column("x5_sxx"), 0.5 * sigma0) / exact - 1);
