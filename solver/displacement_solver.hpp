@@ -47,8 +47,8 @@ public:
     // The fundamental frequency [Hz] of the semi-discrete system
     // M D'' + K D = F of this mesh (no time-step error): inverse iteration
     // x <- K^{-1} M x with K the coupled static matrix, factorised once.
-    double fundamentalFrequency();
-    const CoupledStep* coupledStep() const { return coupled_[2] ? coupled_[2].get() : coupled_[0].get(); }
+    double fundamentalFrequency() override;
+    const CoupledStep* coupledStep() const override { return coupled_[2] ? coupled_[2].get() : coupled_[0].get(); }
 
 private:
     const Mesh& mesh_;

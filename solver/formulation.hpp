@@ -2,10 +2,13 @@
 // displacement one, or the paper's velocity-pressure one).
 #pragma once
 #include "mesh.hpp"
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace unifsi {
+
+class CoupledStep;  // coupled_step.hpp
 
 struct StepInfo {
     int outer = 0;          // outer (segregated) iterations used
@@ -56,6 +59,17 @@ public:
     // The solid pressure p = -tr(sigma)/3 (3D trace) per cell: the unknown of
     // the velocity-pressure formulation, derived from the stress otherwise.
     virtual std::vector<double> pressure() const = 0;
+    // What some formulations offer beyond the time loop (so that no caller
+    // needs to know which formulation it holds):
+    //  - the block-coupled strategy's step (its matrix, factor, spectrum) once a
+    //    step or a static solve has used it, else null;
+    //  - the mesh's fundamental frequency [Hz] (the displacement formulation's
+    //    inverse iteration), NaN where not offered;
+    //  - the pressure Hooke's law gives from D, -K tr(grad D), where p is an
+    //    unknown of its own (velocity-pressure), else empty.
+    virtual const CoupledStep* coupledStep() const { return nullptr; }
+    virtual double fundamentalFrequency() { return std::nan(""); }
+    virtual std::vector<double> constitutivePressure() const { return {}; }
     // Bring the derived fields (gradients, boundary values) up to date before
     // displacementAt, stress or pressure are read: the coupled strategy skips
     // them inside the time loop.

@@ -298,19 +298,19 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
         }
     }
     if (s.fundamentalFrequency)
-        if (auto* df = dynamic_cast<DisplacementSolver*>(form.get())) r.fundamentalFrequency = df->fundamentalFrequency();
+        r.fundamentalFrequency = form->fundamentalFrequency();
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.meanOuter = double(outerSum) / std::max(1L, s.time.steady ? 1L : r.steps);
     form->prepareOutput();
     frames.write(*form, r.steps, true);  // the final fields (unless just written), and the whole collection
     r.frames = frames.count();
     r.fieldsCsv = fieldsCsv(mesh, fieldFrame(mesh, s.material, *form, sides, polar, r.steps));
-    if (auto* vp = dynamic_cast<const VelocityPressureSolver*>(form.get()); vp && s.material.compressibility() > 0) {
-        std::vector<double> pc = vp->constitutivePressure();
+    if (const std::vector<double> pc = form->constitutivePressure(); !pc.empty() && s.material.compressibility() > 0) {
+        const std::vector<double> p = form->pressure();
         double drift = 0, scale = 0;
         for (size_t i = 0; i < pc.size(); ++i) {
-            drift = std::max(drift, std::abs(vp->p().cells[i] - pc[i]));
-            scale = std::max(scale, std::abs(vp->p().cells[i]));
+            drift = std::max(drift, std::abs(p[i] - pc[i]));
+            scale = std::max(scale, std::abs(p[i]));
         }
         r.pressureDrift = drift;
         r.pressureDriftRelative = scale > 0 ? drift / scale : 0.0;

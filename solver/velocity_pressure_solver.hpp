@@ -67,7 +67,7 @@ public:
     void setFactorisation(Factorisation f) { factorisation_ = f; }
     void prepareOutput() override;
     void advanceMany(long steps) override;
-    const CoupledStep* coupledStep() const { return coupled_[2] ? coupled_[2].get() : coupled_[0].get(); }
+    const CoupledStep* coupledStep() const override { return coupled_[2] ? coupled_[2].get() : coupled_[0].get(); }
     Vec2 displacementAt(int cell, const Vec2& x) const override;
 
     const VectorField& D() const { return D_; }
@@ -80,7 +80,7 @@ public:
     std::vector<double> pressure() const override { return p_.cells; }
     // -K div(D) from the cell displacement gradient: what p should be for a
     // compressible solid (its difference from p is the drift reported by studies).
-    std::vector<double> constitutivePressure() const;
+    std::vector<double> constitutivePressure() const override;
 
 private:
     const Mesh& mesh_;

@@ -73,8 +73,7 @@ double floorMicroseconds(const std::string& scenePath, const Config& c, const Me
     form->advance();
     form->advance();
     const CoupledStep* step = nullptr;
-    if (auto* d = dynamic_cast<DisplacementSolver*>(form.get())) step = d->coupledStep();
-    if (auto* v = dynamic_cast<VelocityPressureSolver*>(form.get())) step = v->coupledStep();
+    step = form->coupledStep();
     unknowns = step->unknowns();
     used = step->factorisation();
     entries = step->factorNonZeros();

@@ -83,8 +83,7 @@ double spectralRadius(const json& j, std::string& why, std::complex<double>& top
         auto form = makeFormulation(s, mesh);
         for (int i = 0; i < 3; ++i) form->advance();
         const CoupledStep* c = nullptr;
-        if (auto* d = dynamic_cast<DisplacementSolver*>(form.get())) c = d->coupledStep();
-        if (auto* v = dynamic_cast<VelocityPressureSolver*>(form.get())) c = v->coupledStep();
+        c = form->coupledStep();
         if (!c) throw std::runtime_error("no coupled step");
         Eigen::EigenSolver<Eigen::MatrixXd> es(c->stepMatrix(), false);
         Eigen::Index k = 0;

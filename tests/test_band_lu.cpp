@@ -100,8 +100,7 @@ std::vector<Vec2> tipHistory(json scene, const std::string& how, std::string& us
         tip.push_back(form->displacementAt(cell, Vec2(20, 0)));
     }
     const CoupledStep* c = nullptr;
-    if (auto* d = dynamic_cast<DisplacementSolver*>(form.get())) c = d->coupledStep();
-    if (auto* v = dynamic_cast<VelocityPressureSolver*>(form.get())) c = v->coupledStep();
+    c = form->coupledStep();
     used = c->factorisation();
     return tip;
 }

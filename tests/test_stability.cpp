@@ -22,8 +22,7 @@ double spectralRadius(const json& j) {
     auto form = makeFormulation(s, mesh);
     for (int i = 0; i < 3; ++i) form->advance();  // past BDF2's start
     const CoupledStep* c = nullptr;
-    if (auto* d = dynamic_cast<DisplacementSolver*>(form.get())) c = d->coupledStep();
-    if (auto* v = dynamic_cast<VelocityPressureSolver*>(form.get())) c = v->coupledStep();
+    c = form->coupledStep();
     REQUIRE(c);
     Eigen::EigenSolver<Eigen::MatrixXd> es(c->stepMatrix(), false);
     return es.eigenvalues().cwiseAbs().maxCoeff();
