@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -304,6 +305,29 @@ Layout layoutFor(const VtsGrid& g, size_t panels) {
     return l;
 }
 
+// The frames a figure draws, on one displacement scale (--scale or the
+// automatic one) and one colour range in a readable unit.
+struct Scaled {
+    double scale = 1, lo = 1e300, hi = -1e300, factor = 1;
+    std::string unit;
+    std::vector<std::vector<double>> values;  // per frame, per cell
+    Box box;                                   // of every frame, deformed and not
+};
+Scaled scaleFrames(const std::vector<VtsGrid>& grids, const std::vector<std::string>& dirs, const PlotOptions& o,
+                   const FieldInfo& info) {
+    Scaled sc;
+    std::vector<const VtsGrid*> gp;
+    for (const auto& g : grids) gp.push_back(&g);
+    sc.scale = o.scale >= 0 ? o.scale : automaticScale(gp);
+    for (size_t k = 0; k < grids.size(); ++k) {
+        sc.values.push_back(fieldValues(grids[k], o.field, dirs[k]));
+        for (double v : sc.values.back()) sc.lo = std::min(sc.lo, v), sc.hi = std::max(sc.hi, v);
+        sc.box.add(grids[k], sc.scale);
+    }
+    std::tie(sc.factor, sc.unit) = scaledUnit(info.unit, std::max(std::abs(sc.lo), std::abs(sc.hi)));
+    return sc;
+}
+
 std::string fieldFigure(const std::vector<Run>& runs, const PlotOptions& o, const std::string& target, const TempDir& tmp,
                         const std::string& format) {
     const FieldInfo info = fieldInfo(o.field);
@@ -316,19 +340,13 @@ std::string fieldFigure(const std::vector<Run>& runs, const PlotOptions& o, cons
         grids.push_back(readVts(r.dir + "/" + r.frames[k].second));
         times.push_back(r.frames[k].first);
     }
-    std::vector<const VtsGrid*> gp;
-    for (const auto& g : grids) gp.push_back(&g);
-    const double scale = o.scale >= 0 ? o.scale : automaticScale(gp);
-    double lo = 1e300, hi = -1e300;
-    std::vector<std::vector<double>> values;
-    for (size_t k = 0; k < grids.size(); ++k) {
-        values.push_back(fieldValues(grids[k], o.field, runs[k].dir));
-        for (double v : values.back()) lo = std::min(lo, v), hi = std::max(hi, v);
-    }
-    const double maxAbs = std::max(std::abs(lo), std::abs(hi));
-    const auto [factor, unit] = scaledUnit(info.unit, maxAbs);
-    Box box;
-    for (const auto& g : grids) box.add(g, scale);
+    std::vector<std::string> dirs;
+    for (const Run& r : runs) dirs.push_back(r.dir);
+    const Scaled sc = scaleFrames(grids, dirs, o, info);
+    const double scale = sc.scale, lo = sc.lo, hi = sc.hi, factor = sc.factor;
+    const std::string& unit = sc.unit;
+    const std::vector<std::vector<double>>& values = sc.values;
+    const Box& box = sc.box;
     // --difference: a last panel with the second run's field minus the first's.
     const bool difference = o.difference;
     if (difference && (runs.size() != 2 || grids[0].nx != grids[1].nx || grids[0].ny != grids[1].ny))
@@ -383,19 +401,11 @@ std::string animation(const Run& r, const PlotOptions& o, const std::string& tar
     for (size_t k = 0; k < m; ++k) pick.push_back(k * (n - 1) / (m - 1));
     std::vector<VtsGrid> grids;
     for (size_t k : pick) grids.push_back(readVts(r.dir + "/" + r.frames[k].second));
-    std::vector<const VtsGrid*> gp;
-    for (const auto& g : grids) gp.push_back(&g);
-    const double scale = o.scale >= 0 ? o.scale : automaticScale(gp);
-    double lo = 1e300, hi = -1e300;
-    std::vector<std::vector<double>> values;
-    Box box;
-    for (const auto& g : grids) {
-        values.push_back(fieldValues(g, o.field, r.dir));
-        for (double v : values.back()) lo = std::min(lo, v), hi = std::max(hi, v);
-        box.add(g, scale);
-    }
-    const double maxAbs = std::max(std::abs(lo), std::abs(hi));
-    const auto [factor, unit] = scaledUnit(info.unit, maxAbs);
+    const Scaled sc = scaleFrames(grids, std::vector<std::string>(grids.size(), r.dir), o, info);
+    const double scale = sc.scale, lo = sc.lo, hi = sc.hi, factor = sc.factor;
+    const std::string& unit = sc.unit;
+    const std::vector<std::vector<double>>& values = sc.values;
+    const Box& box = sc.box;
     const Layout l = layoutFor(grids[0], 1);
     const std::string tmpOut = target + ".tmp" + std::to_string(::getpid());
     std::string s = header("gif", tmpOut, std::min(l.w, 900), std::min(l.h, 700));
@@ -478,9 +488,7 @@ std::vector<Reference> references(const Scene& s, const ProbeSpec& p, const std:
     return out;
 }
 
-std::string probesFigure(const Run& r, const PlotOptions& o, const std::string& target, const TempDir& tmp,
-                         const std::string& format) {
-    (void)o;
+std::string probesFigure(const Run& r, const std::string& target, const TempDir& tmp, const std::string& format) {
     if (r.scene.probes.empty()) throw InputError("plot: " + r.dir + "'s scene has no probes");
     const ProbeTable t = readProbeTable(r.dir + "/probes.csv");
     if (t.rows.empty()) throw InputError("plot: " + r.dir + "/probes.csv has no rows");
@@ -608,7 +616,7 @@ std::vector<std::string> plotRuns(const PlotOptions& o) {
     };
     if (o.kind == "field" || o.kind == "all") done(fieldFigure(runs, o, target(base, format), tmp, format));
     if (o.kind == "probes" || (o.kind == "all" && !several && !runs[0].scene.probes.empty()))
-        done(probesFigure(runs[0], o, target("probes", format), tmp, format));
+        done(probesFigure(runs[0], target("probes", format), tmp, format));
     if (o.kind == "animation" || (o.kind == "all" && !several && runs[0].frames.size() > 1))
         done(animation(runs[0], o, target(o.field, "gif"), tmp));
     return written;

@@ -164,11 +164,12 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
     std::vector<Vec2> points;
     for (const auto& p : s.probes) points.push_back(p.point);
     const std::vector<int> cells = mesh.findCells(points);
-    bool needStress = false;
+    bool needStress = false, needVelocity = false;
     for (size_t k = 0; k < s.probes.size(); ++k) {
         const std::vector<std::string> columns = probeColumns(s, s.probes[k]);
         r.probes.push_back({s.probes[k].name, s.probes[k].point, cells[k], {}, columns, std::vector<std::vector<double>>(columns.size())});
         needStress = needStress || s.probes[k].sigma || s.probes[k].p;
+        needVelocity = needVelocity || s.probes[k].U;
     }
     const Constraints sides = constraintsOf(s);
     const bool polar = s.mesh.type == "annulus";
@@ -187,7 +188,7 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
                 vm[i] = vonMises(sig[i], szz[i]);
             }
         }
-        if (const VectorField* U = form->velocity()) {
+        if (const VectorField* U = needVelocity ? form->velocity() : nullptr) {
             ux.resize(U->cells.size()), uy.resize(U->cells.size());
             for (size_t i = 0; i < ux.size(); ++i) ux[i] = U->cells[i].x(), uy[i] = U->cells[i].y();
         }

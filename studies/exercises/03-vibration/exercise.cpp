@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
         const double kappa = an::cowperShearCoefficient(m.nu);
         std::vector<Run> runs;
         for (double r : slender) {
-            const double L = r * h, feb = an::eulerBernoulliFrequency(m.E, rho, L, h);
+            const double L = r * h;
             json j = base;
             j["mesh"]["length"] = L;
             j["mesh"]["nx"] = static_cast<int>(std::lround(r * j["mesh"]["ny"].get<int>()));
@@ -50,7 +50,6 @@ int main(int argc, char** argv) {
             const double T = 1 / an::timoshenkoFrequency(m.E, m.nu, rho, L, h, kappa), dt = T / 200;
             j["time"] = {{"scheme", "bdf2"}, {"dt", dt}, {"end", 1000 * dt}};
             runs.push_back(run(a, "free-L" + fmt(r, 3), j));
-            (void)feb;
         }
         // The axial mode of the stubbiest beam: released from an end tension.
         json ax = runs[1].scene;
