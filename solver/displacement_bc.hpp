@@ -56,7 +56,11 @@ public:
 
 using VectorOfPoint = std::function<Vec2(const Vec2& x)>;
 using TractionOfPoint = std::function<Vec2(const Vec2& x, const Vec2& n)>;
-using BodyForce = std::function<Vec2(const Vec2& x, double t)>;  // per unit volume
+using BodyForce = std::function<Vec2(int cell, double t)>;  // per unit volume, in a cell
+// A body force given as a function of the point, taken at the cell centres.
+inline BodyForce atCellCentres(const Mesh& m, std::function<Vec2(const Vec2& x, double t)> f) {
+    return [&m, f = std::move(f)](int cell, double t) { return f(m.C[cell], t); };
+}
 
 std::unique_ptr<DisplacementBC> fixedBC(VectorOfPoint displacement);
 std::unique_ptr<DisplacementBC> tractionBC(TractionOfPoint traction, LoadHistory history = {});

@@ -3,11 +3,19 @@
 
 namespace unifsi {
 
-DisplacementSolver::DisplacementSolver(const Mesh& mesh, const Elasticity& mat, DisplacementBCs bcs,
+namespace {
+std::vector<Hooke> hookeLaws(const Materials& m) {
+    std::vector<Hooke> laws;
+    for (const auto& e : m.list) laws.push_back(e.hooke());
+    return laws;
+}
+}  // namespace
+
+DisplacementSolver::DisplacementSolver(const Mesh& mesh, const Materials& mat, DisplacementBCs bcs,
                                        TimeScheme scheme, SolverControls controls, BodyForce bodyForce)
-    : mesh_(mesh), mat_(mat), bcs_(std::move(bcs)), scheme_(scheme), controls_(controls),
-      bodyForce_(std::move(bodyForce)), divSigma_(mesh, mat.hooke(), bcs_), inertia_(mesh), divSigmaEqn_(mesh),
-      DEqn_(mesh) {
+    : mesh_(mesh), mat_(mat), rho_(mat.perCell([](const Elasticity& e) { return e.rho; })), bcs_(std::move(bcs)),
+      scheme_(scheme), controls_(controls), bodyForce_(std::move(bodyForce)),
+      divSigma_(mesh, hookeLaws(mat), mat.ofCell, bcs_), inertia_(mesh), divSigmaEqn_(mesh), DEqn_(mesh) {
     const int n = mesh.nCells(), nb = mesh.nBoundaryFaces();
     D_.cells.assign(n, Vec2::Zero());
     D_.boundary.assign(nb, Vec2::Zero());
@@ -31,7 +39,7 @@ void DisplacementSolver::assembleInertia(bool transient) {
     const bool keep = key == assembledFor_;
     for (FvMatrix<Vec2>* M : {&inertia_, &divSigmaEqn_, &DEqn_}) M->keepCoefficients = keep;
     assembledFor_ = key;
-    if (transient) fvm::d2dt2(mesh_, mat_.rho, scheme_, Dhist_, Vhist_, inertia_);
+    if (transient) fvm::d2dt2(mesh_, rho_, scheme_, Dhist_, Vhist_, inertia_);
     else inertia_.clear();
 }
 
@@ -71,37 +79,41 @@ StepInfo DisplacementSolver::iterate(bool transient, int maxOuter) {
 // The step's equations as an affine residual for the coupled strategy:
 // unknowns x = (D in the cells, D on the boundary faces), history
 // y = (D^n, D^{n-1}, V^n, V^{n-1}); the residual is the momentum equation and,
-// per boundary face, the difference between D_b and the value its condition
-// gives -- the fixed point of the segregated loop.
+// per boundary face and material interface, the difference between D_b and
+// the value its condition (or the interface closure) gives -- the fixed point
+// of the segregated loop.
 AffineStep DisplacementSolver::affineStep(bool transient) {
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    const int ni = static_cast<int>(divSigma_.interfaces().size());
     AffineStep s;
     for (int i = 0; i < n; ++i) s.xCell.insert(s.xCell.end(), {i, i});
     for (int b = 0; b < nb; ++b) {
         int P = mesh_.owner[mesh_.nInternalFaces() + b];
         s.xCell.insert(s.xCell.end(), {P, P});
     }
+    for (int f : divSigma_.interfaces()) s.xCell.insert(s.xCell.end(), {mesh_.owner[f], mesh_.owner[f]});
     if (transient)
         for (int k = 0; k < 4; ++k)
             for (int i = 0; i < n; ++i) s.yCell.insert(s.yCell.end(), {i, i});
     s.xScale.assign(s.xCell.size(), 1.0);  // metres
     s.yScale.assign(s.yCell.size(), 1.0);  // metres, metres per second
     std::vector<std::vector<Vec2>*> hist = {&Dhist_.old, &Dhist_.oldOld, &Vhist_.old, &Vhist_.oldOld};
-    s.evaluate = [this, transient, n, nb, hist](const Eigen::VectorXd& x, const Eigen::VectorXd& y,
-                                                 Eigen::VectorXd& r, Eigen::VectorXd& yNew) {
+    s.evaluate = [this, transient, n, nb, ni, hist](const Eigen::VectorXd& x, const Eigen::VectorXd& y,
+                                                     Eigen::VectorXd& r, Eigen::VectorXd& yNew) {
         unpackUnknowns(x);
         if (transient)
             for (int k = 0; k < 4; ++k)
                 for (int i = 0; i < n; ++i) (*hist[k])[i] = Vec2(y[2 * n * k + 2 * i], y[2 * n * k + 2 * i + 1]);
-        const std::vector<Vec2> Db = D_.boundary;
+        const std::vector<Vec2> Db = D_.boundary, Df = divSigma_.interfaceD();
         divSigma_.correctBoundary(D_);
         assembledFor_ = AssemblyKey();  // the probes assemble whole
         assembleInertia(transient);
         assembleEquation();
         const std::vector<Vec2> res = DEqn_.residual(D_.cells);  // b - A D
-        r.resize(2 * n + 2 * nb);
+        r.resize(2 * n + 2 * nb + 2 * ni);
         for (int i = 0; i < n; ++i) r.segment<2>(2 * i) = -res[i];
         for (int b = 0; b < nb; ++b) r.segment<2>(2 * n + 2 * b) = Db[b] - D_.boundary[b];
+        for (int k = 0; k < ni; ++k) r.segment<2>(2 * n + 2 * nb + 2 * k) = Df[k] - divSigma_.interfaceD()[k];
         yNew.resize(y.size());
         if (!transient) return;
         const SecondDerivative k = SecondDerivative::of(scheme_);
@@ -123,7 +135,7 @@ StepInfo DisplacementSolver::solveCoupled(bool transient) {
     const int k = !transient ? 0 : (scheme_.start && scheme_.scheme == Scheme::bdf2) ? 1 : 2;
     Eigen::VectorXd& x = coupledX_;
     Eigen::VectorXd& y = coupledY_;
-    x.resize(2 * n + 2 * nb);
+    x.resize(2 * n + 2 * nb + 2 * static_cast<int>(divSigma_.interfaces().size()));
     // After the first transient step the history lives in y alone (only this
     // strategy reads it, and unpacking it every step costs a tenth of the step).
     if (!transient && historyInY_) {  // a static solve uses y for nothing: keep the history in the fields
@@ -146,11 +158,13 @@ StepInfo DisplacementSolver::solveCoupled(bool transient) {
     return info;
 }
 
-// The coupled step's unknowns x = (D in the cells, D_b) into the field.
+// The coupled step's unknowns x = (D in the cells, D_b, D on the interfaces) into the fields.
 void DisplacementSolver::unpackUnknowns(const Eigen::VectorXd& x) {
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
     for (int i = 0; i < n; ++i) D_.cells[i] = x.segment<2>(2 * i);
     for (int b = 0; b < nb; ++b) D_.boundary[b] = x.segment<2>(2 * n + 2 * b);
+    std::vector<Vec2>& Df = divSigma_.interfaceD();
+    for (size_t k = 0; k < Df.size(); ++k) Df[k] = x.segment<2>(2 * n + 2 * nb + 2 * k);
 }
 
 // The history y = (D^n, D^{n-1}, V^n, V^{n-1}) of the coupled step.
@@ -183,17 +197,18 @@ void DisplacementSolver::advanceMany(long steps) {
 }
 
 double DisplacementSolver::fundamentalFrequency() {
-    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    const int n = mesh_.nCells();
     const VectorField D0 = D_;
     if (!coupled_[0]) coupled_[0] = std::make_unique<CoupledStep>(mesh_, affineStep(false), controls_.factorisation);
     D_ = D0;  // the probes disturbed it
     // Start from a smooth transverse shape; the boundary unknowns carry no mass.
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * n + 2 * nb), b(2 * n + 2 * nb), z;
+    const int nx = coupled_[0]->unknowns();
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(nx), b(nx), z;
     for (int i = 0; i < n; ++i) x[2 * i + 1] = 1.0 + 1e-3 * (i % 7);
     double omega2 = 0, previous = -1;
     for (int it = 0; it < 200; ++it) {
         b.setZero();
-        for (int i = 0; i < n; ++i) b.segment<2>(2 * i) = mat_.rho * mesh_.V[i] * x.segment<2>(2 * i);
+        for (int i = 0; i < n; ++i) b.segment<2>(2 * i) = rho_[i] * mesh_.V[i] * x.segment<2>(2 * i);
         coupled_[0]->solveJacobian(b, z);
         // At convergence z = x / omega^2 on the cells.
         omega2 = x.head(2 * n).norm() / z.head(2 * n).norm();
@@ -214,7 +229,7 @@ void DisplacementSolver::prepareOutput() {
 
 void DisplacementSolver::updateBodyForce() {
     if (bodyForce_)
-        for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(mesh_.C[i], time_);
+        for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(i, time_);
 }
 
 StepInfo DisplacementSolver::advance() {
@@ -258,7 +273,7 @@ Vec2 DisplacementSolver::displacementAt(int cell, const Vec2& x) const {
 
 std::vector<Tensor2> DisplacementSolver::stress() const {
     std::vector<Tensor2> s(mesh_.nCells());
-    for (int i = 0; i < mesh_.nCells(); ++i) s[i] = mat_.stress(gradD()[i]);
+    for (int i = 0; i < mesh_.nCells(); ++i) s[i] = mat_.cell(i).stress(gradD()[i]);
     return s;
 }
 
@@ -268,7 +283,7 @@ std::vector<double> DisplacementSolver::pressure() const {
     std::vector<Tensor2> s = stress();
     for (int i = 0; i < mesh_.nCells(); ++i) {
         double tr = s[i].trace();
-        double szz = mat_.plane == Plane::strain ? mat_.nu * tr : 0.0;
+        double szz = mat_.plane() == Plane::strain ? mat_.cell(i).nu * tr : 0.0;
         p[i] = -(tr + szz) / 3.0;
     }
     return p;

@@ -15,6 +15,7 @@
 #include "formulation.hpp"
 #include "coupled_step.hpp"
 #include "hooke_operator.hpp"
+#include "materials.hpp"
 #include <memory>
 
 namespace unifsi {
@@ -29,8 +30,11 @@ struct SolverControls {
 
 class DisplacementSolver : public Formulation {
 public:
-    DisplacementSolver(const Mesh& mesh, const Elasticity& mat, DisplacementBCs bcs, TimeScheme scheme,
+    DisplacementSolver(const Mesh& mesh, const Materials& mat, DisplacementBCs bcs, TimeScheme scheme,
                        SolverControls controls, BodyForce bodyForce = nullptr);
+    DisplacementSolver(const Mesh& mesh, const Elasticity& mat, DisplacementBCs bcs, TimeScheme scheme,
+                       SolverControls controls, BodyForce bodyForce = nullptr)
+        : DisplacementSolver(mesh, Materials(mat, mesh.nCells()), std::move(bcs), scheme, controls, std::move(bodyForce)) {}
     const char* name() const override { return "displacement"; }
     StepInfo advance() override;
     StepInfo solveSteady() override;
@@ -52,7 +56,8 @@ public:
 
 private:
     const Mesh& mesh_;
-    Elasticity mat_;
+    Materials mat_;
+    std::vector<double> rho_;  // per cell
     DisplacementBCs bcs_;
     bool loadsVary() const {  // a load with a history: the coupled step's constants change every step
         for (const auto& bc : bcs_)

@@ -84,7 +84,7 @@ double FvMatrix<T>::solve(std::vector<T>& phi, std::vector<LinearSolver>& solver
     static thread_local std::vector<T> r;
     static thread_local std::vector<double> rowSum;
     residual(phi, r);
-    double worst = 0.0;
+    double res[nc], norm[nc], largest = 0.0;
     for (int c = 0; c < nc; ++c) {
         double mean = 0.0;
         for (int i = 0; i < n; ++i) mean += comp(phi[i], c);
@@ -93,13 +93,23 @@ double FvMatrix<T>::solve(std::vector<T>& phi, std::vector<LinearSolver>& solver
         rowSum.resize(n);
         for (int i = 0; i < n; ++i) rowSum[i] = comp(diag[i], c);
         for (int f = 0; f < m.nInternalFaces(); ++f) { rowSum[m.owner[f]] += off[f]; rowSum[m.neighbour[f]] += off[f]; }
-        double res = 0.0, norm = 0.0;
+        res[c] = 0.0, norm[c] = 0.0;
         for (int i = 0; i < n; ++i) {
             double Ax = comp(source[i], c) - comp(r[i], c), Am = rowSum[i] * mean;
-            res += std::abs(comp(r[i], c));
-            norm += std::abs(Ax - Am) + std::abs(comp(source[i], c) - Am);
+            res[c] += std::abs(comp(r[i], c));
+            norm[c] += std::abs(Ax - Am) + std::abs(comp(source[i], c) - Am);
         }
-        double ratio = norm > 1e-300 ? res / norm : (res > 0 ? 1.0 : 0.0);
+        largest = std::max(largest, norm[c]);
+    }
+    // A component that is zero in the answer (D_y of a bar in tension) has
+    // only round-off in its residual and its scale alike: judged on its own
+    // its ratio is O(1) for ever.  Its scale is floored at a small fraction
+    // of the largest component's.
+    constexpr double kComponentScaleFloor = 1e-6;
+    double worst = 0.0;
+    for (int c = 0; c < nc; ++c) {
+        const double scale = std::max(norm[c], kComponentScaleFloor * largest);
+        double ratio = scale > 1e-300 ? res[c] / scale : (res[c] > 0 ? 1.0 : 0.0);
         if (!std::isfinite(ratio)) return ratio;  // the caller stops the run
         worst = std::max(worst, ratio);
     }

@@ -1,36 +1,86 @@
 #include "hooke_operator.hpp"
+#include <Eigen/LU>
 
 namespace unifsi {
 
-HookeOperator::HookeOperator(const Mesh& mesh, Hooke law, const DisplacementBCs& bcs)
-    : mesh_(mesh), law_(law), bcs_(bcs), grad_(mesh.nCells(), Tensor2::Zero()),
-      gradb_(mesh.nBoundaryFaces(), Tensor2::Zero()), stiffness_(mesh.nFaces(), law.implicitStiffness()) {}
+namespace {
+// The normal distances from the face to the owner's and the neighbour's centre.
+std::pair<double, double> sideDistances(const Mesh& m, int f) {
+    const Vec2 n = m.Sf[f] / m.magSf[f];
+    return {(m.Cf[f] - m.C[m.owner[f]]).dot(n), (m.C[m.neighbour[f]] - m.Cf[f]).dot(n)};
+}
+}  // namespace
 
-void HookeOperator::correctBoundary(VectorField& D, const std::vector<double>* pb) {
-    fvc::grad(mesh_, D, grad_);
+HookeOperator::HookeOperator(const Mesh& mesh, std::vector<Hooke> laws, std::vector<int> lawOfCell,
+                             const DisplacementBCs& bcs)
+    : mesh_(mesh), laws_(std::move(laws)), lawOfCell_(std::move(lawOfCell)), bcs_(bcs),
+      grad_(mesh.nCells(), Tensor2::Zero()), gradb_(mesh.nBoundaryFaces(), Tensor2::Zero()),
+      stiffness_(mesh.nFaces()) {
+    for (int f = 0; f < mesh.nFaces(); ++f) {
+        const int P = mesh.owner[f];
+        stiffness_[f] = law(P).implicitStiffness();
+        if (f >= mesh.nInternalFaces() || lawOfCell_[P] == lawOfCell_[mesh.neighbour[f]]) continue;
+        // A series of two half cells: flux = (phi_N - phi_P) / (d_P/G_P + d_N/G_N)
+        const auto [dP, dN] = sideDistances(mesh, f);
+        const double GP = law(P).implicitStiffness(), GN = law(mesh.neighbour[f]).implicitStiffness();
+        stiffness_[f] = (dP + dN) / (dP / GP + dN / GN);
+        interfaces_.push_back(f);
+    }
+    Df_.faces = &interfaces_;
+    Df_.owner.assign(interfaces_.size(), Vec2::Zero());
+    Df_.neighbour = Df_.owner;
+    tf_.assign(interfaces_.size(), Vec2::Zero());
+    pOwner_.assign(interfaces_.size(), 0.0);
+    pNeighbour_ = pOwner_;
+    for (int f : interfaces_) {
+        const Vec2 n = mesh.Sf[f] / mesh.magSf[f];
+        const auto [dP, dN] = sideDistances(mesh, f);
+        const Tensor2 nn = n * n.transpose(), I = Tensor2::Identity();
+        const Hooke &a = law(mesh.owner[f]), &c = law(mesh.neighbour[f]);
+        const Tensor2 M = (a.mu * I + (a.mu + a.lambda) * nn) / dP + (c.mu * I + (c.mu + c.lambda) * nn) / dN;
+        compliance_.push_back(n.dot(M.inverse() * n));
+    }
+}
+
+void HookeOperator::correctBoundary(VectorField& D, const std::vector<double>* pb, const std::vector<double>* pc) {
+    if (interfaces_.empty()) fvc::grad(mesh_, D, grad_);
+    else {
+        Df_.neighbour = Df_.owner;
+        fvc::grad(mesh_, D, grad_, Df_);
+    }
     for (int f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
         int b = f - mesh_.nInternalFaces(), P = mesh_.owner[f];
         const auto& bc = *bcs_[static_cast<int>(mesh_.sideOfFace(f))];
-        bc.evaluate(FaceGeometry::of(mesh_, f), D.cells[P], grad_[P], law_, pb ? (*pb)[b] : 0.0, D.boundary[b],
+        bc.evaluate(FaceGeometry::of(mesh_, f), D.cells[P], grad_[P], law(P), pb ? (*pb)[b] : 0.0, D.boundary[b],
                     gradb_[b]);
     }
+    closeInterfaces(D, pc);
 }
 
-std::vector<Vec2> HookeOperator::divSigmaExplicit() const {
-    std::vector<Vec2> d;
-    divSigmaExplicit(d);
-    return d;
-}
-
-void HookeOperator::divSigmaExplicit(std::vector<Vec2>& out) const {
-    const double mu = law_.mu, lambda = law_.lambda;
-    fvc::interpolate<Vec2>(mesh_, grad_, gradb_, Gf_);
-    flux_.resize(mesh_.nFaces());
-    for (int f = 0; f < mesh_.nFaces(); ++f) {
-        const Tensor2& G = Gf_[f];
-        flux_[f] = (mu * G.transpose() + lambda * G.trace() * Tensor2::Identity() - (mu + lambda) * G) * mesh_.Sf[f];
+// The one-sided closure of each interface (see the header):
+//   (A_P/d_P + A_N/d_N) D_f = A_P D_P'/d_P + A_N D_N'/d_N + b_N - b_P - (p_N - p_P) n,
+// D_P' = D_P moved along its gradient to the foot of the face normal.
+void HookeOperator::closeInterfaces(const VectorField& D, const std::vector<double>* pc) {
+    const Tensor2 I = Tensor2::Identity();
+    for (size_t k = 0; k < interfaces_.size(); ++k) {
+        const int f = interfaces_[k], P = mesh_.owner[f], N = mesh_.neighbour[f];
+        const Vec2 n = mesh_.Sf[f] / mesh_.magSf[f];
+        const auto [dP, dN] = sideDistances(mesh_, f);
+        const Tensor2 nn = n * n.transpose(), T = I - nn;
+        const Hooke &a = law(P), &c = law(N);
+        const Tensor2 AP = a.mu * I + (a.mu + a.lambda) * nn, AN = c.mu * I + (c.mu + c.lambda) * nn;
+        const Tensor2 GtP = grad_[P] * T, GtN = grad_[N] * T;
+        const Vec2 bP = a.mu * GtP.transpose() * n + a.lambda * GtP.trace() * n;
+        const Vec2 bN = c.mu * GtN.transpose() * n + c.lambda * GtN.trace() * n;
+        const Vec2 footP = D.cells[P] + grad_[P] * (mesh_.Cf[f] - mesh_.C[P] - dP * n);
+        const Vec2 footN = D.cells[N] + grad_[N] * (mesh_.Cf[f] - mesh_.C[N] + dN * n);
+        pOwner_[k] = pc ? (*pc)[P] : 0.0;
+        pNeighbour_[k] = pc ? (*pc)[N] : 0.0;
+        const Tensor2 M = AP / dP + AN / dN;
+        const Vec2 Df = M.inverse() * (AP * footP / dP + AN * footN / dN + bN - bP - (pNeighbour_[k] - pOwner_[k]) * n);
+        Df_.owner[k] = Df;
+        tf_[k] = AP * (Df - footP) / dP + bP - pOwner_[k] * n;
     }
-    fvc::div(mesh_, flux_, out);
 }
 
 FvMatrix<Vec2> HookeOperator::divSigma(const VectorField& D) const {
@@ -40,15 +90,39 @@ FvMatrix<Vec2> HookeOperator::divSigma(const VectorField& D) const {
 }
 
 void HookeOperator::divSigma(const VectorField& D, FvMatrix<Vec2>& M) const {
-    bc_.internal.resize(mesh_.nBoundaryFaces());
-    bc_.boundary.resize(mesh_.nBoundaryFaces());
-    for (int f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
-        int b = f - mesh_.nInternalFaces(), P = mesh_.owner[f];
-        bcs_[static_cast<int>(mesh_.sideOfFace(f))]->snGrad(FaceGeometry::of(mesh_, f), D.cells[P], grad_[P],
-                                                            D.boundary[b], gradb_[b], bc_.internal[b], bc_.boundary[b]);
+    const Mesh& m = mesh_;
+    bc_.internal.resize(m.nBoundaryFaces());
+    bc_.boundary.resize(m.nBoundaryFaces());
+    for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) {
+        int b = f - m.nInternalFaces(), P = m.owner[f];
+        bcs_[static_cast<int>(m.sideOfFace(f))]->snGrad(FaceGeometry::of(m, f), D.cells[P], grad_[P], D.boundary[b],
+                                                        gradb_[b], bc_.internal[b], bc_.boundary[b]);
     }
-    fvm::laplacian(mesh_, stiffness_, grad_, bc_, M);
-    divSigmaExplicit(explicit_);
+    fvm::laplacian(m, stiffness_, grad_, bc_, M);
+    // The explicit flux [mu G^T + lambda tr(G) I - (mu+lambda) G] S, with the
+    // law both cells share (the owner's on boundary faces)
+    fvc::interpolate<Vec2>(m, grad_, gradb_, Gf_);
+    flux_.resize(m.nFaces());
+    for (int f = 0; f < m.nFaces(); ++f) {
+        const Tensor2& G = Gf_[f];
+        const Hooke& h = law(m.owner[f]);
+        const double mu = h.mu, lambda = h.lambda;
+        flux_[f] = (mu * G.transpose() + lambda * G.trace() * Tensor2::Identity() - (mu + lambda) * G) * m.Sf[f];
+    }
+    // Interfaces: the closure's traction (plus the owner's own pressure, which
+    // the pressure gradient takes away again), less what the Laplacian adds.
+    for (size_t k = 0; k < interfaces_.size(); ++k) {
+        const int f = interfaces_[k], P = m.owner[f], N = m.neighbour[f];
+        const Tensor2 gf = m.w[f] * grad_[P] + (1.0 - m.w[f]) * grad_[N];
+        const Vec2 laplacianFlux = stiffness_[f] * (m.compact[f] * (D.cells[N] - D.cells[P]) + gf * m.k[f]);
+        flux_[f] = tf_[k] * m.magSf[f] + pOwner_[k] * m.Sf[f] - laplacianFlux;
+    }
+    fvc::div(m, flux_, explicit_);
+    // The neighbour sees the face with its own pressure: -(t + p_N n)|S| in all
+    for (size_t k = 0; k < interfaces_.size(); ++k) {
+        const int f = interfaces_[k], N = m.neighbour[f];
+        explicit_[N] -= (pNeighbour_[k] - pOwner_[k]) * m.Sf[f] / m.V[N];
+    }
     M += explicit_;
 }
 

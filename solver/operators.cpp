@@ -51,34 +51,56 @@ std::vector<GradType<T>> interpolate(const Mesh& m, const std::vector<GradType<T
 
 namespace {
 template <class T>
-void gaussGrad(const Mesh& m, const std::vector<T>& phiF, std::vector<GradType<T>>& g) {
+void gaussGrad(const Mesh& m, const std::vector<T>& phiF, std::vector<GradType<T>>& g, const FaceValues<T>* given) {
     g.assign(m.nCells(), GradType<T>::Zero());
     for (int f = 0; f < m.nInternalFaces(); ++f) {
         GradType<T> flux = outer(phiF[f], m.Sf[f]);
         g[m.owner[f]] += flux;
         g[m.neighbour[f]] -= flux;
     }
+    if (given && !given->empty())
+        for (size_t k = 0; k < given->faces->size(); ++k) {
+            const int f = (*given->faces)[k];
+            g[m.owner[f]] += outer(given->owner[k], m.Sf[f]) - outer(phiF[f], m.Sf[f]);
+            g[m.neighbour[f]] -= outer(given->neighbour[k], m.Sf[f]) - outer(phiF[f], m.Sf[f]);
+        }
     for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) g[m.owner[f]] += outer(phiF[f], m.Sf[f]);
     for (int i = 0; i < m.nCells(); ++i) g[i] /= m.V[i];
 }
-}  // namespace
 
 // Gauss gradient with a skewness correction: the linear interpolate lies on
 // the line P-N, not at the face centre; moving it there with the first
 // gradient, phi_f += grad(phi)_f . skew, and summing again keeps the
 // gradient consistent (and the scheme second order) on skewed grids.
 template <class T>
-void grad(const Mesh& m, const Field<T>& phi, std::vector<GradType<T>>& g) {
+void gradWith(const Mesh& m, const Field<T>& phi, std::vector<GradType<T>>& g, const FaceValues<T>* given) {
     static thread_local std::vector<T> phiF;  // kept between calls: no allocation in a time loop
     interpolate(m, phi, phiF);
-    gaussGrad(m, phiF, g);
+    if (given && !given->empty())  // the given values replace the interpolate (and take no skew correction)
+        for (size_t k = 0; k < given->faces->size(); ++k) phiF[(*given->faces)[k]] = given->owner[k];
+    gaussGrad(m, phiF, g, given);
     if (!m.skewed()) return;
+    static thread_local std::vector<char> fixed;
+    fixed.assign(m.nInternalFaces(), 0);
+    if (given && !given->empty())
+        for (int f : *given->faces) fixed[f] = 1;
     for (int f = 0; f < m.nInternalFaces(); ++f) {
+        if (fixed[f]) continue;
         GradType<T> gf = m.w[f] * g[m.owner[f]] + (1.0 - m.w[f]) * g[m.neighbour[f]];
         if constexpr (std::is_same<T, double>::value) phiF[f] += gf.dot(m.skew[f]);
         else phiF[f] += gf * m.skew[f];
     }
-    gaussGrad(m, phiF, g);
+    gaussGrad(m, phiF, g, given);
+}
+}  // namespace
+
+template <class T>
+void grad(const Mesh& m, const Field<T>& phi, std::vector<GradType<T>>& g) {
+    gradWith<T>(m, phi, g, nullptr);
+}
+template <class T>
+void grad(const Mesh& m, const Field<T>& phi, std::vector<GradType<T>>& g, const FaceValues<T>& given) {
+    gradWith<T>(m, phi, g, &given);
 }
 template <class T>
 std::vector<GradType<T>> grad(const Mesh& m, const Field<T>& phi) {
@@ -136,6 +158,13 @@ FvMatrix<T> Sp(const Mesh& m, double coeff) {
     Sp(m, coeff, M);
     return M;
 }
+template <class T>
+void Sp(const Mesh& m, const std::vector<double>& coeff, FvMatrix<T>& M) {
+    M.clear();
+    if (M.keepCoefficients) return;
+    for (int i = 0; i < m.nCells(); ++i) M.diag[i] = coeff[i] * m.V[i] * ones<T>();
+}
+template void Sp(const Mesh&, const std::vector<double>&, FvMatrix<double>&);
 template FvMatrix<double> Sp(const Mesh&, double);
 template FvMatrix<Vec2> Sp(const Mesh&, double);
 template void Sp(const Mesh&, double, FvMatrix<double>&);
@@ -194,6 +223,15 @@ void ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi, 
     }
 }
 template <class T>
+void ddt(const Mesh& m, const std::vector<double>& rho, const TimeScheme& s, const History<T>& phi, FvMatrix<T>& M) {
+    M.clear();
+    const T one = ones<T>();
+    for (int i = 0; i < m.nCells(); ++i) {
+        if (!M.keepCoefficients) M.diag[i] = rho[i] * m.V[i] * s.c0() * one;
+        M.source[i] = -rho[i] * m.V[i] * phi.explicitPart(s, i);
+    }
+}
+template <class T>
 FvMatrix<T> ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi) {
     FvMatrix<T> M(m);
     ddt(m, rho, s, phi, M);
@@ -221,6 +259,22 @@ void d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi
                       (k.accelCoeff * SecondDerivative::rateExplicit(s, phi, rate, i) + SecondDerivative::accelExplicit(s, rate, i));
     }
 }
+
+template <class T>
+void d2dt2(const Mesh& m, const std::vector<double>& rho, const TimeScheme& s, const History<T>& phi,
+           const History<T>& rate, FvMatrix<T>& M) {
+    M.clear();
+    const T one = ones<T>();
+    const SecondDerivative k = SecondDerivative::of(s);
+    for (int i = 0; i < m.nCells(); ++i) {
+        if (!M.keepCoefficients) M.diag[i] = rho[i] * m.V[i] * k.accelCoeff * k.rateCoeff * one;
+        M.source[i] = -rho[i] * m.V[i] *
+                      (k.accelCoeff * SecondDerivative::rateExplicit(s, phi, rate, i) + SecondDerivative::accelExplicit(s, rate, i));
+    }
+}
+template void ddt(const Mesh&, const std::vector<double>&, const TimeScheme&, const History<Vec2>&, FvMatrix<Vec2>&);
+template void d2dt2(const Mesh&, const std::vector<double>&, const TimeScheme&, const History<Vec2>&,
+                    const History<Vec2>&, FvMatrix<Vec2>&);
 
 template FvMatrix<double> laplacian(const Mesh&, const std::vector<double>&,
                                     const std::vector<Vec2>&, const BoundaryCoeffs<double>&);
@@ -250,6 +304,8 @@ template std::vector<Vec2> div(const Mesh&, const std::vector<Vec2>&);
 template void interpolate<Vec2>(const Mesh&, const std::vector<Tensor2>&, const std::vector<Tensor2>&, std::vector<Tensor2>&);
 template void grad(const Mesh&, const ScalarField&, std::vector<Vec2>&);
 template void grad(const Mesh&, const VectorField&, std::vector<Tensor2>&);
+template void grad(const Mesh&, const ScalarField&, std::vector<Vec2>&, const FaceValues<double>&);
+template void grad(const Mesh&, const VectorField&, std::vector<Tensor2>&, const FaceValues<Vec2>&);
 template void div(const Mesh&, const std::vector<double>&, std::vector<double>&);
 template void div(const Mesh&, const std::vector<Vec2>&, std::vector<Vec2>&);
 }  // namespace fvc

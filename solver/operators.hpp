@@ -22,6 +22,17 @@ struct BoundaryCoeffs {
     std::vector<T> internal, boundary;  // indexed by face - nInternalFaces
 };
 
+// Values a field takes on some internal faces in the Gauss gradient instead
+// of its linear interpolate, seen from each side: at a material interface the
+// displacement's one-sided reconstruction (the same from both sides), the
+// pressure's own cell value (it jumps there).  No skewness correction on them.
+template <class T>
+struct FaceValues {
+    const std::vector<int>* faces = nullptr;
+    std::vector<T> owner, neighbour;  // per listed face
+    bool empty() const { return !faces || faces->empty(); }
+};
+
 template <class T> using GradType = std::conditional_t<std::is_same<T, double>::value, Vec2, Tensor2>;
 
 namespace fvc {
@@ -37,6 +48,8 @@ template <class T> void interpolate(const Mesh& m, const Field<T>& phi, std::vec
 template <class T> void interpolate(const Mesh& m, const std::vector<GradType<T>>& g,
                                     const std::vector<GradType<T>>& boundary, std::vector<GradType<T>>& out);
 template <class T> void grad(const Mesh& m, const Field<T>& phi, std::vector<GradType<T>>& out);
+template <class T>
+void grad(const Mesh& m, const Field<T>& phi, std::vector<GradType<T>>& out, const FaceValues<T>& given);
 template <class T> void div(const Mesh& m, const std::vector<T>& faceFlux, std::vector<T>& out);
 // The face fluxes Gamma grad(phi).S of fvm::laplacian below, evaluated for phi.
 std::vector<double> laplacianFlux(const Mesh& m, const std::vector<double>& GammaFace, const std::vector<double>& phi,
@@ -60,6 +73,13 @@ FvMatrix<T> Sp(const Mesh& m, double coeff);
 // rho * d(phi)/dt with the scheme's coefficients and the field's history.
 template <class T>
 FvMatrix<T> ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi);
+// The same with rho (or the source coefficient) per cell (several materials).
+template <class T>
+void ddt(const Mesh& m, const std::vector<double>& rho, const TimeScheme& s, const History<T>& phi, FvMatrix<T>& out);
+template <class T>
+void d2dt2(const Mesh& m, const std::vector<double>& rho, const TimeScheme& s, const History<T>& phi,
+           const History<T>& dphidt, FvMatrix<T>& out);
+template <class T> void Sp(const Mesh& m, const std::vector<double>& coeff, FvMatrix<T>& out);
 // rho * d2(phi)/dt2, as the time derivative of the time derivative.
 template <class T>
 FvMatrix<T> d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi,

@@ -135,13 +135,14 @@ private:
 std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
     TimeScheme ts{s.time.scheme, s.time.steady ? 1.0 : s.time.dt};
     // body_force: rho g per unit volume (none: no body-force term at all).
+    const Materials materials = buildMaterials(s, mesh);
     BodyForce body;
-    if (s.bodyForce.norm() > 0) {
-        const Vec2 f = s.material.rho * s.bodyForce;
-        body = [f](const Vec2&, double) { return f; };
-    }
+    if (s.bodyForce.norm() > 0)
+        body = [rho = materials.perCell([](const Elasticity& e) { return e.rho; }), g = s.bodyForce](int cell, double) {
+            return Vec2(rho[cell] * g);
+        };
     if (s.formulation == FormulationKind::velocityPressure) {
-        auto vp = std::make_unique<VelocityPressureSolver>(mesh, s.material, displacementBCs(s), ts, s.linearSolver,
+        auto vp = std::make_unique<VelocityPressureSolver>(mesh, materials, displacementBCs(s), ts, s.linearSolver,
                                                            s.piso, s.pressureBC, body);
         vp->setSteadyControls(s.tolerance, s.maxOuter);
         vp->setStrategy(s.strategy);
@@ -154,7 +155,7 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
     c.linear = s.linearSolver;
     c.strategy = s.strategy;
     c.factorisation = s.factorisation;
-    return std::make_unique<DisplacementSolver>(mesh, s.material, displacementBCs(s), ts, c, body);
+    return std::make_unique<DisplacementSolver>(mesh, materials, displacementBCs(s), ts, c, body);
 }
 
 RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {

@@ -244,25 +244,105 @@ void readMesh(Reader& top, Scene& s) {
     m.finish();
 }
 
-void readMaterial(Reader& top, Scene& s) {
-    Reader m = top.object("material");
-    s.material.E = m.number("E");
-    positive(m, "E", s.material.E);
-    if (s.material.E > 1e15) m.fail("E", "must be at most 1e15 Pa (got " + show(s.material.E) + ")");
-    s.material.nu = m.number("nu");
-    if (!(s.material.nu > -1.0 && s.material.nu <= 0.5))
-        m.fail("nu", "must be in (-1, 0.5] (got " + show(s.material.nu) + ")");
-    if (s.material.nu < 0.5 && s.material.nu > 0.5 - 1e-12)
+// E, nu, rho of one material (the scene's, or a region's), in the scene's plane.
+Elasticity readElasticity(Reader& m, Plane plane, FormulationKind formulation) {
+    Elasticity e;
+    e.E = m.number("E");
+    positive(m, "E", e.E);
+    if (e.E > 1e15) m.fail("E", "must be at most 1e15 Pa (got " + show(e.E) + ")");
+    e.nu = m.number("nu");
+    if (!(e.nu > -1.0 && e.nu <= 0.5)) m.fail("nu", "must be in (-1, 0.5] (got " + show(e.nu) + ")");
+    if (e.nu < 0.5 && e.nu > 0.5 - 1e-12)
         m.fail("nu", "is within 1e-12 of 0.5: give 0.5 (incompressible) or at most 0.5 - 1e-12 (lambda would lose every digit)");
-    s.material.rho = m.number("rho");
-    positive(m, "rho", s.material.rho);
-    if (s.material.rho < 1e-6 || s.material.rho > 1e6) m.fail("rho", "must be in [1e-6, 1e6] kg/m^3 (got " + show(s.material.rho) + ")");
+    e.rho = m.number("rho");
+    positive(m, "rho", e.rho);
+    if (e.rho < 1e-6 || e.rho > 1e6) m.fail("rho", "must be in [1e-6, 1e6] kg/m^3 (got " + show(e.rho) + ")");
     m.finish();
-    std::string plane = top.choice("plane", {"strain", "stress"});
-    s.material.plane = plane == "strain" ? Plane::strain : Plane::stress;
-    if (s.formulation == FormulationKind::displacement && s.material.plane == Plane::strain && s.material.nu >= 0.5)
+    e.plane = plane;
+    if (formulation == FormulationKind::displacement && plane == Plane::strain && e.nu >= 0.5)
         m.fail("nu", "nu = 0.5 in plane strain makes lambda infinite: the displacement formulation cannot "
                      "represent an incompressible solid (use \"velocity-pressure\")");
+    return e;
+}
+
+void readMaterial(Reader& top, Scene& s) {
+    const std::string plane = top.choice("plane", {"strain", "stress"});
+    Reader m = top.object("material");
+    s.material = readElasticity(m, plane == "strain" ? Plane::strain : Plane::stress, s.formulation);
+}
+
+// regions[]: {"name", "material": {E, nu, rho}, "cells": one of {"box": [[x0, y0], [x1, y1]]},
+// {"rows": [j0, j1]}, {"columns": [i0, i1]} (mesh indices, inclusive), {"radius": [r0, r1]}}.
+void readRegions(Reader& top, Scene& s) {
+    if (!top.has("regions")) {
+        top.markUsed("regions");
+        top.out()["regions"] = json::array();
+        return;
+    }
+    const json& list = top.raw("regions");
+    if (!list.is_array()) top.fail("regions", "must be an array of {\"name\", \"material\", \"cells\"} objects");
+    if (list.size() > 1000) top.fail("regions", "at most 1000 regions (got " + std::to_string(list.size()) + ")");
+    json& out = top.out()["regions"] = json::array();
+    std::unordered_set<std::string> names;
+    for (size_t i = 0; i < list.size(); ++i) {
+        json one;
+        Reader r(list[i], "regions[" + std::to_string(i) + "]", one);
+        RegionSpec reg;
+        reg.name = r.string("name");
+        if (reg.name.empty() || reg.name.size() > 64) r.fail("name", "must be 1 to 64 characters");
+        if (!names.insert(reg.name).second) r.fail("name", show(json(reg.name)) + " is used twice");
+        Reader m = r.object("material");
+        reg.material = readElasticity(m, s.material.plane, s.formulation);
+        if (s.formulation == FormulationKind::velocityPressure && reg.material.compressibility() == 0)
+            m.fail("nu", "an incompressible region (nu = 0.5 in plane strain) is not supported yet: its pressure level "
+                         "would be free between interfaces");
+        Reader c = r.object("cells");
+        int given = 0;
+        for (const char* k : {"box", "rows", "columns", "radius"}) given += c.has(k);
+        if (given != 1) c.fail("", "must give exactly one of \"box\", \"rows\", \"columns\", \"radius\"");
+        using C = RegionSpec::Cells;
+        auto pair = [&](const char* k) {
+            const json& v = c.raw(k);
+            if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+                c.fail(k, "must be an array of two numbers [from, to], got " + show(v));
+            c.out()[k] = v;
+            return Vec2(v[0].get<double>(), v[1].get<double>());
+        };
+        if (c.has("box")) {
+            reg.cells = C::box;
+            const json& v = c.raw("box");
+            if (!v.is_array() || v.size() != 2 || !v[0].is_array() || !v[1].is_array() || v[0].size() != 2 ||
+                v[1].size() != 2 || !v[0][0].is_number() || !v[0][1].is_number() || !v[1][0].is_number() || !v[1][1].is_number())
+                c.fail("box", "must be two corners [[x0, y0], [x1, y1]], got " + show(v));
+            c.out()["box"] = v;
+            reg.lo = Vec2(v[0][0].get<double>(), v[0][1].get<double>());
+            reg.hi = Vec2(v[1][0].get<double>(), v[1][1].get<double>());
+            if (!(reg.lo.x() < reg.hi.x() && reg.lo.y() < reg.hi.y()))
+                c.fail("box", "the first corner must be below and left of the second");
+        } else if (c.has("radius")) {
+            reg.cells = C::radius;
+            const Vec2 v = pair("radius");
+            if (!(v.x() >= 0 && v.x() < v.y())) c.fail("radius", "must be [r0, r1] with 0 <= r0 < r1");
+            reg.lo.x() = v.x(), reg.hi.x() = v.y();
+        } else {
+            const bool rows = c.has("rows");
+            const char* k = rows ? "rows" : "columns";
+            reg.cells = rows ? C::rows : C::columns;
+            const json& v = c.raw(k);
+            if (!v.is_array() || v.size() != 2 || !v[0].is_number_integer() || !v[1].is_number_integer())
+                c.fail(k, "must be two mesh indices [from, to] (inclusive), got " + show(v));
+            c.out()[k] = v;
+            const long a = v[0].get<long>(), b = v[1].get<long>(), n = rows ? s.mesh.ny : s.mesh.nx;
+            if (!(a >= 0 && a <= b && b < n))
+                c.fail(k, "must satisfy 0 <= from <= to < " + std::to_string(n) + " (the mesh's " +
+                              (rows ? "ny" : "nx") + "), got " + show(v));
+            reg.lo.x() = double(a), reg.hi.x() = double(b);
+        }
+        c.finish();
+        r.finish();
+        s.regions.push_back(reg);
+        out.push_back(one);
+    }
 }
 
 // boundaries.<side>.history: how a traction varies in time (displacement_bc.hpp).
@@ -592,6 +672,18 @@ void chooseStrategy(Reader& top, Scene& s, const Limits& limits) {
                              " (output.probe_every), or a larger --max-memory");
 }
 
+// Each region must select a cell (a box or a radius range that misses the mesh is a mistake).
+void checkRegions(Reader& top, const Scene& s) {
+    if (s.regions.empty()) return;
+    const Mesh mesh = buildMesh(s.mesh);
+    for (size_t r = 0; r < s.regions.size(); ++r) {
+        bool any = false;
+        for (int i = 0; i < mesh.nCells() && !any; ++i) any = s.regions[r].contains(mesh, i);
+        if (!any) top.fail("regions[" + std::to_string(r) + "].cells", "selects no cell of the mesh (a cell belongs to a "
+                                                                        "region when its centre does)");
+    }
+}
+
 void locateProbes(Reader& top, const Scene& s) {
     if (s.probes.empty()) return;
     const Mesh mesh = buildMesh(s.mesh);
@@ -649,6 +741,7 @@ Scene parseScene(const json& j, const Limits& limits) {
     s.formulation = form == "displacement" ? FormulationKind::displacement : FormulationKind::velocityPressure;
     readMesh(top, s);
     readMaterial(top, s);
+    readRegions(top, s);
     readBoundaries(top, s);
     readTime(top, s);
     readBodyAndStart(top, s);
@@ -659,6 +752,7 @@ Scene parseScene(const json& j, const Limits& limits) {
     checkConstrained(top, s);
     top.finish();
     chooseStrategy(top, s, limits);
+    checkRegions(top, s);
     locateProbes(top, s);
     for (auto& w : knownGrowth(s)) s.warnings.push_back(std::move(w));
     return s;
@@ -707,6 +801,28 @@ Scene loadScene(const std::string& path, const std::vector<std::string>& overrid
     json j = parseJsonText(text, "scene \"" + path + "\"");
     for (const auto& o : overrides) applyOverride(j, o);
     return parseScene(j, limits);
+}
+
+bool RegionSpec::contains(const Mesh& m, int cell) const {
+    const Vec2& c = m.C[cell];
+    switch (cells) {
+        case Cells::box: return c.x() >= lo.x() && c.x() <= hi.x() && c.y() >= lo.y() && c.y() <= hi.y();
+        case Cells::radius: return c.norm() >= lo.x() && c.norm() <= hi.x();
+        case Cells::rows: return cell / m.nx() >= lo.x() && cell / m.nx() <= hi.x();
+        case Cells::columns: return cell % m.nx() >= lo.x() && cell % m.nx() <= hi.x();
+    }
+    return false;
+}
+
+Materials buildMaterials(const Scene& s, const Mesh& mesh) {
+    Materials m(s.material, mesh.nCells());
+    for (const auto& r : s.regions) {
+        m.list.push_back(r.material);
+        const int k = static_cast<int>(m.list.size()) - 1;
+        for (int i = 0; i < mesh.nCells(); ++i)
+            if (r.contains(mesh, i)) m.ofCell[i] = k;
+    }
+    return m;
 }
 
 Mesh buildMesh(const MeshSpec& m) {

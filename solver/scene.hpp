@@ -5,7 +5,7 @@
 #pragma once
 #include "displacement_bc.hpp"
 #include "linear_solver.hpp"
-#include "material.hpp"
+#include "materials.hpp"
 #include "mesh.hpp"
 #include "time_scheme.hpp"
 #include "velocity_pressure_solver.hpp"
@@ -27,6 +27,16 @@ struct MeshSpec {
     double skew = 0;
     // The domain's size (for the divergence check).
     double extent() const { return type == "annulus" ? innerRadius + thickness : std::max(length, height); }
+};
+
+// regions[]: cells with a material of their own (the others keep "material").
+// A later region overrides an earlier one where they overlap.
+struct RegionSpec {
+    std::string name;
+    Elasticity material;
+    enum class Cells { box, rows, columns, radius } cells = Cells::box;
+    Vec2 lo{0, 0}, hi{0, 0};  // box corners; radius: [lo.x, hi.x]; rows, columns: [lo.x, hi.x] (indices)
+    bool contains(const Mesh& m, int cell) const;
 };
 
 struct BoundarySpec {
@@ -76,6 +86,7 @@ struct Scene {
     FormulationKind formulation;
     MeshSpec mesh;
     Elasticity material;
+    std::vector<RegionSpec> regions;
     std::array<BoundarySpec, 4> boundaries;  // by Side
     Vec2 bodyForce{0, 0};  // body_force: an acceleration [m/s^2] (gravity), the force rho g per volume
     InitialSpec initial;
@@ -116,5 +127,7 @@ json parseJsonText(const std::string& text, const std::string& what);
 // Apply "dotted.key=value" (value read as JSON, or as a string if it is not JSON).
 void applyOverride(json& j, const std::string& assignment);
 Mesh buildMesh(const MeshSpec& spec);
+// The material of every cell: "material", and the regions' where they select cells.
+Materials buildMaterials(const Scene& s, const Mesh& mesh);
 
 }  // namespace unifsi

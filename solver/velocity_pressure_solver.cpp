@@ -1,4 +1,5 @@
 #include "velocity_pressure_solver.hpp"
+#include <algorithm>
 #include <limits>
 #include "anderson.hpp"
 #include <cmath>
@@ -15,11 +16,21 @@ bool isTraction(const DisplacementBC& bc) { return std::strcmp(bc.type(), "tract
 bool isFixed(const DisplacementBC& bc) { return std::strcmp(bc.type(), "fixed") == 0; }
 }  // namespace
 
-VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Elasticity& mat, DisplacementBCs bcs,
+namespace {
+std::vector<Hooke> deviatoricLaws(const Materials& m) {
+    std::vector<Hooke> laws;
+    for (const auto& e : m.list) laws.push_back(e.deviatoric());
+    return laws;
+}
+}  // namespace
+
+VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials& mat, DisplacementBCs bcs,
                                                TimeScheme scheme, LinearMethod linear, PisoControls piso,
                                                PressureBC pressureBC, BodyForce bodyForce)
-    : mesh_(mesh), mat_(mat), bcs_(std::move(bcs)), scheme_(scheme), piso_(piso), pressureBC_(pressureBC),
-      bodyForce_(std::move(bodyForce)), devSigma_(mesh, mat.deviatoric(), bcs_), psi_(mat.compressibility()),
+    : mesh_(mesh), mat_(mat), rho_(mat.perCell([](const Elasticity& e) { return e.rho; })), bcs_(std::move(bcs)),
+      scheme_(scheme), piso_(piso), pressureBC_(pressureBC), bodyForce_(std::move(bodyForce)),
+      devSigma_(mesh, deviatoricLaws(mat), mat.ofCell, bcs_),
+      psi_(mat.perCell([](const Elasticity& e) { return e.compressibility(); })),
       divDevEqn_(mesh), ddtU_(mesh), UEqn_(mesh), UEqnP_(mesh), pEqn_(mesh), lapP_(mesh) {
     const int n = mesh.nCells(), nb = mesh.nBoundaryFaces(), nf = mesh.nFaces();
     D_.cells.assign(n, Vec2::Zero());
@@ -63,14 +74,33 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Elasticit
     // only up to a constant: its level is then pinned in cell 0.
     bool anyDirichlet = false;
     for (const auto& bc : bcs_) anyDirichlet = anyDirichlet || (isTraction(*bc) && pressureBC == PressureBC::tractionBalance);
-    pressureLevelFree_ = psi_ == 0.0 && !anyDirichlet;
+    const bool incompressible = std::all_of(psi_.begin(), psi_.end(), [](double x) { return x == 0.0; });
+    pressureLevelFree_ = incompressible && !anyDirichlet;
+    pJumps_.faces = &devSigma_.interfaces();
+    pJumps_.owner.resize(devSigma_.interfaces().size());
+    pJumps_.neighbour.resize(devSigma_.interfaces().size());
 }
 
 // D^{n+1} = D* + h U (Eq. 8, h = dt/2), and its boundary values from the
 // conditions, the face pressure entering the traction target.
 void VelocityPressureSolver::updateD() {
     for (int i = 0; i < mesh_.nCells(); ++i) D_.cells[i] = Dstar_.cells[i] + half_ * U_.cells[i];
-    devSigma_.correctBoundary(D_, &p_.boundary);
+    devSigma_.correctBoundary(D_, &p_.boundary, &p_.cells);
+}
+
+// grad(p), Gauss, with each cell's own pressure on the material interfaces:
+// the pressure jumps there, and its jump is part of the interface traction
+// (HookeOperator), so that a pressure constant in each material has no
+// gradient anywhere -- the Rhie-Chow smoothing then leaves it alone.
+void VelocityPressureSolver::pressureGradient(std::vector<Vec2>& gradp) const {
+    if (pJumps_.empty()) return fvc::grad(mesh_, p_, gradp);
+    FaceValues<double>& j = pJumps_;  // work storage
+    for (size_t k = 0; k < j.faces->size(); ++k) {
+        const int f = (*j.faces)[k];
+        j.owner[k] = p_.cells[mesh_.owner[f]];
+        j.neighbour[k] = p_.cells[mesh_.neighbour[f]];
+    }
+    fvc::grad(mesh_, p_, gradp, j);
 }
 
 // Boundary values of p for the Gauss gradient: given on traction faces; on
@@ -99,11 +129,12 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
     bc.internal.assign(nb, 0.0);
     bc.boundary.assign(nb, 0.0);
     const std::vector<Vec2>& divDev = divDev_;  // of the last momentumEquation (D unchanged since)
-    const double mu = mat_.mu(), a = mat_.devTraceCoefficient(), lambda = mat_.lambda();
-    // (lambda + a)/(lambda + 2mu): 1 in the incompressible limit
-    const double ratio = std::isinf(lambda) ? 1.0 : (lambda + a) / (lambda + 2 * mu);
     for (int f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
         int b = f - mesh_.nInternalFaces(), P = mesh_.owner[f];
+        const Elasticity& mat = mat_.cell(P);
+        const double mu = mat.mu(), a = mat.devTraceCoefficient(), lambda = mat.lambda();
+        // (lambda + a)/(lambda + 2mu): 1 in the incompressible limit
+        const double ratio = std::isinf(lambda) ? 1.0 : (lambda + a) / (lambda + 2 * mu);
         if (faceKind_[b] != FaceKind::traction) {
             // Prescribed displacement: the flux is known and p needs no condition.
             flux[f] = faceKind_[b] == FaceKind::fixed ? D_.boundary[b].dot(mesh_.Sf[f]) : 0.0;
@@ -130,7 +161,7 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
         }
         if (pressureBC_ == PressureBC::normalMomentum) {
             // n . (div dev(sigma) + f - rho dU/dt), from the boundary cell
-            pSnGrad_[b] = g.n.dot(divDev[P] + f_[P] - mat_.rho * dUdt[P]);
+            pSnGrad_[b] = g.n.dot(divDev[P] + f_[P] - rho_[P] * dUdt[P]);
             bc.boundary[b] = pSnGrad_[b];
         } else {
             // p = n.dev(sigma).n - t.n with the gradient that satisfies sigma n = t:
@@ -155,7 +186,7 @@ void VelocityPressureSolver::momentumEquation(bool inertia, FvMatrix<Vec2>& UEqn
     UEqn += f_;
     UEqn *= -1.0;
     if (inertia) {
-        fvm::ddt(mesh_, mat_.rho, scheme_, Uhist_, ddtU_);
+        fvm::ddt(mesh_, rho_, scheme_, Uhist_, ddtU_);
         UEqn += ddtU_;
     }
 }
@@ -182,6 +213,21 @@ void VelocityPressureSolver::pressureEquation(const FvMatrix<Vec2>& UEqn, bool i
     for (int f = 0; f < m.nInternalFaces(); ++f) {
         Vec2 HbyAf = m.w[f] * w.HbyA[m.owner[f]] + (1 - m.w[f]) * w.HbyA[m.neighbour[f]];
         w.flux[f] = PhiStar_[f] + half_ * HbyAf.dot(m.Sf[f]);
+    }
+    // A material interface: the displacement flux of its one-sided closure,
+    // D_f . S.  D_f moves with the pressure jump, -n.M^{-1}.n |S| (p_N - p_P):
+    // that part is taken implicitly, as a Laplacian coefficient across the face
+    // (lagged, the loop would diverge: its gain is about K/(2(2mu - a)) > 1,
+    // 3.6 for nu = 0.45; measured: divergence within 60 steps).  Its explicit
+    // share (the lagged jump, the non-orthogonal part the Laplacian adds)
+    // returns in the flux, so that at convergence the flux is D_f . S.
+    for (size_t k = 0; k < devSigma_.interfaces().size(); ++k) {
+        const int f = devSigma_.interfaces()[k], P = m.owner[f], N = m.neighbour[f];
+        const double c = devSigma_.interfaceCompliance()[k] * m.magSf[f];
+        w.rAUf[f] = c / (half_ * m.compact[f]);
+        w.flux[f] = devSigma_.interfaceD()[k].dot(m.Sf[f]) + c * devSigma_.interfacePressureJump(k);
+        if (m.k[f].squaredNorm() > 1e-24 * m.Sf[f].squaredNorm())
+            w.flux[f] += half_ * w.rAUf[f] * (m.w[f] * gradp[P] + (1.0 - m.w[f]) * gradp[N]).dot(m.k[f]);
     }
     // psi p - h laplacian(rAU, p) + div(flux), assembled into kept storage
     fvm::Sp<double>(m, psi_, pEqn);
@@ -218,7 +264,7 @@ double VelocityPressureSolver::outerLoop(bool inertia) {
     const AssemblyKey key{half_, inertia ? scheme_.c0() : 0.0, inertia};
     keepCoefficients(key == assembledFor_);
     std::vector<Vec2>& gradp = gradp_;
-    fvc::grad(m, p_, gradp);
+    pressureGradient(gradp);
     updateD();
     const FvMatrix<Vec2>& UEqn = UEqn_;
     momentumEquation(inertia, UEqn_);
@@ -233,7 +279,7 @@ double VelocityPressureSolver::outerLoop(bool inertia) {
         pEqn_.solveOnly(p_.cells, pSolver_);
         updateBoundaryVelocityFlux(work_);
         updateBoundaryPressure();
-        fvc::grad(m, p_, gradp);
+        pressureGradient(gradp);
         for (int i = 0; i < m.nCells(); ++i)
             U_.cells[i] = work_.HbyA[i] - (m.V[i] * gradp[i]).cwiseQuotient(UEqn.diag[i]);
         // (D = D* + hU and its boundary values are refreshed at the next loop's
@@ -252,11 +298,13 @@ double VelocityPressureSolver::outerLoop(bool inertia) {
 AffineStep VelocityPressureSolver::affineStep(bool inertia) {
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces(), ni = mesh_.nInternalFaces();
     AffineStep s;
-    const double pScale = 1e-3 * mat_.E;  // a typical stress: the probes' amplitude
+    const double pScale = 1e-3 * mat_.maxE();  // a typical stress: the probes' amplitude
     for (int i = 0; i < n; ++i) s.xCell.insert(s.xCell.end(), {i, i});
     for (int i = 0; i < n; ++i) s.xCell.push_back(i);
     for (int b = 0; b < nb; ++b) s.xCell.push_back(mesh_.owner[ni + b]);
     for (int b = 0; b < nb; ++b) s.xCell.insert(s.xCell.end(), {mesh_.owner[ni + b], mesh_.owner[ni + b]});
+    for (int f : devSigma_.interfaces()) s.xCell.insert(s.xCell.end(), {mesh_.owner[f], mesh_.owner[f]});
+    const int nI = static_cast<int>(devSigma_.interfaces().size());
     s.xScale.assign(s.xCell.size(), 1.0);
     std::fill(s.xScale.begin() + 2 * n, s.xScale.begin() + 3 * n + nb, pScale);
     if (inertia) {
@@ -266,8 +314,8 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
             for (int b = 0; b < nb; ++b) s.yCell.push_back(mesh_.owner[ni + b]);
     }
     s.yScale.assign(s.yCell.size(), 1.0);
-    s.evaluate = [this, inertia, n, nb](const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
-                                        Eigen::VectorXd& yNew) {
+    s.evaluate = [this, inertia, n, nb, nI](const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
+                                            Eigen::VectorXd& yNew) {
         keepCoefficients(false);  // assembled whole (the next loop too)
         assembledFor_ = AssemblyKey();
         unpackUnknowns(x);
@@ -281,8 +329,9 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
             updateDisplacementFluxStar();
         }
         const std::vector<double> pb = p_.boundary;
-        const std::vector<Vec2> Db = D_.boundary;
-        const std::vector<Vec2> gradp = fvc::grad(mesh_, p_);
+        const std::vector<Vec2> Db = D_.boundary, Df = devSigma_.interfaceD();
+        std::vector<Vec2> gradp;
+        pressureGradient(gradp);
         updateD();
         momentumEquation(inertia, UEqn_);
         const std::vector<Vec2> rU = (UEqn_ + gradp).residual(U_.cells);  // b - A U
@@ -290,7 +339,7 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
         const std::vector<double> rp = pEqn_.residual(p_.cells);
         updateBoundaryVelocityFlux(work_);
         updateBoundaryPressure();
-        r.resize(3 * n + 3 * nb);
+        r.resize(3 * n + 3 * nb + 2 * nI);
         for (int i = 0; i < n; ++i) {
             r.segment<2>(2 * i) = -rU[i];
             r[2 * n + i] = -rp[i];
@@ -299,6 +348,7 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
             r[3 * n + b] = pb[b] - p_.boundary[b];
             r.segment<2>(3 * n + nb + 2 * b) = Db[b] - D_.boundary[b];
         }
+        for (int k = 0; k < nI; ++k) r.segment<2>(3 * n + 3 * nb + 2 * k) = Df[k] - devSigma_.interfaceD()[k];
         yNew.resize(y.size());
         if (!inertia) return;
         for (int i = 0; i < n; ++i) {
@@ -321,7 +371,7 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     const int k = !inertia ? 0 : (scheme_.start && scheme_.scheme == Scheme::bdf2) ? 1 : 2;
     Eigen::VectorXd& x = coupledX_;
     Eigen::VectorXd& y = coupledY_;
-    x.resize(3 * n + 3 * nb);
+    x.resize(3 * n + 3 * nb + 2 * static_cast<int>(devSigma_.interfaces().size()));
     packHistory(inertia);
     // The probes disturb the fields; all of them are set from x and y below.
     if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(inertia), factorisation_);
@@ -343,7 +393,7 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     return info;
 }
 
-// The coupled step's unknowns x = (U, p in the cells; p_b, D_b) into the fields.
+// The coupled step's unknowns x = (U, p in the cells; p_b, D_b; D on the interfaces) into the fields.
 void VelocityPressureSolver::unpackUnknowns(const Eigen::VectorXd& x) {
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
     for (int i = 0; i < n; ++i) {
@@ -354,6 +404,8 @@ void VelocityPressureSolver::unpackUnknowns(const Eigen::VectorXd& x) {
         p_.boundary[b] = x[3 * n + b];
         D_.boundary[b] = x.segment<2>(3 * n + nb + 2 * b);
     }
+    std::vector<Vec2>& Df = devSigma_.interfaceD();
+    for (size_t k = 0; k < Df.size(); ++k) Df[k] = x.segment<2>(3 * n + 3 * nb + 2 * k);
 }
 
 // The history y = (D^n, U^n, U^{n-1}, Phi_b^n, phi_b^n) of the coupled step.
@@ -402,7 +454,7 @@ void VelocityPressureSolver::advanceMany(long steps) {
 
 void VelocityPressureSolver::prepareOutput() {
     if (!stale_) return;
-    devSigma_.correctBoundary(D_, &p_.boundary);
+    devSigma_.correctBoundary(D_, &p_.boundary, &p_.cells);
     stale_ = false;
 }
 
@@ -475,7 +527,7 @@ StepInfo VelocityPressureSolver::advance() {
     time_ += scheme_.dt;
     for (auto& bc : bcs_) bc->setTime(time_);  // implicit: the loads at t^{n+1}
     if (bodyForce_)
-        for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(mesh_.C[i], time_);
+        for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(i, time_);
     half_ = 0.5 * scheme_.dt;
     // D* = D^n + h U^n
     for (int i = 0; i < mesh_.nCells(); ++i) Dstar_.cells[i] = D_.cells[i] + half_ * U_.cells[i];
@@ -490,7 +542,7 @@ StepInfo VelocityPressureSolver::advance() {
 StepInfo VelocityPressureSolver::solveSteady() {
     // Without inertia, D = D^n + U (h = 1) and U is the displacement increment.
     if (bodyForce_)
-        for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(mesh_.C[i], time_);
+        for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(i, time_);
     half_ = 1.0;
     Dstar_ = D_;
     PhiStarB_ = PhiB_;
@@ -506,9 +558,11 @@ StepInfo VelocityPressureSolver::solveSteady() {
     // The loop's state: U and p in the cells, p and D on the boundary (lagged),
     // scaled to strains so that the least squares weigh them alike.
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
-    const double Uscale = 1.0 / std::sqrt(mesh_.V[0] / mesh_.depth()), pscale = 1.0 / mat_.E;
+    const double Uscale = 1.0 / std::sqrt(mesh_.V[0] / mesh_.depth()), pscale = 1.0 / mat_.maxE();
+    std::vector<Vec2>& Df = devSigma_.interfaceD();
+    const int nI = static_cast<int>(Df.size());
     auto pack = [&] {
-        Eigen::VectorXd x(3 * n + 3 * nb);
+        Eigen::VectorXd x(3 * n + 3 * nb + 2 * nI);
         for (int i = 0; i < n; ++i) {
             x[2 * i] = U_.cells[i].x() * Uscale;
             x[2 * i + 1] = U_.cells[i].y() * Uscale;
@@ -519,6 +573,7 @@ StepInfo VelocityPressureSolver::solveSteady() {
             x[3 * n + nb + 2 * b] = D_.boundary[b].x() * Uscale;
             x[3 * n + nb + 2 * b + 1] = D_.boundary[b].y() * Uscale;
         }
+        for (int k = 0; k < nI; ++k) x.segment<2>(3 * n + 3 * nb + 2 * k) = Df[k] * Uscale;
         return x;
     };
     auto unpack = [&](const Eigen::VectorXd& x) {
@@ -530,6 +585,7 @@ StepInfo VelocityPressureSolver::solveSteady() {
             p_.boundary[b] = x[3 * n + b] / pscale;
             D_.boundary[b] = Vec2(x[3 * n + nb + 2 * b], x[3 * n + nb + 2 * b + 1]) / Uscale;
         }
+        for (int k = 0; k < nI; ++k) Df[k] = x.segment<2>(3 * n + 3 * nb + 2 * k) / Uscale;
     };
     AndersonAccelerator anderson(50);
     StepInfo info;
@@ -564,15 +620,13 @@ Vec2 VelocityPressureSolver::displacementAt(int cell, const Vec2& x) const {
 
 std::vector<Tensor2> VelocityPressureSolver::stress() const {
     std::vector<Tensor2> s(mesh_.nCells());
-    const Hooke dev = mat_.deviatoric();
-    for (int i = 0; i < mesh_.nCells(); ++i) s[i] = dev.stress(gradD()[i]) - p_.cells[i] * Tensor2::Identity();
+    for (int i = 0; i < mesh_.nCells(); ++i) s[i] = devSigma_.law(i).stress(gradD()[i]) - p_.cells[i] * Tensor2::Identity();
     return s;
 }
 
 std::vector<double> VelocityPressureSolver::constitutivePressure() const {
     std::vector<double> p(mesh_.nCells());
-    const double K = mat_.pressureModulus();
-    for (int i = 0; i < mesh_.nCells(); ++i) p[i] = -K * gradD()[i].trace();
+    for (int i = 0; i < mesh_.nCells(); ++i) p[i] = -mat_.cell(i).pressureModulus() * gradD()[i].trace();
     return p;
 }
 

@@ -23,6 +23,7 @@
 #include "formulation.hpp"
 #include "coupled_step.hpp"
 #include "hooke_operator.hpp"
+#include "materials.hpp"
 #include <Eigen/Cholesky>
 #include <memory>
 
@@ -49,9 +50,13 @@ struct PisoControls {
 
 class VelocityPressureSolver : public Formulation {
 public:
-    VelocityPressureSolver(const Mesh& mesh, const Elasticity& mat, DisplacementBCs bcs, TimeScheme scheme,
+    VelocityPressureSolver(const Mesh& mesh, const Materials& mat, DisplacementBCs bcs, TimeScheme scheme,
                            LinearMethod linear, PisoControls piso, PressureBC pressureBC,
                            BodyForce bodyForce = nullptr);
+    VelocityPressureSolver(const Mesh& mesh, const Elasticity& mat, DisplacementBCs bcs, TimeScheme scheme,
+                           LinearMethod linear, PisoControls piso, PressureBC pressureBC, BodyForce bodyForce = nullptr)
+        : VelocityPressureSolver(mesh, Materials(mat, mesh.nCells()), std::move(bcs), scheme, linear, piso, pressureBC,
+                                 std::move(bodyForce)) {}
     const char* name() const override { return "velocity-pressure"; }
     StepInfo advance() override;
     // The static problem with the same equations: inertia dropped, one step
@@ -84,7 +89,8 @@ public:
 
 private:
     const Mesh& mesh_;
-    Elasticity mat_;
+    Materials mat_;
+    std::vector<double> rho_;  // per cell
     DisplacementBCs bcs_;
     bool loadsVary() const {  // a load with a history: the coupled step's constants change every step
         for (const auto& bc : bcs_)
@@ -96,7 +102,7 @@ private:
     PressureBC pressureBC_;
     BodyForce bodyForce_;
     HookeOperator devSigma_;  // div(dev sigma) with the deviatoric Hooke-type law
-    double psi_;              // 1/K (0: incompressible)
+    std::vector<double> psi_; // 1/K per cell (0: incompressible)
     double half_ = 0.0;       // dt/2 of Eq. 8 (1 in the static solve: D = D* + U)
     VectorField D_, U_;       // D and U at t^{n+1} (current iterate)
     ScalarField p_;
@@ -167,6 +173,8 @@ private:
     void finishStep();
     void updateDisplacementFluxStar();
     Tensor2 cellGradient(const std::vector<Vec2>& phi, int P) const;
+    void pressureGradient(std::vector<Vec2>& gradp) const;
+    mutable FaceValues<double> pJumps_;  // each side's own pressure on the material interfaces
     StepInfo iterate(bool inertia, double tolerance, int maxOuter);
     void updateD();
     void updateBoundaryPressure();

@@ -100,7 +100,7 @@ TEST_CASE("coupled strategy with a load that changes in time", "[coupled][body-f
         c.tolerance = 1e-13;
         c.maxOuter = 5000;
         c.strategy = st;
-        BodyForce f = [](const Vec2&, double t) { return Vec2(std::sin(3 * t), 0.5 * std::cos(2 * t)); };
+        BodyForce f = [](int, double t) { return Vec2(std::sin(3 * t), 0.5 * std::cos(2 * t)); };
         DisplacementSolver s(mesh, mat, std::move(bcs), TimeScheme{Scheme::bdf2, 0.05}, c, f);
         for (int i = 0; i < 40; ++i) s.advance();
         s.prepareOutput();

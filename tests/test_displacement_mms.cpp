@@ -25,7 +25,7 @@ double mmsError(int n, double skew, bool withTraction) {
     controls.tolerance = 1e-11;
     controls.maxOuter = 5000;
     DisplacementSolver solver(mesh, mms.mat, std::move(bcs), TimeScheme{Scheme::euler, 1.0}, controls,
-                              [mms](const Vec2& x, double) { return mms.bodyForce(x); });
+                              atCellCentres(mesh, [mms](const Vec2& x, double) { return mms.bodyForce(x); }));
     StepInfo info = solver.solveSteady();
     REQUIRE(info.converged);
     double e2 = 0, vol = 0;

@@ -40,10 +40,10 @@ double valueAt(Scheme scheme, double dt, double T) {
     SolverControls c;
     c.tolerance = 1e-12;
     c.maxOuter = 1000;
-    BodyForce f = [=](const Vec2& x, double t) {
+    auto f = [=](const Vec2& x, double t) {
         return Vec2(mat.rho * Ds(x) * w * w * std::cos(w * t) - divSigma(x) * (1 - std::cos(w * t)));
     };
-    DisplacementSolver s(mesh, mat, std::move(bcs), TimeScheme{scheme, dt}, c, f);
+    DisplacementSolver s(mesh, mat, std::move(bcs), TimeScheme{scheme, dt}, c, atCellCentres(mesh, f));
     long n = std::lround(T / dt);
     for (long i = 0; i < n; ++i) REQUIRE(s.advance().converged);
     Vec2 p(0.3, 0.4);

@@ -134,7 +134,7 @@ Errors incompressibleError(int n) {
     DisplacementBCs bcs;
     for (auto& bc : bcs) bc = fixedBC([](const Vec2&) { return Vec2(0, 0); });
     VelocityPressureSolver solver(mesh, mat, std::move(bcs), TimeScheme{Scheme::euler, 1}, LinearMethod::direct,
-                                  PisoControls{}, PressureBC::tractionBalance, f);
+                                  PisoControls{}, PressureBC::tractionBalance, atCellCentres(mesh, f));
     solver.setSteadyControls(1e-12, 3000);
     REQUIRE(solver.solveSteady().converged);
     // p is determined up to a constant (all boundaries fixed): compare about the mean.

@@ -1,0 +1,44 @@
+// The material of every cell: a scene's "regions" give cells materials of
+// their own, the rest keep the scene's "material".  All share one plane
+// (strain or stress).  A face whose two cells have different materials is a
+// material interface (HookeOperator closes it with one-sided gradients).
+#pragma once
+#include "material.hpp"
+#include "mesh.hpp"
+#include <algorithm>
+
+namespace unifsi {
+
+struct Materials {
+    std::vector<Elasticity> list;  // list[0]: the scene's "material"
+    std::vector<int> ofCell;       // index into list, per cell
+
+    Materials() = default;
+    Materials(const Elasticity& m, int nCells) : list{m}, ofCell(nCells, 0) {}
+
+    const Elasticity& cell(int i) const { return list[ofCell[i]]; }
+    Plane plane() const { return list.front().plane; }
+    bool uniform() const {
+        return std::all_of(ofCell.begin(), ofCell.end(), [&](int k) { return k == ofCell.front(); });
+    }
+    // Internal faces between cells of different materials.
+    std::vector<int> interfaces(const Mesh& m) const {
+        std::vector<int> faces;
+        for (int f = 0; f < m.nInternalFaces(); ++f)
+            if (ofCell[m.owner[f]] != ofCell[m.neighbour[f]]) faces.push_back(f);
+        return faces;
+    }
+    // Per cell: rho, and any per-material quantity.
+    template <class F> std::vector<double> perCell(F quantity) const {
+        std::vector<double> v(ofCell.size());
+        for (size_t i = 0; i < v.size(); ++i) v[i] = quantity(list[ofCell[i]]);
+        return v;
+    }
+    double maxE() const {
+        double E = 0;
+        for (const auto& m : list) E = std::max(E, m.E);
+        return E;
+    }
+};
+
+}  // namespace unifsi
