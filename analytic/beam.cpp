@@ -47,22 +47,27 @@ double cowperShearCoefficient(double nu) { return 10.0 * (1.0 + nu) / (12.0 + 11
 
 double timoshenkoFrequency(double E, double nu, double rho, double L, double h, double kappa) {
     const double G = E / (2.0 * (1.0 + nu));
-    const double a = 12.0 * kappa * G / (E * h * h);  // kappa G A / (E I), A = h, I = h^3/12
+    return timoshenkoFrequency(BeamSection{E * h * h * h / 12.0, kappa * G * h, rho * h, rho * h * h * h / 12.0}, L);
+}
+
+double timoshenkoFrequency(const BeamSection& s, double L) {
+    const double a = s.shearStiffness / s.EI;
     // Free-end determinant for the state y = (w, w', phi, phi') started from
     // the clamped end with w'(0) and phi'(0) free.
     auto det = [&](double omega) {
         double w2 = omega * omega;
         Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
         M(0, 1) = 1.0;
-        M(1, 0) = -rho * w2 / (kappa * G);
+        M(1, 0) = -s.rhoA * w2 / s.shearStiffness;
         M(1, 3) = 1.0;
         M(2, 3) = 1.0;
         M(3, 1) = -a;
-        M(3, 2) = a - rho * w2 / E;
+        M(3, 2) = a - s.rhoI * w2 / s.EI;
         Eigen::Matrix4d T = (M * L).exp();
         return T(3, 1) * (T(1, 3) - T(2, 3)) - T(3, 3) * (T(1, 1) - T(2, 1));
     };
-    const double wEB = 2.0 * M_PI * eulerBernoulliFrequency(E, rho, L, h);
+    const double x1 = cantileverRoot();
+    const double wEB = x1 * x1 * std::sqrt(s.EI / (s.rhoA * std::pow(L, 4)));
     // Shear and rotary inertia only lower the frequency: scan up to omega_EB.
     double lo = 0.05 * wEB, dlo = det(lo);
     for (double hi = lo + 0.005 * wEB; hi <= 1.02 * wEB; hi += 0.005 * wEB) {

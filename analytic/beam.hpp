@@ -32,6 +32,12 @@ double cowperShearCoefficient(double nu);
 // determinant, bracketed below the Euler-Bernoulli frequency.
 double timoshenkoFrequency(double E, double nu, double rho, double L, double h, double kappa);
 
+// The section a Timoshenko beam needs (per unit depth): bending stiffness EI,
+// shear stiffness kappa G A, mass rho A and rotary inertia rho I per length.
+struct BeamSection { double EI, shearStiffness, rhoA, rhoI; };
+// The same exact clamped-free Timoshenko frequency [Hz] for any section.
+double timoshenkoFrequency(const BeamSection& s, double L);
+
 // Plane strain of a beam is plane stress with E' = E/(1-nu^2), nu' = nu/(1-nu).
 struct PlaneMaterial { double E, nu; };
 PlaneMaterial planeStrainEquivalent(double E, double nu);

@@ -1,6 +1,9 @@
 // The analytic references against the paper's published numbers (Table 2,
 // the text after Eq. 20) and against independent limits.
 #include "beam.hpp"
+#include "layered_beam.hpp"
+#include "layered_cylinder.hpp"
+#include "lame.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <gsl/gsl_errno.h>
@@ -109,4 +112,72 @@ TEST_CASE("plane strain is plane stress with E/(1-nu^2), nu/(1-nu)", "[analytic]
     double lambdaStrain = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
     CHECK(m.E * m.nu / (1 - m.nu * m.nu) == Approx(lambdaStrain));
     CHECK(m.E / (2 * (1 + m.nu)) == Approx(mu));
+}
+
+TEST_CASE("layered beam: one material in layers is the rectangle (EI = E h^3/12, kappa = 5/6)", "[analytic][layered]") {
+    const std::vector<Layer> one{{E, nu, rho, 2.0}}, three{{E, nu, rho, 0.5}, {E, nu, rho, 1.2}, {E, nu, rho, 0.3}};
+    for (const auto& layers : {one, three}) {
+        const BeamSection s = layeredSection(layers);
+        const double G = E / (2 * (1 + nu));
+        CHECK(s.EI == Approx(E * 8.0 / 12).epsilon(1e-14));
+        CHECK(s.shearStiffness == Approx(5.0 / 6 * G * 2.0).epsilon(1e-13));
+        CHECK(s.rhoA == Approx(rho * 2.0).epsilon(1e-14));
+        CHECK(neutralAxis(layers) == Approx(1.0).epsilon(1e-14));
+        // ...and the Timoshenko frequency of that section is the rectangle's
+        CHECK(timoshenkoFrequency(s, 10.0) == Approx(timoshenkoFrequency(E, nu, rho, 10.0, 2.0, 5.0 / 6)).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("layered beam: the shear compliance against a direct quadrature of Q(y)^2/G", "[analytic][layered]") {
+    // Stiff bottom, soft top (1:10), different nu: Q(y) = int_y^top E (y'-y0) dy'
+    // summed by the midpoint rule on 20000 strips (error ~1e-9 relative).
+    const std::vector<Layer> layers{{200e9, 0.25, 7800, 0.5}, {20e9, 0.35, 2000, 0.5}};
+    const BeamSection s = layeredSection(layers);
+    const int n = 20000;
+    const double dy = 1.0 / n;
+    auto Eof = [&](double y) { return y < 0.5 ? 200e9 : 20e9; };
+    auto Gof = [&](double y) { return y < 0.5 ? 200e9 / 2.5 : 20e9 / 2.7; };
+    double EA = 0, EAy = 0;
+    for (int i = 0; i < n; ++i) {
+        const double y = (i + 0.5) * dy;
+        EA += Eof(y) * dy;
+        EAy += Eof(y) * y * dy;
+    }
+    const double y0 = EAy / EA;
+    double EI = 0;
+    for (int i = 0; i < n; ++i) {
+        const double y = (i + 0.5) * dy;
+        EI += Eof(y) * (y - y0) * (y - y0) * dy;
+    }
+    double Q = 0, compliance = 0;  // from the top down
+    for (int i = n - 1; i >= 0; --i) {
+        const double y = (i + 0.5) * dy;
+        const double Qmid = Q + Eof(y) * (y - y0) * 0.5 * dy;
+        compliance += Qmid * Qmid / Gof(y) * dy;
+        Q += Eof(y) * (y - y0) * dy;
+    }
+    CHECK(neutralAxis(layers) == Approx(y0).epsilon(1e-9));
+    CHECK(s.EI == Approx(EI).epsilon(1e-8));
+    CHECK(s.shearStiffness == Approx(EI * EI / compliance).epsilon(1e-6));
+    CHECK(std::abs(Q) < 1e-6 * s.EI);  // the first moment about the neutral axis vanishes
+}
+
+TEST_CASE("layered cylinder: two equal layers are Lame's cylinder; unequal ones keep u_r and sigma_rr continuous",
+          "[analytic][layered]") {
+    const LameCylinder lame(1.0, 1.0, 1e6, 4e9, 0.3);
+    const LayeredCylinder same(1.0, {{4e9, 0.3, 1.4}, {4e9, 0.3, 2.0}}, true, 1e6);
+    for (double r : {1.0, 1.2, 1.4, 1.7, 2.0}) {
+        CHECK(same.radialDisplacement(r) == Approx(lame.radialDisplacement(r)).epsilon(1e-12));
+        CHECK(same.sigmaTT(r) == Approx(lame.sigmaTT(r)).epsilon(1e-12));
+        CHECK(same.solidPressure(r) == Approx(lame.solidPressure(r)).epsilon(1e-12));
+    }
+    const LayeredCylinder two(1.0, {{4e9, 0.3, 1.5}, {40e9, 0.2, 2.0}}, true, 1e6);
+    const double below = 1.5 * (1 - 1e-12), above = 1.5;
+    CHECK(two.radialDisplacement(below) == Approx(two.radialDisplacement(above)).epsilon(1e-9));
+    CHECK(two.sigmaRR(below) == Approx(two.sigmaRR(above)).epsilon(1e-9));
+    CHECK(two.sigmaRR(1.0) == Approx(-1e6).epsilon(1e-12));
+    CHECK(std::abs(two.sigmaRR(2.0)) < 1e-6);
+    // The pressure is constant in each layer (-2K A) and jumps at the interface.
+    CHECK(two.solidPressure(1.1) == Approx(two.solidPressure(1.45)).epsilon(1e-12));
+    CHECK(std::abs(two.solidPressure(1.45) - two.solidPressure(1.55)) > 0.1 * 1e6);
 }
