@@ -46,12 +46,19 @@ public:
     // a load with a history takes its factor from it.
     virtual void setTime(double) {}
     virtual bool timeDependent() const { return false; }
-    // The prescribed traction on a traction face (zero vector elsewhere).
-    virtual Vec2 traction(const FaceGeometry&) const { return Vec2::Zero(); }
+    // What the pressure equation of the velocity-pressure formulation needs:
+    //  - whether the face is loaded by a traction (which may depend on the
+    //    face's displacement D_b): the pressure then needs a condition there
+    //    (pressure_bc); otherwise the displacement flux through the face is
+    //    known from D_b and p needs none;
+    //  - that traction, or that flux.
+    virtual bool givesTraction() const { return false; }
+    virtual Vec2 traction(const FaceGeometry&, const Vec2& Db) const { (void)Db; return Vec2::Zero(); }
+    virtual double displacementFlux(const Vec2& Db, const Vec2& S) const { return Db.dot(S); }
     virtual void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke& law, double pb,
                           Vec2& Db, Tensor2& Gb) const = 0;
     virtual void snGrad(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Vec2& Db,
-                        const Tensor2& Gb, Vec2& internal, Vec2& boundary) const = 0;
+                        const Tensor2& Gb, const Hooke& law, Vec2& internal, Vec2& boundary) const = 0;
 };
 
 using VectorOfPoint = std::function<Vec2(const Vec2& x)>;
@@ -65,6 +72,8 @@ inline BodyForce atCellCentres(const Mesh& m, std::function<Vec2(const Vec2& x, 
 std::unique_ptr<DisplacementBC> fixedBC(VectorOfPoint displacement);
 std::unique_ptr<DisplacementBC> tractionBC(TractionOfPoint traction, LoadHistory history = {});
 std::unique_ptr<DisplacementBC> symmetryBC();
+// An elastic support (a Winkler bed): the traction -k (D_b - D0).
+std::unique_ptr<DisplacementBC> springBC(double stiffness, Vec2 rest);
 
 // Boundary gradient whose normal derivative is (Db - D_P')/dn, D_P' being
 // D_P moved to the foot of the face normal (the non-orthogonal correction),

@@ -1,5 +1,5 @@
 // "fixed": a prescribed displacement D_b (a Dirichlet condition per component).
-#include "displacement_bc.hpp"
+#include "boundary_types.hpp"
 
 namespace unifsi {
 namespace {
@@ -14,7 +14,7 @@ public:
         Gb = gradientWithNormalDerivative(g, DP, GP, Db);
     }
     // snGrad = (D_b - D_P')/dn with D_P' = D_P + G_P (d - dn n): implicit in D_P.
-    void snGrad(const FaceGeometry& g, const Vec2&, const Tensor2& GP, const Vec2& Db, const Tensor2&,
+    void snGrad(const FaceGeometry& g, const Vec2&, const Tensor2& GP, const Vec2& Db, const Tensor2&, const Hooke&,
                 Vec2& internal, Vec2& boundary) const override {
         internal = Vec2::Constant(-1.0 / g.dn);
         boundary = (Db - GP * (g.d - g.dn * g.n)) / g.dn;
@@ -27,5 +27,22 @@ private:
 }  // namespace
 
 std::unique_ptr<DisplacementBC> fixedBC(VectorOfPoint D) { return std::make_unique<FixedBC>(std::move(D)); }
+
+// Scene key: displacement [Dx, Dy] (m, default 0: clamped).
+const BoundaryType& fixedBoundary() {
+    static const BoundaryType t{
+        "fixed",
+        [](BoundaryKeys& k, BoundarySpec& b) {
+            b.displacement = k.vec2("displacement", Vec2(0, 0));
+            if (b.displacement.norm() > k.maxDisplacement)
+                k.fail("displacement", "is more than 1000 times the domain's size (" + std::to_string(k.maxDisplacement) + " m)");
+        },
+        [](const BoundarySpec& b) {
+            const Vec2 D = b.displacement;
+            return fixedBC([D](const Vec2&) { return D; });
+        },
+        Constraint::fixed, true};
+    return t;
+}
 
 }  // namespace unifsi

@@ -96,7 +96,7 @@ void HookeOperator::divSigma(const VectorField& D, FvMatrix<Vec2>& M) const {
     for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) {
         int b = f - m.nInternalFaces(), P = m.owner[f];
         bcs_[static_cast<int>(m.sideOfFace(f))]->snGrad(FaceGeometry::of(m, f), D.cells[P], grad_[P], D.boundary[b],
-                                                        gradb_[b], bc_.internal[b], bc_.boundary[b]);
+                                                        gradb_[b], law(P), bc_.internal[b], bc_.boundary[b]);
     }
     fvm::laplacian(m, stiffness_, grad_, bc_, M);
     // The explicit flux [mu G^T + lambda tr(G) I - (mu+lambda) G] S, with the

@@ -7,14 +7,13 @@
 // what a condition imposes holds exactly there: a point on a fixed side has
 // the prescribed displacement, one on a symmetry plane no normal displacement.
 #pragma once
+#include "boundary_types.hpp"
 #include "formulation.hpp"
 #include <array>
 
 namespace unifsi {
 
 // What a side imposes on the displacement at its points.
-enum class Constraint { none, fixed, symmetry };
-using Constraints = std::array<Constraint, 4>;  // by Side
 
 // The displacement at x, a point of cell `cell` (after form.prepareOutput()):
 // on a fixed or symmetry side, the face value with the side's constraint;

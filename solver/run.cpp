@@ -21,19 +21,7 @@ namespace {
 
 DisplacementBCs displacementBCs(const Scene& s) {
     DisplacementBCs bcs;
-    for (int side = 0; side < 4; ++side) {
-        const BoundarySpec& b = s.boundaries[side];
-        if (b.type == "fixed") {
-            Vec2 D = b.displacement;
-            bcs[side] = fixedBC([D](const Vec2&) { return D; });
-        } else if (b.type == "traction") {
-            Vec2 t = b.traction;
-            double p = b.pressure;
-            bcs[side] = tractionBC([t, p](const Vec2&, const Vec2& n) { return Vec2(t - p * n); }, b.history);
-        } else {
-            bcs[side] = symmetryBC();
-        }
-    }
+    for (int side = 0; side < 4; ++side) bcs[side] = boundaryType(s.boundaries[side].type).make(s.boundaries[side]);
     return bcs;
 }
 
@@ -65,10 +53,7 @@ private:
 
 Constraints constraintsOf(const Scene& s) {
     Constraints c;
-    for (int side = 0; side < 4; ++side)
-        c[side] = s.boundaries[side].type == "fixed"      ? Constraint::fixed
-                  : s.boundaries[side].type == "symmetry" ? Constraint::symmetry
-                                                          : Constraint::none;
+    for (int side = 0; side < 4; ++side) c[side] = boundaryType(s.boundaries[side].type).constraint;
     return c;
 }
 

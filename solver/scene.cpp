@@ -394,30 +394,35 @@ void readBodyAndStart(Reader& top, Scene& s) {
     i.finish();
 }
 
+// A side's keys, for its condition's reader (boundary_types.hpp).
+class SideKeys : public BoundaryKeys {
+public:
+    explicit SideKeys(Reader& r) : r_(r) {}
+    double number(const std::string& k) override { return r_.number(k); }
+    double number(const std::string& k, double fallback) override { return r_.number(k, fallback); }
+    Vec2 vec2(const std::string& k, const Vec2& fallback) override { return r_.vec2(k, fallback); }
+    void history(LoadHistory& h) override { readHistory(r_, h); }
+    [[noreturn]] void fail(const std::string& k, const std::string& why) override { r_.fail(k, why); }
+
+private:
+    Reader& r_;
+};
+
 void readBoundaries(Reader& top, Scene& s) {
     Reader b = top.object("boundaries");
-    // Loads and imposed displacements beyond these are outside small-strain
-    // elasticity by orders of magnitude, and their products overflow.
-    const double maxLoad = 1e3 * s.material.E, maxDisplacement = 1e3 * s.mesh.extent();
+    std::vector<std::string> names;
+    for (const auto& t : boundaryTypes()) names.push_back(t.name);
     for (int side = 0; side < 4; ++side) {
         const char* name = sideName(static_cast<Side>(side));
         Reader p = b.object(name);
         BoundarySpec& bs = s.boundaries[side];
-        bs.type = p.choice("type", {"fixed", "traction", "symmetry"});
-        if (bs.type == "fixed") {
-            bs.displacement = p.vec2("displacement", Vec2(0, 0));
-            if (bs.displacement.norm() > maxDisplacement)
-                p.fail("displacement", "is more than 1000 times the domain's size (" + show(maxDisplacement) + " m)");
-        }
-        if (bs.type == "traction") {
-            bs.traction = p.vec2("traction", Vec2(0, 0));
-            bs.pressure = p.number("pressure", 0.0);
-            if (bs.traction.norm() > maxLoad)
-                p.fail("traction", "is more than 1000 times E (" + show(maxLoad) + " Pa): far outside small-strain elasticity");
-            if (std::abs(bs.pressure) > maxLoad)
-                p.fail("pressure", "is more than 1000 times E (" + show(maxLoad) + " Pa): far outside small-strain elasticity");
-            readHistory(p, bs.history);
-        }
+        bs.type = p.choice("type", names);
+        SideKeys keys(p);
+        // Loads and imposed displacements beyond these are outside small-strain
+        // elasticity by orders of magnitude, and their products overflow.
+        keys.maxLoad = 1e3 * s.material.E;
+        keys.maxDisplacement = 1e3 * s.mesh.extent();
+        boundaryType(bs.type).read(keys, bs);
         p.finish();
     }
     b.finish();
@@ -607,12 +612,12 @@ void checkConstrained(Reader& top, const Scene& s) {
     // one vertical and one horizontal side of a rectangle, the two straight
     // edges (bottom, top) of an annulus quarter.
     bool anyFixed = false;
-    auto sym = [&](Side side) { return s.boundaries[static_cast<int>(side)].type == "symmetry"; };
-    for (const auto& b : s.boundaries) anyFixed = anyFixed || b.type == "fixed";
+    auto sym = [&](Side side) { return boundaryType(s.boundaries[static_cast<int>(side)].type).constraint == Constraint::symmetry; };
+    for (const auto& b : s.boundaries) anyFixed = anyFixed || boundaryType(b.type).holdsBody;
     const bool planes = s.mesh.type == "annulus" ? sym(Side::bottom) && sym(Side::top)
                                                   : (sym(Side::left) || sym(Side::right)) && (sym(Side::bottom) || sym(Side::top));
     if (!anyFixed && !planes)
-        top.fail("boundaries", "a static solve needs a \"fixed\" boundary, or symmetry on two sides that are not parallel "
+        top.fail("boundaries", "a static solve needs a \"fixed\" boundary, or symmetry on two sides that are not parallel, or a \"spring\" support "
                                "(rigid-body motion is otherwise free)");
 }
 

@@ -3,7 +3,7 @@
 // an unknown key, a wrong type, a value out of range or an inconsistent
 // combination is an InputError naming the key.
 #pragma once
-#include "displacement_bc.hpp"
+#include "boundary_types.hpp"
 #include "linear_solver.hpp"
 #include "materials.hpp"
 #include "mesh.hpp"
@@ -37,14 +37,6 @@ struct RegionSpec {
     enum class Cells { box, rows, columns, radius } cells = Cells::box;
     Vec2 lo{0, 0}, hi{0, 0};  // box corners; radius: [lo.x, hi.x]; rows, columns: [lo.x, hi.x] (indices)
     bool contains(const Mesh& m, int cell) const;
-};
-
-struct BoundarySpec {
-    std::string type;  // fixed | traction | symmetry
-    Vec2 displacement{0, 0};  // fixed
-    Vec2 traction{0, 0};      // traction: t = traction - pressure n
-    double pressure = 0;
-    LoadHistory history;      // traction: how t varies in time (held by default)
 };
 
 // The state a transient run starts from (initial.*): at rest by default;

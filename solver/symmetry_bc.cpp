@@ -4,7 +4,7 @@
 // snGrad_i = -n_i (n . D_P')/dn, the part in D_P,i is implicit and the
 // coupling to the other component is explicit (it vanishes on faces normal to
 // an axis, the usual case).
-#include "displacement_bc.hpp"
+#include "boundary_types.hpp"
 
 namespace unifsi {
 namespace {
@@ -12,6 +12,7 @@ namespace {
 class SymmetryBC : public DisplacementBC {
 public:
     const char* type() const override { return "symmetry"; }
+    double displacementFlux(const Vec2&, const Vec2&) const override { return 0.0; }  // no normal displacement
     void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke&, double, Vec2& Db,
                   Tensor2& Gb) const override {
         Vec2 foot = DP + GP * (g.d - g.dn * g.n);
@@ -22,7 +23,7 @@ public:
         const Tensor2 T = Tensor2::Identity() - g.n * g.n.transpose();
         Gb = T * GP * T - (g.n.dot(foot) / g.dn) * g.n * g.n.transpose();
     }
-    void snGrad(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Vec2&, const Tensor2&,
+    void snGrad(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Vec2&, const Tensor2&, const Hooke&,
                 Vec2& internal, Vec2& boundary) const override {
         Vec2 c = GP * (g.d - g.dn * g.n);
         for (int i = 0; i < 2; ++i) {
@@ -36,5 +37,12 @@ public:
 }  // namespace
 
 std::unique_ptr<DisplacementBC> symmetryBC() { return std::make_unique<SymmetryBC>(); }
+
+// No scene keys.
+const BoundaryType& symmetryBoundary() {
+    static const BoundaryType t{"symmetry", [](BoundaryKeys&, BoundarySpec&) {},
+                                [](const BoundarySpec&) { return symmetryBC(); }, Constraint::symmetry, false};
+    return t;
+}
 
 }  // namespace unifsi

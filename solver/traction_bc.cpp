@@ -8,7 +8,7 @@
 //   sigma n = mu g + mu G_t^T n + (mu+lambda)(n.g) n + lambda tr(G_t) n = t,
 // so [mu I + (mu+lambda) n n^T] g = t - mu G_t^T n - lambda tr(G_t) n, whose
 // inverse is (I - n n^T)/mu + n n^T/(2mu+lambda).  The face force is then t|S|.
-#include "displacement_bc.hpp"
+#include "boundary_types.hpp"
 
 namespace unifsi {
 namespace {
@@ -19,7 +19,8 @@ public:
     const char* type() const override { return "traction"; }
     void setTime(double t) override { factor_ = history_.factor(t); }
     bool timeDependent() const override { return !history_.constant(); }
-    Vec2 traction(const FaceGeometry& g) const override { return factor_ * t_(g.x, g.n); }
+    bool givesTraction() const override { return true; }
+    Vec2 traction(const FaceGeometry& g, const Vec2& = Vec2::Zero()) const override { return factor_ * t_(g.x, g.n); }
     void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke& law, double pb, Vec2& Db,
                   Tensor2& Gb) const override {
         const Tensor2 nn = g.n * g.n.transpose();
@@ -31,7 +32,7 @@ public:
         Db = DP + Gb * g.d;
     }
     // A gradient condition: nothing implicit, the normal gradient is G_b n.
-    void snGrad(const FaceGeometry& g, const Vec2&, const Tensor2&, const Vec2&, const Tensor2& Gb,
+    void snGrad(const FaceGeometry& g, const Vec2&, const Tensor2&, const Vec2&, const Tensor2& Gb, const Hooke&,
                 Vec2& internal, Vec2& boundary) const override {
         internal = Vec2::Zero();
         boundary = Gb * g.n;
@@ -47,6 +48,28 @@ private:
 
 std::unique_ptr<DisplacementBC> tractionBC(TractionOfPoint t, LoadHistory h) {
     return std::make_unique<TractionBC>(std::move(t), h);
+}
+
+// Scene keys: traction [tx, ty] (Pa, default 0: free), pressure p (Pa, t = traction - p n), history.
+const BoundaryType& tractionBoundary() {
+    static const BoundaryType t{
+        "traction",
+        [](BoundaryKeys& k, BoundarySpec& b) {
+            b.traction = k.vec2("traction", Vec2(0, 0));
+            b.pressure = k.number("pressure", 0.0);
+            if (b.traction.norm() > k.maxLoad)
+                k.fail("traction", "is more than 1000 times E (" + std::to_string(k.maxLoad) + " Pa): far outside small-strain elasticity");
+            if (std::abs(b.pressure) > k.maxLoad)
+                k.fail("pressure", "is more than 1000 times E (" + std::to_string(k.maxLoad) + " Pa): far outside small-strain elasticity");
+            k.history(b.history);
+        },
+        [](const BoundarySpec& b) {
+            const Vec2 t = b.traction;
+            const double p = b.pressure;
+            return tractionBC([t, p](const Vec2&, const Vec2& n) { return Vec2(t - p * n); }, b.history);
+        },
+        Constraint::none, false};
+    return t;
 }
 
 }  // namespace unifsi

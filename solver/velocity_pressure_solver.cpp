@@ -3,7 +3,6 @@
 #include <limits>
 #include "anderson.hpp"
 #include <cmath>
-#include <cstring>
 
 namespace unifsi {
 
@@ -11,10 +10,6 @@ const char* pressureBCName(PressureBC b) {
     return b == PressureBC::normalMomentum ? "normal-momentum" : "traction-balance";
 }
 
-namespace {
-bool isTraction(const DisplacementBC& bc) { return std::strcmp(bc.type(), "traction") == 0; }
-bool isFixed(const DisplacementBC& bc) { return std::strcmp(bc.type(), "fixed") == 0; }
-}  // namespace
 
 namespace {
 std::vector<Hooke> deviatoricLaws(const Materials& m) {
@@ -63,7 +58,7 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
     faceKind_.resize(nb);
     for (int b = 0; b < nb; ++b) {
         const auto& bc = *bcs_[static_cast<int>(mesh.sideOfFace(mesh.nInternalFaces() + b))];
-        faceKind_[b] = isTraction(bc) ? FaceKind::traction : isFixed(bc) ? FaceKind::fixed : FaceKind::other;
+        faceKind_[b] = bc.givesTraction() ? FaceKind::traction : FaceKind::givenFlux;
     }
     f_.assign(n, Vec2::Zero());
     pTraction_.assign(nb, 0.0);
@@ -73,7 +68,7 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
     // With psi = 0 and no face where p is given, the pressure equation fixes p
     // only up to a constant: its level is then pinned in cell 0.
     bool anyDirichlet = false;
-    for (const auto& bc : bcs_) anyDirichlet = anyDirichlet || (isTraction(*bc) && pressureBC == PressureBC::tractionBalance);
+    for (const auto& bc : bcs_) anyDirichlet = anyDirichlet || (bc->givesTraction() && pressureBC == PressureBC::tractionBalance);
     const bool incompressible = std::all_of(psi_.begin(), psi_.end(), [](double x) { return x == 0.0; });
     pressureLevelFree_ = incompressible && !anyDirichlet;
     pJumps_.faces = &devSigma_.interfaces();
@@ -135,12 +130,12 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
         const double mu = mat.mu(), a = mat.devTraceCoefficient(), lambda = mat.lambda();
         // (lambda + a)/(lambda + 2mu): 1 in the incompressible limit
         const double ratio = std::isinf(lambda) ? 1.0 : (lambda + a) / (lambda + 2 * mu);
+        const auto& cond = *bcs_[static_cast<int>(mesh_.sideOfFace(f))];
         if (faceKind_[b] != FaceKind::traction) {
             // Prescribed displacement: the flux is known and p needs no condition.
-            flux[f] = faceKind_[b] == FaceKind::fixed ? D_.boundary[b].dot(mesh_.Sf[f]) : 0.0;
+            flux[f] = cond.displacementFlux(D_.boundary[b], mesh_.Sf[f]);
             continue;
         }
-        const auto& cond = *bcs_[static_cast<int>(mesh_.sideOfFace(f))];
         FaceGeometry g = FaceGeometry::of(mesh_, f);
         // The displacement flux through a traction face; the -h rAU_P snGrad(p)|S|
         // part of its Rhie-Chow smoothing is in the Laplacian's coefficients.
@@ -168,7 +163,7 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
             // its normal strain follows from the tangential one, tr(G_t), and
             // p = -K tr(G) = -(lambda + a)/(lambda + 2mu) (t.n + 2 mu tr(G_t)).
             const Tensor2 Gt = devSigma_.grad()[P] * (Tensor2::Identity() - g.n * g.n.transpose());
-            pTraction_[b] = -ratio * (cond.traction(g).dot(g.n) + 2 * mu * Gt.trace());
+            pTraction_[b] = -ratio * (cond.traction(g, D_.boundary[b]).dot(g.n) + 2 * mu * Gt.trace());
             bc.internal[b] = -1.0 / g.dn;
             bc.boundary[b] = pTraction_[b] / g.dn;
         }

@@ -121,7 +121,7 @@ private:
         Tensor2 solve(Tensor2 X) const;
     };
     std::vector<Ldlt2> lsq_;
-    enum class FaceKind : char { fixed, traction, other };
+    enum class FaceKind : char { givenFlux, traction };  // DisplacementBC::givesTraction
     std::vector<FaceKind> faceKind_;            // the condition of each boundary face
     std::vector<Vec2> f_;
     std::vector<Vec2> divDev_;           // div(dev sigma(D)) per cell, from momentumEquation

@@ -126,3 +126,38 @@ TEST_CASE("compound Lame cylinder (two layers, E 1:10): u_r and p against the ex
         CHECK(b.p < 2e-2);
     }
 }
+
+TEST_CASE("spring support (Winkler bed): a layered bar pulled by a spring to its rest position", "[layered][spring]") {
+    // The right end on a bed of stiffness k whose rest position is delta: the
+    // traction -k (u_L - delta) stretches the bar, uniform stress s = M_i eps_i,
+    // u_L = delta k C / (1 + k C) with C = L1/M1 + L2/M2 (M = lambda + 2mu, per
+    // unit area).  Linear in each material: exact to round-off.  k C = 1 and
+    // 1e4 (nearly fixed); both formulations, both strategies.
+    const Lame a = lame(200e9, 0.3), b = lame(20e9, 0.45);
+    const double C = 1.0 / (a.lambda + 2 * a.mu) + 1.0 / (b.lambda + 2 * b.mu), delta = 1e-4;
+    for (double kC : {1.0, 1e4})
+        for (const char* strategy : {"coupled", "segregated"})
+            for (const auto& [form, pbc] : {std::pair<std::string, std::string>{"displacement", ""},
+                                            {"velocity-pressure", "normal-momentum"}, {"velocity-pressure", "traction-balance"}}) {
+                json j = layeredBar(form, pbc, strategy);
+                j["boundaries"]["right"] = {{"type", "spring"}, {"stiffness", kC / C}, {"rest", {delta, 0}}};
+                Scene s = parseScene(j);
+                const Mesh mesh = buildMesh(s.mesh);
+                auto f = makeFormulation(s, mesh);
+                REQUIRE(f->solveSteady().converged);
+                f->prepareOutput();
+                const double uL = delta * kC / (1 + kC), t = uL / C;  // the end displacement, the stress
+                const double ea = t / (a.lambda + 2 * a.mu), eb = t / (b.lambda + 2 * b.mu);
+                const std::vector<Tensor2> sig = f->stress();
+                double eu = 0, es = 0;
+                for (int i = 0; i < mesh.nCells(); ++i) {
+                    const double x = mesh.C[i].x(), ux = x > 1 ? ea + eb * (x - 1) : ea * x;
+                    eu = std::max(eu, (f->displacement().cells[i] - Vec2(ux, 0)).norm() / uL);
+                    es = std::max(es, std::abs(sig[i](0, 0) - t) / t);
+                }
+                INFO(form << " " << pbc << " " << strategy << ", kC = " << kC << ": u " << eu << " s_xx " << es);
+                const double tol = std::string(strategy) == "coupled" ? 1e-10 : 1e-7;
+                CHECK(eu < tol);
+                CHECK(es < tol);
+            }
+}

@@ -1,0 +1,18 @@
+#include "boundary_types.hpp"
+#include <stdexcept>
+
+namespace unifsi {
+
+const std::vector<BoundaryType>& boundaryTypes() {
+    static const std::vector<BoundaryType> types = {fixedBoundary(), tractionBoundary(), symmetryBoundary(),
+                                                    springBoundary()};
+    return types;
+}
+
+const BoundaryType& boundaryType(const std::string& name) {
+    for (const auto& t : boundaryTypes())
+        if (name == t.name) return t;
+    throw std::logic_error("no boundary condition \"" + name + "\"");
+}
+
+}  // namespace unifsi
