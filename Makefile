@@ -39,7 +39,7 @@ EXERCISE_SRC   := $(wildcard studies/exercises/*/exercise.cpp)
 EXERCISE_NAMES := $(patsubst studies/exercises/%/exercise.cpp,%,$(EXERCISE_SRC))
 EXERCISE_BIN   := $(EXERCISE_NAMES:%=$(BUILD)/exercises/%)
 
-.PHONY: all exercises answers worksheets deps check-deps deps-pandoc deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-stability study-tradeoff bench bench-output render-paraview deps-paraview FORCE
+.PHONY: all exercises answers worksheets deps check-deps deps-pandoc deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-layered study-stability study-tradeoff bench bench-output render-paraview deps-paraview FORCE
 # Keep the object files of the study programs (make would delete them as intermediates).
 .SECONDARY:
 
@@ -51,6 +51,7 @@ help:
 	@echo "make study-beam   run the paper's three beams (Table 2) into reports/beam/"
 	@echo "make study-dissipation  the paper's Figures 4-7 (numerical dissipation) into reports/dissipation/"
 	@echo "make study-cylinder  the Lame cylinder (Eq. 17) on a curvilinear grid into reports/cylinder/"
+	@echo "make study-layered   several materials on one grid (layered bar, compound cylinder, layered cantilever) into reports/layered/"
 	@echo "make study-stability  step-map spectra and time runs (the stability map) into reports/stability/"
 	@echo "make study-tradeoff  wall time against error per formulation, scheme, dt and mesh (Pareto) into reports/tradeoff/"
 	@echo "make bench        time a step per formulation, strategy and mesh into reports/bench/"
@@ -192,6 +193,9 @@ study-dissipation: all
 
 study-cylinder: all
 	$(BUILD)/study_cylinder
+
+study-layered: all
+	$(BUILD)/study_layered
 
 # Two runs at a time (its time runs' wall times are not part of its results).
 study-stability: all

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <set>
 #include <csignal>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -256,6 +257,116 @@ inline int parseStudyArgs(int argc, char** argv, const char* name, const char* u
         }
     }
     return -1;
+}
+
+// A quantity on meshes refined by 2: the change on the finest [%], the
+// observed order and the Richardson value from the last three (NaN when the
+// changes do not shrink monotonically).  The one convergence helper of the studies.
+struct Convergence {
+    std::vector<double> v;
+    double change = NAN, order = NAN, richardson = NAN;
+};
+inline Convergence converge(std::vector<double> v) {
+    Convergence c;
+    c.v = std::move(v);
+    const size_t n = c.v.size();
+    if (n < 2) return c;
+    c.change = 100 * std::abs(c.v[n - 1] - c.v[n - 2]) / std::abs(c.v[n - 1]);
+    if (n < 3) return c;
+    const double d1 = c.v[n - 2] - c.v[n - 3], d2 = c.v[n - 1] - c.v[n - 2];
+    if (d1 == 0 || d2 / d1 <= 0 || std::abs(d2) >= std::abs(d1)) return c;
+    c.order = std::log2(d1 / d2);
+    c.richardson = c.v[n - 1] + d2 / (std::pow(2.0, c.order) - 1);
+    return c;
+}
+// Richardson extrapolation from meshes h and h/2 with a known order p.
+inline double richardson(double coarse, double fine, double p) { return fine + (fine - coarse) / (std::pow(2.0, p) - 1); }
+
+// A table written three ways (stem.csv, stem.md, stem.tex) from one list of
+// rows: the CSV with machine names and full digits as given, Markdown and
+// LaTeX with the readers' headers.  The one table writer of the studies.
+struct Table {
+    std::vector<std::string> columns, headers;  // CSV names; Markdown/LaTeX headers (same count)
+    std::vector<std::vector<std::string>> rows;
+    Table(std::vector<std::string> c, std::vector<std::string> h) : columns(std::move(c)), headers(std::move(h)) {}
+    void add(std::vector<std::string> r) {
+        if (r.size() != columns.size() || headers.size() != columns.size()) throw std::logic_error("Table: a row of " + std::to_string(r.size()) + " cells, " +
+                                                               std::to_string(columns.size()) + " columns");
+        rows.push_back(std::move(r));
+    }
+    std::string csv() const {
+        std::ostringstream o;
+        for (size_t i = 0; i < columns.size(); ++i) o << (i ? "," : "") << columns[i];
+        o << '\n';
+        for (const auto& r : rows) {
+            for (size_t i = 0; i < r.size(); ++i) o << (i ? "," : "") << r[i];
+            o << '\n';
+        }
+        return o.str();
+    }
+    std::string markdown() const {
+        std::ostringstream o;
+        o << '|';
+        for (const auto& h : headers) o << ' ' << h << " |";
+        o << "\n|";
+        for (size_t i = 0; i < headers.size(); ++i) o << "---|";
+        o << '\n';
+        for (const auto& r : rows) {
+            o << '|';
+            for (const auto& c : r) o << ' ' << c << " |";
+            o << '\n';
+        }
+        return o.str();
+    }
+    std::string latex() const {
+        auto esc = [](std::string t) {
+            std::string e;
+            for (char ch : t) e += (ch == '_' || ch == '%' || ch == '&' || ch == '#') ? std::string("\\") + ch : std::string(1, ch);
+            return e;
+        };
+        std::ostringstream o;
+        o << "\\begin{tabular}{" << std::string(headers.size(), 'l') << "}\n\\hline\n";
+        for (size_t i = 0; i < headers.size(); ++i) o << (i ? " & " : "") << esc(headers[i]);
+        o << " \\\\\n\\hline\n";
+        for (const auto& r : rows) {
+            for (size_t i = 0; i < r.size(); ++i) o << (i ? " & " : "") << esc(r[i]);
+            o << " \\\\\n";
+        }
+        o << "\\hline\n\\end{tabular}\n";
+        return o.str();
+    }
+    void write(const std::string& stem) const {
+        writeFileAtomically(stem + ".csv", csv());
+        writeFileAtomically(stem + ".md", markdown());
+        writeFileAtomically(stem + ".tex", latex());
+    }
+};
+
+// A report's prose lives in a template (studies/templates/NAME.md) with
+// {{key}} placeholders; every placeholder must be given (no silent blank),
+// and every value must be used (no forgotten table).
+inline std::string fillTemplate(const std::string& path, const std::map<std::string, std::string>& values) {
+    std::string t = readFile(path);
+    if (t.empty()) throw std::runtime_error("cannot read the report template " + path);
+    std::set<std::string> used;
+    std::string out;
+    size_t at = 0;
+    while (true) {
+        const size_t open = t.find("{{", at);
+        if (open == std::string::npos) break;
+        const size_t close = t.find("}}", open);
+        if (close == std::string::npos) throw std::runtime_error(path + ": an unclosed {{");
+        const std::string key = t.substr(open + 2, close - open - 2);
+        const auto it = values.find(key);
+        if (it == values.end()) throw std::runtime_error(path + ": no value for {{" + key + "}}");
+        out += t.substr(at, open - at) + it->second;
+        used.insert(key);
+        at = close + 2;
+    }
+    out += t.substr(at);
+    for (const auto& [k, v] : values)
+        if (!used.count(k)) throw std::runtime_error(path + ": the value " + k + " has no {{" + k + "}}");
+    return out;
 }
 
 inline std::string fmt(double x, int digits = 4) {

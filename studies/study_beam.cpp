@@ -45,27 +45,6 @@ std::string extName(const char* kind, const std::string& beam, const char* plane
     return std::string("ext-") + kind + "-" + beam + "-" + plane + "-ny" + std::to_string(ny);
 }
 
-// A quantity on meshes refined by 2: the change on the finest, the observed
-// order and the Richardson value from the last three (NaN when the changes do
-// not shrink monotonically).
-struct Convergence {
-    std::vector<double> v;
-    double change = NAN, order = NAN, richardson = NAN;
-};
-Convergence converge(std::vector<double> v) {
-    Convergence c;
-    c.v = std::move(v);
-    const size_t n = c.v.size();
-    if (n < 2) return c;
-    c.change = 100 * std::abs(c.v[n - 1] - c.v[n - 2]) / std::abs(c.v[n - 1]);
-    if (n < 3) return c;
-    const double d1 = c.v[n - 2] - c.v[n - 3], d2 = c.v[n - 1] - c.v[n - 2];
-    if (d1 == 0 || d2 / d1 <= 0 || std::abs(d2) >= std::abs(d1)) return c;
-    c.order = std::log2(d1 / d2);
-    c.richardson = c.v[n - 1] + d2 / (std::pow(2.0, c.order) - 1);
-    return c;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {

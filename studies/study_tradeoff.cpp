@@ -59,8 +59,6 @@ void analyse(const Series& s, Result& r) {
     if (env.peak.size() >= 2) r.envelopeLoss = 100 * (1 - env.peak[1] / env.peak[0]);
 }
 
-// Richardson extrapolation from meshes h and h/2 with order p.
-double richardson(double coarse, double fine, double p) { return fine + (fine - coarse) / (std::pow(2.0, p) - 1); }
 
 }  // namespace
 

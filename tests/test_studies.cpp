@@ -202,3 +202,23 @@ TEST_CASE("study_tradeoff --quick: the runs' table, and Euler's extra loss as th
         CHECK(measured < predicted + 0.5);
     }
 }
+
+TEST_CASE("study_layered --quick: the bar exact, the cylinder and cantilever tables, the figure", "[study][layered]") {
+    runQuick("study_layered", "test-layered");
+    const Csv bar = readCsv("test-layered/bar.csv");
+    CHECK(bar.header.rfind("formulation,pressure_bc,strategy,max_err_u,", 0) == 0);
+    REQUIRE(bar.rows.size() == 6);  // 3 variants x 2 strategies
+    for (const auto& r : bar.rows) {
+        REQUIRE(r.size() == 9);
+        INFO(r[0] << " " << r[1] << " " << r[2]);
+        const double tol = r[2] == "coupled" ? 1e-12 : 1e-9;  // round-off; the loops' tolerance
+        for (int k : {3, 4, 5, 6}) CHECK(std::stod(r[k]) < tol);
+    }
+    const Csv cyl = readCsv("test-layered/cylinder.csv");
+    CHECK(cyl.rows.size() == 6);  // 3 variants x 2 meshes
+    // The cantilever: 3 variants' rows (static, frequencies) and the control, per plane
+    const Csv beam = readCsv("test-layered/cantilever.csv");
+    CHECK(beam.rows.size() == 2 * (3 + 2 + 2 + 2));
+    CHECK(exists("test-layered/README.md"));
+    CHECK(exists("test-layered/fig_layered_cylinder.png"));
+}
