@@ -230,6 +230,10 @@ void CoupledStep::factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>&
         Eigen::Map<const Eigen::VectorXi>(hatOf_.data(), n));
     Eigen::SparseMatrix<double> A = (P * Js * P.transpose()).eval();
     const double bandEntries = double(BandLU::envelopeEntries(A));
+    // Below this many envelope entries (4 MB of doubles) the band LU is taken
+    // without trying the sparse one; above, only if its envelope is at most
+    // 1.5 times the sparse factor's entries.
+    constexpr double kSmallBandEntries = 524288.0;
     auto tryBand = [&] {
         if (!band_.factor(A)) return false;
         std::mt19937 gen(4321);
@@ -252,12 +256,12 @@ void CoupledStep::factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>&
         throw std::runtime_error("solver.factorisation = \"band\": the band LU (no pivoting) is unstable for this system "
                                  "(a small pivot or a large backward error); use \"auto\" or \"sparse\"");
     }
-    if (how_ == Factorisation::automatic && bandEntries <= 524288.0 && tryBand()) return;
+    if (how_ == Factorisation::automatic && bandEntries <= kSmallBandEntries && tryBand()) return;
     lu_ = std::make_unique<SparseLU>();
     lu_->compute(Js);
     if (lu_->info() != Eigen::Success)
         throw std::runtime_error("coupled strategy: the coupled matrix could not be factorised (" + lu_->lastErrorMessage() + ")");
-    if (how_ == Factorisation::automatic && bandEntries > 524288.0 && bandEntries <= 1.5 * (lu_->nnzL() + lu_->nnzU()) &&
+    if (how_ == Factorisation::automatic && bandEntries > kSmallBandEntries && bandEntries <= 1.5 * (lu_->nnzL() + lu_->nnzU()) &&
         tryBand()) {
         lu_.reset();
         return;

@@ -25,6 +25,7 @@
 #include "band_lu.hpp"
 #include "formulation.hpp"
 #include "mesh.hpp"
+#include "time_scheme.hpp"
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 #include <functional>
@@ -107,6 +108,38 @@ private:
     void build(const Mesh& mesh, int reach);
     long powerSteps_ = 0;
     Eigen::MatrixXd power_;  // the augmented [S s; 0 1]^powerSteps_
+};
+
+// The coupled strategy's systems of one formulation: [0] the static solve,
+// [1] a BDF2 start step (its coefficients differ), [2] every other step.
+// Used by both formulations: each only says how its step's equations read
+// (its AffineStep) and how its fields pack into x and y.
+class CoupledSteps {
+public:
+    static int index(bool transient, const TimeScheme& s) {
+        return !transient ? 0 : (s.start && s.scheme == Scheme::bdf2) ? 1 : 2;
+    }
+    // System k, probed from make() the first time it is needed; later, its
+    // constant part is re-evaluated when the loads vary in time.
+    template <class Make>
+    CoupledStep& at(int k, const Mesh& mesh, Make make, Factorisation how, bool constantsVary) {
+        if (!step_[k]) step_[k] = std::make_unique<CoupledStep>(mesh, make(), how);
+        else if (constantsVary) step_[k]->updateConstants();
+        return *step_[k];
+    }
+    bool has(int k) const { return static_cast<bool>(step_[k]); }
+    // Whether steps can be taken at once by the power of the step's map: the
+    // coupled strategy, a step system that exists and does not change (past
+    // the start, no force or load varying in time).
+    bool canPropagate(Strategy s, bool constantsVary, double time) const {
+        return s == Strategy::coupled && has(2) && !constantsVary && time != 0.0;
+    }
+    CoupledStep& operator[](int k) { return *step_[k]; }
+    // The one a caller inspects (its matrix, factor, spectrum): the steps', else the static one's.
+    const CoupledStep* current() const { return step_[2] ? step_[2].get() : step_[0].get(); }
+
+private:
+    std::unique_ptr<CoupledStep> step_[3];
 };
 
 }  // namespace unifsi

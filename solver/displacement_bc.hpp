@@ -81,5 +81,11 @@ std::unique_ptr<DisplacementBC> springBC(double stiffness, Vec2 rest);
 Tensor2 gradientWithNormalDerivative(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Vec2& Db);
 
 using DisplacementBCs = std::array<std::unique_ptr<DisplacementBC>, 4>;  // by Side
+// A load with a history: a coupled step's constants change every step.
+inline bool anyTimeDependent(const DisplacementBCs& bcs) {
+    for (const auto& bc : bcs)
+        if (bc->timeDependent()) return true;
+    return false;
+}
 
 }  // namespace unifsi

@@ -132,7 +132,7 @@ AffineStep DisplacementSolver::affineStep(bool transient) {
 // disturb D and the history; both are set from the solution afterwards.
 StepInfo DisplacementSolver::solveCoupled(bool transient) {
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
-    const int k = !transient ? 0 : (scheme_.start && scheme_.scheme == Scheme::bdf2) ? 1 : 2;
+    const int k = CoupledSteps::index(transient, scheme_);
     Eigen::VectorXd& x = coupledX_;
     Eigen::VectorXd& y = coupledY_;
     x.resize(2 * n + 2 * nb + 2 * static_cast<int>(divSigma_.interfaces().size()));
@@ -143,9 +143,8 @@ StepInfo DisplacementSolver::solveCoupled(bool transient) {
         historyInY_ = false;
     }
     if (!(transient && historyInY_)) packHistory(transient);
-    if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(transient), controls_.factorisation);
-    else if (bodyForce_ || loadsVary()) coupled_[k]->updateConstants();
-    coupled_[k]->advance(y, x);
+    coupled_.at(k, mesh_, [&] { return affineStep(transient); }, controls_.factorisation, bodyForce_ || loadsVary())
+        .advance(y, x);
     unpackUnknowns(x);
     historyInY_ = transient;
     stale_ = true;
@@ -186,10 +185,9 @@ void DisplacementSolver::unpackHistory() {
 // Steps whose fields nobody reads, at once with the coupled step's power
 // (constant step only: after the start, without a time-dependent load).
 void DisplacementSolver::advanceMany(long steps) {
-    if (controls_.strategy != Strategy::coupled || !coupled_[2] || bodyForce_ || loadsVary() || time_ == 0.0)
-        return Formulation::advanceMany(steps);
+    if (!coupled_.canPropagate(controls_.strategy, bodyForce_ || loadsVary(), time_)) return Formulation::advanceMany(steps);
     if (!historyInY_) packHistory(true);
-    coupled_[2]->advanceMany(coupledY_, steps);
+    coupled_[2].advanceMany(coupledY_, steps);
     historyInY_ = true;
     for (int i = 0; i < mesh_.nCells(); ++i) D_.cells[i] = coupledY_.segment<2>(2 * i);  // D^n; D_b follows at the next advance()
     time_ += steps * scheme_.dt;
@@ -199,17 +197,17 @@ void DisplacementSolver::advanceMany(long steps) {
 double DisplacementSolver::fundamentalFrequency() {
     const int n = mesh_.nCells();
     const VectorField D0 = D_;
-    if (!coupled_[0]) coupled_[0] = std::make_unique<CoupledStep>(mesh_, affineStep(false), controls_.factorisation);
+    CoupledStep& statics = coupled_.at(0, mesh_, [&] { return affineStep(false); }, controls_.factorisation, false);
     D_ = D0;  // the probes disturbed it
     // Start from a smooth transverse shape; the boundary unknowns carry no mass.
-    const int nx = coupled_[0]->unknowns();
+    const int nx = statics.unknowns();
     Eigen::VectorXd x = Eigen::VectorXd::Zero(nx), b(nx), z;
     for (int i = 0; i < n; ++i) x[2 * i + 1] = 1.0 + 1e-3 * (i % 7);
     double omega2 = 0, previous = -1;
     for (int it = 0; it < 200; ++it) {
         b.setZero();
         for (int i = 0; i < n; ++i) b.segment<2>(2 * i) = rho_[i] * mesh_.V[i] * x.segment<2>(2 * i);
-        coupled_[0]->solveJacobian(b, z);
+        statics.solveJacobian(b, z);
         // At convergence z = x / omega^2 on the cells.
         omega2 = x.head(2 * n).norm() / z.head(2 * n).norm();
         x = z / z.head(2 * n).norm();
@@ -278,14 +276,10 @@ std::vector<Tensor2> DisplacementSolver::stress() const {
 }
 
 std::vector<double> DisplacementSolver::pressure() const {
-    // Out of plane: plane strain sigma_zz = lambda tr(eps) = nu (sxx + syy); plane stress 0.
+    // p = -(sxx + syy + szz)/3 with szz of Hooke's law in the plane
     std::vector<double> p(mesh_.nCells());
     std::vector<Tensor2> s = stress();
-    for (int i = 0; i < mesh_.nCells(); ++i) {
-        double tr = s[i].trace();
-        double szz = mat_.plane() == Plane::strain ? mat_.cell(i).nu * tr : 0.0;
-        p[i] = -(tr + szz) / 3.0;
-    }
+    for (int i = 0; i < mesh_.nCells(); ++i) p[i] = -(s[i].trace() + mat_.cell(i).outOfPlaneStress(s[i])) / 3.0;
     return p;
 }
 

@@ -20,13 +20,6 @@
 
 namespace unifsi {
 
-struct SolverControls {
-    double tolerance = 1e-6;  // on the normalised initial residual of the outer loop
-    int maxOuter = 100;
-    LinearMethod linear = LinearMethod::direct;
-    Strategy strategy = Strategy::segregated;
-    Factorisation factorisation = Factorisation::automatic;  // coupled only
-};
 
 class DisplacementSolver : public Formulation {
 public:
@@ -52,18 +45,14 @@ public:
     // M D'' + K D = F of this mesh (no time-step error): inverse iteration
     // x <- K^{-1} M x with K the coupled static matrix, factorised once.
     double fundamentalFrequency() override;
-    const CoupledStep* coupledStep() const override { return coupled_[2] ? coupled_[2].get() : coupled_[0].get(); }
+    const CoupledStep* coupledStep() const override { return coupled_.current(); }
 
 private:
     const Mesh& mesh_;
     Materials mat_;
     std::vector<double> rho_;  // per cell
     DisplacementBCs bcs_;
-    bool loadsVary() const {  // a load with a history: the coupled step's constants change every step
-        for (const auto& bc : bcs_)
-            if (bc->timeDependent()) return true;
-        return false;
-    }
+    bool loadsVary() const { return anyTimeDependent(bcs_); }
     TimeScheme scheme_;
     SolverControls controls_;
     BodyForce bodyForce_;
@@ -76,7 +65,7 @@ private:
     std::vector<Vec2> rate_;                       // dD/dt at t^{n+1} (kept storage)
 
     // The coupled strategy's systems: [0] static, [1] a BDF2 start step, [2] the other steps.
-    std::unique_ptr<CoupledStep> coupled_[3];
+    CoupledSteps coupled_;
     Eigen::VectorXd coupledX_, coupledY_;
     bool historyInY_ = false;  // coupled, transient: coupledY_ holds the history, Dhist_/Vhist_ are stale
     bool stale_ = false;  // gradients and boundary values not yet refreshed (coupled)

@@ -1,6 +1,7 @@
 // What the time loop needs from a solid formulation (the standard
 // displacement one, or the paper's velocity-pressure one).
 #pragma once
+#include "controls.hpp"
 #include "mesh.hpp"
 #include <cmath>
 #include <stdexcept>
@@ -15,17 +16,6 @@ struct StepInfo {
     double residual = 0.0;  // normalised initial residual of the last one
     bool converged = false;
 };
-
-// How the equations of a time step are solved (solver.strategy):
-//  - segregated: per-component solves with outer (PISO) loops, as the paper;
-//  - coupled: all unknowns of the step in one sparse system, factorised once
-//    (coupled_step.hpp) -- the answer the segregated loops converge to.
-enum class Strategy { segregated, coupled };
-
-// How the coupled strategy factorises its step matrix (solver.factorisation):
-// automatic (a band LU on small meshes, a sparse LU otherwise: coupled_step.cpp),
-// or one of them always.
-enum class Factorisation { automatic, band, sparse };
 
 // Thrown when a run blows up (NaN, unbounded growth).
 struct DivergenceError : std::runtime_error {

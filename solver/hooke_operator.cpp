@@ -113,8 +113,11 @@ void HookeOperator::divSigma(const VectorField& D, FvMatrix<Vec2>& M) const {
     // the pressure gradient takes away again), less what the Laplacian adds.
     for (size_t k = 0; k < interfaces_.size(); ++k) {
         const int f = interfaces_[k], P = m.owner[f], N = m.neighbour[f];
-        const Tensor2 gf = m.w[f] * grad_[P] + (1.0 - m.w[f]) * grad_[N];
-        const Vec2 laplacianFlux = stiffness_[f] * (m.compact[f] * (D.cells[N] - D.cells[P]) + gf * m.k[f]);
+        Vec2 laplacianFlux = stiffness_[f] * m.compact[f] * (D.cells[N] - D.cells[P]);
+        if (m.hasNonOrthogonalPart(f)) {  // what fvm::laplacian defers, exactly
+            const Tensor2 gf = m.w[f] * grad_[P] + (1.0 - m.w[f]) * grad_[N];
+            laplacianFlux += stiffness_[f] * (gf * m.k[f]);
+        }
         flux_[f] = tf_[k] * m.magSf[f] + pOwner_[k] * m.Sf[f] - laplacianFlux;
     }
     fvc::div(m, flux_, explicit_);

@@ -8,6 +8,7 @@
 //    warm-started from the current iterate.
 // The benchmark in tests/ and the README give the measured comparison.
 #pragma once
+#include "controls.hpp"
 #include <Eigen/SparseCore>
 #include <memory>
 #include <string>
@@ -17,7 +18,6 @@ namespace unifsi {
 
 using SpMat = Eigen::SparseMatrix<double>;
 
-enum class LinearMethod { direct, cg };
 
 class LinearSolver {
 public:

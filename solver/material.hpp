@@ -59,6 +59,13 @@ struct Elasticity {
     double compressibility() const { return 1.0 / pressureModulus(); }  // psi / rho0 = 1/K (0 if incompressible)
     Hooke deviatoric() const { return {mu(), -devTraceCoefficient()}; }
 
+    // The out-of-plane stress Hooke's law gives with the in-plane stress s:
+    // plane strain (eps_zz = 0) sigma_zz = nu (sxx + syy); plane stress 0.
+    // (A run's sigma_zz from its pressure, -3p - tr(s), is fields.hpp's
+    // outOfPlaneStress: the same for the displacement formulation, whose p is
+    // derived with this one.)
+    double outOfPlaneStress(const Tensor2& s) const { return plane == Plane::strain ? nu * s.trace() : 0.0; }
+
     // Dilatational wave speed of the 2D medium, sqrt((2mu+lambda)/rho).
     double dilatationalSpeed() const { return std::sqrt((2.0 * mu() + lambda()) / rho); }
 };

@@ -60,7 +60,7 @@ Mesh::Mesh(int nx, int ny, std::vector<Vec2> nodes, double depth)
     end(Side::top);
     for (int f = 0; f < nInternal_; ++f) {
         skewed_ = skewed_ || skew[f].squaredNorm() > 1e-20 * magSf[f] * magSf[f];
-        nonOrthogonal_ = nonOrthogonal_ || k[f].squaredNorm() > 1e-24 * Sf[f].squaredNorm();
+        nonOrthogonal_ = nonOrthogonal_ || hasNonOrthogonalPart(f);
     }
 }
 

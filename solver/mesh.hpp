@@ -62,6 +62,9 @@ public:
     // |S|^2/(d.S) and the non-orthogonal remainder k (deferred); 0 on boundary faces.
     std::vector<double> compact;
     std::vector<Vec2> k;
+    // Whether face f has a non-orthogonal part above round-off (|k|^2 > 1e-24 |S|^2).
+    bool hasNonOrthogonalPart(int f) const { return k[f].squaredNorm() > kOrthogonalRoundOff * Sf[f].squaredNorm(); }
+    static constexpr double kOrthogonalRoundOff = 1e-24;
     bool nonOrthogonal() const { return nonOrthogonal_; }  // any internal k above round-off
 
 private:

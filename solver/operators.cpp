@@ -195,7 +195,7 @@ void laplacian(const Mesh& m, const std::vector<double>& Gamma, const std::vecto
             M.diag[N] -= a * one;
         }
         // Deferred non-orthogonal correction: Gamma k.grad(phi)_f, explicit.
-        if (fs.k.squaredNorm() > 1e-24 * m.Sf[f].squaredNorm()) {
+        if (m.hasNonOrthogonalPart(f)) {
             GradType<T> gf = m.w[f] * gradPhi[P] + (1.0 - m.w[f]) * gradPhi[N];
             T corr;
             if constexpr (std::is_same<T, double>::value) corr = Gamma[f] * gf.dot(fs.k);

@@ -126,20 +126,16 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
         body = [rho = materials.perCell([](const Elasticity& e) { return e.rho; }), g = s.bodyForce](int cell, double) {
             return Vec2(rho[cell] * g);
         };
-    if (s.formulation == FormulationKind::velocityPressure) {
-        auto vp = std::make_unique<VelocityPressureSolver>(mesh, materials, displacementBCs(s), ts, s.linearSolver,
-                                                           s.piso, s.pressureBC, body);
-        vp->setSteadyControls(s.tolerance, s.maxOuter);
-        vp->setStrategy(s.strategy);
-        vp->setFactorisation(s.factorisation);
-        return vp;
-    }
     SolverControls c;
     c.tolerance = s.tolerance;
     c.maxOuter = s.maxOuter;
     c.linear = s.linearSolver;
     c.strategy = s.strategy;
     c.factorisation = s.factorisation;
+    c.piso = s.piso;
+    c.pressureBC = s.pressureBC;
+    if (s.formulation == FormulationKind::velocityPressure)
+        return std::make_unique<VelocityPressureSolver>(mesh, materials, displacementBCs(s), ts, c, body);
     return std::make_unique<DisplacementSolver>(mesh, materials, displacementBCs(s), ts, c, body);
 }
 

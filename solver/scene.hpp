@@ -4,11 +4,10 @@
 // combination is an InputError naming the key.
 #pragma once
 #include "boundary_types.hpp"
-#include "linear_solver.hpp"
 #include "materials.hpp"
 #include "mesh.hpp"
 #include "time_scheme.hpp"
-#include "velocity_pressure_solver.hpp"
+#include "controls.hpp"
 #include <nlohmann/json.hpp>
 #include <optional>
 

@@ -6,9 +6,6 @@
 
 namespace unifsi {
 
-const char* pressureBCName(PressureBC b) {
-    return b == PressureBC::normalMomentum ? "normal-momentum" : "traction-balance";
-}
 
 
 namespace {
@@ -20,10 +17,9 @@ std::vector<Hooke> deviatoricLaws(const Materials& m) {
 }  // namespace
 
 VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials& mat, DisplacementBCs bcs,
-                                               TimeScheme scheme, LinearMethod linear, PisoControls piso,
-                                               PressureBC pressureBC, BodyForce bodyForce)
+                                               TimeScheme scheme, SolverControls controls, BodyForce bodyForce)
     : mesh_(mesh), mat_(mat), rho_(mat.perCell([](const Elasticity& e) { return e.rho; })), bcs_(std::move(bcs)),
-      scheme_(scheme), piso_(piso), pressureBC_(pressureBC), bodyForce_(std::move(bodyForce)),
+      scheme_(scheme), controls_(controls), bodyForce_(std::move(bodyForce)),
       devSigma_(mesh, deviatoricLaws(mat), mat.ofCell, bcs_),
       psi_(mat.perCell([](const Elasticity& e) { return e.compressibility(); })),
       divDevEqn_(mesh), ddtU_(mesh), UEqn_(mesh), UEqnP_(mesh), pEqn_(mesh), lapP_(mesh) {
@@ -63,12 +59,12 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
     f_.assign(n, Vec2::Zero());
     pTraction_.assign(nb, 0.0);
     pSnGrad_.assign(nb, 0.0);
-    for (int c = 0; c < 2; ++c) Usolvers_.emplace_back(linear);
-    pSolver_.emplace_back(linear);
+    for (int c = 0; c < 2; ++c) Usolvers_.emplace_back(controls.linear);
+    pSolver_.emplace_back(controls.linear);
     // With psi = 0 and no face where p is given, the pressure equation fixes p
     // only up to a constant: its level is then pinned in cell 0.
     bool anyDirichlet = false;
-    for (const auto& bc : bcs_) anyDirichlet = anyDirichlet || (bc->givesTraction() && pressureBC == PressureBC::tractionBalance);
+    for (const auto& bc : bcs_) anyDirichlet = anyDirichlet || (bc->givesTraction() && controls.pressureBC == PressureBC::tractionBalance);
     const bool incompressible = std::all_of(psi_.begin(), psi_.end(), [](double x) { return x == 0.0; });
     pressureLevelFree_ = incompressible && !anyDirichlet;
     pJumps_.faces = &devSigma_.interfaces();
@@ -111,7 +107,7 @@ void VelocityPressureSolver::updateBoundaryPressure() {
     for (int f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
         int b = f - mesh_.nInternalFaces(), P = mesh_.owner[f];
         if (faceKind_[b] != FaceKind::traction) p_.boundary[b] = p_.cells[P];
-        else if (pressureBC_ == PressureBC::tractionBalance) p_.boundary[b] = pTraction_[b];
+        else if (controls_.pressureBC == PressureBC::tractionBalance) p_.boundary[b] = pTraction_[b];
         else p_.boundary[b] = p_.cells[P] + FaceGeometry::of(mesh_, f).dn * pSnGrad_[b];
     }
 }
@@ -139,7 +135,7 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
         FaceGeometry g = FaceGeometry::of(mesh_, f);
         // The displacement flux through a traction face; the -h rAU_P snGrad(p)|S|
         // part of its Rhie-Chow smoothing is in the Laplacian's coefficients.
-        if (pressureBC_ == PressureBC::tractionBalance) {
+        if (controls_.pressureBC == PressureBC::tractionBalance) {
             // The boundary displacement of the momentum condition (lagged), and
             // h (HbyA_P - U_P) . S, which is h rAU_P grad(p)_P . S at convergence.
             flux[f] = D_.boundary[b].dot(mesh_.Sf[f]) + half_ * (HbyA[P] - U_.cells[P]).dot(mesh_.Sf[f]);
@@ -154,7 +150,7 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
             //   Phi_b = Phi*_b + h ((HbyA_P + G_U d) . S - rAU_P snGrad(p)|S|)
             flux[f] = PhiStarB_[b] + half_ * (HbyA[P] + cellGradient(U_.cells, P) * g.d).dot(mesh_.Sf[f]);
         }
-        if (pressureBC_ == PressureBC::normalMomentum) {
+        if (controls_.pressureBC == PressureBC::normalMomentum) {
             // n . (div dev(sigma) + f - rho dU/dt), from the boundary cell
             pSnGrad_[b] = g.n.dot(divDev[P] + f_[P] - rho_[P] * dUdt[P]);
             bc.boundary[b] = pSnGrad_[b];
@@ -176,7 +172,7 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
 void VelocityPressureSolver::momentumEquation(bool inertia, FvMatrix<Vec2>& UEqn) {
     devSigma_.divSigma(D_, divDevEqn_);
     // Its value at D, for the normal-momentum pressure condition of the same loop
-    if (pressureBC_ == PressureBC::normalMomentum) divDevEqn_.value(D_.cells, divDev_);
+    if (controls_.pressureBC == PressureBC::normalMomentum) divDevEqn_.value(D_.cells, divDev_);
     divDevEqn_.substitute(Dstar_.cells, half_, UEqn);
     UEqn += f_;
     UEqn *= -1.0;
@@ -221,7 +217,7 @@ void VelocityPressureSolver::pressureEquation(const FvMatrix<Vec2>& UEqn, bool i
         const double c = devSigma_.interfaceCompliance()[k] * m.magSf[f];
         w.rAUf[f] = c / (half_ * m.compact[f]);
         w.flux[f] = devSigma_.interfaceD()[k].dot(m.Sf[f]) + c * devSigma_.interfacePressureJump(k);
-        if (m.k[f].squaredNorm() > 1e-24 * m.Sf[f].squaredNorm())
+        if (m.hasNonOrthogonalPart(f))
             w.flux[f] += half_ * w.rAUf[f] * (m.w[f] * gradp[P] + (1.0 - m.w[f]) * gradp[N]).dot(m.k[f]);
     }
     // psi p - h laplacian(rAU, p) + div(flux), assembled into kept storage
@@ -237,7 +233,7 @@ void VelocityPressureSolver::pressureEquation(const FvMatrix<Vec2>& UEqn, bool i
 // The velocity fluxes through normal-momentum traction faces, for the pressure
 // just solved (Phi_b = Phi*_b + h phi_b at the end of the step).
 void VelocityPressureSolver::updateBoundaryVelocityFlux(const PressureWork& w) {
-    if (pressureBC_ != PressureBC::normalMomentum) return;
+    if (controls_.pressureBC != PressureBC::normalMomentum) return;
     for (int f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
         int b = f - mesh_.nInternalFaces();
         phiB_[b] = (w.flux[f] - PhiStarB_[b]) / half_ - w.rAUf[f] * mesh_.magSf[f] * w.pbc.boundary[b];
@@ -269,7 +265,7 @@ double VelocityPressureSolver::outerLoop(bool inertia) {
     if (!std::isfinite(residual))
         throw DivergenceError("velocity-pressure formulation: the momentum residual is not finite at t = " +
                               std::to_string(time_) + " s");
-    for (int corr = 0; corr < piso_.correctors; ++corr) {
+    for (int corr = 0; corr < controls_.piso.correctors; ++corr) {
         pressureEquation(UEqn, inertia, gradp, work_, pEqn_);
         pEqn_.solveOnly(p_.cells, pSolver_);
         updateBoundaryVelocityFlux(work_);
@@ -363,15 +359,14 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
 // the state, which is set from the solution afterwards.
 StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
-    const int k = !inertia ? 0 : (scheme_.start && scheme_.scheme == Scheme::bdf2) ? 1 : 2;
+    const int k = CoupledSteps::index(inertia, scheme_);
     Eigen::VectorXd& x = coupledX_;
     Eigen::VectorXd& y = coupledY_;
     x.resize(3 * n + 3 * nb + 2 * static_cast<int>(devSigma_.interfaces().size()));
     packHistory(inertia);
     // The probes disturb the fields; all of them are set from x and y below.
-    if (!coupled_[k]) coupled_[k] = std::make_unique<CoupledStep>(mesh_, affineStep(inertia), factorisation_);
-    else if (bodyForce_ || loadsVary()) coupled_[k]->updateConstants();
-    coupled_[k]->advance(y, x);
+    coupled_.at(k, mesh_, [&] { return affineStep(inertia); }, controls_.factorisation, bodyForce_ || loadsVary())
+        .advance(y, x);
     unpackUnknowns(x);
     if (inertia) {
         unpackHistory();
@@ -437,10 +432,9 @@ void VelocityPressureSolver::unpackHistory() {
 // Steps whose fields nobody reads, at once with the coupled step's power
 // (constant step only: after the start, without a time-dependent load).
 void VelocityPressureSolver::advanceMany(long steps) {
-    if (strategy_ != Strategy::coupled || !coupled_[2] || bodyForce_ || loadsVary() || time_ == 0.0)
-        return Formulation::advanceMany(steps);
+    if (!coupled_.canPropagate(controls_.strategy, bodyForce_ || loadsVary(), time_)) return Formulation::advanceMany(steps);
     packHistory(true);
-    coupled_[2]->advanceMany(coupledY_, steps);
+    coupled_[2].advanceMany(coupledY_, steps);
     unpackHistory();
     U_.cells = Uhist_.old;  // p and the boundary values follow at the next advance()
     time_ += steps * scheme_.dt;
@@ -512,7 +506,7 @@ StepInfo VelocityPressureSolver::iterate(bool inertia, double tolerance, int max
     }
     info.outer = std::min(info.outer, maxOuter);
     // A fixed number of loops, as the paper: judged by the last loop's residual.
-    if (tolerance <= 0) info.converged = info.residual <= piso_.residualLimit;
+    if (tolerance <= 0) info.converged = info.residual <= controls_.piso.residualLimit;
     finishStep();
     return info;
 }
@@ -527,9 +521,9 @@ StepInfo VelocityPressureSolver::advance() {
     // D* = D^n + h U^n
     for (int i = 0; i < mesh_.nCells(); ++i) Dstar_.cells[i] = D_.cells[i] + half_ * U_.cells[i];
     for (int b = 0; b < mesh_.nBoundaryFaces(); ++b) PhiStarB_[b] = PhiB_[b] + half_ * phiB_[b];
-    if (strategy_ == Strategy::coupled) return solveCoupled(true);  // the history is its output
+    if (controls_.strategy == Strategy::coupled) return solveCoupled(true);  // the history is its output
     updateDisplacementFluxStar();
-    StepInfo info = iterate(true, piso_.tolerance, piso_.outer);
+    StepInfo info = iterate(true, controls_.piso.tolerance, controls_.piso.outer);
     Uhist_.push(U_.cells);
     return info;
 }
@@ -544,7 +538,7 @@ StepInfo VelocityPressureSolver::solveSteady() {
     std::fill(phiB_.begin(), phiB_.end(), 0.0);
     updateDisplacementFluxStar();
     std::fill(U_.cells.begin(), U_.cells.end(), Vec2::Zero());
-    if (strategy_ == Strategy::coupled) {
+    if (controls_.strategy == Strategy::coupled) {
         StepInfo info = solveCoupled(false);
         prepareOutput();
         finishSteady();
@@ -584,19 +578,19 @@ StepInfo VelocityPressureSolver::solveSteady() {
     };
     AndersonAccelerator anderson(50);
     StepInfo info;
-    for (info.outer = 1; info.outer <= steadyMaxOuter_; ++info.outer) {
+    for (info.outer = 1; info.outer <= controls_.maxOuter; ++info.outer) {
         Eigen::VectorXd x = pack();
         outerLoop(false);
         Eigen::VectorXd g = pack();
         // The fixed-point residual: what one more loop would change.
         info.residual = (g - x).norm() / std::max(g.norm(), 1e-300);
-        if (info.residual < steadyTolerance_) {
+        if (info.residual < controls_.tolerance) {
             info.converged = true;
             break;
         }
         unpack(anderson.next(x, g));
     }
-    info.outer = std::min(info.outer, steadyMaxOuter_);
+    info.outer = std::min(info.outer, controls_.maxOuter);
     finishStep();
     finishSteady();
     return info;

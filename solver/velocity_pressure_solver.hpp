@@ -29,34 +29,15 @@
 
 namespace unifsi {
 
-// The pressure condition on traction boundaries.
-enum class PressureBC {
-    normalMomentum,   // the paper's: the momentum equation projected on the boundary
-                      // normal gives dp/dn = n.(div dev(sigma) + f - rho dU/dt)
-    tractionBalance,  // ours: p = n.dev(sigma).n - t.n on the face, with the boundary
-                      // gradient that satisfies sigma n = t (Dirichlet)
-};
-const char* pressureBCName(PressureBC b);
-
-struct PisoControls {
-    int correctors = 2;      // pressure corrections per outer loop
-    int outer = 4;           // pressure-velocity loops per time step (at most)
-    double tolerance = 0.0;  // stop the outer loops when the momentum residual is below (0: never)
-    // With a fixed number of loops (tolerance 0): a step whose last loop's
-    // momentum residual exceeds this is unconverged (the last loop still
-    // changes the answer by about that fraction of the equation's scale).
-    double residualLimit = 0.1;
-};
-
 class VelocityPressureSolver : public Formulation {
 public:
+    // controls: the PISO loops, the pressure condition, the strategy, and
+    // the static solve's tolerance and loops (tolerance, maxOuter).
     VelocityPressureSolver(const Mesh& mesh, const Materials& mat, DisplacementBCs bcs, TimeScheme scheme,
-                           LinearMethod linear, PisoControls piso, PressureBC pressureBC,
-                           BodyForce bodyForce = nullptr);
+                           SolverControls controls, BodyForce bodyForce = nullptr);
     VelocityPressureSolver(const Mesh& mesh, const Elasticity& mat, DisplacementBCs bcs, TimeScheme scheme,
-                           LinearMethod linear, PisoControls piso, PressureBC pressureBC, BodyForce bodyForce = nullptr)
-        : VelocityPressureSolver(mesh, Materials(mat, mesh.nCells()), std::move(bcs), scheme, linear, piso, pressureBC,
-                                 std::move(bodyForce)) {}
+                           SolverControls controls, BodyForce bodyForce = nullptr)
+        : VelocityPressureSolver(mesh, Materials(mat, mesh.nCells()), std::move(bcs), scheme, controls, std::move(bodyForce)) {}
     const char* name() const override { return "velocity-pressure"; }
     StepInfo advance() override;
     // The static problem with the same equations: inertia dropped, one step
@@ -67,12 +48,9 @@ public:
     // (Under-relaxation would too, but more slowly, and the Rhie-Chow flux
     // would then depend on the relaxation factor.)
     StepInfo solveSteady() override;
-    void setSteadyControls(double tolerance, int maxOuter) { steadyTolerance_ = tolerance; steadyMaxOuter_ = maxOuter; }
-    void setStrategy(Strategy s) { strategy_ = s; }
-    void setFactorisation(Factorisation f) { factorisation_ = f; }
     void prepareOutput() override;
     void advanceMany(long steps) override;
-    const CoupledStep* coupledStep() const override { return coupled_[2] ? coupled_[2].get() : coupled_[0].get(); }
+    const CoupledStep* coupledStep() const override { return coupled_.current(); }
     Vec2 displacementAt(int cell, const Vec2& x) const override;
 
     const VectorField& D() const { return D_; }
@@ -92,14 +70,9 @@ private:
     Materials mat_;
     std::vector<double> rho_;  // per cell
     DisplacementBCs bcs_;
-    bool loadsVary() const {  // a load with a history: the coupled step's constants change every step
-        for (const auto& bc : bcs_)
-            if (bc->timeDependent()) return true;
-        return false;
-    }
+    bool loadsVary() const { return anyTimeDependent(bcs_); }
     TimeScheme scheme_;
-    PisoControls piso_;
-    PressureBC pressureBC_;
+    SolverControls controls_;
     BodyForce bodyForce_;
     HookeOperator devSigma_;  // div(dev sigma) with the deviatoric Hooke-type law
     std::vector<double> psi_; // 1/K per cell (0: incompressible)
@@ -128,8 +101,6 @@ private:
     std::vector<double> pTraction_;      // Dirichlet pressure (traction balance) per boundary face
     std::vector<double> pSnGrad_;        // normal pressure gradient (normal momentum) per boundary face
     std::vector<LinearSolver> Usolvers_, pSolver_;
-    double steadyTolerance_ = 1e-9;
-    int steadyMaxOuter_ = 20000;
     bool pressureLevelFree_ = false;     // psi = 0 and no Dirichlet pressure: fix the level
 
     // The Rhie-Chow pieces of one pressure equation (Eq. 15)
@@ -153,9 +124,7 @@ private:
     void keepCoefficients(bool keep);
     std::vector<Vec2> gradp_;
     std::vector<double> divFlux_;
-    Strategy strategy_ = Strategy::segregated;
-    Factorisation factorisation_ = Factorisation::automatic;
-    std::unique_ptr<CoupledStep> coupled_[3];  // [0] static, [1] a BDF2 start step, [2] the other steps
+    CoupledSteps coupled_;
     Eigen::VectorXd coupledX_, coupledY_;
     bool stale_ = false;  // gradients and boundary values not yet refreshed (coupled)
 

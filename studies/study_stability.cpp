@@ -231,7 +231,8 @@ int main(int argc, char** argv) {
         std::vector<Spec> specs;
         int done = 0;
         const int total = static_cast<int>(cases.size() * variants.size() * 2);
-        const double period = 1 / 3.32;  // the 20x5 beam's fundamental, for growth per period
+        constexpr double kBeam20x5Hz = 3.32;  // the 20x5 beam's fundamental (the paper's Table 2), for growth per period
+        const double period = 1 / kBeam20x5Hz;
         for (const Case& c : cases)
             for (const Variant& v : variants)
                 for (const char* scheme : {"euler", "bdf2"}) {

@@ -10,6 +10,14 @@ using namespace unifsi;
 using Catch::Detail::Approx;
 
 namespace {
+// The static velocity-pressure solve's controls: its pressure condition, tolerance and loops.
+SolverControls staticControls(PressureBC pbc, double tolerance, int maxOuter) {
+    SolverControls c;
+    c.pressureBC = pbc;
+    c.tolerance = tolerance;
+    c.maxOuter = maxOuter;
+    return c;
+}
 // A bar [0,2] x [0,0.5] pulled by a uniform normal traction s0 on the right,
 // symmetry on the left and bottom, free top: sigma_xx = s0 everywhere, so
 // p = -(1+nu) s0/3 in plane strain (sigma_zz = nu s0), -s0/3 in plane stress.
@@ -23,9 +31,7 @@ BarResult bar(Plane plane, double nu, PressureBC pbc) {
     bcs[1] = tractionBC([s0](const Vec2&, const Vec2&) { return Vec2(s0, 0); });
     bcs[2] = symmetryBC();
     bcs[3] = tractionBC([](const Vec2&, const Vec2&) { return Vec2(0, 0); });
-    VelocityPressureSolver s(mesh, mat, std::move(bcs), TimeScheme{Scheme::euler, 1}, LinearMethod::direct,
-                             PisoControls{}, pbc);
-    s.setSteadyControls(1e-13, 2000);
+    VelocityPressureSolver s(mesh, mat, std::move(bcs), TimeScheme{Scheme::euler, 1}, staticControls(pbc, 1e-13, 2000));
     REQUIRE(s.solveSteady().converged);
     double Ep = plane == Plane::stress ? mat.E : mat.E / (1 - nu * nu);
     double nup = plane == Plane::stress ? nu : nu / (1 - nu);
@@ -87,9 +93,7 @@ double staticTip(FormulationKind kind, PressureBC pbc, int nx, int ny) {
         REQUIRE(s.solveSteady().converged);
         return s.displacementAt(cell, tip).y();
     }
-    VelocityPressureSolver s(mesh, mat, std::move(bcs), TimeScheme{Scheme::euler, 1}, LinearMethod::direct,
-                             PisoControls{}, pbc);
-    s.setSteadyControls(1e-11, 2000);
+    VelocityPressureSolver s(mesh, mat, std::move(bcs), TimeScheme{Scheme::euler, 1}, staticControls(pbc, 1e-11, 2000));
     REQUIRE(s.solveSteady().converged);
     return s.displacementAt(cell, tip).y();
 }
@@ -133,9 +137,8 @@ Errors incompressibleError(int n) {
     Mesh mesh = rectangleMesh(0, 0, 1, 1, n, n, 1.0);
     DisplacementBCs bcs;
     for (auto& bc : bcs) bc = fixedBC([](const Vec2&) { return Vec2(0, 0); });
-    VelocityPressureSolver solver(mesh, mat, std::move(bcs), TimeScheme{Scheme::euler, 1}, LinearMethod::direct,
-                                  PisoControls{}, PressureBC::tractionBalance, atCellCentres(mesh, f));
-    solver.setSteadyControls(1e-12, 3000);
+    VelocityPressureSolver solver(mesh, mat, std::move(bcs), TimeScheme{Scheme::euler, 1},
+                                  staticControls(PressureBC::tractionBalance, 1e-12, 3000), atCellCentres(mesh, f));
     REQUIRE(solver.solveSteady().converged);
     // p is determined up to a constant (all boundaries fixed): compare about the mean.
     double pMean = 0, vol = 0;

@@ -1,0 +1,57 @@
+// How a run's equations are solved: the controls of both formulations, in one
+// struct (scene keys "solver", "piso", "pressure_bc").  Data only, so that the
+// scene reader needs no solver header.
+#pragma once
+
+namespace unifsi {
+
+// The segregated loops' linear solves (solver.linear_solver): a sparse
+// LDL^T reused while the matrix is unchanged, or IC-preconditioned CG.
+enum class LinearMethod { direct, cg };
+
+// How the equations of a time step are solved (solver.strategy):
+//  - segregated: per-component solves with outer (PISO) loops, as the paper;
+//  - coupled: all unknowns of the step in one sparse system, factorised once
+//    (coupled_step.hpp) -- the answer the segregated loops converge to.
+enum class Strategy { segregated, coupled };
+
+// How the coupled strategy factorises its step matrix (solver.factorisation):
+// automatic (a band LU on small meshes, a sparse LU otherwise: coupled_step.cpp),
+// or one of them always.
+enum class Factorisation { automatic, band, sparse };
+
+// The pressure condition on traction boundaries (velocity-pressure).
+enum class PressureBC {
+    normalMomentum,   // the paper's: the momentum equation projected on the boundary
+                      // normal gives dp/dn = n.(div dev(sigma) + f - rho dU/dt)
+    tractionBalance,  // ours: p = n.dev(sigma).n - t.n on the face, with the boundary
+                      // gradient that satisfies sigma n = t (Dirichlet)
+};
+inline const char* pressureBCName(PressureBC b) {
+    return b == PressureBC::normalMomentum ? "normal-momentum" : "traction-balance";
+}
+
+struct PisoControls {
+    int correctors = 2;      // pressure corrections per outer loop
+    int outer = 4;           // pressure-velocity loops per time step (at most)
+    double tolerance = 0.0;  // stop the outer loops when the momentum residual is below (0: never)
+    // With a fixed number of loops (tolerance 0): a step whose last loop's
+    // momentum residual exceeds this is unconverged (the last loop still
+    // changes the answer by about that fraction of the equation's scale).
+    double residualLimit = 0.1;
+};
+
+struct SolverControls {
+    // The outer loop: the displacement formulation's (normalised initial
+    // residual), and the velocity-pressure static solve's (relative change of
+    // the state in one loop).
+    double tolerance = 1e-6;
+    int maxOuter = 100;
+    LinearMethod linear = LinearMethod::direct;
+    Strategy strategy = Strategy::segregated;
+    Factorisation factorisation = Factorisation::automatic;  // coupled only
+    PisoControls piso;                                       // velocity-pressure, transient
+    PressureBC pressureBC = PressureBC::normalMomentum;      // velocity-pressure
+};
+
+}  // namespace unifsi
