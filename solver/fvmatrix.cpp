@@ -18,11 +18,18 @@ void FvMatrix<T>::residual(const std::vector<T>& phi, std::vector<T>& r) const {
         if constexpr (std::is_same<T, double>::value) r[i] = source[i] - diag[i] * phi[i];
         else r[i] = source[i] - diag[i].cwiseProduct(phi[i]);
     }
-    for (int f = 0; f < m.nInternalFaces(); ++f) {
-        int P = m.owner[f], N = m.neighbour[f];
-        r[P] -= off[f] * phi[N];
-        r[N] -= off[f] * phi[P];
-    }
+    if (symmetric())
+        for (int f = 0; f < m.nInternalFaces(); ++f) {
+            int P = m.owner[f], N = m.neighbour[f];
+            r[P] -= off[f] * phi[N];
+            r[N] -= off[f] * phi[P];
+        }
+    else
+        for (int f = 0; f < m.nInternalFaces(); ++f) {
+            int P = m.owner[f], N = m.neighbour[f];
+            r[P] -= off[f] * phi[N];
+            r[N] -= lower[f] * phi[P];
+        }
 }
 
 template <class T>
@@ -68,8 +75,10 @@ void FvMatrix<T>::substitute(const std::vector<T>& phi0, double s, FvMatrix& M) 
     if (M.keepCoefficients) return;
     M.diag = diag;
     M.off = off;
+    M.lower = lower;
     for (auto& d : M.diag) d *= s;
     for (auto& a : M.off) a *= s;
+    for (auto& a : M.lower) a *= s;
 }
 
 template <class T>
@@ -92,7 +101,7 @@ double FvMatrix<T>::solve(std::vector<T>& phi, std::vector<LinearSolver>& solver
         // A * mean: the row sums times the mean
         rowSum.resize(n);
         for (int i = 0; i < n; ++i) rowSum[i] = comp(diag[i], c);
-        for (int f = 0; f < m.nInternalFaces(); ++f) { rowSum[m.owner[f]] += off[f]; rowSum[m.neighbour[f]] += off[f]; }
+        for (int f = 0; f < m.nInternalFaces(); ++f) { rowSum[m.owner[f]] += off[f]; rowSum[m.neighbour[f]] += lowerOf(f); }
         res[c] = 0.0, norm[c] = 0.0;
         for (int i = 0; i < n; ++i) {
             double Ax = comp(source[i], c) - comp(r[i], c), Am = rowSum[i] * mean;
@@ -131,7 +140,7 @@ void FvMatrix<T>::solveOnly(std::vector<T>& phi, std::vector<LinearSolver>& solv
     x.resize(n);
     for (int c = 0; c < nc; ++c) {
         for (int i = 0; i < n; ++i) { d[i] = comp(diag[i], c); b[i] = comp(source[i], c); x[i] = comp(phi[i], c); }
-        solvers[c].solve(d, off, m.owner, m.neighbour, b, x);
+        solvers[c].solve(d, off, m.owner, m.neighbour, b, x, symmetric() ? nullptr : &lower);
         for (int i = 0; i < n; ++i) comp(phi[i], c) = x[i];
     }
 }

@@ -1,8 +1,11 @@
 // The finite-volume matrix of one (scalar or vector) equation, in integrated
-// form: a term T is stored as the affine map  T(phi) = A phi - b, with A
-// symmetric and its off-diagonal shared by all components (one coefficient
-// per internal face), so that a vector equation is solved component by
-// component -- the segregated approach of the paper.  `lhs == rhs` gives the
+// form: a term T is stored as the affine map  T(phi) = A phi - b, with A's
+// off-diagonal shared by all components (one coefficient per internal face
+// and side), so that a vector equation is solved component by component --
+// the segregated approach of the paper.  A is symmetric (diffusion, the
+// time derivatives: one coefficient per face, `off`) unless a term made it
+// otherwise (convection, a one-sided closure: `lower` then holds the
+// coefficient of phi_P in row N, and `off` that of phi_N in row P).  `lhs == rhs` gives the
 // matrix of lhs - rhs, whose solution is A phi = b.
 #pragma once
 #include "linear_solver.hpp"
@@ -31,7 +34,11 @@ public:
 
     const Mesh& mesh() const { return *mesh_; }
     std::vector<T> diag;      // per cell and component
-    std::vector<double> off;  // per internal face: coefficient of phi_N in row P and of phi_P in row N
+    std::vector<double> off;    // per internal face: coefficient of phi_N in row P (and of phi_P in row N if symmetric)
+    std::vector<double> lower;  // empty: symmetric; else per internal face the coefficient of phi_P in row N
+    bool symmetric() const { return lower.empty(); }
+    // The coefficient of phi_P in row N of face f
+    double lowerOf(int f) const { return lower.empty() ? off[f] : lower[f]; }
     std::vector<T> source;    // b
     // A matrix assembled once: while true, the operators (fvm::) and the
     // arithmetic below write only the source and leave diag and off as they
@@ -40,25 +47,14 @@ public:
     // and the material only; every later loop then recomputes sources alone.
     bool keepCoefficients = false;
 
-    FvMatrix& operator+=(const FvMatrix& o) {
-        for (size_t i = 0; i < source.size(); ++i) source[i] += o.source[i];
-        if (keepCoefficients) return *this;
-        for (size_t i = 0; i < diag.size(); ++i) diag[i] += o.diag[i];
-        for (size_t f = 0; f < off.size(); ++f) off[f] += o.off[f];
-        return *this;
-    }
-    FvMatrix& operator-=(const FvMatrix& o) {
-        for (size_t i = 0; i < source.size(); ++i) source[i] -= o.source[i];
-        if (keepCoefficients) return *this;
-        for (size_t i = 0; i < diag.size(); ++i) diag[i] -= o.diag[i];
-        for (size_t f = 0; f < off.size(); ++f) off[f] -= o.off[f];
-        return *this;
-    }
+    FvMatrix& operator+=(const FvMatrix& o) { return add(o, 1.0); }
+    FvMatrix& operator-=(const FvMatrix& o) { return add(o, -1.0); }
     FvMatrix& operator*=(double s) {
         for (auto& b : source) b *= s;
         if (keepCoefficients) return *this;
         for (auto& d : diag) d *= s;
         for (double& a : off) a *= s;
+        for (double& a : lower) a *= s;
         return *this;
     }
     // The sources (and, unless this matrix keeps its coefficients, the
@@ -68,6 +64,7 @@ public:
         if (keepCoefficients) return;
         diag = o.diag;
         off = o.off;
+        lower = o.lower;
     }
     // Adding an explicit volume-averaged field f: the term becomes A phi - b + V f.
     FvMatrix& operator+=(const std::vector<T>& f) {
@@ -86,6 +83,12 @@ public:
         if (keepCoefficients) return;
         diag.assign(mesh_->nCells(), zero<T>());
         off.assign(mesh_->nInternalFaces(), 0.0);
+        lower.clear();
+    }
+    // From now on the matrix holds its lower coefficients apart (a symmetric
+    // one keeps its values).
+    void makeNonSymmetric() {
+        if (lower.empty()) lower = off;
     }
     std::vector<T> residual(const std::vector<T>& phi) const;  // b - A phi
     std::vector<T> value(const std::vector<T>& phi) const;     // (A phi - b)/V: the term per unit volume
@@ -107,6 +110,25 @@ public:
     double solve(std::vector<T>& phi, std::vector<LinearSolver>& solvers) const;
     // The same without the residual (the pressure corrections do not use it).
     void solveOnly(std::vector<T>& phi, std::vector<LinearSolver>& solvers) const;
+
+private:
+    // this += s o (sources always; coefficients unless kept)
+    FvMatrix& add(const FvMatrix& o, double s) {
+        if (s == 1.0) for (size_t i = 0; i < source.size(); ++i) source[i] += o.source[i];
+        else for (size_t i = 0; i < source.size(); ++i) source[i] -= o.source[i];
+        if (keepCoefficients) return *this;
+        if (!o.symmetric()) makeNonSymmetric();  // before off changes: lower starts as this off
+        if (s == 1.0) {
+            for (size_t i = 0; i < diag.size(); ++i) diag[i] += o.diag[i];
+            for (size_t f = 0; f < off.size(); ++f) off[f] += o.off[f];
+        } else {
+            for (size_t i = 0; i < diag.size(); ++i) diag[i] -= o.diag[i];
+            for (size_t f = 0; f < off.size(); ++f) off[f] -= o.off[f];
+        }
+        if (!symmetric())
+            for (size_t f = 0; f < lower.size(); ++f) lower[f] += s * o.lowerOf(static_cast<int>(f));
+        return *this;
+    }
 };
 
 // What a segregated loop's coefficients were assembled for (the time step's

@@ -2,6 +2,7 @@
 #include "types.hpp"
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
 
 namespace unifsi {
 
@@ -13,6 +14,10 @@ struct LinearSolver::Impl {
     Eigen::SimplicialLDLT<SpMat> ldlt;
     Eigen::VectorXd work;  // the permuted right-hand side of the LDL^T solve
     Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
+    // The general (non-symmetric) path
+    std::vector<double> lower;  // the lower coefficients last factorised (empty: symmetric)
+    Eigen::SparseLU<SpMat, Eigen::COLAMDOrdering<int>> lu;
+    Eigen::BiCGSTAB<SpMat, Eigen::IncompleteLUT<double>> bicgstab;
 };
 
 LinearSolver::LinearSolver(LinearMethod m, double tol) : impl_(std::make_unique<Impl>()) {
@@ -58,20 +63,31 @@ void LinearSolver::solveLDLT(Impl& s, const Eigen::VectorXd& b, Eigen::VectorXd&
 
 void LinearSolver::solve(const std::vector<double>& diag, const std::vector<double>& off,
                          const std::vector<int>& owner, const std::vector<int>& neighbour,
-                         const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+                         const Eigen::VectorXd& b, Eigen::VectorXd& x, const std::vector<double>* lower) {
     Impl& s = *impl_;
-    if (diag != s.diag || off != s.off) {
+    const bool general = lower != nullptr;
+    if (diag != s.diag || off != s.off || general != !s.lower.empty() || (general && *lower != s.lower)) {
         const int n = static_cast<int>(diag.size());
         std::vector<Eigen::Triplet<double>> t;
         t.reserve(n + 2 * off.size());
         for (int i = 0; i < n; ++i) t.emplace_back(i, i, diag[i]);
         for (size_t f = 0; f < off.size(); ++f) {
             t.emplace_back(owner[f], neighbour[f], off[f]);
-            t.emplace_back(neighbour[f], owner[f], off[f]);
+            t.emplace_back(neighbour[f], owner[f], general ? (*lower)[f] : off[f]);
         }
         s.A.resize(n, n);
         s.A.setFromTriplets(t.begin(), t.end());
-        if (s.method == LinearMethod::direct) {
+        if (general && s.method == LinearMethod::direct) {
+            s.lu.compute(s.A);
+            if (s.lu.info() != Eigen::Success)
+                throw std::runtime_error("linear solver: the LU factorisation failed (" + s.lu.lastErrorMessage() + ")");
+        } else if (general) {
+            s.bicgstab.setTolerance(s.cgTolerance);
+            s.bicgstab.setMaxIterations(10 * n + 100);
+            s.bicgstab.compute(s.A);
+            if (s.bicgstab.info() != Eigen::Success)
+                throw std::runtime_error("linear solver: the incomplete-LU preconditioner failed");
+        } else if (s.method == LinearMethod::direct) {
             s.ldlt.compute(s.A);
             if (s.ldlt.info() != Eigen::Success)
                 throw std::runtime_error("linear solver: the factorisation failed (singular matrix: is any boundary fixed?)");
@@ -84,9 +100,17 @@ void LinearSolver::solve(const std::vector<double>& diag, const std::vector<doub
         }
         s.diag = diag;
         s.off = off;
+        if (general) s.lower = *lower;
+        else s.lower.clear();
         ++factorisations_;
     }
-    if (s.method == LinearMethod::direct) {
+    if (general && s.method == LinearMethod::direct) {
+        x = s.lu.solve(b);
+    } else if (general) {
+        x = s.bicgstab.solveWithGuess(b, x);
+        if (s.bicgstab.info() != Eigen::Success)
+            throw std::runtime_error("linear solver: BiCGSTAB did not converge");
+    } else if (s.method == LinearMethod::direct) {
         solveLDLT(s, b, x);
     } else {
         x = s.cg.solveWithGuess(b, x);

@@ -6,6 +6,9 @@
 //    constant dt that is the whole run, so each solve is two triangular solves;
 //  - "cg": conjugate gradients with an incomplete-Cholesky preconditioner,
 //    warm-started from the current iterate.
+// A matrix that is not symmetric (lower coefficients given apart: convection,
+// a one-sided closure) takes the general path: a sparse LU (COLAMD ordering)
+// for "direct", BiCGSTAB with an incomplete LU (ILUT) for "cg".
 // The benchmark in tests/ and the README give the measured comparison.
 #pragma once
 #include "controls.hpp"
@@ -28,9 +31,10 @@ public:
 
     // Solve with the matrix given by (diag, off, owner, neighbour); the
     // matrix is refactorised only if its coefficients differ from the last.
+    // lower: the coefficient of phi_P in row N per face (nullptr: off, symmetric).
     void solve(const std::vector<double>& diag, const std::vector<double>& off,
                const std::vector<int>& owner, const std::vector<int>& neighbour,
-               const Eigen::VectorXd& b, Eigen::VectorXd& x);
+               const Eigen::VectorXd& b, Eigen::VectorXd& x, const std::vector<double>* lower = nullptr);
     int factorisations() const { return factorisations_; }
 
 private:

@@ -276,6 +276,31 @@ template void ddt(const Mesh&, const std::vector<double>&, const TimeScheme&, co
 template void d2dt2(const Mesh&, const std::vector<double>&, const TimeScheme&, const History<Vec2>&,
                     const History<Vec2>&, FvMatrix<Vec2>&);
 
+template <class T>
+FvMatrix<T> div(const Mesh& m, const std::vector<double>& F, const Field<T>& phi) {
+    FvMatrix<T> M(m);
+    M.makeNonSymmetric();
+    const T one = ones<T>();
+    for (int f = 0; f < m.nInternalFaces(); ++f) {
+        const int P = m.owner[f], N = m.neighbour[f];
+        if (F[f] >= 0) {  // from P to N: phi_f = phi_P
+            M.diag[P] += F[f] * one;
+            M.lower[f] -= F[f];
+        } else {  // from N to P: phi_f = phi_N
+            M.off[f] += F[f];
+            M.diag[N] -= F[f] * one;
+        }
+    }
+    for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) {
+        const int P = m.owner[f];
+        if (F[f] >= 0) M.diag[P] += F[f] * one;                          // outflow
+        else M.source[P] -= F[f] * phi.boundary[f - m.nInternalFaces()];  // inflow: the boundary value
+    }
+    return M;
+}
+template FvMatrix<double> div(const Mesh&, const std::vector<double>&, const ScalarField&);
+template FvMatrix<Vec2> div(const Mesh&, const std::vector<double>&, const VectorField&);
+
 template FvMatrix<double> laplacian(const Mesh&, const std::vector<double>&,
                                     const std::vector<Vec2>&, const BoundaryCoeffs<double>&);
 template FvMatrix<Vec2> laplacian(const Mesh&, const std::vector<double>&,

@@ -8,6 +8,7 @@
 //   fvm::laplacian    div(Gamma grad phi): compact two-point normal gradient,
 //                     over-relaxed, with the non-orthogonal part deferred
 //   fvm::ddt/d2dt2    the time derivatives of time_scheme.hpp
+//   fvm::div          convection by given face fluxes, upwind (not symmetric)
 #pragma once
 #include "fvmatrix.hpp"
 #include "time_scheme.hpp"
@@ -65,6 +66,13 @@ namespace fvm {
 template <class T>
 FvMatrix<T> laplacian(const Mesh& m, const std::vector<double>& GammaFace,
                       const std::vector<GradType<T>>& gradPhi, const BoundaryCoeffs<T>& bc);
+
+// div(F phi): convection by the face fluxes F (one per face, area included,
+// owner -> neighbour), upwind -- the face takes the upstream cell's value, or
+// the boundary value on an inflow boundary face.  First order; not symmetric
+// (FvMatrix::lower).
+template <class T>
+FvMatrix<T> div(const Mesh& m, const std::vector<double>& F, const Field<T>& phi);
 
 // An implicit source coeff * phi (per unit volume).
 template <class T>
