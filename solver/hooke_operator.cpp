@@ -103,11 +103,16 @@ void HookeOperator::divSigma(const VectorField& D, FvMatrix<Vec2>& M) const {
     // law both cells share (the owner's on boundary faces)
     fvc::interpolate<Vec2>(m, grad_, gradb_, Gf_);
     flux_.resize(m.nFaces());
-    for (int f = 0; f < m.nFaces(); ++f) {
+    auto explicitFlux = [&](int f, double mu, double lambda) {
         const Tensor2& G = Gf_[f];
-        const Hooke& h = law(m.owner[f]);
-        const double mu = h.mu, lambda = h.lambda;
-        flux_[f] = (mu * G.transpose() + lambda * G.trace() * Tensor2::Identity() - (mu + lambda) * G) * m.Sf[f];
+        const Tensor2 M = mu * G.transpose() + lambda * G.trace() * Tensor2::Identity() - (mu + lambda) * G;
+        flux_[f] = M * m.Sf[f];
+    };
+    if (laws_.size() == 1) {  // one material: its constants hoisted (the common case, and the faster loop)
+        const double mu = laws_[0].mu, lambda = laws_[0].lambda;
+        for (int f = 0; f < m.nFaces(); ++f) explicitFlux(f, mu, lambda);
+    } else {
+        for (int f = 0; f < m.nFaces(); ++f) explicitFlux(f, law(m.owner[f]).mu, law(m.owner[f]).lambda);
     }
     // Interfaces: the closure's traction (plus the owner's own pressure, which
     // the pressure gradient takes away again), less what the Laplacian adds.
