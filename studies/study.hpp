@@ -5,12 +5,14 @@
 #include "output.hpp"
 #include "plot.hpp"
 #include "run.hpp"
+#include "signal.hpp"
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 #include <csignal>
@@ -281,6 +283,54 @@ inline Convergence converge(std::vector<double> v) {
 }
 // Richardson extrapolation from meshes h and h/2 with a known order p.
 inline double richardson(double coarse, double fine, double p) { return fine + (fine - coarse) / (std::pow(2.0, p) - 1); }
+
+// A probe's signal (the beam's tip deflection) analysed once for every study:
+// mean, extremes and frequency (analyseSignal), the envelope of the peaks
+// above the mean, and the measures derived from them.
+struct TipSignal {
+    SignalStats stats;
+    Envelope env;
+    // The last peak below the first [%] (the paper's loss), and the same of the amplitude above the mean.
+    double peakLoss() const { return env.peak.size() < 2 ? NAN : 100 * (1 - env.peak.back() / env.peak.front()); }
+    double amplitudeLoss() const {
+        return env.peak.size() < 2 ? NAN : 100 * (1 - (env.peak.back() - stats.mean) / (env.peak.front() - stats.mean));
+    }
+    double secondPeakLoss() const { return env.peak.size() < 2 ? NAN : 100 * (1 - env.peak[1] / env.peak[0]); }
+    double peakSpan() const { return env.peak.size() < 2 ? NAN : env.t.back() - env.t.front(); }  // [s]
+    // The amplitudes above the mean of the peaks after the first, fitted as
+    // exp(rate t) by least squares on their logarithms: the growth per period
+    // exp(rate / f) - 1 (NaN with fewer than three peaks).  The one fit of growth.
+    double growthPerPeriod() const {
+        if (env.peak.size() < 3 || !std::isfinite(stats.frequency)) return NAN;
+        double sx = 0, sy = 0, sxx = 0, sxy = 0;
+        int n = 0;
+        for (size_t k = 1; k < env.peak.size(); ++k) {
+            const double a = env.peak[k] - stats.mean;
+            if (a <= 0) continue;
+            sx += env.t[k], sy += std::log(a), sxx += env.t[k] * env.t[k], sxy += env.t[k] * std::log(a);
+            ++n;
+        }
+        if (n < 2 || n * sxx - sx * sx <= 0) return NAN;
+        const double rate = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+        return std::exp(rate / stats.frequency) - 1;
+    }
+};
+// The analysis of the samples with t <= until (all by default).
+inline TipSignal tipSignal(const std::vector<double>& t, const std::vector<double>& y,
+                           double until = std::numeric_limits<double>::infinity()) {
+    std::vector<double> tt, yy;
+    const std::vector<double>* T = &t;
+    const std::vector<double>* Y = &y;
+    if (std::isfinite(until)) {
+        for (size_t i = 0; i < t.size(); ++i)
+            if (t[i] <= until) tt.push_back(t[i]), yy.push_back(y[i]);
+        T = &tt, Y = &yy;
+    }
+    TipSignal s;
+    s.stats = analyseSignal(*T, *Y);
+    s.env = envelope(*T, *Y, s.stats.mean);
+    return s;
+}
 
 // A table written three ways (stem.csv, stem.md, stem.tex) from one list of
 // rows: the CSV with machine names and full digits as given, Markdown and

@@ -51,24 +51,16 @@ struct Loss {
 };
 
 Loss lossOf(const Series& s, double T, an::SchemeKind kind, double dt) {
-    std::vector<double> t, y;
-    const std::vector<double>& tip = s.column("tip_y");
-    for (size_t i = 0; i < s.t.size(); ++i)
-        if (s.t[i] <= T + 1e-9) {
-            t.push_back(s.t[i]);
-            y.push_back(tip[i]);
-        }
+    const TipSignal tip = tipSignal(s.t, s.column("tip_y"), T + 1e-9);
     Loss l;
-    SignalStats st = analyseSignal(t, y);
-    l.env = envelope(t, y, st.mean);
-    l.frequency = st.frequency;
+    l.env = tip.env;
+    l.frequency = tip.stats.frequency;
     if (l.env.peak.size() < 2) return l;
-    const double first = l.env.peak.front(), last = l.env.peak.back();
-    l.T = l.env.t.back() - l.env.t.front();
-    l.peakLoss = 100 * (1 - last / first);
-    l.amplitudeLoss = 100 * (1 - (last - st.mean) / (first - st.mean));
+    l.T = tip.peakSpan();
+    l.peakLoss = tip.peakLoss();
+    l.amplitudeLoss = tip.amplitudeLoss();
     // The fundamental's own damping by the scheme over the same span.
-    l.predicted = 100 * an::stepResponsePeakLoss(kind, 2 * M_PI * st.frequency, dt, l.T);
+    l.predicted = 100 * an::stepResponsePeakLoss(kind, 2 * M_PI * tip.stats.frequency, dt, l.T);
     return l;
 }
 

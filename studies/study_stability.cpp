@@ -132,24 +132,11 @@ RunStats statsOf(const Series& s, const json& summary, double limit, bool longRu
     r.bounded = !summary.contains("diverged") && maxAbs <= limit;
     if (!summary.contains("diverged") && maxAbs > limit) r.note = "tip beyond " + fmt(limit, 3) + " m";
     if (y.size() < 8) return r;
-    SignalStats st = analyseSignal(s.t, y);
+    const TipSignal tip = tipSignal(s.t, y);
+    const SignalStats& st = tip.stats;
     r.frequency = st.frequency;
-    Envelope env = envelope(s.t, y, st.mean);
-    r.peaks = static_cast<int>(env.peak.size());
-    if (env.peak.size() >= 3 && std::isfinite(st.frequency)) {
-        double sx = 0, sy = 0, sxx = 0, sxy = 0;
-        int n = 0;
-        for (size_t k = 1; k < env.peak.size(); ++k) {
-            const double a = env.peak[k] - st.mean;
-            if (a <= 0) continue;
-            sx += env.t[k], sy += std::log(a), sxx += env.t[k] * env.t[k], sxy += env.t[k] * std::log(a);
-            ++n;
-        }
-        if (n >= 2 && n * sxx - sx * sx > 0) {
-            const double rate = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-            r.growthPerPeriod = std::exp(rate / st.frequency) - 1;
-        }
-    }
+    r.peaks = static_cast<int>(tip.env.peak.size());
+    r.growthPerPeriod = tip.growthPerPeriod();
     if (longRun && std::isfinite(st.frequency) && st.periods >= 30) {
         const double P = 1 / st.frequency;
         auto windowMean = [&](double t0, double t1) {

@@ -51,12 +51,10 @@ struct Result {
 // Frequency from the up-crossings; maximum; envelope loss: the second peak of
 // the tip deflection below the first, in percent (one period, ~0.3 s).
 void analyse(const Series& s, Result& r) {
-    const std::vector<double>& y = s.column("tip_y");
-    SignalStats st = analyseSignal(s.t, y);
-    r.frequency = st.frequency;
-    r.maxDeflection = st.max;
-    Envelope env = envelope(s.t, y, st.mean);
-    if (env.peak.size() >= 2) r.envelopeLoss = 100 * (1 - env.peak[1] / env.peak[0]);
+    const TipSignal tip = tipSignal(s.t, s.column("tip_y"));
+    r.frequency = tip.stats.frequency;
+    r.maxDeflection = tip.stats.max;
+    r.envelopeLoss = tip.secondPeakLoss();
 }
 
 
