@@ -3,19 +3,12 @@
 
 namespace unifsi {
 
-namespace {
-std::vector<Hooke> hookeLaws(const Materials& m) {
-    std::vector<Hooke> laws;
-    for (const auto& e : m.list) laws.push_back(e.hooke());
-    return laws;
-}
-}  // namespace
 
 DisplacementSolver::DisplacementSolver(const Mesh& mesh, const Materials& mat, DisplacementBCs bcs,
                                        TimeScheme scheme, SolverControls controls, BodyForce bodyForce)
     : mesh_(mesh), mat_(mat), rho_(mat.perCell([](const Elasticity& e) { return e.rho; })), bcs_(std::move(bcs)),
       scheme_(scheme), controls_(controls), bodyForce_(std::move(bodyForce)),
-      divSigma_(mesh, hookeLaws(mat), mat.ofCell, bcs_), inertia_(mesh), divSigmaEqn_(mesh), DEqn_(mesh) {
+      divSigma_(mesh, mat.laws(false), mat.ofCell, bcs_), inertia_(mesh), divSigmaEqn_(mesh), DEqn_(mesh) {
     const int n = mesh.nCells(), nb = mesh.nBoundaryFaces();
     D_.cells.assign(n, Vec2::Zero());
     D_.boundary.assign(nb, Vec2::Zero());

@@ -34,6 +34,13 @@ struct Materials {
         for (size_t i = 0; i < v.size(); ++i) v[i] = quantity(list[ofCell[i]]);
         return v;
     }
+    // The Hooke-type law of each material: its own (displacement formulation)
+    // or its deviatoric part (velocity-pressure).
+    std::vector<Hooke> laws(bool deviatoric) const {
+        std::vector<Hooke> h;
+        for (const auto& e : list) h.push_back(deviatoric ? e.deviatoric() : e.hooke());
+        return h;
+    }
     double maxE() const {
         double E = 0;
         for (const auto& m : list) E = std::max(E, m.E);

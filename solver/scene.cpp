@@ -182,6 +182,23 @@ public:
     }
     json& out() { return out_; }
     void markUsed(const std::string& k) { used_.insert(k); }
+    // An optional array of at most `most` objects (empty when absent): each
+    // item read by each(reader, index), then checked for unknown keys.
+    template <class Each>
+    void objects(const std::string& k, const std::string& what, size_t most, Each each) {
+        out_[k] = json::array();
+        if (!has(k)) return markUsed(k);
+        const json& list = raw(k);
+        if (!list.is_array()) fail(k, "must be an array of " + what + " objects");
+        if (list.size() > most) fail(k, "at most " + std::to_string(most) + " " + k + " (got " + std::to_string(list.size()) + ")");
+        for (size_t i = 0; i < list.size(); ++i) {
+            json one;
+            Reader r(list[i], key(k) + "[" + std::to_string(i) + "]", one);
+            each(r, i);
+            r.finish();
+            out_[k].push_back(one);
+        }
+    }
 
 private:
     const json& j_;
@@ -274,19 +291,8 @@ void readMaterial(Reader& top, Scene& s) {
 // regions[]: {"name", "material": {E, nu, rho}, "cells": one of {"box": [[x0, y0], [x1, y1]]},
 // {"rows": [j0, j1]}, {"columns": [i0, i1]} (mesh indices, inclusive), {"radius": [r0, r1]}}.
 void readRegions(Reader& top, Scene& s) {
-    if (!top.has("regions")) {
-        top.markUsed("regions");
-        top.out()["regions"] = json::array();
-        return;
-    }
-    const json& list = top.raw("regions");
-    if (!list.is_array()) top.fail("regions", "must be an array of {\"name\", \"material\", \"cells\"} objects");
-    if (list.size() > 1000) top.fail("regions", "at most 1000 regions (got " + std::to_string(list.size()) + ")");
-    json& out = top.out()["regions"] = json::array();
     std::unordered_set<std::string> names;
-    for (size_t i = 0; i < list.size(); ++i) {
-        json one;
-        Reader r(list[i], "regions[" + std::to_string(i) + "]", one);
+    top.objects("regions", "{\"name\", \"material\", \"cells\"}", 1000, [&](Reader& r, size_t) {
         RegionSpec reg;
         reg.name = r.string("name");
         if (reg.name.empty() || reg.name.size() > 64) r.fail("name", "must be 1 to 64 characters");
@@ -339,10 +345,8 @@ void readRegions(Reader& top, Scene& s) {
             reg.lo.x() = double(a), reg.hi.x() = double(b);
         }
         c.finish();
-        r.finish();
         s.regions.push_back(reg);
-        out.push_back(one);
-    }
+    });
 }
 
 // boundaries.<side>.history: how a traction varies in time (displacement_bc.hpp).
@@ -567,27 +571,14 @@ void readProbeQuantities(Reader& p, const Scene& s, ProbeSpec& ps) {
 }
 
 void readProbes(Reader& top, Scene& s) {
-    if (!top.has("probes")) {
-        top.markUsed("probes");
-        top.out()["probes"] = json::array();
-        return;
-    }
-    const json& list = top.raw("probes");
-    if (!list.is_array()) top.fail("probes", "must be an array of {\"name\", \"point\"} objects");
-    if (list.size() > 10000) top.fail("probes", "at most 10000 probes (got " + std::to_string(list.size()) + ")");
-    json& out = top.out()["probes"] = json::array();
     std::unordered_set<std::string> names;
-    for (size_t i = 0; i < list.size(); ++i) {
-        json one;
-        Reader p(list[i], "probes[" + std::to_string(i) + "]", one);
+    top.objects("probes", "{\"name\", \"point\"}", 10000, [&](Reader& p, size_t) {
         ProbeSpec ps{p.string("name"), p.vec2("point")};
         checkProbeName(p, ps.name);
         if (!names.insert(ps.name).second) p.fail("name", show(json(ps.name)) + " is used twice");
         readProbeQuantities(p, s, ps);
-        p.finish();
         s.probes.push_back(ps);
-        out.push_back(one);
-    }
+    });
 }
 
 void readOutput(Reader& top, Scene& s) {

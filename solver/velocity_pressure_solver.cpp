@@ -8,19 +8,12 @@ namespace unifsi {
 
 
 
-namespace {
-std::vector<Hooke> deviatoricLaws(const Materials& m) {
-    std::vector<Hooke> laws;
-    for (const auto& e : m.list) laws.push_back(e.deviatoric());
-    return laws;
-}
-}  // namespace
 
 VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials& mat, DisplacementBCs bcs,
                                                TimeScheme scheme, SolverControls controls, BodyForce bodyForce)
     : mesh_(mesh), mat_(mat), rho_(mat.perCell([](const Elasticity& e) { return e.rho; })), bcs_(std::move(bcs)),
       scheme_(scheme), controls_(controls), bodyForce_(std::move(bodyForce)),
-      devSigma_(mesh, deviatoricLaws(mat), mat.ofCell, bcs_),
+      devSigma_(mesh, mat.laws(true), mat.ofCell, bcs_),
       psi_(mat.perCell([](const Elasticity& e) { return e.compressibility(); })),
       divDevEqn_(mesh), ddtU_(mesh), UEqn_(mesh), UEqnP_(mesh), pEqn_(mesh), lapP_(mesh) {
     const int n = mesh.nCells(), nb = mesh.nBoundaryFaces(), nf = mesh.nFaces();

@@ -316,9 +316,10 @@ int main(int argc, char** argv) {
                        << " | " << fmt(bending, 5) << " | " << fmt(delta, 5) << " | " << fmt(eb, 5) << " | " << fmt(timoshenko[plane], 5)
                        << " |\n";
                 for (const auto& v : variants) {
-                    auto row = [&](const std::string& q, const std::vector<double>& vals, double ref) {
+                    auto row = [&](const std::string& q, const std::vector<double>& vals, double ref, bool control = false) {
                         const Convergence c = converge(vals);
-                        std::vector<std::string> r{plane, v.formulation, v.pressureBC.empty() ? "-" : v.pressureBC, q};
+                        std::vector<std::string> r{plane, control ? "displacement, one material (control)" : v.formulation,
+                                                   v.pressureBC.empty() ? "-" : v.pressureBC, q};
                         for (size_t k = 0; k < 4; ++k) r.push_back(k < vals.size() ? fmt(vals[k], 6) : "");
                         r.insert(r.end(), {num(c.change, 3), num(c.order, 3), num(c.richardson, 5), fmt(ref, 5),
                                            std::isfinite(c.richardson) ? fmt(100 * (ref / c.richardson - 1), 3) : ""});
@@ -346,16 +347,8 @@ int main(int argc, char** argv) {
                         hd.push_back(-summaryTip(sum, "final"));
                         hf.push_back(sum["fundamental_frequency_hz"].get<double>());
                     }
-                    auto control = [&](const std::string& q, const std::vector<double>& vals, double ref) {
-                        const Convergence c = converge(vals);
-                        std::vector<std::string> r{plane, "displacement, one material (control)", "-", q};
-                        for (size_t k = 0; k < 4; ++k) r.push_back(k < vals.size() ? fmt(vals[k], 6) : "");
-                        r.insert(r.end(), {num(c.change, 3), num(c.order, 3), num(c.richardson, 5), fmt(ref, 5),
-                                           std::isfinite(c.richardson) ? fmt(100 * (ref / c.richardson - 1), 3) : ""});
-                        t.add(r);
-                    };
-                    control("static deflection [m]", hd, an::layeredCantileverDeflection(F, L, one));
-                    control("frequency, semi-discrete [Hz]", hf, an::timoshenkoFrequency(an::layeredSection(one), L));
+                    row("static deflection [m]", hd, an::layeredCantileverDeflection(F, L, one), true);
+                    row("frequency, semi-discrete [Hz]", hf, an::timoshenkoFrequency(an::layeredSection(one), L), true);
                 }
             }
             t.write(out + "/cantilever");
