@@ -278,6 +278,15 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
             // still plot the run up to it.
             r.divergence = e.what();
             r.steps = std::min(n, s.time.steps);
+        } catch (const IoError&) {
+            throw;  // the results cannot be written: exit status 3
+        } catch (const InputError&) {
+            throw;
+        } catch (const std::runtime_error& e) {
+            // Any other failure of a step (a factorisation, an iterative
+            // solve): the same, the records up to it kept.
+            r.divergence = std::string("the solver failed at step ") + std::to_string(n) + ": " + e.what();
+            r.steps = std::min(n, s.time.steps);
         }
     }
     if (s.fundamentalFrequency)
