@@ -459,6 +459,7 @@ struct Reference {
 };
 std::vector<Reference> references(const Scene& s, const ProbeSpec& p, const std::string& c) {
     std::vector<Reference> out;
+    if (!s.regions.empty()) return out;  // the references below are of one homogeneous material
     const auto& b = s.boundaries;
     auto is = [&](Side side, const char* type) { return b[static_cast<int>(side)].type == type; };
     auto free = [&](Side side) {
