@@ -168,13 +168,16 @@ int main(int argc, char** argv) {
         const std::vector<std::string> planes = {"stress", "strain"};
         const std::vector<int> staticNy = quick ? std::vector<int>{4, 8} : std::vector<int>{8, 16, 32, 64};
         const std::vector<int> transientNy = quick ? std::vector<int>{4} : std::vector<int>{8, 16, 32};
-        std::map<std::string, double> y0, timoshenko;
+        std::map<std::string, double> y0, timoshenko, y0nu;
         auto beamName = [](const std::string& kind, const Variant& v, const std::string& plane, int ny) {
             return kind + "-" + v.id + "-" + plane + "-ny" + std::to_string(ny);
         };
         for (const auto& plane : planes) {
             const std::vector<an::Layer> layers = layersOf(base, plane);
             y0[plane] = an::neutralAxis(layers);
+            json equalNu = base;
+            equalNu["regions"][0]["material"]["nu"] = base["material"]["nu"];
+            y0nu[plane] = an::neutralAxis(layersOf(equalNu, plane));
             timoshenko[plane] = an::timoshenkoFrequency(an::layeredSection(layers), L);
             for (const auto& v : variants) {
                 json j = withVariant(base, v);
@@ -197,6 +200,13 @@ int main(int argc, char** argv) {
                         s["mesh"]["nx"] = 5 * ny, s["mesh"]["ny"] = ny;
                         s["output"] = {{"fundamental_frequency", true}};
                         runs.push_back({beamName("homogeneous", v, plane, ny), s});
+                        // ...and the layers with the lower one's nu: beam theory ignores
+                        // the layers' different Poisson contraction
+                        json e = j;
+                        e["regions"][0]["material"]["nu"] = base["material"]["nu"];
+                        e["mesh"]["nx"] = 5 * ny, e["mesh"]["ny"] = ny;
+                        e["probes"] = {{{"name", "tip"}, {"point", {L, y0nu[plane]}}}};
+                        runs.push_back({beamName("equal-nu", v, plane, ny), e});
                     }
                 // About 1000 steps per period of the Timoshenko frequency, 4 periods, BDF2
                 // (its period error ~(omega dt)^2/... ~1e-5), from rest under the end load.
@@ -316,9 +326,9 @@ int main(int argc, char** argv) {
                        << " | " << fmt(bending, 5) << " | " << fmt(delta, 5) << " | " << fmt(eb, 5) << " | " << fmt(timoshenko[plane], 5)
                        << " |\n";
                 for (const auto& v : variants) {
-                    auto row = [&](const std::string& q, const std::vector<double>& vals, double ref, bool control = false) {
+                    auto row = [&](const std::string& q, const std::vector<double>& vals, double ref, const char* control = nullptr) {
                         const Convergence c = converge(vals);
-                        std::vector<std::string> r{plane, control ? "displacement, one material (control)" : v.formulation,
+                        std::vector<std::string> r{plane, control ? std::string("displacement, ") + control + " (control)" : v.formulation,
                                                    v.pressureBC.empty() ? "-" : v.pressureBC, q};
                         for (size_t k = 0; k < 4; ++k) r.push_back(k < vals.size() ? fmt(vals[k], 6) : "");
                         r.insert(r.end(), {num(c.change, 3), num(c.order, 3), num(c.richardson, 5), fmt(ref, 5),
@@ -347,8 +357,14 @@ int main(int argc, char** argv) {
                         hd.push_back(-summaryTip(sum, "final"));
                         hf.push_back(sum["fundamental_frequency_hz"].get<double>());
                     }
-                    row("static deflection [m]", hd, an::layeredCantileverDeflection(F, L, one), true);
-                    row("frequency, semi-discrete [Hz]", hf, an::timoshenkoFrequency(an::layeredSection(one), L), true);
+                    row("static deflection [m]", hd, an::layeredCantileverDeflection(F, L, one), "one material");
+                    row("frequency, semi-discrete [Hz]", hf, an::timoshenkoFrequency(an::layeredSection(one), L), "one material");
+                    json equalNu = base;
+                    equalNu["regions"][0]["material"]["nu"] = base["material"]["nu"];
+                    std::vector<double> ed;
+                    for (int ny : staticNy)
+                        ed.push_back(-summaryTip(loadJson(runner.folder(beamName("equal-nu", v, plane, ny)) + "/summary.json"), "final"));
+                    row("static deflection [m]", ed, an::layeredCantileverDeflection(F, L, layersOf(equalNu, plane)), "layers of one nu");
                 }
             }
             t.write(out + "/cantilever");

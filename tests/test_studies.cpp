@@ -218,7 +218,7 @@ TEST_CASE("study_layered --quick: the bar exact, the cylinder and cantilever tab
     CHECK(cyl.rows.size() == 6);  // 3 variants x 2 meshes
     // The cantilever: 3 variants' rows (static, frequencies) and the control, per plane
     const Csv beam = readCsv("test-layered/cantilever.csv");
-    CHECK(beam.rows.size() == 2 * (3 + 2 + 2 + 2));
+    CHECK(beam.rows.size() == 2 * (3 + 3 + 2 + 2));  // displacement (3 and 3 controls), two VP variants (2 each)
     CHECK(exists("test-layered/README.md"));
     CHECK(exists("test-layered/fig_layered_cylinder.png"));
 }
