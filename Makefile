@@ -195,7 +195,7 @@ study-cylinder: all
 	$(BUILD)/study_cylinder
 
 study-layered: all
-	$(BUILD)/study_layered
+	$(BUILD)/study_layered --jobs 2
 
 # Two runs at a time (its time runs' wall times are not part of its results).
 study-stability: all
