@@ -240,35 +240,22 @@ int main(int argc, char** argv) {
             const Row &e4 = rowOf("nm-euler-1e-4", T30), &e4l = rowOf("nm-euler-1e-4", T100), &b4 = rowOf("nm-bdf2-1e-4", T30),
                       &e5 = rowOf("nm-euler-1e-5", T30), &tb5 = rowOf("tb-euler-1e-5", T30), &tb6 = rowOf("tb-euler-1e-6", T30),
                       &tbb = rowOf("tb-bdf2-1e-4", T30), &nm6 = rowOf("nm-euler-1e-6", T30), &f4 = rowOf("fig4-vp-4loops", T4);
-            md << "\n## Where ours and the paper's differ\n\n"
-               << "- **Euler, dt = 1e-4 s**: the paper's 14.7% (30 s) and 33.3% (100 s) are the time scheme's damping of the "
-                  "fundamental: ours " << num(e4.loss.peakLoss, 3) << "% and " << num(e4l.loss.peakLoss, 3) << "%, the theory "
-               << num(e4.loss.predicted, 3) << "% and " << num(e4l.loss.predicted, 3) << "%. At the paper's 4 PISO loops the "
-                  "segregated splitting adds damping (" << num(f4.loss.peakLoss, 3) << "% already over the first "
-               << num(f4.loss.T, 2) << " s against " << num(f4.loss.predicted, 3) << "% predicted), so the paper's numbers "
-                  "are those of converged loops.\n"
-               << "- **BDF2 and the small steps lose more than the theory of the fundamental predicts**: BDF2 "
-               << num(b4.loss.peakLoss, 3) << "% (nm) and " << num(tbb.loss.peakLoss, 3) << "% (tb) against "
-               << num(b4.loss.predicted, 2) << "%, Euler 1e-5 s " << num(e5.loss.peakLoss, 3) << "% / " << num(tb5.loss.peakLoss, 3)
-               << "% against " << num(e5.loss.predicted, 3) << "%, Euler 1e-6 s (tb) " << num(tb6.loss.peakLoss, 3) << "% against "
-               << num(tb6.loss.predicted, 3) << "%. The first peak of the step response also holds the higher bending "
-                  "modes, which the schemes damp far faster than the fundamental (per unit time the damping grows as "
-                  "omega^2 dt for Euler and omega^4 dt^3 for BDF2: the second mode, about 6 times the fundamental's frequency, "
-                  "(6.27 times in Euler-Bernoulli theory) is damped some 40 and 1500 times faster), so the envelope falls by 1-3% even where the fundamental "
-                  "hardly decays. Where the temporal error dominates (Euler 1e-4 s) ours and the theory agree within a point; "
-                  "below that floor they cannot.\n"
-               << "- **The paper's improvements**: from 1e-4 to 1e-5 s the loss falls by "
-               << num(e4.loss.peakLoss - e5.loss.peakLoss, 3) << " points (theory " << num(e4.loss.predicted - e5.loss.predicted, 3)
-               << "), not the paper's ~7.5; from 1e-5 to 1e-6 s by " << num(tb5.loss.peakLoss - tb6.loss.peakLoss, 3)
-               << " (tb; theory " << num(tb5.loss.predicted - tb6.loss.predicted, 3) << "), against the paper's 0.62. "
-                  "The paper's 7.5 is not what Euler's damping of the fundamental gives at these steps; its 0.62 is of the "
-                  "size of the floor above.\n"
-               << (nm6.diverged.empty()
-                       ? std::string("- The normal-momentum run at dt = 1e-6 s ran to the end here.\n")
-                       : "- **The normal-momentum condition diverges at dt = 1e-6 s** (" + nm6.diverged +
-                             "): its step map has a growing mode there (spectral radius 1.0000518 per step on 40x10, "
-                             "solver/README.md); traction balance runs the " + std::to_string(tb6.steps) + " steps in " +
-                             num(tb6.wall, 3) + " s.\n");
+            const std::map<std::string, std::string> v = {
+                {"e4_loss", num(e4.loss.peakLoss, 3)}, {"e4l_loss", num(e4l.loss.peakLoss, 3)},
+                {"e4_theory", num(e4.loss.predicted, 3)}, {"e4l_theory", num(e4l.loss.predicted, 3)},
+                {"f4_loss", num(f4.loss.peakLoss, 3)}, {"f4_span", num(f4.loss.T, 2)}, {"f4_theory", num(f4.loss.predicted, 3)},
+                {"b4_loss", num(b4.loss.peakLoss, 3)}, {"tbb_loss", num(tbb.loss.peakLoss, 3)}, {"b4_theory", num(b4.loss.predicted, 2)},
+                {"e5_loss", num(e5.loss.peakLoss, 3)}, {"tb5_loss", num(tb5.loss.peakLoss, 3)}, {"e5_theory", num(e5.loss.predicted, 3)},
+                {"tb6_loss", num(tb6.loss.peakLoss, 3)}, {"tb6_theory", num(tb6.loss.predicted, 3)},
+                {"fall_4_5", num(e4.loss.peakLoss - e5.loss.peakLoss, 3)}, {"fall_4_5_theory", num(e4.loss.predicted - e5.loss.predicted, 3)},
+                {"fall_5_6", num(tb5.loss.peakLoss - tb6.loss.peakLoss, 3)}, {"fall_5_6_theory", num(tb5.loss.predicted - tb6.loss.predicted, 3)},
+                {"nm6", nm6.diverged.empty()
+                            ? std::string("- The normal-momentum run at dt = 1e-6 s ran to the end here.\n")
+                            : "- **The normal-momentum condition diverges at dt = 1e-6 s** (" + nm6.diverged +
+                                  "): its step map has a growing mode there (spectral radius 1.0000518 per step on 40x10, "
+                                  "solver/README.md); traction balance runs the " + std::to_string(tb6.steps) + " steps in " +
+                                  num(tb6.wall, 3) + " s.\n"}};
+            md << fillTemplate("studies/templates/dissipation_differences.md", v);
         }
         writeFileAtomically(out + "/dissipation.csv", csv.str());
         writeFileAtomically(out + "/dissipation.md", md.str());
