@@ -25,32 +25,33 @@ DisplacementSolver::DisplacementSolver(const Mesh& mesh, const Materials& mat, D
 // history only, not on the outer loop's iterate (zero for the static solve).
 // The matrices' coefficients depend on the scheme's coefficient (and whether
 // inertia enters) besides the mesh and the material: assembled whole once for
-// them, later steps and loops recompute the sources alone.
-void DisplacementSolver::assembleInertia(bool transient) {
+// them, later steps and loops recompute the sources alone.  Returns which of
+// the two this step's loops assemble.
+Assemble DisplacementSolver::assembleInertia(bool transient) {
     const SecondDerivative k = SecondDerivative::of(scheme_);
     const AssemblyKey key{transient ? scheme_.dt : 0.0, transient ? k.accelCoeff * k.rateCoeff : 0.0, transient};
-    const bool keep = key == assembledFor_;
-    for (FvMatrix<Vec2>* M : {&inertia_, &divSigmaEqn_, &DEqn_}) M->keepCoefficients = keep;
+    const Assemble what = key == assembledFor_ ? Assemble::sourcesOnly : Assemble::whole;
     assembledFor_ = key;
-    if (transient) fvm::d2dt2(mesh_, rho_, scheme_, Dhist_, Vhist_, inertia_);
-    else inertia_.clear();
+    if (transient) fvm::d2dt2(mesh_, rho_, scheme_, Dhist_, Vhist_, inertia_, what);
+    else inertia_.clear(what);
+    return what;
 }
 
 // rho d2D/dt2 = div(sigma(D)) + f into DEqn_, for the boundary values and
 // gradients of the last correctBoundary and the inertia_ of this step.
-void DisplacementSolver::assembleEquation() {
-    divSigma_.divSigma(D_, divSigmaEqn_);
+void DisplacementSolver::assembleEquation(Assemble what) {
+    divSigma_.divSigma(D_, divSigmaEqn_, what);
     divSigmaEqn_ += f_;
-    DEqn_.assign(inertia_);
-    DEqn_ -= divSigmaEqn_;
+    DEqn_.assign(inertia_, what);
+    DEqn_.add(divSigmaEqn_, -1.0, what);
 }
 
 StepInfo DisplacementSolver::iterate(bool transient, int maxOuter) {
     if (controls_.strategy == Strategy::coupled) return solveCoupled(transient);
     StepInfo info;
-    assembleInertia(transient);
+    const Assemble what = assembleInertia(transient);
     for (info.outer = 1; info.outer <= maxOuter; ++info.outer) {
-        assembleEquation();
+        assembleEquation(what);
         info.residual = DEqn_.solve(D_.cells, solvers_);
         if (!std::isfinite(info.residual))
             throw DivergenceError("displacement formulation: the residual is not finite at t = " +
@@ -100,8 +101,7 @@ AffineStep DisplacementSolver::affineStep(bool transient) {
         const std::vector<Vec2> Db = D_.boundary, Df = divSigma_.interfaceD();
         divSigma_.correctBoundary(D_);
         assembledFor_ = AssemblyKey();  // the probes assemble whole
-        assembleInertia(transient);
-        assembleEquation();
+        assembleEquation(assembleInertia(transient));
         const std::vector<Vec2> res = DEqn_.residual(D_.cells);  // b - A D
         r.resize(2 * n + 2 * nb + 2 * ni);
         for (int i = 0; i < n; ++i) r.segment<2>(2 * i) = -res[i];

@@ -71,9 +71,9 @@ private:
     bool stale_ = false;  // gradients and boundary values not yet refreshed (coupled)
 
     void updateBodyForce();
-    AssemblyKey assembledFor_;  // what the matrices' coefficients hold (FvMatrix::keepCoefficients)
-    void assembleInertia(bool transient);
-    void assembleEquation();
+    AssemblyKey assembledFor_;  // what the matrices' coefficients hold (Assemble)
+    Assemble assembleInertia(bool transient);
+    void assembleEquation(Assemble what);
     StepInfo iterate(bool transient, int maxOuter);
     StepInfo solveCoupled(bool transient);
     AffineStep affineStep(bool transient);

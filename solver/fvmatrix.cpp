@@ -69,10 +69,10 @@ FvMatrix<T> FvMatrix<T>::substitute(const std::vector<T>& phi0, double s) const 
 }
 
 template <class T>
-void FvMatrix<T>::substitute(const std::vector<T>& phi0, double s, FvMatrix& M) const {
+void FvMatrix<T>::substitute(const std::vector<T>& phi0, double s, FvMatrix& M, Assemble what) const {
     // A (phi0 + s psi) - b = (s A) psi - (b - A phi0)
     residual(phi0, M.source);
-    if (M.keepCoefficients) return;
+    if (what == Assemble::sourcesOnly) return;
     M.diag = diag;
     M.off = off;
     M.lower = lower;

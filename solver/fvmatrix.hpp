@@ -23,6 +23,14 @@ template <class T> constexpr int nComponents() { return std::is_same<T, double>:
 template <class T> T ones() { if constexpr (std::is_same<T, double>::value) return 1.0; else return Vec2(1.0, 1.0); }
 template <class T> T zero() { if constexpr (std::is_same<T, double>::value) return 0.0; else return Vec2::Zero(); }
 
+// What an assembly into a matrix the caller keeps writes.  A term's
+// coefficients depend on the mesh, the material, the time step and the scheme
+// only, its sources on the fields too; so a segregated loop assembles `whole`
+// at its first loop for a time step size and scheme and `sourcesOnly` at every
+// later one: diag, off and lower are then left as they are (they hold this
+// same term's coefficients already) and only the source is written.
+enum class Assemble { whole, sourcesOnly };
+
 template <class T>
 class FvMatrix {
     const Mesh* mesh_;
@@ -40,28 +48,40 @@ public:
     // The coefficient of phi_P in row N of face f
     double lowerOf(int f) const { return lower.empty() ? off[f] : lower[f]; }
     std::vector<T> source;    // b
-    // A matrix assembled once: while true, the operators (fvm::) and the
-    // arithmetic below write only the source and leave diag and off as they
-    // are.  A segregated loop sets it after its first assembly for a time
-    // step size and scheme, since the coefficients depend on those, the mesh
-    // and the material only; every later loop then recomputes sources alone.
-    bool keepCoefficients = false;
 
     FvMatrix& operator+=(const FvMatrix& o) { return add(o, 1.0); }
     FvMatrix& operator-=(const FvMatrix& o) { return add(o, -1.0); }
-    FvMatrix& operator*=(double s) {
+    FvMatrix& operator*=(double s) { return scale(s); }
+    // this *= s
+    FvMatrix& scale(double s, Assemble what = Assemble::whole) {
         for (auto& b : source) b *= s;
-        if (keepCoefficients) return *this;
+        if (what == Assemble::sourcesOnly) return *this;
         for (auto& d : diag) d *= s;
         for (double& a : off) a *= s;
         for (double& a : lower) a *= s;
         return *this;
     }
-    // The sources (and, unless this matrix keeps its coefficients, the
-    // coefficients) of o, into the storage this matrix has.
-    void assign(const FvMatrix& o) {
+    // this += sign o, sign = +1 or -1
+    FvMatrix& add(const FvMatrix& o, double sign, Assemble what = Assemble::whole) {
+        if (sign == 1.0) for (size_t i = 0; i < source.size(); ++i) source[i] += o.source[i];
+        else for (size_t i = 0; i < source.size(); ++i) source[i] -= o.source[i];
+        if (what == Assemble::sourcesOnly) return *this;
+        if (!o.symmetric()) makeNonSymmetric();  // before off changes: lower starts as this off
+        if (sign == 1.0) {
+            for (size_t i = 0; i < diag.size(); ++i) diag[i] += o.diag[i];
+            for (size_t f = 0; f < off.size(); ++f) off[f] += o.off[f];
+        } else {
+            for (size_t i = 0; i < diag.size(); ++i) diag[i] -= o.diag[i];
+            for (size_t f = 0; f < off.size(); ++f) off[f] -= o.off[f];
+        }
+        if (!symmetric())
+            for (size_t f = 0; f < lower.size(); ++f) lower[f] += sign * o.lowerOf(static_cast<int>(f));
+        return *this;
+    }
+    // o into the storage this matrix has (no allocation once it has its size).
+    void assign(const FvMatrix& o, Assemble what = Assemble::whole) {
         source = o.source;
-        if (keepCoefficients) return;
+        if (what == Assemble::sourcesOnly) return;
         diag = o.diag;
         off = o.off;
         lower = o.lower;
@@ -76,11 +96,10 @@ public:
         return *this;
     }
 
-    // Every coefficient and source to zero (the storage is kept; the
-    // coefficients are left alone while keepCoefficients).
-    void clear() {
+    // Every coefficient and source to zero (the storage is kept).
+    void clear(Assemble what = Assemble::whole) {
         source.assign(mesh_->nCells(), zero<T>());
-        if (keepCoefficients) return;
+        if (what == Assemble::sourcesOnly) return;
         diag.assign(mesh_->nCells(), zero<T>());
         off.assign(mesh_->nInternalFaces(), 0.0);
         lower.clear();
@@ -96,7 +115,7 @@ public:
     void residual(const std::vector<T>& phi, std::vector<T>& out) const;
     void value(const std::vector<T>& phi, std::vector<T>& out) const;
     void H(const std::vector<T>& phi, std::vector<T>& out) const;
-    void substitute(const std::vector<T>& phi0, double s, FvMatrix& out) const;
+    void substitute(const std::vector<T>& phi0, double s, FvMatrix& out, Assemble what = Assemble::whole) const;
     // H(phi) = b - (A - diag) phi: the neighbour and source part of the
     // equation a_P phi_P = H (Eq. 15 of the paper)
     std::vector<T> H(const std::vector<T>& phi) const;
@@ -111,24 +130,6 @@ public:
     // The same without the residual (the pressure corrections do not use it).
     void solveOnly(std::vector<T>& phi, std::vector<LinearSolver>& solvers) const;
 
-private:
-    // this += s o (sources always; coefficients unless kept)
-    FvMatrix& add(const FvMatrix& o, double s) {
-        if (s == 1.0) for (size_t i = 0; i < source.size(); ++i) source[i] += o.source[i];
-        else for (size_t i = 0; i < source.size(); ++i) source[i] -= o.source[i];
-        if (keepCoefficients) return *this;
-        if (!o.symmetric()) makeNonSymmetric();  // before off changes: lower starts as this off
-        if (s == 1.0) {
-            for (size_t i = 0; i < diag.size(); ++i) diag[i] += o.diag[i];
-            for (size_t f = 0; f < off.size(); ++f) off[f] += o.off[f];
-        } else {
-            for (size_t i = 0; i < diag.size(); ++i) diag[i] -= o.diag[i];
-            for (size_t f = 0; f < off.size(); ++f) off[f] -= o.off[f];
-        }
-        if (!symmetric())
-            for (size_t f = 0; f < lower.size(); ++f) lower[f] += s * o.lowerOf(static_cast<int>(f));
-        return *this;
-    }
 };
 
 // What a segregated loop's coefficients were assembled for (the time step's

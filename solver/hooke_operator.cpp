@@ -89,7 +89,7 @@ FvMatrix<Vec2> HookeOperator::divSigma(const VectorField& D) const {
     return M;
 }
 
-void HookeOperator::divSigma(const VectorField& D, FvMatrix<Vec2>& M) const {
+void HookeOperator::divSigma(const VectorField& D, FvMatrix<Vec2>& M, Assemble what) const {
     const Mesh& m = mesh_;
     bc_.internal.resize(m.nBoundaryFaces());
     bc_.boundary.resize(m.nBoundaryFaces());
@@ -98,7 +98,7 @@ void HookeOperator::divSigma(const VectorField& D, FvMatrix<Vec2>& M) const {
         bcs_[static_cast<int>(m.sideOfFace(f))]->snGrad(FaceGeometry::of(m, f), D.cells[P], grad_[P], D.boundary[b],
                                                         gradb_[b], law(P), bc_.internal[b], bc_.boundary[b]);
     }
-    fvm::laplacian(m, stiffness_, grad_, bc_, M);
+    fvm::laplacian(m, stiffness_, grad_, bc_, M, what);
     // The explicit flux [mu G^T + lambda tr(G) I - (mu+lambda) G] S, with the
     // law both cells share (the owner's on boundary faces)
     fvc::interpolate<Vec2>(m, grad_, gradb_, Gf_);

@@ -44,7 +44,8 @@ public:
     // The implicit matrix of div(sigma(D)) with its explicit part, for the D last
     // passed to correctBoundary.
     FvMatrix<Vec2> divSigma(const VectorField& D) const;
-    void divSigma(const VectorField& D, FvMatrix<Vec2>& out) const;  // into a matrix the caller keeps
+    // Into a matrix the caller keeps: whole, or its sources alone (Assemble).
+    void divSigma(const VectorField& D, FvMatrix<Vec2>& out, Assemble what = Assemble::whole) const;
 
     const Hooke& law(int cell) const { return laws_[lawOfCell_[cell]]; }
     const std::vector<Tensor2>& grad() const { return grad_; }

@@ -147,9 +147,9 @@ std::vector<double> laplacianFlux(const Mesh& m, const std::vector<double>& Gamm
 namespace fvm {
 
 template <class T>
-void Sp(const Mesh& m, double coeff, FvMatrix<T>& M) {
-    M.clear();
-    if (M.keepCoefficients) return;
+void Sp(const Mesh& m, double coeff, FvMatrix<T>& M, Assemble what) {
+    M.clear(what);
+    if (what == Assemble::sourcesOnly) return;
     for (int i = 0; i < m.nCells(); ++i) M.diag[i] = coeff * m.V[i] * ones<T>();
 }
 template <class T>
@@ -159,15 +159,15 @@ FvMatrix<T> Sp(const Mesh& m, double coeff) {
     return M;
 }
 template <class T>
-void Sp(const Mesh& m, const std::vector<double>& coeff, FvMatrix<T>& M) {
-    M.clear();
-    if (M.keepCoefficients) return;
+void Sp(const Mesh& m, const std::vector<double>& coeff, FvMatrix<T>& M, Assemble what) {
+    M.clear(what);
+    if (what == Assemble::sourcesOnly) return;
     for (int i = 0; i < m.nCells(); ++i) M.diag[i] = coeff[i] * m.V[i] * ones<T>();
 }
-template void Sp(const Mesh&, const std::vector<double>&, FvMatrix<double>&);
+template void Sp(const Mesh&, const std::vector<double>&, FvMatrix<double>&, Assemble);
 template FvMatrix<double> Sp(const Mesh&, double);
 template FvMatrix<Vec2> Sp(const Mesh&, double);
-template void Sp(const Mesh&, double, FvMatrix<double>&);
+template void Sp(const Mesh&, double, FvMatrix<double>&, Assemble);
 
 template <class T>
 FvMatrix<T> laplacian(const Mesh& m, const std::vector<double>& Gamma,
@@ -179,10 +179,10 @@ FvMatrix<T> laplacian(const Mesh& m, const std::vector<double>& Gamma,
 
 template <class T>
 void laplacian(const Mesh& m, const std::vector<double>& Gamma, const std::vector<GradType<T>>& gradPhi,
-               const BoundaryCoeffs<T>& bc, FvMatrix<T>& M) {
-    M.clear();
+               const BoundaryCoeffs<T>& bc, FvMatrix<T>& M, Assemble what) {
+    M.clear(what);
     const T one = ones<T>();
-    const bool coefficients = !M.keepCoefficients;
+    const bool coefficients = what == Assemble::whole;
     // (With the coefficients kept, an orthogonal mesh leaves nothing to do on internal faces.)
     const int nInternal = coefficients || m.nonOrthogonal() ? m.nInternalFaces() : 0;
     for (int f = 0; f < nInternal; ++f) {
@@ -214,20 +214,21 @@ void laplacian(const Mesh& m, const std::vector<double>& Gamma, const std::vecto
 }
 
 template <class T>
-void ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi, FvMatrix<T>& M) {
-    M.clear();
+void ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi, FvMatrix<T>& M, Assemble what) {
+    M.clear(what);
     const T one = ones<T>();
     for (int i = 0; i < m.nCells(); ++i) {
-        if (!M.keepCoefficients) M.diag[i] = rho * m.V[i] * s.c0() * one;
+        if (what == Assemble::whole) M.diag[i] = rho * m.V[i] * s.c0() * one;
         M.source[i] = -rho * m.V[i] * phi.explicitPart(s, i);
     }
 }
 template <class T>
-void ddt(const Mesh& m, const std::vector<double>& rho, const TimeScheme& s, const History<T>& phi, FvMatrix<T>& M) {
-    M.clear();
+void ddt(const Mesh& m, const std::vector<double>& rho, const TimeScheme& s, const History<T>& phi, FvMatrix<T>& M,
+         Assemble what) {
+    M.clear(what);
     const T one = ones<T>();
     for (int i = 0; i < m.nCells(); ++i) {
-        if (!M.keepCoefficients) M.diag[i] = rho[i] * m.V[i] * s.c0() * one;
+        if (what == Assemble::whole) M.diag[i] = rho[i] * m.V[i] * s.c0() * one;
         M.source[i] = -rho[i] * m.V[i] * phi.explicitPart(s, i);
     }
 }
@@ -248,13 +249,13 @@ FvMatrix<T> d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<
 
 template <class T>
 void d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi, const History<T>& rate,
-           FvMatrix<T>& M) {
+           FvMatrix<T>& M, Assemble what) {
     // a = accelCoeff (rateCoeff phi + rateExplicit) + accelExplicit
-    M.clear();
+    M.clear(what);
     const T one = ones<T>();
     const SecondDerivative k = SecondDerivative::of(s);
     for (int i = 0; i < m.nCells(); ++i) {
-        if (!M.keepCoefficients) M.diag[i] = rho * m.V[i] * k.accelCoeff * k.rateCoeff * one;
+        if (what == Assemble::whole) M.diag[i] = rho * m.V[i] * k.accelCoeff * k.rateCoeff * one;
         M.source[i] = -rho * m.V[i] *
                       (k.accelCoeff * SecondDerivative::rateExplicit(s, phi, rate, i) + SecondDerivative::accelExplicit(s, rate, i));
     }
@@ -262,19 +263,20 @@ void d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi
 
 template <class T>
 void d2dt2(const Mesh& m, const std::vector<double>& rho, const TimeScheme& s, const History<T>& phi,
-           const History<T>& rate, FvMatrix<T>& M) {
-    M.clear();
+           const History<T>& rate, FvMatrix<T>& M, Assemble what) {
+    M.clear(what);
     const T one = ones<T>();
     const SecondDerivative k = SecondDerivative::of(s);
     for (int i = 0; i < m.nCells(); ++i) {
-        if (!M.keepCoefficients) M.diag[i] = rho[i] * m.V[i] * k.accelCoeff * k.rateCoeff * one;
+        if (what == Assemble::whole) M.diag[i] = rho[i] * m.V[i] * k.accelCoeff * k.rateCoeff * one;
         M.source[i] = -rho[i] * m.V[i] *
                       (k.accelCoeff * SecondDerivative::rateExplicit(s, phi, rate, i) + SecondDerivative::accelExplicit(s, rate, i));
     }
 }
-template void ddt(const Mesh&, const std::vector<double>&, const TimeScheme&, const History<Vec2>&, FvMatrix<Vec2>&);
+template void ddt(const Mesh&, const std::vector<double>&, const TimeScheme&, const History<Vec2>&, FvMatrix<Vec2>&,
+                  Assemble);
 template void d2dt2(const Mesh&, const std::vector<double>&, const TimeScheme&, const History<Vec2>&,
-                    const History<Vec2>&, FvMatrix<Vec2>&);
+                    const History<Vec2>&, FvMatrix<Vec2>&, Assemble);
 
 template <class T>
 FvMatrix<T> div(const Mesh& m, const std::vector<double>& F, const Field<T>& phi) {
@@ -309,11 +311,12 @@ template FvMatrix<double> ddt(const Mesh&, double, const TimeScheme&, const Hist
 template FvMatrix<Vec2> ddt(const Mesh&, double, const TimeScheme&, const History<Vec2>&);
 template FvMatrix<Vec2> d2dt2(const Mesh&, double, const TimeScheme&, const History<Vec2>&, const History<Vec2>&);
 template void laplacian(const Mesh&, const std::vector<double>&, const std::vector<Vec2>&, const BoundaryCoeffs<double>&,
-                        FvMatrix<double>&);
+                        FvMatrix<double>&, Assemble);
 template void laplacian(const Mesh&, const std::vector<double>&, const std::vector<Tensor2>&, const BoundaryCoeffs<Vec2>&,
-                        FvMatrix<Vec2>&);
-template void ddt(const Mesh&, double, const TimeScheme&, const History<Vec2>&, FvMatrix<Vec2>&);
-template void d2dt2(const Mesh&, double, const TimeScheme&, const History<Vec2>&, const History<Vec2>&, FvMatrix<Vec2>&);
+                        FvMatrix<Vec2>&, Assemble);
+template void ddt(const Mesh&, double, const TimeScheme&, const History<Vec2>&, FvMatrix<Vec2>&, Assemble);
+template void d2dt2(const Mesh&, double, const TimeScheme&, const History<Vec2>&, const History<Vec2>&, FvMatrix<Vec2>&,
+                    Assemble);
 
 }  // namespace fvm
 

@@ -83,25 +83,31 @@ template <class T>
 FvMatrix<T> ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi);
 // The same with rho (or the source coefficient) per cell (several materials).
 template <class T>
-void ddt(const Mesh& m, const std::vector<double>& rho, const TimeScheme& s, const History<T>& phi, FvMatrix<T>& out);
+void ddt(const Mesh& m, const std::vector<double>& rho, const TimeScheme& s, const History<T>& phi, FvMatrix<T>& out,
+         Assemble what = Assemble::whole);
 template <class T>
 void d2dt2(const Mesh& m, const std::vector<double>& rho, const TimeScheme& s, const History<T>& phi,
-           const History<T>& dphidt, FvMatrix<T>& out);
-template <class T> void Sp(const Mesh& m, const std::vector<double>& coeff, FvMatrix<T>& out);
+           const History<T>& dphidt, FvMatrix<T>& out, Assemble what = Assemble::whole);
+template <class T>
+void Sp(const Mesh& m, const std::vector<double>& coeff, FvMatrix<T>& out, Assemble what = Assemble::whole);
 // rho * d2(phi)/dt2, as the time derivative of the time derivative.
 template <class T>
 FvMatrix<T> d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi,
                   const History<T>& dphidt);
 
-// The same terms into a matrix the caller keeps (overwritten; no allocation).
+// The same terms into a matrix the caller keeps (overwritten; no allocation):
+// whole, or their sources alone into a matrix that holds their coefficients
+// from an earlier whole assembly (Assemble, fvmatrix.hpp).
 template <class T>
 void laplacian(const Mesh& m, const std::vector<double>& GammaFace, const std::vector<GradType<T>>& gradPhi,
-               const BoundaryCoeffs<T>& bc, FvMatrix<T>& out);
-template <class T> void Sp(const Mesh& m, double coeff, FvMatrix<T>& out);
-template <class T> void ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi, FvMatrix<T>& out);
+               const BoundaryCoeffs<T>& bc, FvMatrix<T>& out, Assemble what = Assemble::whole);
+template <class T> void Sp(const Mesh& m, double coeff, FvMatrix<T>& out, Assemble what = Assemble::whole);
+template <class T>
+void ddt(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi, FvMatrix<T>& out,
+         Assemble what = Assemble::whole);
 template <class T>
 void d2dt2(const Mesh& m, double rho, const TimeScheme& s, const History<T>& phi, const History<T>& dphidt,
-           FvMatrix<T>& out);
+           FvMatrix<T>& out, Assemble what = Assemble::whole);
 
 }  // namespace fvm
 

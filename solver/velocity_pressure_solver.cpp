@@ -162,16 +162,16 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
 // Momentum (Eq. 12) as an equation in U, for D = D* + h U with the boundary
 // values of the last updateD():  rho dU/dt = div(dev sigma(D* + h U)) + f - grad p
 // (grad p added by the caller).
-void VelocityPressureSolver::momentumEquation(bool inertia, FvMatrix<Vec2>& UEqn) {
-    devSigma_.divSigma(D_, divDevEqn_);
+void VelocityPressureSolver::momentumEquation(bool inertia, Assemble what, FvMatrix<Vec2>& UEqn) {
+    devSigma_.divSigma(D_, divDevEqn_, what);
     // Its value at D, for the normal-momentum pressure condition of the same loop
     if (controls_.pressureBC == PressureBC::normalMomentum) divDevEqn_.value(D_.cells, divDev_);
-    divDevEqn_.substitute(Dstar_.cells, half_, UEqn);
+    divDevEqn_.substitute(Dstar_.cells, half_, UEqn, what);
     UEqn += f_;
-    UEqn *= -1.0;
+    UEqn.scale(-1.0, what);
     if (inertia) {
-        fvm::ddt(mesh_, rho_, scheme_, Uhist_, ddtU_);
-        UEqn += ddtU_;
+        fvm::ddt(mesh_, rho_, scheme_, Uhist_, ddtU_, what);
+        UEqn.add(ddtU_, 1.0, what);
     }
 }
 
@@ -180,7 +180,7 @@ void VelocityPressureSolver::momentumEquation(bool inertia, FvMatrix<Vec2>& UEqn
 //   psi p V + sum_f (Phi*_f + h phi_f) = 0,  phi_f = HbyA_f.S - rAU_f snGrad(p)|S|
 // (phi: the Rhie-Chow face velocity flux; Phi* = D*_f . S; U = H/a - (V/a) grad p, Eq. 15).
 void VelocityPressureSolver::pressureEquation(const FvMatrix<Vec2>& UEqn, bool inertia, const std::vector<Vec2>& gradp,
-                                              PressureWork& w, FvMatrix<double>& pEqn) {
+                                              Assemble what, PressureWork& w, FvMatrix<double>& pEqn) {
     const Mesh& m = mesh_;
     const int n = m.nCells();
     w.resize(m);
@@ -214,13 +214,13 @@ void VelocityPressureSolver::pressureEquation(const FvMatrix<Vec2>& UEqn, bool i
             w.flux[f] += half_ * w.rAUf[f] * (m.w[f] * gradp[P] + (1.0 - m.w[f]) * gradp[N]).dot(m.k[f]);
     }
     // psi p - h laplacian(rAU, p) + div(flux), assembled into kept storage
-    fvm::Sp<double>(m, psi_, pEqn);
-    fvm::laplacian(m, w.rAUf, gradp, w.pbc, lapP_);
-    lapP_ *= half_;
-    pEqn -= lapP_;
+    fvm::Sp<double>(m, psi_, pEqn, what);
+    fvm::laplacian(m, w.rAUf, gradp, w.pbc, lapP_, what);
+    lapP_.scale(half_, what);
+    pEqn.add(lapP_, -1.0, what);
     fvc::div(m, w.flux, divFlux_);
     pEqn += divFlux_;
-    if (pressureLevelFree_ && !pEqn.keepCoefficients) pEqn.diag[0] += pEqn.diag[0];  // OpenFOAM's setReference: p = 0 in cell 0
+    if (pressureLevelFree_ && what == Assemble::whole) pEqn.diag[0] += pEqn.diag[0];  // OpenFOAM's setReference: p = 0 in cell 0
 }
 
 // The velocity fluxes through normal-momentum traction faces, for the pressure
@@ -233,11 +233,6 @@ void VelocityPressureSolver::updateBoundaryVelocityFlux(const PressureWork& w) {
     }
 }
 
-void VelocityPressureSolver::keepCoefficients(bool keep) {
-    for (FvMatrix<Vec2>* M : {&divDevEqn_, &ddtU_, &UEqn_, &UEqnP_}) M->keepCoefficients = keep;
-    pEqn_.keepCoefficients = lapP_.keepCoefficients = keep;
-}
-
 // One pressure-velocity loop: the momentum predictor and the PISO pressure
 // corrections.  Returns the normalised initial residual of the momentum equation.
 // The matrices' coefficients depend on h, the scheme's coefficient and
@@ -246,20 +241,20 @@ void VelocityPressureSolver::keepCoefficients(bool keep) {
 double VelocityPressureSolver::outerLoop(bool inertia) {
     const Mesh& m = mesh_;
     const AssemblyKey key{half_, inertia ? scheme_.c0() : 0.0, inertia};
-    keepCoefficients(key == assembledFor_);
+    const Assemble what = key == assembledFor_ ? Assemble::sourcesOnly : Assemble::whole;
     std::vector<Vec2>& gradp = gradp_;
     pressureGradient(gradp);
     updateD();
     const FvMatrix<Vec2>& UEqn = UEqn_;
-    momentumEquation(inertia, UEqn_);
-    UEqnP_.assign(UEqn);  // with the pressure gradient (the matrices keep their storage)
+    momentumEquation(inertia, what, UEqn_);
+    UEqnP_.assign(UEqn, what);  // with the pressure gradient (the matrices keep their storage)
     UEqnP_ += gradp;
     const double residual = UEqnP_.solve(U_.cells, Usolvers_);  // predictor
     if (!std::isfinite(residual))
         throw DivergenceError("velocity-pressure formulation: the momentum residual is not finite at t = " +
                               std::to_string(time_) + " s");
     for (int corr = 0; corr < controls_.piso.correctors; ++corr) {
-        pressureEquation(UEqn, inertia, gradp, work_, pEqn_);
+        pressureEquation(UEqn, inertia, gradp, what, work_, pEqn_);
         pEqn_.solveOnly(p_.cells, pSolver_);
         updateBoundaryVelocityFlux(work_);
         updateBoundaryPressure();
@@ -300,8 +295,7 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
     s.yScale.assign(s.yCell.size(), 1.0);
     s.evaluate = [this, inertia, n, nb, nI](const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
                                             Eigen::VectorXd& yNew) {
-        keepCoefficients(false);  // assembled whole (the next loop too)
-        assembledFor_ = AssemblyKey();
+        assembledFor_ = AssemblyKey();  // assembled whole here, and so at the next loop
         unpackUnknowns(x);
         if (inertia) {
             for (int i = 0; i < n; ++i) {
@@ -317,9 +311,9 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
         std::vector<Vec2> gradp;
         pressureGradient(gradp);
         updateD();
-        momentumEquation(inertia, UEqn_);
+        momentumEquation(inertia, Assemble::whole, UEqn_);
         const std::vector<Vec2> rU = (UEqn_ + gradp).residual(U_.cells);  // b - A U
-        pressureEquation(UEqn_, inertia, gradp, work_, pEqn_);
+        pressureEquation(UEqn_, inertia, gradp, Assemble::whole, work_, pEqn_);
         const std::vector<double> rp = pEqn_.residual(p_.cells);
         updateBoundaryVelocityFlux(work_);
         updateBoundaryPressure();

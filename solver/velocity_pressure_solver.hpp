@@ -120,17 +120,16 @@ private:
     // The loop's matrices and fields, kept between loops and steps (no allocation in the time loop)
     FvMatrix<Vec2> divDevEqn_, ddtU_, UEqn_, UEqnP_;
     FvMatrix<double> pEqn_, lapP_;
-    AssemblyKey assembledFor_;  // what their coefficients hold (FvMatrix::keepCoefficients)
-    void keepCoefficients(bool keep);
+    AssemblyKey assembledFor_;  // what their coefficients hold (Assemble)
     std::vector<Vec2> gradp_;
     std::vector<double> divFlux_;
     CoupledSteps coupled_;
     Eigen::VectorXd coupledX_, coupledY_;
     bool stale_ = false;  // gradients and boundary values not yet refreshed (coupled)
 
-    void momentumEquation(bool inertia, FvMatrix<Vec2>& UEqn);
-    void pressureEquation(const FvMatrix<Vec2>& UEqn, bool inertia, const std::vector<Vec2>& gradp, PressureWork& w,
-                          FvMatrix<double>& pEqn);
+    void momentumEquation(bool inertia, Assemble what, FvMatrix<Vec2>& UEqn);
+    void pressureEquation(const FvMatrix<Vec2>& UEqn, bool inertia, const std::vector<Vec2>& gradp, Assemble what,
+                          PressureWork& w, FvMatrix<double>& pEqn);
     void updateBoundaryVelocityFlux(const PressureWork& w);
     AffineStep affineStep(bool inertia);
     void packHistory(bool inertia);

@@ -280,7 +280,7 @@ int main(int argc, char** argv) {
           "cell, factorised (sparse LDL^T, the loops' LinearSolver), median of 5; solves per step: 2 per outer loop "
           "(displacement: its two components), 4 per outer loop (velocity-pressure: two components and two pressure "
           "corrections). The rest of a step is the explicit operators and the sources of the equations "
-          "(the matrices' coefficients are assembled once per time step size, FvMatrix::keepCoefficients; "
+          "(the matrices' coefficients are assembled once per time step size, Assemble::sourcesOnly afterwards; "
           "everything into storage kept between steps: no allocation).\n\n| formulation | mesh | solves/step | one solve µs | solves µs/step | µs/step segregated | "
           "solves' share |\n|---|---|---|---|---|---|---|\n";
     for (const auto& m : meshes) {
