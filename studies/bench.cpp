@@ -129,20 +129,219 @@ std::string machine() {
     return cpu;
 }
 
+// The splitting error: the tip at the end of the same run, segregated against
+// coupled ([0] segregated, [1] coupled).
+struct Pair {
+    double tip[2] = {NAN, NAN}, us[2] = {NAN, NAN};
+    double segregatedOuter = NAN;
+};
+
+const char* usage =
+    "usage: bench [--quick] [--reps N] [--out DIR]\n"
+    "Times a step of the 20x5 beam (studies/scenes/beam20x5.json, Euler, dt = 1e-4 s) for the\n"
+    "displacement and velocity-pressure formulations, segregated and coupled, on meshes\n"
+    "40x10, 80x20, 160x40, 320x80 (--quick: 40x10 and 80x20, 1 repetition), one process per\n"
+    "run; writes DIR/bench.csv and DIR/bench.md (default DIR reports/bench).\n";
+
+std::string meshName(const Mesh2& m) { return std::to_string(m.nx) + "x" + std::to_string(m.ny); }
+
+// The benchmark: every configuration on every mesh, then the tables that
+// compare them (the prose in studies/templates/bench.md).
+class Bench {
+public:
+    Bench(std::string exe, std::string out, int reps, bool quick)
+        : exe(std::move(exe)), out(std::move(out)), reps(reps), quick(quick) {
+        if (quick) {
+            meshes.resize(2);
+            meshes[0].steps = 200;
+            meshes[1].steps = 40;
+            this->reps = 1;
+        }
+    }
+
+    // Returns false when a run failed (said on stderr).
+    bool run() {
+        makeDirectories(out + "/runs");
+        csv << "formulation,strategy,mesh,cells,steps,repetitions,us_per_step_median,us_per_step_min,us_per_step_max,"
+               "us_per_cell_step,outer_per_step,setup_s,peak_memory_mb,floor_us,ratio_to_floor,coupled_unknowns,"
+               "factorisation,factor_entries,floor_sparse_lu_us,heap_allocations_per_step\n";
+        const int total = static_cast<int>(meshes.size() * configs.size());
+        int done = 0;
+        const auto start = std::chrono::steady_clock::now();
+        for (const auto& m : meshes)
+            for (const auto& c : configs) {
+                ++done;
+                double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                std::fprintf(stderr, "[%d/%d] %s, %dx%d%s\n", done, total, c.label.c_str(), m.nx, m.ny,
+                             done > 1 ? (", about " + std::to_string(int(elapsed / (done - 1) * (total - done + 1))) + " s left").c_str() : "");
+                if (!timeStep(c, m)) return false;
+            }
+        std::string thirty;
+        if (!quick && !thirtySecondRuns(thirty)) return false;
+        writeFileAtomically(out + "/bench.csv", csv.str());
+        writeFileAtomically(out + "/bench.md", fillTemplate("studies/templates/bench.md",
+                                                            {{"reps", std::to_string(reps)},
+                                                             {"machine", machine()},
+                                                             {"compiler", std::string("g++ ") + __VERSION__},
+                                                             {"version", unifsiVersion()},
+                                                             {"steps", rows.str()},
+                                                             {"splitting", splittingRows()},
+                                                             {"solves", solvesRows()},
+                                                             {"thirty_seconds", thirty}}));
+        if (!quick && out == "reports/bench")
+            writeIndex("reports", "bench", "make bench",
+                       {{"bench.md", "cost of a time step per formulation, strategy and mesh (40x10 to 320x80): us/step, us/cell-step, outer loops, setup, peak memory, and the ratio to one factorised coupled solve (also .csv)"}});
+        return true;
+    }
+
+private:
+    const std::string exe, out, scenePath = "studies/scenes/beam20x5.json";
+    int reps;
+    const bool quick;
+    std::vector<Mesh2> meshes = {{40, 10, 2000}, {80, 20, 400}, {160, 40, 60}, {320, 80, 14}};
+    const std::vector<Config> configs = {
+        {"displacement", "segregated", "displacement, segregated (tolerance 1e-6)", {}},
+        {"displacement", "coupled", "displacement, coupled", {}},
+        {"velocity-pressure", "segregated", "velocity-pressure, segregated (2 correctors, 4 outer loops)",
+         {"pressure_bc=\"normal-momentum\""}},
+        {"velocity-pressure", "coupled", "velocity-pressure, coupled", {"pressure_bc=\"normal-momentum\""}},
+    };
+    std::ostringstream csv, rows;       // the step table
+    std::map<std::string, Pair> pairs;  // formulation + mesh
+    std::vector<std::string> pairOrder;
+
+    // One configuration on one mesh, reps times: its row of the step table.
+    bool timeStep(const Config& c, const Mesh2& m) {
+        int unknowns = 0;
+        std::string used, usedSparse;
+        long entries = 0, entriesSparse = 0;
+        const double floorUs = floorMicroseconds(scenePath, c, m, "auto", unknowns, used, entries);
+        const double floorSparseUs = used.rfind("sparse", 0) == 0
+                                         ? floorUs
+                                         : floorMicroseconds(scenePath, c, m, "sparse", unknowns, usedSparse, entriesSparse);
+        std::vector<double> us, mem;
+        double outer = 0, setup = 0, allocations = 0;
+        const std::string mesh = meshName(m), key = c.formulation + " " + mesh;
+        const std::string dir = out + "/runs/" + c.formulation + "-" + c.strategy + "-" + mesh;
+        for (int r = 0; r < reps; ++r) {
+            std::vector<std::string> args = {"run", scenePath, "--out", dir,
+                                             "--set", "formulation=\"" + c.formulation + "\"",
+                                             "--set", "solver.strategy=\"" + c.strategy + "\"",
+                                             "--set", "mesh.nx=" + std::to_string(m.nx),
+                                             "--set", "mesh.ny=" + std::to_string(m.ny),
+                                             "--set", "time.end=" + fmt(m.steps * 1e-4, 10),
+                                             "--set", "output.probe_every=" + std::to_string(m.steps)};
+            for (const auto& s : c.sets) args.insert(args.end(), {"--set", s});
+            // The segregated loops' splitting error is measured here, not refused.
+            if (c.strategy == "segregated") args.insert(args.end(), {"--set", "solver.allow_unconverged=true"});
+            const double mb = runChild(exe, args);
+            if (mb < 0) {
+                std::fprintf(stderr, "bench: the run in %s failed\n", dir.c_str());
+                return false;
+            }
+            json sum = loadJson(dir + "/summary.json");
+            us.push_back(sum["wall_time_per_later_step_us"].get<double>());
+            mem.push_back(mb);
+            outer = sum["outer_iterations"]["mean"].get<double>();
+            if (!pairs.count(key)) pairOrder.push_back(key);
+            pairs[key].tip[c.strategy == "coupled"] = sum["probes"]["tip"]["y"]["final"].get<double>();
+            setup = sum["wall_time_first_two_steps_s"].get<double>();
+            allocations = sum["heap_allocations_per_later_step"].get<double>();
+        }
+        const double med = median(us);
+        Pair& pair = pairs[key];
+        pair.us[c.strategy == "coupled"] = med;
+        if (c.strategy == "segregated") pair.segregatedOuter = outer;
+        const int cells = m.nx * m.ny;
+        const double peak = *std::max_element(mem.begin(), mem.end());
+        const double lo = *std::min_element(us.begin(), us.end()), hi = *std::max_element(us.begin(), us.end());
+        csv << c.formulation << ',' << c.strategy << ',' << mesh << ',' << cells << ',' << m.steps << ',' << reps << ','
+            << fmt(med, 6) << ',' << fmt(lo, 6) << ',' << fmt(hi, 6) << ',' << fmt(med / cells, 4) << ',' << fmt(outer, 4)
+            << ',' << fmt(setup, 4) << ',' << fmt(peak, 4) << ',' << fmt(floorUs, 5) << ',' << fmt(med / floorUs, 4)
+            << ',' << unknowns << ",\"" << used << "\"," << entries << ',' << fmt(floorSparseUs, 5) << ','
+            << fmt(allocations, 4) << '\n';
+        rows << "| " << c.formulation << " | " << c.strategy << " | " << mesh << " | " << fmt(med, 4) << " | "
+             << fmt(lo, 4) << "–" << fmt(hi, 4) << " | " << fmt(med / cells, 3) << " | " << fmt(outer, 3) << " | "
+             << fmt(setup, 3) << " | " << fmt(peak, 4) << " | " << fmt(floorUs, 4) << " | " << fmt(med / floorUs, 3) << " | "
+             << used << " (" << entries << ") | " << fmt(floorSparseUs, 4) << " | " << fmt(allocations, 4) << " |\n";
+        return true;
+    }
+
+    // Segregated against coupled at the end of the same steps.
+    std::string splittingRows() const {
+        std::ostringstream md;
+        for (const std::string& key : pairOrder) {
+            const Pair& p = pairs.at(key);
+            const std::string mesh = key.substr(key.find(' ') + 1);
+            int steps = 0;
+            for (const auto& m : meshes)
+                if (meshName(m) == mesh) steps = m.steps;
+            md << "| " << key.substr(0, key.find(' ')) << " | " << mesh << " | " << steps << " | " << fmt(p.tip[1], 6) << " | "
+               << fmt((p.tip[0] - p.tip[1]) / p.tip[1], 3) << " | " << fmt(p.us[0] / p.us[1], 3) << " |\n";
+        }
+        return md.str();
+    }
+
+    // The segregated loops against the solves they make: 2 per outer loop for
+    // the displacement formulation, 2 + correctors (the paper's 2) per outer
+    // loop for the velocity-pressure one.
+    std::string solvesRows() const {
+        std::ostringstream md;
+        for (const auto& m : meshes) {
+            const double one = segregatedSolveMicroseconds(scenePath, m);
+            const std::string mesh = meshName(m);
+            for (const char* form : {"displacement", "velocity-pressure"}) {
+                const Pair& p = pairs.at(std::string(form) + " " + mesh);
+                const double solves = (std::string(form) == "displacement" ? 2.0 : 4.0) * p.segregatedOuter;
+                md << "| " << form << " | " << mesh << " | " << fmt(solves, 3) << " | " << fmt(one, 3) << " | "
+                   << fmt(solves * one, 4) << " | " << fmt(p.us[0], 4) << " | " << fmt(solves * one / p.us[0], 2) << " |\n";
+            }
+        }
+        return md.str();
+    }
+
+    // The wall-time target: a 30 s Euler run of the 40x10 beam (3e5 steps),
+    // coupled; its section of bench.md into `md`.
+    bool thirtySecondRuns(std::string& md) const {
+        std::ostringstream o;
+        o << "\n## A 30 s run (3e5 steps, 40x10, Euler, dt = 1e-4 s, coupled, probes every 100 steps)\n\n"
+          << reps << " repetition(s): the median and the spread (min-max) of the wall time.\n\n"
+          << "| formulation | wall [s] (median) | spread |\n|---|---|---|\n";
+        for (const auto& c : configs) {
+            if (c.strategy != "coupled") continue;
+            const std::string dir = out + "/runs/" + c.formulation + "-coupled-30s";
+            std::vector<double> wall;
+            for (int r = 0; r < reps; ++r) {
+                std::fprintf(stderr, "bench: the 30 s run, %s (%d/%d)\n", c.label.c_str(), r + 1, reps);
+                std::vector<std::string> args = {"run", scenePath, "--out", dir, "--set", "formulation=\"" + c.formulation + "\"",
+                                                 "--set", "solver.strategy=\"coupled\"", "--set", "time.end=30", "--set",
+                                                 "output.probe_every=100"};
+                for (const auto& s : c.sets) args.insert(args.end(), {"--set", s});
+                if (runChild(exe, args) < 0) {
+                    std::fprintf(stderr, "bench: the run in %s failed\n", dir.c_str());
+                    return false;
+                }
+                wall.push_back(loadJson(dir + "/summary.json")["wall_time_s"].get<double>());
+            }
+            o << "| " << c.formulation << " | " << fmt(median(wall), 4) << " | "
+              << fmt(*std::min_element(wall.begin(), wall.end()), 4) << "–" << fmt(*std::max_element(wall.begin(), wall.end()), 4)
+              << " |\n";
+        }
+        md = o.str();
+        return true;
+    }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string out = "reports/bench", scenePath = "studies/scenes/beam20x5.json";
+    std::string out = "reports/bench";
     int reps = 3;
     bool quick = false;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         if (a == "--help" || a == "-h") {
-            std::printf("usage: bench [--quick] [--reps N] [--out DIR]\n"
-                        "Times a step of the 20x5 beam (studies/scenes/beam20x5.json, Euler, dt = 1e-4 s) for the\n"
-                        "displacement and velocity-pressure formulations, segregated and coupled, on meshes\n"
-                        "40x10, 80x20, 160x40, 320x80 (--quick: 40x10 and 80x20, 1 repetition), one process per\n"
-                        "run; writes DIR/bench.csv and DIR/bench.md (default DIR reports/bench).\n");
+            std::printf("%s", usage);
             return 0;
         } else if (a == "--quick") {
             quick = true;
@@ -161,169 +360,7 @@ int main(int argc, char** argv) {
     }
     std::string exe = std::string(argv[0]);
     exe = exe.substr(0, exe.find_last_of('/') + 1) + "unifsi";
-    std::vector<Mesh2> meshes = {{40, 10, 2000}, {80, 20, 400}, {160, 40, 60}, {320, 80, 14}};
-    if (quick) {
-        meshes.resize(2);
-        meshes[0].steps = 200;
-        meshes[1].steps = 40;
-        reps = 1;
-    }
-    const std::vector<Config> configs = {
-        {"displacement", "segregated", "displacement, segregated (tolerance 1e-6)", {}},
-        {"displacement", "coupled", "displacement, coupled", {}},
-        {"velocity-pressure", "segregated", "velocity-pressure, segregated (2 correctors, 4 outer loops)",
-         {"pressure_bc=\"normal-momentum\""}},
-        {"velocity-pressure", "coupled", "velocity-pressure, coupled", {"pressure_bc=\"normal-momentum\""}},
-    };
-    makeDirectories(out + "/runs");
-    std::ostringstream csv, md;
-    csv << "formulation,strategy,mesh,cells,steps,repetitions,us_per_step_median,us_per_step_min,us_per_step_max,"
-           "us_per_cell_step,outer_per_step,setup_s,peak_memory_mb,floor_us,ratio_to_floor,coupled_unknowns,"
-           "factorisation,factor_entries,floor_sparse_lu_us,heap_allocations_per_step\n";
-    md << "# Benchmark: cost of a time step\n\n"
-       << "The 20x5 beam (studies/scenes/beam20x5.json), Euler, dt = 1e-4 s, one core, one process per run, "
-       << reps << " repetition(s); time per step over the steps after the first two (which hold the coupled "
-       << "strategy's setup, given as setup); floor: one solve with the factorised coupled system of the same mesh "
-       << "and formulation (median of 5), with the factorisation the coupled strategy chooses (solver.factorisation = "
-       << "auto: the envelope LU of solver/band_lu.hpp on 40x10 to 160x40, Eigen's sparse LU on 320x80), and beside it "
-       << "the floor of the sparse LU (COLAMD) of the same system; allocations: heap allocations (operator new) inside a "
-       << "step after the first two, counted by solver/allocations.cpp.\n\n"
-       << "Machine: " << machine() << "; compiler: g++ " << __VERSION__ << "; program " << unifsiVersion() << ".\n\n"
-       << "| formulation | strategy | mesh | µs/step (median) | spread | µs/cell-step | outer/step | setup s | peak MB | floor µs | × floor | factorisation (entries) | sparse-LU floor µs | allocations/step |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    // The splitting error: the tip at the end of the same run, segregated against coupled.
-    struct Pair {
-        double tip[2] = {NAN, NAN}, us[2] = {NAN, NAN};
-        double segregatedOuter = NAN;
-    };
-    std::map<std::string, Pair> pairs;  // formulation + mesh
-    std::vector<std::string> pairOrder;
-    int total = static_cast<int>(meshes.size() * configs.size()), done = 0;
-    auto start = std::chrono::steady_clock::now();
-    for (const auto& m : meshes)
-        for (const auto& c : configs) {
-            ++done;
-            double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            std::fprintf(stderr, "[%d/%d] %s, %dx%d%s\n", done, total, c.label.c_str(), m.nx, m.ny,
-                         done > 1 ? (", about " + std::to_string(int(elapsed / (done - 1) * (total - done + 1))) + " s left").c_str() : "");
-            int unknowns = 0;
-            std::string used, usedSparse;
-            long entries = 0, entriesSparse = 0;
-            const double floorUs = floorMicroseconds(scenePath, c, m, "auto", unknowns, used, entries);
-            const double floorSparseUs = used.rfind("sparse", 0) == 0
-                                             ? floorUs
-                                             : floorMicroseconds(scenePath, c, m, "sparse", unknowns, usedSparse, entriesSparse);
-            std::vector<double> us, mem;
-            double outer = 0, setup = 0, allocations = 0;
-            const std::string dir = out + "/runs/" + c.formulation + "-" + c.strategy + "-" + std::to_string(m.nx) + "x" + std::to_string(m.ny);
-            for (int r = 0; r < reps; ++r) {
-                std::vector<std::string> args = {"run", scenePath, "--out", dir,
-                                                 "--set", "formulation=\"" + c.formulation + "\"",
-                                                 "--set", "solver.strategy=\"" + c.strategy + "\"",
-                                                 "--set", "mesh.nx=" + std::to_string(m.nx),
-                                                 "--set", "mesh.ny=" + std::to_string(m.ny),
-                                                 "--set", "time.end=" + fmt(m.steps * 1e-4, 10),
-                                                 "--set", "output.probe_every=" + std::to_string(m.steps)};
-                for (const auto& s : c.sets) args.insert(args.end(), {"--set", s});
-                // The segregated loops' splitting error is measured here, not refused.
-                if (c.strategy == "segregated") args.insert(args.end(), {"--set", "solver.allow_unconverged=true"});
-                const double mb = runChild(exe, args);
-                if (mb < 0) {
-                    std::fprintf(stderr, "bench: the run in %s failed\n", dir.c_str());
-                    return 1;
-                }
-                json sum = loadJson(dir + "/summary.json");
-                us.push_back(sum["wall_time_per_later_step_us"].get<double>());
-                mem.push_back(mb);
-                outer = sum["outer_iterations"]["mean"].get<double>();
-                const std::string key = c.formulation + " " + std::to_string(m.nx) + "x" + std::to_string(m.ny);
-                if (!pairs.count(key)) pairOrder.push_back(key);
-                pairs[key].tip[c.strategy == "coupled"] = sum["probes"]["tip"]["y"]["final"].get<double>();
-                setup = sum["wall_time_first_two_steps_s"].get<double>();
-                allocations = sum["heap_allocations_per_later_step"].get<double>();
-            }
-            const double med = median(us);
-            Pair& pair = pairs[c.formulation + " " + std::to_string(m.nx) + "x" + std::to_string(m.ny)];
-            pair.us[c.strategy == "coupled"] = med;
-            if (c.strategy == "segregated") pair.segregatedOuter = outer;
-            const int cells = m.nx * m.ny;
-            const double peak = *std::max_element(mem.begin(), mem.end());
-            const std::string mesh = std::to_string(m.nx) + "x" + std::to_string(m.ny);
-            csv << c.formulation << ',' << c.strategy << ',' << mesh << ',' << cells << ',' << m.steps << ',' << reps << ','
-                << fmt(med, 6) << ',' << fmt(*std::min_element(us.begin(), us.end()), 6) << ','
-                << fmt(*std::max_element(us.begin(), us.end()), 6) << ',' << fmt(med / cells, 4) << ',' << fmt(outer, 4)
-                << ',' << fmt(setup, 4) << ',' << fmt(peak, 4) << ',' << fmt(floorUs, 5) << ',' << fmt(med / floorUs, 4)
-                << ',' << unknowns << ",\"" << used << "\"," << entries << ',' << fmt(floorSparseUs, 5) << ','
-                << fmt(allocations, 4) << '\n';
-            md << "| " << c.formulation << " | " << c.strategy << " | " << mesh << " | " << fmt(med, 4) << " | "
-               << fmt(*std::min_element(us.begin(), us.end()), 4) << "–" << fmt(*std::max_element(us.begin(), us.end()), 4)
-               << " | " << fmt(med / cells, 3) << " | " << fmt(outer, 3) << " | " << fmt(setup, 3) << " | " << fmt(peak, 4)
-               << " | " << fmt(floorUs, 4) << " | " << fmt(med / floorUs, 3) << " | " << used << " (" << entries << ") | "
-               << fmt(floorSparseUs, 4) << " | " << fmt(allocations, 4) << " |\n";
-        }
-    md << "\n## The segregated loops' splitting error beside their cost\n\nThe tip deflection at the end of each run above (the "
-          "same steps), segregated against coupled (the converged equations of the same discretisation).\n\n"
-          "| formulation | mesh | steps | tip, coupled [m] | segregated - coupled (relative) | µs/step segregated / coupled |\n|---|---|---|---|---|---|\n";
-    for (const std::string& key : pairOrder) {
-        const Pair& p = pairs[key];
-        const std::string mesh = key.substr(key.find(' ') + 1);
-        int steps = 0;
-        for (const auto& m : meshes)
-            if (std::to_string(m.nx) + "x" + std::to_string(m.ny) == mesh) steps = m.steps;
-        md << "| " << key.substr(0, key.find(' ')) << " | " << mesh << " | " << steps << " | " << fmt(p.tip[1], 6) << " | "
-           << fmt((p.tip[0] - p.tip[1]) / p.tip[1], 3) << " | " << fmt(p.us[0] / p.us[1], 3) << " |\n";
-    }
-    // The segregated loops against the solves they make: 2 per outer loop for
-    // the displacement formulation, 2 + correctors (the paper's 2) per outer
-    // loop for the velocity-pressure one.
-    md << "\n## The segregated loops against the solves they make\n\nOne segregated solve: a system of one unknown per "
-          "cell, factorised (sparse LDL^T, the loops' LinearSolver), median of 5; solves per step: 2 per outer loop "
-          "(displacement: its two components), 4 per outer loop (velocity-pressure: two components and two pressure "
-          "corrections). The rest of a step is the explicit operators and the sources of the equations "
-          "(the matrices' coefficients are assembled once per time step size, Assemble::sourcesOnly afterwards; "
-          "everything into storage kept between steps: no allocation).\n\n| formulation | mesh | solves/step | one solve µs | solves µs/step | µs/step segregated | "
-          "solves' share |\n|---|---|---|---|---|---|---|\n";
-    for (const auto& m : meshes) {
-        const double one = segregatedSolveMicroseconds(scenePath, m);
-        const std::string mesh = std::to_string(m.nx) + "x" + std::to_string(m.ny);
-        for (const char* form : {"displacement", "velocity-pressure"}) {
-            const Pair& p = pairs[std::string(form) + " " + mesh];
-            const double solves = (std::string(form) == "displacement" ? 2.0 : 4.0) * p.segregatedOuter;
-            md << "| " << form << " | " << mesh << " | " << fmt(solves, 3) << " | " << fmt(one, 3) << " | "
-               << fmt(solves * one, 4) << " | " << fmt(p.us[0], 4) << " | " << fmt(solves * one / p.us[0], 2) << " |\n";
-        }
-    }
-    // The wall-time target: a 30 s Euler run of the 40x10 beam (3e5 steps), coupled.
-    if (!quick) {
-        md << "\n## A 30 s run (3e5 steps, 40x10, Euler, dt = 1e-4 s, coupled, probes every 100 steps)\n\n"
-           << reps << " repetition(s): the median and the spread (min-max) of the wall time.\n\n"
-           << "| formulation | wall [s] (median) | spread |\n|---|---|---|\n";
-        for (const auto& c : configs) {
-            if (c.strategy != "coupled") continue;
-            const std::string dir = out + "/runs/" + c.formulation + "-coupled-30s";
-            std::vector<double> wall;
-            for (int r = 0; r < reps; ++r) {
-                std::fprintf(stderr, "bench: the 30 s run, %s (%d/%d)\n", c.label.c_str(), r + 1, reps);
-                std::vector<std::string> args = {"run", scenePath, "--out", dir, "--set", "formulation=\"" + c.formulation + "\"",
-                                                 "--set", "solver.strategy=\"coupled\"", "--set", "time.end=30", "--set",
-                                                 "output.probe_every=100"};
-                for (const auto& s : c.sets) args.insert(args.end(), {"--set", s});
-                if (runChild(exe, args) < 0) {
-                    std::fprintf(stderr, "bench: the run in %s failed\n", dir.c_str());
-                    return 1;
-                }
-                wall.push_back(loadJson(dir + "/summary.json")["wall_time_s"].get<double>());
-            }
-            md << "| " << c.formulation << " | " << fmt(median(wall), 4) << " | "
-               << fmt(*std::min_element(wall.begin(), wall.end()), 4) << "–" << fmt(*std::max_element(wall.begin(), wall.end()), 4)
-               << " |\n";
-        }
-    }
-    writeFileAtomically(out + "/bench.csv", csv.str());
-    writeFileAtomically(out + "/bench.md", md.str());
-    if (!quick && out == "reports/bench")
-        writeIndex("reports", "bench", "make bench",
-                   {{"bench.md", "cost of a time step per formulation, strategy and mesh (40x10 to 320x80): us/step, us/cell-step, outer loops, setup, peak memory, and the ratio to one factorised coupled solve (also .csv)"}});
+    if (!Bench(exe, out, reps, quick).run()) return 1;
     std::fprintf(stderr, "bench: wrote %s/bench.csv and bench.md\n", out.c_str());
     return 0;
 }

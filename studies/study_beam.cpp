@@ -45,25 +45,56 @@ std::string extName(const char* kind, const std::string& beam, const char* plane
     return std::string("ext-") + kind + "-" + beam + "-" + plane + "-ny" + std::to_string(ny);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    StudyArgs args{"reports/beam"};
-    if (int rc = parseStudyArgs(argc, argv, "study_beam", usage, args); rc >= 0) return rc;
-    const std::string out = args.out;
-    const bool quick = args.quick;
-    try {
-        // 1. The three beams and their references.
-        const double E = 4e9, nu = 0.3, rho = 1450, h = 5, tau = 1e6;
-        std::vector<Beam> beams = {{"10x5", 10, 0.0866, 11.64, 0, 0}, {"20x5", 20, 0.62, 3.32, 0, 0}, {"40x5", 40, 4.72, 0.86, 0, 0}};
-        std::vector<Run> runs;
+// The study: plan the runs, run (or reuse) them, then one function per report
+// file.  The tables' prose: studies/templates/beam_table2.md and
+// beam_table2_extended.md; the README's: studies/templates/beam.md.
+class BeamStudy {
+public:
+    BeamStudy(std::string out, bool quick)
+        : out(std::move(out)), quick(quick), runner(this->out + "/runs"),
+          staticNy(quick ? std::vector<int>{2, 4, 8} : std::vector<int>{10, 20, 40, 80}),
+          transientNy(quick ? std::vector<int>{2, 4, 8} : std::vector<int>{10, 20, 40}) {
         for (Beam& b : beams) {
             // The paper's analytic values: Eq. 19 (2 delta, the maximum of a step
             // response) and Eq. 20, both with the plane-stress E as printed.
             b.analyticMax = 2 * analytic::cantileverEndDeflection(tau, b.L, h, E, nu);
             b.analyticFreq = analytic::eulerBernoulliFrequency(E, rho, b.L, h);
-            // The paper's settings ship as scenes (the velocity-pressure formulation,
-            // normal momentum, 2 correctors x 4 outer loops, BDF2, dt = 1e-4 s).
+        }
+    }
+
+    void run(int jobs) {
+        std::vector<Run> runs = table2Runs();
+        const std::vector<Run> extended = extendedRuns(), pictures = pictureRuns();
+        runs.insert(runs.end(), extended.begin(), extended.end());
+        runs.insert(runs.end(), pictures.begin(), pictures.end());
+        makeDirectories(out + "/runs");
+        runner.runAll(runs, jobs);
+        table2 = std::vector<Run>(runs.begin(), runs.begin() + beams.size());
+        writeTable2();
+        writeExtendedTable();
+        writeTipFigures();
+        writePictures(pictures);
+        writeReadme();
+    }
+
+private:
+    const double E = 4e9, nu = 0.3, rho = 1450, h = 5, tau = 1e6;
+    const std::string out;
+    const bool quick;
+    Runner runner;
+    std::vector<Beam> beams = {{"10x5", 10, 0.0866, 11.64, 0, 0}, {"20x5", 20, 0.62, 3.32, 0, 0}, {"40x5", 40, 4.72, 0.86, 0, 0}};
+    // The extended table: static deflection and the mesh's fundamental frequency
+    // on four meshes, the step-response maximum on three.
+    const std::vector<int> staticNy, transientNy;
+    std::vector<Run> table2;            // the paper's runs, one per beam
+    std::map<std::string, double> rich;  // Richardson values by beam, plane and quantity
+
+    // 1. The three beams at the paper's settings, which ship as scenes (the
+    //    velocity-pressure formulation, normal momentum, 2 correctors x 4 outer
+    //    loops, BDF2, dt = 1e-4 s), for 6 periods.
+    std::vector<Run> table2Runs() const {
+        std::vector<Run> runs;
+        for (const Beam& b : beams) {
             json scene = loadJson("studies/scenes/beam" + b.id + "_vp.json");
             scene["solver"] = solverOf("segregated");  // the paper's algorithm: its fixed loops
             double end = std::ceil(6.0 / b.analyticFreq * 10) / 10;  // 6 periods, to 0.1 s
@@ -78,13 +109,13 @@ int main(int argc, char** argv) {
             scene["output"] = {{"probe_every", 10}};
             runs.push_back({"beam" + b.id, scene});
         }
-        // 1b. The extended table: the displacement formulation (coupled: the
-        //     converged answer of each mesh) on meshes refined by 2 from dx = 0.5 m,
-        //     in both planes; static deflection and the mesh's fundamental frequency
-        //     on four meshes, the step-response maximum on three.
-        const std::vector<int> staticNy = quick ? std::vector<int>{2, 4, 8} : std::vector<int>{10, 20, 40, 80};
-        const std::vector<int> transientNy = quick ? std::vector<int>{2, 4, 8} : std::vector<int>{10, 20, 40};
-        const std::size_t table2Runs = runs.size();
+        return runs;
+    }
+
+    // 1b. The displacement formulation (coupled: the converged answer of each
+    //     mesh) on meshes refined by 2 from dx = 0.5 m, in both planes.
+    std::vector<Run> extendedRuns() const {
+        std::vector<Run> runs;
         for (const Beam& b : beams)
             for (const char* plane : {"stress", "strain"}) {
                 json base = loadJson("studies/scenes/beam" + b.id + ".json");
@@ -113,102 +144,87 @@ int main(int argc, char** argv) {
                     runs.push_back({extName("transient", b.id, plane, ny), j});
                 }
             }
-        // 1c. The pictures: the 20x5 beam over its first half period in both
-        //     formulations (and both pressure conditions), VTK frames every
-        //     2.5 ms; the 40x5 beam over two periods.
-        const std::size_t extendedEnd = runs.size();
-        {
-            const double dtp = quick ? 5e-4 : 1e-4;
-            auto picture = [&](const std::string& name, json j, double end, long framesEvery) {
-                if (quick) j["mesh"]["nx"] = j["mesh"]["nx"].get<int>() / 2, j["mesh"]["ny"] = 5;
-                j["time"] = {{"scheme", "bdf2"}, {"dt", dtp}, {"end", end}};
-                j["output"] = {{"probe_every", 5}, {"fields_every", std::max(1L, framesEvery)}};
-                runs.push_back({name, j});
-            };
-            json disp = loadJson("studies/scenes/beam20x5.json");
-            disp["solver"] = {{"strategy", "coupled"}};
-            picture("picture-20x5-displacement", disp, 0.4, std::lround(2.5e-3 / dtp));
-            json nm = loadJson("studies/scenes/beam20x5_vp.json");
-            nm["solver"] = solverOf("segregated");
-            picture("picture-20x5-vp-normal-momentum", nm, 0.4, std::lround(2.5e-3 / dtp));
-            json tb = nm;
-            tb["pressure_bc"] = "traction-balance";
-            picture("picture-20x5-vp-traction-balance", tb, 0.4, std::lround(2.5e-3 / dtp));
-            json longBeam = loadJson("studies/scenes/beam40x5.json");
-            longBeam["solver"] = {{"strategy", "coupled"}};
-            picture("picture-40x5-displacement", longBeam, 2.4, std::lround(2.4e-2 / dtp));
-        }
-        // 2. Run (or reuse) them.
-        makeDirectories(out + "/runs");
-        Runner runner(out + "/runs");
-        runner.runAll(runs, args.jobs);
-        const std::vector<Run> pictureRuns(runs.begin() + extendedEnd, runs.end());
-        runs.resize(table2Runs);
+        return runs;
+    }
 
-        // 3. Table 2: predicted against analytic, beside the paper's predicted values.
-        std::ostringstream csv, md, tex;
+    // 1c. The pictures: the 20x5 beam over its first half period in both
+    //     formulations (and both pressure conditions), VTK frames every
+    //     2.5 ms; the 40x5 beam over two periods.
+    std::vector<Run> pictureRuns() const {
+        std::vector<Run> runs;
+        const double dtp = quick ? 5e-4 : 1e-4;
+        auto picture = [&](const std::string& name, json j, double end, long framesEvery) {
+            if (quick) j["mesh"]["nx"] = j["mesh"]["nx"].get<int>() / 2, j["mesh"]["ny"] = 5;
+            j["time"] = {{"scheme", "bdf2"}, {"dt", dtp}, {"end", end}};
+            j["output"] = {{"probe_every", 5}, {"fields_every", std::max(1L, framesEvery)}};
+            runs.push_back({name, j});
+        };
+        json disp = loadJson("studies/scenes/beam20x5.json");
+        disp["solver"] = {{"strategy", "coupled"}};
+        picture("picture-20x5-displacement", disp, 0.4, std::lround(2.5e-3 / dtp));
+        json nm = loadJson("studies/scenes/beam20x5_vp.json");
+        nm["solver"] = solverOf("segregated");
+        picture("picture-20x5-vp-normal-momentum", nm, 0.4, std::lround(2.5e-3 / dtp));
+        json tb = nm;
+        tb["pressure_bc"] = "traction-balance";
+        picture("picture-20x5-vp-traction-balance", tb, 0.4, std::lround(2.5e-3 / dtp));
+        json longBeam = loadJson("studies/scenes/beam40x5.json");
+        longBeam["solver"] = {{"strategy", "coupled"}};
+        picture("picture-40x5-displacement", longBeam, 2.4, std::lround(2.4e-2 / dtp));
+        return runs;
+    }
+
+    // The tip's maximum and frequency of one of the paper's runs.
+    struct Tip { double max, frequency; };
+    Tip tipOf(size_t beam) const {
+        const json s = runner.summary(table2[beam].name);
+        const json& tip = s["probes"]["tip"]["y"];
+        return {tip["max"].get<double>(), tip["frequency_hz"].is_number() ? tip["frequency_hz"].get<double>() : std::nan("")};
+    }
+
+    // 3. Table 2: predicted against analytic, beside the paper's predicted values.
+    void writeTable2() const {
+        std::ostringstream csv, md, tex, wall;
         csv << "beam,mesh,analytic_max_m,paper_max_m,predicted_max_m,max_diff_pct,analytic_freq_hz,paper_freq_hz,"
                "predicted_freq_hz,freq_diff_pct\n";
-        md << "# Table 2 of the paper, regenerated\n\n"
-           << "Velocity-pressure formulation (normal-momentum pressure condition), BDF2, dt = 1e-4 s, "
-              "2 PISO correctors, 4 outer loops, plane strain, dx = 0.5 m. Difference as the paper defines it: "
-              "|predicted - analytic| / analytic x 100.\n\n"
-           << "| beam | mesh | max: analytic [m] | paper | predicted | diff % | paper diff % | freq: analytic [Hz] | "
-              "paper | predicted | diff % | paper diff % |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         tex << "% Table 2 regenerated by study_beam (unifsi " << unifsiVersion() << ")\n"
             << "\\begin{tabular}{llrrrrrrrr}\n\\hline\nBeam & Mesh & \\multicolumn{4}{c}{Max. displacement [m]} & "
                "\\multicolumn{4}{c}{Frequency [Hz]} \\\\\n & & Analytic & Paper & Predicted & Diff.\\,\\% & Analytic & "
                "Paper & Predicted & Diff.\\,\\% \\\\\n\\hline\n";
         for (size_t i = 0; i < beams.size(); ++i) {
             const Beam& b = beams[i];
-            json s = runner.summary(runs[i].name);
-            const json& tip = s["probes"]["tip"]["y"];
-            double pmax = tip["max"].get<double>();
-            double pf = tip["frequency_hz"].is_number() ? tip["frequency_hz"].get<double>() : std::nan("");
-            double dmax = std::abs(pmax - b.analyticMax) / b.analyticMax * 100;
-            double df = std::abs(pf - b.analyticFreq) / b.analyticFreq * 100;
+            const Tip t = tipOf(i);
+            double dmax = std::abs(t.max - b.analyticMax) / b.analyticMax * 100;
+            double df = std::abs(t.frequency - b.analyticFreq) / b.analyticFreq * 100;
             double paperDmax = std::abs(b.paperMax - b.analyticMax) / b.analyticMax * 100;
             double paperDf = std::abs(b.paperFreq - b.analyticFreq) / b.analyticFreq * 100;
-            std::string mesh = std::to_string(runs[i].scene["mesh"]["nx"].get<int>()) + "x" +
-                               std::to_string(runs[i].scene["mesh"]["ny"].get<int>());
-            csv << b.id << ',' << mesh << ',' << fmt(b.analyticMax, 6) << ',' << b.paperMax << ',' << fmt(pmax, 6) << ','
-                << fmt(dmax, 4) << ',' << fmt(b.analyticFreq, 6) << ',' << b.paperFreq << ',' << fmt(pf, 6) << ','
+            std::string mesh = std::to_string(table2[i].scene["mesh"]["nx"].get<int>()) + "x" +
+                               std::to_string(table2[i].scene["mesh"]["ny"].get<int>());
+            csv << b.id << ',' << mesh << ',' << fmt(b.analyticMax, 6) << ',' << b.paperMax << ',' << fmt(t.max, 6) << ','
+                << fmt(dmax, 4) << ',' << fmt(b.analyticFreq, 6) << ',' << b.paperFreq << ',' << fmt(t.frequency, 6) << ','
                 << fmt(df, 4) << '\n';
             md << "| " << b.id << " | " << mesh << " | " << fmt(b.analyticMax) << " | " << b.paperMax << " | "
-               << fmt(pmax) << " | " << fmt(dmax, 3) << " | " << fmt(paperDmax, 3) << " | " << fmt(b.analyticFreq)
-               << " | " << b.paperFreq << " | " << fmt(pf) << " | " << fmt(df, 3) << " | " << fmt(paperDf, 3) << " |\n";
-            tex << b.id << " & " << mesh << " & " << fmt(b.analyticMax) << " & " << b.paperMax << " & " << fmt(pmax)
-                << " & " << fmt(dmax, 3) << " & " << fmt(b.analyticFreq) << " & " << b.paperFreq << " & " << fmt(pf)
+               << fmt(t.max) << " | " << fmt(dmax, 3) << " | " << fmt(paperDmax, 3) << " | " << fmt(b.analyticFreq)
+               << " | " << b.paperFreq << " | " << fmt(t.frequency) << " | " << fmt(df, 3) << " | " << fmt(paperDf, 3) << " |\n";
+            tex << b.id << " & " << mesh << " & " << fmt(b.analyticMax) << " & " << b.paperMax << " & " << fmt(t.max)
+                << " & " << fmt(dmax, 3) << " & " << fmt(b.analyticFreq) << " & " << b.paperFreq << " & " << fmt(t.frequency)
                 << " & " << fmt(df, 3) << " \\\\\n";
         }
         tex << "\\hline\n\\end{tabular}\n";
-        md << "\nWall time per run (s): ";
-        for (size_t i = 0; i < runs.size(); ++i)
-            md << (i ? ", " : "") << runs[i].name << " " << fmt(runner.summary(runs[i].name)["wall_time_s"].get<double>(), 3);
-        md << ".\n";
+        for (size_t i = 0; i < table2.size(); ++i)
+            wall << (i ? ", " : "") << table2[i].name << " " << fmt(runner.summary(table2[i].name)["wall_time_s"].get<double>(), 3);
         writeFileAtomically(out + "/table2.csv", csv.str());
-        writeFileAtomically(out + "/table2.md", md.str());
+        writeFileAtomically(out + "/table2.md",
+                            fillTemplate("studies/templates/beam_table2.md", {{"rows", md.str()}, {"wall_times", wall.str()}}));
         writeFileAtomically(out + "/table2.tex", tex.str());
+    }
 
-        // 3b. The extended table.
-        std::ostringstream ecsv, emd;
+    // 3b. The extended table: each quantity on the refined meshes, Richardson,
+    //     beam theory and Timoshenko in the same plane.
+    void writeExtendedTable() {
+        std::ostringstream ecsv, rows;
         ecsv << "beam,plane,quantity,dx0_m,value_dx0,value_dx0_2,value_dx0_4,value_dx0_8,finest_change_pct,observed_order,"
                 "richardson,beam_theory,timoshenko,paper_predicted,coarse_error_pct,theory_error_pct\n";
-        emd << "# Table 2 extended: mesh error, beam-theory error and the choice of plane\n\n"
-            << "Displacement formulation, coupled strategy (each mesh's converged answer), meshes refined by 2 from dx = "
-            << fmt(5.0 / staticNy[0]) << " m. Static end deflection and the mesh's fundamental frequency (inverse iteration on "
-               "the semi-discrete system: no time-step error) on " << staticNy.size() << " meshes; the maximum of the step "
-               "response (BDF2, ~1000 steps per period, over the first 2.5 periods: the maximum depends on the window, "
-               "because the higher modes beat with the fundamental) on " << transientNy.size() << ". Richardson from the "
-               "last three meshes; its own uncertainty is about the last change / (2^order - 1). Beam theory in the same plane: Eq. 19 (static; twice it for the maximum) and Eq. 20 with "
-               "E' = E/(1-nu^2), nu' = nu/(1-nu) in plane strain; Timoshenko: the exact Timoshenko-beam frequency with "
-               "Cowper's shear coefficient. coarse error: the dx = 0.5 m value against Richardson; theory error: beam theory "
-               "against Richardson.\n\n"
-            << "| beam | plane | quantity | dx = 0.5 | /2 | /4 | /8 | last change % | order | Richardson | beam theory | "
-               "Timoshenko | paper predicted | coarse error % | theory error % |\n"
-            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-        // Richardson values by beam and plane, for the decomposition below.
-        std::map<std::string, double> rich;
         for (const Beam& b : beams)
             for (const char* plane : {"stress", "strain"}) {
                 const bool strain = std::strcmp(plane, "strain") == 0;
@@ -237,47 +253,52 @@ int main(int argc, char** argv) {
                          << val(1, 7) << ',' << val(2, 7) << ',' << val(3, 7) << ',' << num(q.c.change, 4) << ','
                          << num(q.c.order, 3) << ',' << num(q.c.richardson, 7) << ',' << fmt(q.theory, 7) << ','
                          << num(q.timo, 7) << ',' << num(q.paper, 4) << ',' << num(coarseErr, 4) << ',' << num(theoryErr, 4) << '\n';
-                    emd << "| " << b.id << " | " << plane << " | " << q.name << " | " << val(0, 5) << " | " << val(1, 5) << " | "
-                        << val(2, 5) << " | " << val(3, 5) << " | " << num(q.c.change, 2) << " | " << num(q.c.order, 3) << " | "
-                        << num(q.c.richardson, 5) << " | " << fmt(q.theory, 5) << " | " << num(q.timo, 5) << " | "
-                        << num(q.paper, 4) << " | " << num(coarseErr, 3) << " | " << num(theoryErr, 3) << " |\n";
+                    rows << "| " << b.id << " | " << plane << " | " << q.name << " | " << val(0, 5) << " | " << val(1, 5) << " | "
+                         << val(2, 5) << " | " << val(3, 5) << " | " << num(q.c.change, 2) << " | " << num(q.c.order, 3) << " | "
+                         << num(q.c.richardson, 5) << " | " << fmt(q.theory, 5) << " | " << num(q.timo, 5) << " | "
+                         << num(q.paper, 4) << " | " << num(coarseErr, 3) << " | " << num(theoryErr, 3) << " |\n";
                 }
             }
-        // How the paper's difference (its predicted against Eqs. 19-20 as printed,
-        // plane stress) factors: predicted/analytic = (coarse mesh/converged, strain)
-        // x (converged strain/converged stress) x (converged stress/beam theory, stress).
-        emd << "\n## Where the paper's difference comes from\n\n"
-            << "The paper's difference compares its predicted value with Eqs. 19-20 in plane stress. It factors into the mesh "
-               "error of the 0.5 m mesh (our velocity-pressure Table 2 value against the plane-strain Richardson value), the "
-               "choice of plane (converged strain against converged stress) and the beam-theory error (converged plane stress "
-               "against Eq. 19/20). In percent:\n\n"
-            << "| beam | quantity | paper's difference | ours (Table 2) | mesh (strain, dx = 0.5) | plane (strain vs stress) | beam theory (stress) | which plane the paper's value is nearer |\n"
-            << "|---|---|---|---|---|---|---|---|\n";
+        writeFileAtomically(out + "/table2_extended.csv", ecsv.str());
+        writeFileAtomically(out + "/table2_extended.md",
+                            fillTemplate("studies/templates/beam_table2_extended.md",
+                                         {{"dx0", fmt(5.0 / staticNy[0])},
+                                          {"static_meshes", std::to_string(staticNy.size())},
+                                          {"transient_meshes", std::to_string(transientNy.size())},
+                                          {"rows", rows.str()},
+                                          {"decomposition", decomposition()}}));
+    }
+
+    // How the paper's difference (its predicted against Eqs. 19-20 as printed,
+    // plane stress) factors: predicted/analytic = (coarse mesh/converged, strain)
+    // x (converged strain/converged stress) x (converged stress/beam theory, stress).
+    std::string decomposition() const {
+        std::ostringstream d;
         for (size_t i = 0; i < beams.size(); ++i) {
             const Beam& b = beams[i];
-            const json sum = runner.summary(runs[i].name);
-            const json& tip = sum["probes"]["tip"]["y"];
+            const Tip t = tipOf(i);
             for (const char* q : {"max_m", "freq_hz"}) {
                 const bool isMax = std::strcmp(q, "max_m") == 0;
                 const double analyticV = isMax ? b.analyticMax : b.analyticFreq, paperV = isMax ? b.paperMax : b.paperFreq;
-                const double ours = isMax ? tip["max"].get<double>() : tip["frequency_hz"].get<double>();
-                const double rs = rich[b.id + "stress" + q], rn = rich[b.id + "strain" + q];
+                const double ours = isMax ? t.max : t.frequency;
+                const double rs = rich.at(b.id + "stress" + q), rn = rich.at(b.id + "strain" + q);
                 const double nearStrain = std::abs(paperV - rn), nearStress = std::abs(paperV - rs);
-                emd << "| " << b.id << " | " << q << " | " << fmt(100 * (paperV / analyticV - 1), 3) << " | "
-                    << fmt(100 * (ours / analyticV - 1), 3) << " | " << fmt(100 * (ours / rn - 1), 3) << " | "
-                    << fmt(100 * (rn / rs - 1), 3) << " | " << fmt(100 * (rs / analyticV - 1), 3) << " | "
-                    << (nearStrain < nearStress ? "strain" : "stress") << " (" << fmt(100 * (paperV / rn - 1), 2)
-                    << "% from strain, " << fmt(100 * (paperV / rs - 1), 2) << "% from stress) |\n";
+                d << "| " << b.id << " | " << q << " | " << fmt(100 * (paperV / analyticV - 1), 3) << " | "
+                  << fmt(100 * (ours / analyticV - 1), 3) << " | " << fmt(100 * (ours / rn - 1), 3) << " | "
+                  << fmt(100 * (rn / rs - 1), 3) << " | " << fmt(100 * (rs / analyticV - 1), 3) << " | "
+                  << (nearStrain < nearStress ? "strain" : "stress") << " (" << fmt(100 * (paperV / rn - 1), 2)
+                  << "% from strain, " << fmt(100 * (paperV / rs - 1), 2) << "% from stress) |\n";
             }
         }
-        writeFileAtomically(out + "/table2_extended.csv", ecsv.str());
-        writeFileAtomically(out + "/table2_extended.md", emd.str());
+        return d.str();
+    }
 
-        // 4. Figures 8 and 9: the tip displacement against time, with the
-        //    analytic static deflection and maximum as reference lines.
+    // 4. Figures 8 and 9: the tip displacement against time, with the
+    //    analytic static deflection and maximum as reference lines.
+    void writeTipFigures() const {
         const std::vector<std::pair<size_t, std::string>> figures = {{0, "fig8_beam10x5"}, {2, "fig9_beam40x5"}};
         for (const auto& [i, name] : figures) {
-            Series p = runner.probes(runs[i].name);
+            Series p = runner.probes(table2[i].name);
             const std::vector<double>& y = p.column("tip_y");
             std::ostringstream data;
             data << "t_s,tip_displacement_m\n";
@@ -291,56 +312,71 @@ int main(int argc, char** argv) {
                                                  {"static_", fmt(beams[i].analyticMax / 2, 6)},
                                                  {"maximum", fmt(beams[i].analyticMax, 6)}});
         }
-        // 4b. The pictures, each at the first maximum of its run's tip deflection.
-        {
-            auto firstMaximum = [&](const std::string& name) {
-                const Series p = runner.probes(name);
-                const std::vector<double>& y = p.column("tip_y");
-                const double top = *std::max_element(y.begin(), y.end());
-                for (size_t k = 1; k + 1 < y.size(); ++k)
-                    if (y[k] >= y[k - 1] && y[k] >= y[k + 1] && y[k] > 0.5 * top) return p.t[k];
-                return p.t.back();
-            };
-            const std::string disp = runner.folder(pictureRuns[0].name), nm = runner.folder(pictureRuns[1].name),
-                              tb = runner.folder(pictureRuns[2].name), longBeam = runner.folder(pictureRuns[3].name);
-            const double tDisp = firstMaximum(pictureRuns[0].name), tNm = firstMaximum(pictureRuns[1].name),
-                         tTb = firstMaximum(pictureRuns[2].name);
-            std::fprintf(stderr, "study_beam: first maxima of the pictures' runs: %.4g s (displacement), %.4g s (normal momentum), %.4g s (traction balance)\n", tDisp, tNm, tTb);
-            PlotOptions sxx = fieldPicture("sxx", {disp, nm}, {"displacement formulation (coupled, BDF2)",
-                                                               "velocity-pressure, normal momentum (the paper's settings)"});
-            sxx.times = {tDisp, tNm};
-            drawPicture(sxx, out + "/fig_deformed_sxx");
-            // The two conditions at one moment, and their difference: where
-            // they part is the boundary cells' pressure.
-            PlotOptions p = fieldPicture("p", {tb, nm}, {"velocity-pressure, traction balance", "velocity-pressure, normal momentum (the paper's)"});
-            p.times = {tNm};
-            p.difference = true;
-            drawPicture(p, out + "/fig_pressure_conditions");
-            PlotOptions a;
-            a.quiet = true;
-            a.kind = "animation";
-            a.field = "sxx";
-            a.runs = {longBeam};
-            a.out = out + "/anim_beam40x5.gif";
-            plotRuns(a);
-        }
-        // 5. What the numbers say, and the index.
-        // The prose: studies/templates/beam.md (its numbers are the paper's and those of the runs it names).
+    }
+
+    // The time of the first maximum of a run's tip deflection.
+    double firstMaximum(const std::string& name) const {
+        const Series p = runner.probes(name);
+        const std::vector<double>& y = p.column("tip_y");
+        const double top = *std::max_element(y.begin(), y.end());
+        for (size_t k = 1; k + 1 < y.size(); ++k)
+            if (y[k] >= y[k - 1] && y[k] >= y[k + 1] && y[k] > 0.5 * top) return p.t[k];
+        return p.t.back();
+    }
+
+    // 4b. The pictures, each at the first maximum of its run's tip deflection.
+    void writePictures(const std::vector<Run>& pictureRuns) const {
+        const std::string disp = runner.folder(pictureRuns[0].name), nm = runner.folder(pictureRuns[1].name),
+                          tb = runner.folder(pictureRuns[2].name), longBeam = runner.folder(pictureRuns[3].name);
+        const double tDisp = firstMaximum(pictureRuns[0].name), tNm = firstMaximum(pictureRuns[1].name),
+                     tTb = firstMaximum(pictureRuns[2].name);
+        std::fprintf(stderr, "study_beam: first maxima of the pictures' runs: %.4g s (displacement), %.4g s (normal momentum), %.4g s (traction balance)\n", tDisp, tNm, tTb);
+        PlotOptions sxx = fieldPicture("sxx", {disp, nm}, {"displacement formulation (coupled, BDF2)",
+                                                           "velocity-pressure, normal momentum (the paper's settings)"});
+        sxx.times = {tDisp, tNm};
+        drawPicture(sxx, out + "/fig_deformed_sxx");
+        // The two conditions at one moment, and their difference: where
+        // they part is the boundary cells' pressure.
+        PlotOptions p = fieldPicture("p", {tb, nm}, {"velocity-pressure, traction balance", "velocity-pressure, normal momentum (the paper's)"});
+        p.times = {tNm};
+        p.difference = true;
+        drawPicture(p, out + "/fig_pressure_conditions");
+        PlotOptions a;
+        a.quiet = true;
+        a.kind = "animation";
+        a.field = "sxx";
+        a.runs = {longBeam};
+        a.out = out + "/anim_beam40x5.gif";
+        plotRuns(a);
+    }
+
+    // 5. What the numbers say (its numbers are the paper's and those of the
+    //    runs it names), and the index.
+    void writeReadme() const {
         writeFileAtomically(out + "/README.md", fillTemplate("studies/templates/beam.md", {{"version", unifsiVersion()}}));
-        if (!quick) {
-            std::string reports = out.substr(0, out.find_last_of('/'));
-            writeIndex(reports, out.substr(out.find_last_of('/') + 1), "make study-beam",
-                       {{"table2.md", "Table 2 regenerated: maximum end displacement and frequency of the three beams, analytic, paper and predicted (also .csv, .tex)"},
-                        {"fig8_beam10x5.png", "Figure 8: end displacement of the 10x5 beam against time, with the analytic static deflection and maximum (also .svg, data .csv)"},
-                        {"fig9_beam40x5.png", "Figure 9: the same for the 40x5 beam (also .svg, data .csv)"},
-                        {"table2_extended.md", "Table 2 extended: static deflection, maximum and frequency of the three beams in both planes on refined meshes, Richardson values, beam-theory and Timoshenko references, and where the paper's difference comes from (also .csv)"},
-                        {"fig_deformed_sxx.png", "the deformed 20x5 beam at its first maximum coloured by sigma_xx, the displacement and the velocity-pressure formulations side by side (also .svg; ParaView files in runs/picture-20x5-*/fields.pvd)"},
-                        {"fig_pressure_conditions.png", "the velocity-pressure pressure field of the 20x5 beam at its first maximum, the traction-balance and the normal-momentum conditions side by side, and their difference (also .svg)"},
-                        {"anim_beam40x5.gif", "the 40x5 beam's first two periods, coloured by sigma_xx (animated GIF)"},
-                        {"paraview_beam20x5.png", "the same 20x5 beam rendered by ParaView itself from the run's fields.pvd (Warp By Vector x2, sigma_xx; made by `make render-paraview`)"},
-                        {"README.md", "what the beam study shows, and why plane strain"}});
-        }
-        std::cerr << "study_beam: results in " << out << "/\n";
+        if (quick) return;
+        std::string reports = out.substr(0, out.find_last_of('/'));
+        writeIndex(reports, out.substr(out.find_last_of('/') + 1), "make study-beam",
+                   {{"table2.md", "Table 2 regenerated: maximum end displacement and frequency of the three beams, analytic, paper and predicted (also .csv, .tex)"},
+                    {"fig8_beam10x5.png", "Figure 8: end displacement of the 10x5 beam against time, with the analytic static deflection and maximum (also .svg, data .csv)"},
+                    {"fig9_beam40x5.png", "Figure 9: the same for the 40x5 beam (also .svg, data .csv)"},
+                    {"table2_extended.md", "Table 2 extended: static deflection, maximum and frequency of the three beams in both planes on refined meshes, Richardson values, beam-theory and Timoshenko references, and where the paper's difference comes from (also .csv)"},
+                    {"fig_deformed_sxx.png", "the deformed 20x5 beam at its first maximum coloured by sigma_xx, the displacement and the velocity-pressure formulations side by side (also .svg; ParaView files in runs/picture-20x5-*/fields.pvd)"},
+                    {"fig_pressure_conditions.png", "the velocity-pressure pressure field of the 20x5 beam at its first maximum, the traction-balance and the normal-momentum conditions side by side, and their difference (also .svg)"},
+                    {"anim_beam40x5.gif", "the 40x5 beam's first two periods, coloured by sigma_xx (animated GIF)"},
+                    {"paraview_beam20x5.png", "the same 20x5 beam rendered by ParaView itself from the run's fields.pvd (Warp By Vector x2, sigma_xx; made by `make render-paraview`)"},
+                    {"README.md", "what the beam study shows, and why plane strain"}});
+    }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    StudyArgs args{"reports/beam"};
+    if (int rc = parseStudyArgs(argc, argv, "study_beam", usage, args); rc >= 0) return rc;
+    try {
+        BeamStudy(args.out, args.quick).run(args.jobs);
+        std::cerr << "study_beam: results in " << args.out << "/\n";
         return 0;
     } catch (const std::exception& e) {
         std::cerr << "study_beam: error: " << e.what() << "\n";

@@ -64,16 +64,45 @@ Loss lossOf(const Series& s, double T, an::SchemeKind kind, double dt) {
     return l;
 }
 
-}  // namespace
+// One row of the table: a run's loss over a span.
+struct Row {
+    std::string run, scheme, strategy;
+    double dt, T;
+    Loss loss;
+    double paper, wall;
+    long steps;
+    std::string diverged;  // the reason, if the run stopped early
+};
 
-int main(int argc, char** argv) {
-    StudyArgs args{"reports/dissipation"};
-    if (int rc = parseStudyArgs(argc, argv, "study_dissipation", usage, args); rc >= 0) return rc;
-    const std::string out = args.out;
-    const bool quick = args.quick;
-    try {
-        const double T30 = quick ? 1.0 : 30, T100 = quick ? 1.5 : 100, T4 = quick ? 0.7 : 3;
-        json base = loadJson("studies/scenes/beam20x5.json");
+std::string num(double x, int d) { return std::isfinite(x) ? fmt(x, d) : std::string(); }
+
+// The study: plan the runs, run (or reuse) them, then the curves, the table
+// (its prose in studies/templates/dissipation.md and
+// dissipation_differences.md) and the figures.
+class DissipationStudy {
+public:
+    DissipationStudy(std::string out, bool quick)
+        : out(std::move(out)), quick(quick), runner(this->out + "/runs"), T30(quick ? 1.0 : 30), T100(quick ? 1.5 : 100),
+          T4(quick ? 0.7 : 3) {}
+
+    void run(int jobs) {
+        runner.runAll(plan(), jobs);
+        writeCurves();
+        measure();
+        writeTable();
+        writeFigures();
+    }
+
+private:
+    const std::string out;
+    const bool quick;
+    Runner runner;
+    const double T30, T100, T4;  // the spans: the paper's 30 s and 100 s, Figure 4's 3 s
+    json base;                   // the beam of every run
+    std::vector<Row> rows;
+
+    std::vector<Run> plan() {
+        base = loadJson("studies/scenes/beam20x5.json");
         base["mesh"]["nx"] = quick ? 20 : 40;
         base["mesh"]["ny"] = quick ? 5 : 10;
         json vp = base;
@@ -112,67 +141,56 @@ int main(int argc, char** argv) {
             j["output"] = {{"probe_every", c.probeEvery}};
             runs.push_back({c.name, j});
         }
-        Runner runner(out + "/runs");
-        runner.runAll(runs, args.jobs);
+        return runs;
+    }
 
-        // Curves and losses.  A run that diverged has no envelope to draw (its
-        // growth swamps the others); the tables report it.
-        auto diverged = [&](const std::string& n) { return runner.summary(n).contains("diverged"); };
-        auto alive = [&](const std::string& names) {
-            std::istringstream in(names);
-            std::string n, shown, dead;
-            while (in >> n) {
-                const bool d = diverged(n);
-                std::string& list = d ? dead : shown;
-                list += (list.empty() ? "" : d ? ", " : " ") + n;
+    bool diverged(const std::string& n) const { return runner.summary(n).contains("diverged"); }
+
+    // The tip (or its envelope) of some runs up to T, as one CSV for a figure.
+    // A run that diverged has no envelope to draw (its growth swamps the
+    // others); the tables report it.
+    void tipCsv(const std::vector<std::string>& names, const std::string& file, bool envelopes, double T) const {
+        std::ostringstream o;
+        o.precision(10);
+        o << "run,t_s," << (envelopes ? "peak_m" : "tip_m") << "\n";
+        for (const auto& n : names) {
+            if (envelopes && diverged(n)) continue;
+            Series s = runner.probes(n);
+            const std::vector<double>& tip = s.column("tip_y");
+            if (envelopes) {
+                SignalStats st = analyseSignal(s.t, tip);
+                Envelope e = envelope(s.t, tip, st.mean);
+                // A run that diverged is drawn until its envelope has grown by half.
+                for (size_t i = 0; i < e.t.size() && e.peak[i] < 1.5 * e.peak.front(); ++i)
+                    if (e.t[i] <= T + 1e-9) o << n << ',' << e.t[i] << ',' << e.peak[i] << '\n';
+            } else {
+                for (size_t i = 0; i < s.t.size(); ++i)
+                    if (s.t[i] <= T + 1e-9) o << n << ',' << s.t[i] << ',' << tip[i] << '\n';
             }
-            return std::pair<std::string, std::string>{shown, dead};
-        };
-        auto tipCsv = [&](const std::vector<std::string>& names, const std::string& file, bool envelopes, double T) {
-            std::ostringstream o;
-            o.precision(10);
-            o << "run,t_s," << (envelopes ? "peak_m" : "tip_m") << "\n";
-            for (const auto& n : names) {
-                if (envelopes && diverged(n)) continue;
-                Series s = runner.probes(n);
-                const std::vector<double>& tip = s.column("tip_y");
-                if (envelopes) {
-                    SignalStats st = analyseSignal(s.t, tip);
-                    Envelope e = envelope(s.t, tip, st.mean);
-                    // A run that diverged is drawn until its envelope has grown by half.
-                    for (size_t i = 0; i < e.t.size() && e.peak[i] < 1.5 * e.peak.front(); ++i)
-                        if (e.t[i] <= T + 1e-9) o << n << ',' << e.t[i] << ',' << e.peak[i] << '\n';
-                } else {
-                    for (size_t i = 0; i < s.t.size(); ++i)
-                        if (s.t[i] <= T + 1e-9) o << n << ',' << s.t[i] << ',' << tip[i] << '\n';
-                }
-            }
-            writeFileAtomically(out + "/" + file + ".csv", o.str());
-        };
+        }
+        writeFileAtomically(out + "/" + file + ".csv", o.str());
+    }
+
+    void writeCurves() const {
         tipCsv({"fig4-displacement", "fig4-vp-4loops", "nm-euler-1e-4"}, "fig4_formulations", false, T4);
         tipCsv({"nm-euler-1e-4", "nm-bdf2-1e-4", "tb-euler-1e-4", "tb-bdf2-1e-4"}, "fig5_euler_bdf2", true, T100);
         tipCsv({"nm-euler-1e-4", "nm-euler-1e-5", "nm-euler-1e-6", "tb-euler-1e-4", "tb-euler-1e-5", "tb-euler-1e-6"},
                "fig6_time_step", true, T30);
         tipCsv({"nm-euler-1e-5", "nm-bdf2-1e-4", "tb-euler-1e-5", "tb-bdf2-1e-4"}, "fig7_euler1e-5_bdf2", true, T30);
+    }
 
-        struct Row {
-            std::string run, scheme, strategy;
-            double dt, T;
-            Loss loss;
-            double paper, wall;
-            long steps;
-            std::string diverged;  // the reason, if the run stopped early
-        };
-        std::vector<Row> rows;
-        auto addRow = [&](const std::string& run, const std::string& scheme, const std::string& strategy, double dt,
-                          double T, an::SchemeKind kind, double paper) {
-            json sum = runner.summary(run);
-            rows.push_back({run, scheme, strategy, dt, T, lossOf(runner.probes(run), T, kind, dt), paper,
-                            sum["wall_time_s"].get<double>(), sum["steps"].get<long>(),
-                            sum.contains("diverged") ? sum["diverged"].get<std::string>() : std::string()});
-            Row& r = rows.back();
-            if (!r.diverged.empty()) r.loss.peakLoss = r.loss.amplitudeLoss = NAN;  // growth, not loss
-        };
+    void addRow(const std::string& run, const std::string& scheme, const std::string& strategy, double dt, double T,
+                an::SchemeKind kind, double paper) {
+        json sum = runner.summary(run);
+        rows.push_back({run, scheme, strategy, dt, T, lossOf(runner.probes(run), T, kind, dt), paper,
+                        sum["wall_time_s"].get<double>(), sum["steps"].get<long>(),
+                        sum.contains("diverged") ? sum["diverged"].get<std::string>() : std::string()});
+        Row& r = rows.back();
+        if (!r.diverged.empty()) r.loss.peakLoss = r.loss.amplitudeLoss = NAN;  // growth, not loss
+    }
+
+    // The losses of the table's rows, beside the paper's (14.7% and 33.3%).
+    void measure() {
         const auto E = an::SchemeKind::velocityPressureEuler, B = an::SchemeKind::velocityPressureBDF2;
         addRow("fig4-vp-4loops", "euler", "segregated (4 outer loops)", 1e-4, T4, E, NAN);
         for (const char* bc : {"nm", "tb"}) {
@@ -187,40 +205,17 @@ int main(int argc, char** argv) {
         for (const Row& r : rows)
             if (!std::isfinite(r.loss.peakLoss) && r.diverged.empty())
                 throw std::runtime_error("run " + r.run + ": fewer than two peaks, no envelope loss");
-        auto num = [](double x, int d) { return std::isfinite(x) ? fmt(x, d) : std::string(); };
+    }
 
-        std::ostringstream csv, md;
-        csv << "run,formulation,scheme,strategy,dt_s,span_s,frequency_hz,loss_pct,amplitude_loss_pct,predicted_loss_pct,"
-               "paper_loss_pct,steps,wall_s,diverged\n";
-        md << "# Numerical dissipation (Figures 4-7 of the paper), regenerated\n\n"
-           << "The 20x5 beam, " << base["mesh"]["nx"].get<int>() << "x" << base["mesh"]["ny"].get<int>()
-           << ", plane strain, velocity-pressure formulation; nm-: the paper's normal-momentum pressure condition, tb-: "
-           << "traction balance. Loss: the last peak of the end displacement below the first, over the span between them "
-           << "(the paper's measure); amplitude loss: the same for the peak above the mean (twice as large for a step "
-           << "response); predicted: the single-mode theory of the scheme (analytic/time_schemes, Euler or BDF2 for dU/dt "
-           << "with the trapezoidal Eq. 8) at the run's own frequency over the same span.\n\n"
-           << "| run | scheme | dt [s] | strategy | span [s] | f [Hz] | loss % | amplitude loss % | predicted % | paper % | steps | wall [s] |\n"
-           << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-        for (const Row& r : rows) {
-            const std::string div = r.diverged.empty() ? "" : "diverged at step " + std::to_string(r.steps);
-            csv << r.run << ",velocity-pressure," << r.scheme << ',' << r.strategy << ',' << fmt(r.dt) << ','
-                << num(r.loss.T, 6) << ',' << num(r.loss.frequency, 6) << ',' << num(r.loss.peakLoss, 5) << ','
-                << num(r.loss.amplitudeLoss, 5) << ',' << num(r.loss.predicted, 5) << ',' << num(r.paper, 4) << ','
-                << r.steps << ',' << fmt(r.wall, 4) << ',' << div << '\n';
-            md << "| " << r.run << " | " << r.scheme << " | " << fmt(r.dt) << " | " << r.strategy << " | "
-               << num(r.loss.T, 4) << " | " << num(r.loss.frequency, 4) << " | "
-               << (r.diverged.empty() ? num(r.loss.peakLoss, 3) : "**" + div + "**") << " | "
-               << num(r.loss.amplitudeLoss, 3) << " | " << num(r.loss.predicted, 3) << " | " << num(r.paper, 4) << " | "
-               << r.steps << " | " << fmt(r.wall, 3) << " |\n";
-        }
-        // The paper's comparisons, in loss points over 30 s.
-        auto rowOf = [&](const std::string& run, double T) -> const Row& {
-            for (const Row& r : rows)
-                if (r.run == run && std::abs(r.T - T) < 1e-9) return r;
-            throw std::runtime_error("no row " + run);
-        };
-        md << "\nThe paper's comparisons (differences of the " << fmt(T30) << " s losses, percentage points):\n\n"
-           << "| comparison | nm: ours | nm: predicted | tb: ours | tb: predicted | paper |\n|---|---|---|---|---|---|\n";
+    const Row& rowOf(const std::string& run, double T) const {
+        for (const Row& r : rows)
+            if (r.run == run && std::abs(r.T - T) < 1e-9) return r;
+        throw std::runtime_error("no row " + run);
+    }
+
+    // The paper's comparisons, in loss points over 30 s.
+    std::string comparisons() const {
+        std::ostringstream md;
         struct Cmp { const char* label; const char* a; const char* b; const char* paper; };
         for (const Cmp& c : {Cmp{"Euler 1e-4 → 1e-5 s", "euler-1e-4", "euler-1e-5", "~7.5"},
                              Cmp{"Euler 1e-5 → 1e-6 s", "euler-1e-5", "euler-1e-6", "0.62"},
@@ -234,33 +229,73 @@ int main(int argc, char** argv) {
             }
             md << " | " << c.paper << " |\n";
         }
-        md << "\nWall time on this machine, one core. Runs that diverged are marked: their envelope grows (solver/README.md, stability).\n";
-        // Where ours and the paper's differ, with this run's numbers.
-        {
-            const Row &e4 = rowOf("nm-euler-1e-4", T30), &e4l = rowOf("nm-euler-1e-4", T100), &b4 = rowOf("nm-bdf2-1e-4", T30),
-                      &e5 = rowOf("nm-euler-1e-5", T30), &tb5 = rowOf("tb-euler-1e-5", T30), &tb6 = rowOf("tb-euler-1e-6", T30),
-                      &tbb = rowOf("tb-bdf2-1e-4", T30), &nm6 = rowOf("nm-euler-1e-6", T30), &f4 = rowOf("fig4-vp-4loops", T4);
-            const std::map<std::string, std::string> v = {
-                {"e4_loss", num(e4.loss.peakLoss, 3)}, {"e4l_loss", num(e4l.loss.peakLoss, 3)},
-                {"e4_theory", num(e4.loss.predicted, 3)}, {"e4l_theory", num(e4l.loss.predicted, 3)},
-                {"f4_loss", num(f4.loss.peakLoss, 3)}, {"f4_span", num(f4.loss.T, 2)}, {"f4_theory", num(f4.loss.predicted, 3)},
-                {"b4_loss", num(b4.loss.peakLoss, 3)}, {"tbb_loss", num(tbb.loss.peakLoss, 3)}, {"b4_theory", num(b4.loss.predicted, 2)},
-                {"e5_loss", num(e5.loss.peakLoss, 3)}, {"tb5_loss", num(tb5.loss.peakLoss, 3)}, {"e5_theory", num(e5.loss.predicted, 3)},
-                {"tb6_loss", num(tb6.loss.peakLoss, 3)}, {"tb6_theory", num(tb6.loss.predicted, 3)},
-                {"fall_4_5", num(e4.loss.peakLoss - e5.loss.peakLoss, 3)}, {"fall_4_5_theory", num(e4.loss.predicted - e5.loss.predicted, 3)},
-                {"fall_5_6", num(tb5.loss.peakLoss - tb6.loss.peakLoss, 3)}, {"fall_5_6_theory", num(tb5.loss.predicted - tb6.loss.predicted, 3)},
-                {"nm6", nm6.diverged.empty()
-                            ? std::string("- The normal-momentum run at dt = 1e-6 s ran to the end here.\n")
-                            : "- **The normal-momentum condition diverges at dt = 1e-6 s** (" + nm6.diverged +
-                                  "): its step map has a growing mode there (spectral radius 1.0000518 per step on 40x10, "
-                                  "solver/README.md); traction balance runs the " + std::to_string(tb6.steps) + " steps in " +
-                                  num(tb6.wall, 3) + " s.\n"}};
-            md << fillTemplate("studies/templates/dissipation_differences.md", v);
+        return md.str();
+    }
+
+    // Where ours and the paper's differ, with this run's numbers.
+    std::string differences() const {
+        const Row &e4 = rowOf("nm-euler-1e-4", T30), &e4l = rowOf("nm-euler-1e-4", T100), &b4 = rowOf("nm-bdf2-1e-4", T30),
+                  &e5 = rowOf("nm-euler-1e-5", T30), &tb5 = rowOf("tb-euler-1e-5", T30), &tb6 = rowOf("tb-euler-1e-6", T30),
+                  &tbb = rowOf("tb-bdf2-1e-4", T30), &nm6 = rowOf("nm-euler-1e-6", T30), &f4 = rowOf("fig4-vp-4loops", T4);
+        const std::map<std::string, std::string> v = {
+            {"e4_loss", num(e4.loss.peakLoss, 3)}, {"e4l_loss", num(e4l.loss.peakLoss, 3)},
+            {"e4_theory", num(e4.loss.predicted, 3)}, {"e4l_theory", num(e4l.loss.predicted, 3)},
+            {"f4_loss", num(f4.loss.peakLoss, 3)}, {"f4_span", num(f4.loss.T, 2)}, {"f4_theory", num(f4.loss.predicted, 3)},
+            {"b4_loss", num(b4.loss.peakLoss, 3)}, {"tbb_loss", num(tbb.loss.peakLoss, 3)}, {"b4_theory", num(b4.loss.predicted, 2)},
+            {"e5_loss", num(e5.loss.peakLoss, 3)}, {"tb5_loss", num(tb5.loss.peakLoss, 3)}, {"e5_theory", num(e5.loss.predicted, 3)},
+            {"tb6_loss", num(tb6.loss.peakLoss, 3)}, {"tb6_theory", num(tb6.loss.predicted, 3)},
+            {"fall_4_5", num(e4.loss.peakLoss - e5.loss.peakLoss, 3)}, {"fall_4_5_theory", num(e4.loss.predicted - e5.loss.predicted, 3)},
+            {"fall_5_6", num(tb5.loss.peakLoss - tb6.loss.peakLoss, 3)}, {"fall_5_6_theory", num(tb5.loss.predicted - tb6.loss.predicted, 3)},
+            {"nm6", nm6.diverged.empty()
+                        ? std::string("- The normal-momentum run at dt = 1e-6 s ran to the end here.\n")
+                        : "- **The normal-momentum condition diverges at dt = 1e-6 s** (" + nm6.diverged +
+                              "): its step map has a growing mode there (spectral radius 1.0000518 per step on 40x10, "
+                              "solver/README.md); traction balance runs the " + std::to_string(tb6.steps) + " steps in " +
+                              num(tb6.wall, 3) + " s.\n"}};
+        return fillTemplate("studies/templates/dissipation_differences.md", v);
+    }
+
+    void writeTable() const {
+        std::ostringstream csv, md;
+        csv << "run,formulation,scheme,strategy,dt_s,span_s,frequency_hz,loss_pct,amplitude_loss_pct,predicted_loss_pct,"
+               "paper_loss_pct,steps,wall_s,diverged\n";
+        for (const Row& r : rows) {
+            const std::string div = r.diverged.empty() ? "" : "diverged at step " + std::to_string(r.steps);
+            csv << r.run << ",velocity-pressure," << r.scheme << ',' << r.strategy << ',' << fmt(r.dt) << ','
+                << num(r.loss.T, 6) << ',' << num(r.loss.frequency, 6) << ',' << num(r.loss.peakLoss, 5) << ','
+                << num(r.loss.amplitudeLoss, 5) << ',' << num(r.loss.predicted, 5) << ',' << num(r.paper, 4) << ','
+                << r.steps << ',' << fmt(r.wall, 4) << ',' << div << '\n';
+            md << "| " << r.run << " | " << r.scheme << " | " << fmt(r.dt) << " | " << r.strategy << " | "
+               << num(r.loss.T, 4) << " | " << num(r.loss.frequency, 4) << " | "
+               << (r.diverged.empty() ? num(r.loss.peakLoss, 3) : "**" + div + "**") << " | "
+               << num(r.loss.amplitudeLoss, 3) << " | " << num(r.loss.predicted, 3) << " | " << num(r.paper, 4) << " | "
+               << r.steps << " | " << fmt(r.wall, 3) << " |\n";
         }
         writeFileAtomically(out + "/dissipation.csv", csv.str());
-        writeFileAtomically(out + "/dissipation.md", md.str());
+        writeFileAtomically(out + "/dissipation.md",
+                            fillTemplate("studies/templates/dissipation.md",
+                                         {{"mesh", std::to_string(base["mesh"]["nx"].get<int>()) + "x" +
+                                                       std::to_string(base["mesh"]["ny"].get<int>())},
+                                          {"rows", md.str()},
+                                          {"span", fmt(T30)},
+                                          {"comparisons", comparisons()},
+                                          {"differences", differences()}}));
+    }
 
-        // Figures (gnuplot; a missing gnuplot is reported, not fatal).
+    // The runs of a figure that can be drawn, and those that diverged.
+    std::pair<std::string, std::string> alive(const std::string& names) const {
+        std::istringstream in(names);
+        std::string n, shown, dead;
+        while (in >> n) {
+            const bool d = diverged(n);
+            std::string& list = d ? dead : shown;
+            list += (list.empty() ? "" : d ? ", " : " ") + n;
+        }
+        return {shown, dead};
+    }
+
+    // Figures (gnuplot; a missing gnuplot is reported, not fatal), and the index.
+    void writeFigures() const {
         struct Fig { std::string file, title, ylabel, runs; double tmax; std::string style; };
         const std::vector<Fig> figs = {
             {"fig4_formulations", "Fig. 4: end displacement, displacement vs velocity-pressure formulation (Euler, dt = 1e-4 s)",
@@ -280,15 +315,25 @@ int main(int argc, char** argv) {
                                                  {"term", term}, {"title", title}, {"ylabel", f.ylabel},
                                                  {"runs", shown}, {"tmax", fmt(f.tmax)}, {"style", f.style}});
         }
-        if (!quick)
-            writeIndex("reports", "dissipation", "make study-dissipation",
-                       {{"dissipation.md", "envelope loss of each run, ours vs the paper's vs the time-scheme theory, with wall times"},
-                        {"dissipation.csv", "the same as CSV"},
-                        {"fig4_formulations.png", "Fig. 4: end displacement, displacement vs velocity-pressure formulation"},
-                        {"fig5_euler_bdf2.png", "Fig. 5: envelope, Euler (to 100 s) vs BDF2 (30 s), dt = 1e-4 s"},
-                        {"fig6_time_step.png", "Fig. 6: envelope, Euler at dt = 1e-4, 1e-5, 1e-6 s"},
-                        {"fig7_euler1e-5_bdf2.png", "Fig. 7: envelope, Euler 1e-5 s vs BDF2 1e-4 s"}});
-        std::fprintf(stderr, "study_dissipation: wrote %s/dissipation.md\n", out.c_str());
+        if (quick) return;
+        writeIndex("reports", "dissipation", "make study-dissipation",
+                   {{"dissipation.md", "envelope loss of each run, ours vs the paper's vs the time-scheme theory, with wall times"},
+                    {"dissipation.csv", "the same as CSV"},
+                    {"fig4_formulations.png", "Fig. 4: end displacement, displacement vs velocity-pressure formulation"},
+                    {"fig5_euler_bdf2.png", "Fig. 5: envelope, Euler (to 100 s) vs BDF2 (30 s), dt = 1e-4 s"},
+                    {"fig6_time_step.png", "Fig. 6: envelope, Euler at dt = 1e-4, 1e-5, 1e-6 s"},
+                    {"fig7_euler1e-5_bdf2.png", "Fig. 7: envelope, Euler 1e-5 s vs BDF2 1e-4 s"}});
+    }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    StudyArgs args{"reports/dissipation"};
+    if (int rc = parseStudyArgs(argc, argv, "study_dissipation", usage, args); rc >= 0) return rc;
+    try {
+        DissipationStudy(args.out, args.quick).run(args.jobs);
+        std::fprintf(stderr, "study_dissipation: wrote %s/dissipation.md\n", args.out.c_str());
     } catch (const std::exception& e) {
         std::cerr << "study_dissipation: error: " << e.what() << "\n";
         return 1;
