@@ -261,6 +261,23 @@ inline int parseStudyArgs(int argc, char** argv, const char* name, const char* u
     return -1;
 }
 
+// The whole main() of a study driver: its command line (parseStudyArgs),
+// then Study(out, quick).run(jobs); any error ends it with its message on
+// stderr and exit status 1.
+template <class Study>
+int studyMain(int argc, char** argv, const char* name, const char* usage, const char* defaultOut) {
+    StudyArgs args{defaultOut};
+    if (int rc = parseStudyArgs(argc, argv, name, usage, args); rc >= 0) return rc;
+    try {
+        Study(args.out, args.quick).run(args.jobs);
+        std::fprintf(stderr, "%s: results in %s/\n", name, args.out.c_str());
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: error: %s\n", name, e.what());
+        return 1;
+    }
+}
+
 // A quantity on meshes refined by 2: the change on the finest [%], the
 // observed order and the Richardson value from the last three (NaN when the
 // changes do not shrink monotonically).  The one convergence helper of the studies.

@@ -371,15 +371,4 @@ private:
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    StudyArgs args{"reports/beam"};
-    if (int rc = parseStudyArgs(argc, argv, "study_beam", usage, args); rc >= 0) return rc;
-    try {
-        BeamStudy(args.out, args.quick).run(args.jobs);
-        std::cerr << "study_beam: results in " << args.out << "/\n";
-        return 0;
-    } catch (const std::exception& e) {
-        std::cerr << "study_beam: error: " << e.what() << "\n";
-        return 1;
-    }
-}
+int main(int argc, char** argv) { return studyMain<BeamStudy>(argc, argv, "study_beam", usage, "reports/beam"); }

@@ -291,15 +291,4 @@ private:
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    StudyArgs args{"reports/cylinder"};
-    if (int rc = parseStudyArgs(argc, argv, "study_cylinder", usage, args); rc >= 0) return rc;
-    try {
-        CylinderStudy(args.out, args.quick).run(args.jobs);
-        std::fprintf(stderr, "study_cylinder: wrote %s/\n", args.out.c_str());
-    } catch (const std::exception& e) {
-        std::cerr << "study_cylinder: error: " << e.what() << "\n";
-        return 1;
-    }
-    return 0;
-}
+int main(int argc, char** argv) { return studyMain<CylinderStudy>(argc, argv, "study_cylinder", usage, "reports/cylinder"); }

@@ -328,15 +328,4 @@ private:
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    StudyArgs args{"reports/dissipation"};
-    if (int rc = parseStudyArgs(argc, argv, "study_dissipation", usage, args); rc >= 0) return rc;
-    try {
-        DissipationStudy(args.out, args.quick).run(args.jobs);
-        std::fprintf(stderr, "study_dissipation: wrote %s/dissipation.md\n", args.out.c_str());
-    } catch (const std::exception& e) {
-        std::cerr << "study_dissipation: error: " << e.what() << "\n";
-        return 1;
-    }
-    return 0;
-}
+int main(int argc, char** argv) { return studyMain<DissipationStudy>(argc, argv, "study_dissipation", usage, "reports/dissipation"); }

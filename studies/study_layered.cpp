@@ -406,20 +406,9 @@ private:
                     {"cylinder.md", "the compound Lame cylinder (two layers, E 1:10): errors of u_r, s_tt and p on 4 meshes and their order (also .csv, .tex)"},
                     {"cantilever.md", "the layered cantilever: static deflection and first frequency on refined meshes, Richardson values against transformed-section beam theory (also .csv, .tex)"},
                     {"fig_layered_cylinder.png", "the pressure and the hoop stress across the compound cylinder's interface, computed and exact"}});
-        std::cout << "study_layered: wrote " << out << "/README.md\n";
     }
 };
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    StudyArgs args{"reports/layered"};
-    if (int rc = parseStudyArgs(argc, argv, "study_layered", usage, args); rc >= 0) return rc;
-    try {
-        LayeredStudy(args.out, args.quick).run(args.jobs);
-    } catch (const std::exception& e) {
-        std::cerr << "study_layered: " << e.what() << "\n";
-        return 1;
-    }
-    return 0;
-}
+int main(int argc, char** argv) { return studyMain<LayeredStudy>(argc, argv, "study_layered", usage, "reports/layered"); }
