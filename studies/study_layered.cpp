@@ -150,7 +150,7 @@ public:
           nrs(quick ? std::vector<int>{4, 8} : std::vector<int>{8, 16, 32, 64}),
           base(loadJson("studies/scenes/layered_cantilever.json")), L(base["mesh"]["length"].get<double>()),
           staticNy(quick ? std::vector<int>{4, 8} : std::vector<int>{8, 16, 32, 64}),
-          transientNy(quick ? std::vector<int>{4} : std::vector<int>{8, 16, 32}) {}
+          transientNy(quick ? std::vector<int>{4} : std::vector<int>{8, 16, 32, 64}) {}
 
     void run(int jobs) {
         const std::vector<Run> runs = plan();
@@ -193,7 +193,7 @@ private:
         // 2. the cylinder
         for (const auto& v : variants)
             for (int nr : nrs) runs.push_back({cylName(v, nr), cyl.scene(v, nr)});
-        // 3. the cantilever: static on 4 meshes, transient (the frequency) on 3
+        // 3. the cantilever: static on 4 meshes, transient (the frequency) on 4 too
         for (const auto& plane : planes) {
             const std::vector<an::Layer> layers = layersOf(base, plane);
             y0[plane] = an::neutralAxis(layers);
