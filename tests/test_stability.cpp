@@ -27,6 +27,10 @@ double spectralRadius(const json& j) {
     Eigen::EigenSolver<Eigen::MatrixXd> es(c->stepMatrix(), false);
     return es.eigenvalues().cwiseAbs().maxCoeff();
 }
+// The 20x5 beam's dynamic maximum in beam theory: twice the static end
+// deflection of Eq. 19 (0.679 m, Table 2); a bounded run stays below twice it.
+const double kBeam20x5DynamicMax = 2 * analytic::cantileverEndDeflection(1e6, 20, 5, 4e9, 0.3);
+
 json beam(const char* formulation, double dt) {
     json j = unifsi::test::beamScene(20, 5, "strain", 1.0);
     j["formulation"] = formulation;
@@ -113,7 +117,7 @@ TEST_CASE("Courant number 10: bounded over 300 steps, decaying at the time schem
         const double predicted = 1 - std::pow(schemeProperties(kind, 2 * M_PI * r.frequency * dt).amplitudePerStep, 1 / (r.frequency * dt));
         INFO(formulation << ": max |tip| " << r.maxAbs << " m, decay per period " << r.decayPerPeriod << ", theory " << predicted);
         CHECK_FALSE(r.diverged);
-        CHECK(r.maxAbs < 2 * 0.679);  // below twice the beam theory's dynamic maximum (Table 2)
+        CHECK(r.maxAbs < 2 * kBeam20x5DynamicMax);
         CHECK(r.decayPerPeriod == Approx(predicted).margin(0.05));
     }
     // BDF2 at the same step: bounded too, and far less damped.
@@ -122,7 +126,7 @@ TEST_CASE("Courant number 10: bounded over 300 steps, decaying at the time schem
     j["time"] = {{"scheme", "bdf2"}, {"dt", dt}, {"end", 300 * dt}};
     const TipRun r = tipRun(j);
     CHECK_FALSE(r.diverged);
-    CHECK(r.maxAbs < 2 * 0.679);
+    CHECK(r.maxAbs < 2 * kBeam20x5DynamicMax);
     CHECK(std::abs(r.decayPerPeriod) < 0.03);
 }
 
@@ -139,6 +143,6 @@ TEST_CASE("nu = 0.5 runs in the velocity-pressure formulation: bounded, no growi
         const TipRun r = tipRun(j);
         CHECK_FALSE(r.diverged);
         CHECK(r.maxAbs > 0);
-        CHECK(r.maxAbs < 2 * 0.679);
+        CHECK(r.maxAbs < 2 * kBeam20x5DynamicMax);
     }
 }
