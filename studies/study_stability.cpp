@@ -10,7 +10,8 @@
 //     settings): bounded or not, growth or decay per period of the tip's
 //     oscillation, outer-loop convergence; very long runs (1e6 steps: drift of
 //     the mean, growth) and a tiny dt (1e-7 s: round-off).
-// All on small meshes (a dense eigen-decomposition per case).
+// All on small meshes (a dense eigen-decomposition per case).  The README's
+// prose is studies/templates/stability.md.
 #include "beam.hpp"
 #include "displacement_solver.hpp"
 #include "run.hpp"
@@ -152,70 +153,169 @@ RunStats statsOf(const Series& s, const json& summary, double limit, bool longRu
     return r;
 }
 
-}  // namespace
+// The step map's growing pair omega, and the dt below which a scheme no
+// longer covers it: where its damping per step at Re omega equals the mode's
+// growth |Im omega| dt (the damping grows faster with dt); NaN if no crossing.
+double growthThreshold(std::complex<double> w, an::SchemeKind kind) {
+    auto f = [&](double dt) { return (1 - an::schemeProperties(kind, w.real() * dt).amplitudePerStep) - std::abs(w.imag()) * dt; };
+    double lo = 1e-10, hi = 1 / w.real();  // up to omega dt = 1
+    if (f(lo) > 0 || f(hi) < 0) return NAN;
+    for (int i = 0; i < 100; ++i) {
+        const double mid = std::sqrt(lo * hi);
+        (f(mid) < 0 ? lo : hi) = mid;
+    }
+    return std::sqrt(lo * hi);
+}
 
-int main(int argc, char** argv) {
-    StudyArgs args{"reports/stability"};
-    if (int rc = parseStudyArgs(argc, argv, "study_stability", usage, args); rc >= 0) return rc;
-    const std::string out = args.out;
-    const bool quick = args.quick;
-    try {
-        json base = loadJson("studies/scenes/beam20x5.json");
-        base["mesh"]["nx"] = 20;
-        base["mesh"]["ny"] = 5;
-        base["solver"] = {{"strategy", "coupled"}};
-        const double E = base["material"]["E"].get<double>(), rho = base["material"]["rho"].get<double>();
-        const double L0 = base["mesh"]["length"].get<double>(), h0 = base["mesh"]["height"].get<double>();
-        const double dx = L0 / 20;
-        const double c0 = waveSpeed(E, 0.3, rho);
+// A number that may be missing: blank in the tables.
+std::string num(double x, int digits) { return std::isfinite(x) ? fmt(x, digits) : ""; }
 
-        // ---- spectral radius sweeps -------------------------------------------
-        struct Case {
-            std::string sweep;
-            double value, E, nu, dt, L, h;
-            int nx, ny;
-        };
-        std::vector<Case> cases;
+// A table of which only the CSV or only the Markdown is written (the
+// stability tables' two forms carry different columns): one name list.
+Table oneForm(std::vector<std::string> names) { return Table(names, names); }
+
+// One spectral case: a beam (L x h, nx x ny cells) of modulus E and ratio nu at
+// step dt, the point `value` of sweep `sweep`.
+struct Case {
+    std::string sweep;
+    double value, E, nu, dt, L, h;
+    int nx, ny;
+};
+// Its spectrum for one variant and scheme: the radius (NaN: refused) and, for
+// a growing mode, its operator frequency.
+struct Spec {
+    std::string sweep, variant, scheme;
+    double value, dt, radius;
+    std::complex<double> w;
+};
+// A solution setting of the time runs (correctors x outer loops for PISO).
+struct Setting {
+    std::string id, strategy;
+    int correctors, outer;
+    double tolerance;
+};
+const std::vector<Setting> settings = {{"coupled", "coupled", 0, 0, 0},
+                                       {"piso-1x1", "segregated", 1, 1, 0},
+                                       {"piso-2x4", "segregated", 2, 4, 0},
+                                       {"piso-2x20", "segregated", 2, 20, 0}};
+// One time run; label: its row of the map (empty: not on the map).
+struct TimeCase {
+    std::string name, group, label;
+    double courant, dt, nu;
+    json scene;
+    double limit;  // bounded: the tip within this [m]
+    bool longRun;  // the mean's drift measured
+};
+// What the README reads back from a time run.
+struct RunRow {
+    std::string name, group;
+    bool bounded, grows;
+    double growth, drift, residual, divergedAt;
+};
+
+// The sweeps other than the Courant number's (run in time with the segregated loops only).
+bool isOtherSweep(const std::string& sweep) {
+    return sweep == "poisson" || sweep == "aspect_ratio" || sweep == "slenderness" || sweep == "young_at_courant_1";
+}
+
+// The study: its spectral and time cases, and one function per output.
+class StabilityStudy {
+public:
+    StabilityStudy(std::string outDir, bool quick)
+        : out(std::move(outDir)), quick(quick), base(baseScene()), E(base["material"]["E"].get<double>()),
+          rho(base["material"]["rho"].get<double>()), L0(base["mesh"]["length"].get<double>()),
+          h0(base["mesh"]["height"].get<double>()), dx(L0 / 20), c0(waveSpeed(E, 0.3, rho)),
+          maxAnalytic(2 * analytic::cantileverEndDeflection(1e6, L0, h0, E, 0.3)),  // step load: twice the static
+          Tsim(quick ? 0.05 : 1.5),                                                  // five periods of the fundamental
+          runner(out + "/runs") {}
+
+    void run(int jobs) {
+        cases = spectralCases();
+        spectra();
+        tcases = timeCases();
+        std::vector<Run> runs;
+        for (const TimeCase& t : tcases) runs.push_back({t.name, t.scene});
+        runner.runAll(runs, jobs);
+        analyseRuns();
+        if (!quick) tiny = tinyStepTable();
+        writeTables();
+        // The README and the figure only of the full study (the quick one lacks their cases).
+        if (!quick) {
+            writeFileAtomically(out + "/README.md", readme());
+            figureAndIndex();
+        }
+        std::fprintf(stderr, "study_stability: wrote %s/stability.md\n", out.c_str());
+    }
+
+private:
+    const std::string out;
+    const bool quick;
+    const json base;  // the 20x5 beam on 20x5 cells, coupled
+    const double E, rho, L0, h0, dx, c0, maxAnalytic, Tsim;
+    Runner runner;
+    std::vector<Case> cases;
+    std::vector<Spec> specs;
+    std::vector<TimeCase> tcases;
+    std::map<std::string, RunRow> rrows;
+    std::map<std::string, double> tipFinal;
+    Table specCsv = oneForm({"sweep", "value", "formulation", "pressure_bc", "scheme", "dt_s", "courant", "nx", "ny", "spectral_radius",
+                             "growth_per_1000_steps", "stable", "omega_re_rad_s", "omega_im_rad_s", "note"});
+    Table specMd = oneForm({"sweep", "value", "formulation", "scheme", "cells", "dt [s]", "Courant", "spectral radius - 1", "stable",
+                            "growing mode: omega [rad/s]"});
+    Table runCsv = oneForm({"run", "group", "courant", "dt_s", "nu", "steps", "bounded", "growth_per_period", "frequency_hz", "peaks",
+                            "mean_drift", "outer_mean", "outer_max", "outer_worst_residual", "outer_unconverged", "wall_s", "tip_final_m",
+                            "note"});
+    Table runMd = oneForm({"run", "Courant", "dt [s]", "steps", "bounded", "growth per period %", "f [Hz]", "outer loops (mean/max)",
+                           "worst residual", "wall [s]", "note"});
+    // map.csv: one row per (setting, Courant number) for the figure.
+    Table mapCsv = oneForm({"row", "label", "courant", "state", "growth_per_period"});
+    std::map<std::string, int> rowIndex;
+    std::map<std::string, std::map<double, int>> cells;  // label -> Courant -> state (1 stable, 0 growing, -1 refused)
+    std::vector<std::string> labels;                     // in the order of first appearance
+    std::string tiny;                                    // the dt = 1e-7 s table (full study only)
+
+    static json baseScene() {
+        json j = loadJson("studies/scenes/beam20x5.json");
+        j["mesh"]["nx"] = 20;
+        j["mesh"]["ny"] = 5;
+        j["solver"] = {{"strategy", "coupled"}};
+        return j;
+    }
+
+    void mapRow(const std::string& label, double courant, int state, double growth) {
+        if (!rowIndex.count(label)) rowIndex[label] = static_cast<int>(rowIndex.size()), labels.push_back(label);
+        cells[label][courant] = state;
+        mapCsv.add({std::to_string(rowIndex[label]), label, fmt(courant, 4), std::to_string(state), num(growth, 4)});
+    }
+
+    // The spectral sweeps: Courant number (and dt = 1e-7 s), Poisson's ratio,
+    // aspect ratio, slenderness and Young's modulus at Courant number 1.
+    std::vector<Case> spectralCases() const {
+        std::vector<Case> cs;
         const std::vector<double> courants = quick ? std::vector<double>{0.1, 10} : std::vector<double>{0.01, 0.1, 1, 10, 100};
-        for (double C : courants) cases.push_back({"courant", C, E, 0.3, C * dx / c0, L0, h0, 20, 5});
-        if (!quick) cases.push_back({"courant", 1e-7 * c0 / dx, E, 0.3, 1e-7, L0, h0, 20, 5});  // dt = 1e-7 s: round-off
+        for (double C : courants) cs.push_back({"courant", C, E, 0.3, C * dx / c0, L0, h0, 20, 5});
+        if (!quick) cs.push_back({"courant", 1e-7 * c0 / dx, E, 0.3, 1e-7, L0, h0, 20, 5});  // dt = 1e-7 s: round-off
         const std::vector<double> nus = quick ? std::vector<double>{0.3, 0.5} : std::vector<double>{0, 0.3, 0.49, 0.499, 0.4999, 0.5};
-        for (double nu : nus) cases.push_back({"poisson", nu, E, nu, 1e-4, L0, h0, 20, 5});
+        for (double nu : nus) cs.push_back({"poisson", nu, E, nu, 1e-4, L0, h0, 20, 5});
         // Cell aspect ratio dx/dy on the 20x5 beam: (nx, ny) with 4 ny / nx = a.
         const std::vector<std::tuple<double, int, int>> aspects =
             quick ? std::vector<std::tuple<double, int, int>>{{10, 4, 10}}
                   : std::vector<std::tuple<double, int, int>>{{1, 20, 5}, {2, 20, 10}, {5, 8, 10}, {10, 4, 10}, {20, 4, 20}, {50, 4, 50}};
-        for (auto [a, nx, ny] : aspects) cases.push_back({"aspect_ratio", a, E, 0.3, 1e-4, L0, h0, nx, ny});
+        for (auto [a, nx, ny] : aspects) cs.push_back({"aspect_ratio", a, E, 0.3, 1e-4, L0, h0, nx, ny});
         // Slenderness L/h with h = 5 m, 2 cells across, square cells up to 60 along.
         const std::vector<double> slender = quick ? std::vector<double>{10} : std::vector<double>{2, 5, 10, 20, 50, 100};
         for (double sl : slender) {
             const int nx = std::min(static_cast<int>(2 * sl), 60);
-            cases.push_back({"slenderness", sl, E, 0.3, 1e-4, sl * h0, h0, nx, 2});
+            cs.push_back({"slenderness", sl, E, 0.3, 1e-4, sl * h0, h0, nx, 2});
         }
         const std::vector<double> Es = quick ? std::vector<double>{1e6, 1e9} : std::vector<double>{1e3, 1e6, 1e9, 1e12};
-        for (double e : Es) cases.push_back({"young_at_courant_1", e, e, 0.3, dx / waveSpeed(e, 0.3, rho), L0, h0, 20, 5});
+        for (double e : Es) cs.push_back({"young_at_courant_1", e, e, 0.3, dx / waveSpeed(e, 0.3, rho), L0, h0, 20, 5});
+        return cs;
+    }
 
-        std::ostringstream csv, md;
-        csv << "sweep,value,formulation,pressure_bc,scheme,dt_s,courant,nx,ny,spectral_radius,growth_per_1000_steps,stable,"
-               "omega_re_rad_s,omega_im_rad_s,note\n";
-        md << "| sweep | value | formulation | scheme | cells | dt [s] | Courant | spectral radius - 1 | stable | growing mode: omega [rad/s] |\n|---|---|---|---|---|---|---|---|---|---|\n";
-        // map.csv: one row per (setting, Courant number) for the figure.
-        std::ostringstream map;
-        map << "row,label,courant,state,growth_per_period\n";
-        std::map<std::string, int> rowIndex;
-        std::map<std::string, std::map<double, int>> cells;  // label -> Courant -> state
-        std::vector<std::string> labels;
-        auto mapRow = [&](const std::string& label, double courant, int state, double growth) {
-            if (!rowIndex.count(label)) rowIndex[label] = static_cast<int>(rowIndex.size()), labels.push_back(label);
-            cells[label][courant] = state;
-            map << rowIndex[label] << ',' << label << ',' << fmt(courant, 4) << ',' << state << ',' << (std::isfinite(growth) ? fmt(growth, 4) : "") << '\n';
-        };
-        struct Spec {
-            std::string sweep, variant, scheme;
-            double value, dt, radius;
-            std::complex<double> w;
-        };
-        std::vector<Spec> specs;
+    // Every case x variant x scheme: its radius into stability.csv/.md, the
+    // Courant sweep's into the map.
+    void spectra() {
         int done = 0;
         const int total = static_cast<int>(cases.size() * variants.size() * 2);
         constexpr double kBeam20x5Hz = 3.32;  // the 20x5 beam's fundamental (the paper's Table 2), for growth per period
@@ -238,51 +338,35 @@ int main(int argc, char** argv) {
                     if (std::isfinite(r) && r > 1 + 1e-8)
                         w = operatorFrequency(top, c.dt, v.formulation == "velocity-pressure", std::string(scheme) == "bdf2");
                     const double courant = c.dt * waveSpeed(c.E, c.nu, rho) / std::min(c.L / c.nx, c.h / c.ny);
-                    const bool stable = std::isfinite(r) && r <= 1 + 1e-8;
-                    csv << c.sweep << ',' << fmt(c.value, 6) << ',' << v.formulation << ',' << v.pressureBC << ',' << scheme << ','
-                        << fmt(c.dt, 6) << ',' << fmt(courant, 4) << ',' << c.nx << ',' << c.ny << ',' << (std::isfinite(r) ? fmt(r, 15) : "") << ','
-                        << (std::isfinite(r) ? fmt(std::pow(r, 1000.0), 6) : "") << ',' << (std::isfinite(r) ? (stable ? "yes" : "no") : "")
-                        << ',' << (std::isfinite(w.real()) ? fmt(w.real(), 6) : "") << ',' << (std::isfinite(w.imag()) ? fmt(w.imag(), 4) : "")
-                        << ',' << why << '\n';
-                    md << "| " << c.sweep << " | " << fmt(c.value, 4) << " | " << v.id << " | " << scheme << " | " << c.nx << "x" << c.ny
-                       << " | " << fmt(c.dt, 3) << " | " << fmt(courant, 3) << " | " << (std::isfinite(r) ? fmt(r - 1, 3) : "refused: " + why)
-                       << " | " << (std::isfinite(r) ? (stable ? "yes" : "**no**") : "") << " | "
-                       << (std::isfinite(w.real()) ? fmt(w.real(), 5) + (w.imag() < 0 ? " - " : " + ") + fmt(std::abs(w.imag()), 3) + "i" : "") << " |\n";
+                    const bool known = std::isfinite(r), stable = known && r <= 1 + 1e-8;
+                    specCsv.add({c.sweep, fmt(c.value, 6), v.formulation, v.pressureBC, scheme, fmt(c.dt, 6), fmt(courant, 4),
+                                 std::to_string(c.nx), std::to_string(c.ny), num(r, 15), known ? fmt(std::pow(r, 1000.0), 6) : "",
+                                 known ? (stable ? "yes" : "no") : "", num(w.real(), 6), num(w.imag(), 4), why});
+                    specMd.add({c.sweep, fmt(c.value, 4), v.id, scheme, std::to_string(c.nx) + "x" + std::to_string(c.ny), fmt(c.dt, 3),
+                                fmt(courant, 3), known ? fmt(r - 1, 3) : "refused: " + why, known ? (stable ? "yes" : "**no**") : "",
+                                std::isfinite(w.real()) ? fmt(w.real(), 5) + (w.imag() < 0 ? " - " : " + ") + fmt(std::abs(w.imag()), 3) + "i"
+                                                        : ""});
                     specs.push_back({c.sweep, v.id, scheme, c.value, c.dt, r, w});
                     if (c.sweep == "courant")
-                        mapRow(v.id + " " + scheme + " (coupled)", courant, std::isfinite(r) ? (stable ? 1 : 0) : -1,
-                               std::isfinite(r) ? std::pow(r, period / c.dt) - 1 : NAN);
+                        mapRow(v.id + " " + scheme + " (coupled)", courant, known ? (stable ? 1 : 0) : -1,
+                               known ? std::pow(r, period / c.dt) - 1 : NAN);
                 }
+    }
 
-        // ---- time runs ----------------------------------------------------------
-        struct TimeCase {
-            std::string name, group, label;  // label: the map's row (empty: not on the map)
-            double courant, dt, nu;
-            json scene;
-            double limit;
-            bool longRun;
-        };
-        std::vector<TimeCase> tcases;
-        const double maxAnalytic = 2 * analytic::cantileverEndDeflection(1e6, L0, h0, E, 0.3);  // step load: twice the static
-        struct Setting {
-            std::string id, strategy;
-            int correctors, outer;
-            double tolerance;
-        };
-        const std::vector<Setting> settings = {{"coupled", "coupled", 0, 0, 0},
-                                               {"piso-1x1", "segregated", 1, 1, 0},
-                                               {"piso-2x4", "segregated", 2, 4, 0},
-                                               {"piso-2x20", "segregated", 2, 20, 0}};
+    json timeScene(const Variant& v, const char* scheme, double dt, double end, double nu) const {
+        json j = base;
+        j["formulation"] = v.formulation;
+        if (!v.pressureBC.empty()) j["pressure_bc"] = v.pressureBC;
+        j["material"]["nu"] = nu;
+        j["time"] = {{"scheme", scheme}, {"dt", dt}, {"end", end}};
+        return j;
+    }
+
+    // The time runs: the Courant sweep per setting, the other sweeps with the
+    // segregated loops, nu = 0.5, 1e6 steps and dt = 1e-7 s.
+    std::vector<TimeCase> timeCases() const {
+        std::vector<TimeCase> tc;
         const std::vector<double> runCourants = quick ? std::vector<double>{10} : std::vector<double>{0.01, 0.1, 1, 10, 100};
-        const double Tsim = quick ? 0.05 : 1.5;  // five periods of the fundamental
-        auto timeScene = [&](const Variant& v, const char* scheme, double dt, double end, double nu) {
-            json j = base;
-            j["formulation"] = v.formulation;
-            if (!v.pressureBC.empty()) j["pressure_bc"] = v.pressureBC;
-            j["material"]["nu"] = nu;
-            j["time"] = {{"scheme", scheme}, {"dt", dt}, {"end", end}};
-            return j;
-        };
         for (double C : runCourants) {
             const double dt = C * dx / c0;
             const long steps = std::max(200L, static_cast<long>(std::ceil(Tsim / dt)));
@@ -304,7 +388,7 @@ int main(int argc, char** argv) {
                             }
                         }
                         const std::string label = v.id + " " + scheme + " (" + sid + ")";
-                        tcases.push_back({v.id + "-" + sid + "-" + scheme + "-courant" + fmt(C, 3), "courant", label, C, dt, 0.3, j, 3 * maxAnalytic, false});
+                        tc.push_back({v.id + "-" + sid + "-" + scheme + "-courant" + fmt(C, 3), "courant", label, C, dt, 0.3, j, 3 * maxAnalytic, false});
                     }
                 }
         }
@@ -313,34 +397,34 @@ int main(int argc, char** argv) {
         // the displacement loops to 1e-6, dt = 1e-4 s.
         if (!quick)
             for (const Case& c : cases) {
-                if (c.sweep != "poisson" && c.sweep != "aspect_ratio" && c.sweep != "slenderness" && c.sweep != "young_at_courant_1") continue;
+                if (!isOtherSweep(c.sweep)) continue;
                 for (const Variant& v : variants)
                     for (const Setting& st : settings)
-                    for (const char* scheme : {"euler", "bdf2"}) {
-                        if (st.strategy != "segregated") continue;
-                        if (v.formulation == "displacement" && st.id != "piso-2x4") continue;  // one setting: its loops to 1e-6
-                        if (v.formulation == "displacement" && c.nu >= 0.5) continue;  // refused (the spectra say so)
-                        if (c.sweep == "poisson" && c.nu >= 0.5) continue;             // the nu = 0.5 runs below
-                        json j = beamScene(base, c.L, c.h, c.nx, c.ny);
-                        j["formulation"] = v.formulation;
-                        if (!v.pressureBC.empty()) j["pressure_bc"] = v.pressureBC;
-                        j["material"]["nu"] = c.nu;
-                        j["material"]["E"] = c.E;
-                        // The load scaled with the modulus: the same deflection, so that the
-                        // run is the same problem in other units (a scaling check).
-                        const double tau = 1e6 * c.E / E;
-                        j["boundaries"]["right"]["traction"] = {0, tau};
-                        j["solver"] = solverOf("segregated");
-                        if (v.formulation == "velocity-pressure") j["piso"] = {{"correctors", st.correctors}, {"outer", st.outer}};
-                        // 1.5 s of the beam (at Courant number 1 for the modulus sweep: the same number of steps, 1.5 s scaled)
-                        const double end = c.sweep == "young_at_courant_1" ? std::ceil(Tsim / (dx / c0)) * c.dt : Tsim;
-                        j["time"] = {{"scheme", scheme}, {"dt", c.dt}, {"end", end}};
-                        j["output"] = {{"probe_every", std::max(1, static_cast<int>(std::lround(end / c.dt / 20000)))}};
-                        const double lim = 6 * analytic::cantileverEndDeflection(tau, c.L, c.h, c.E, std::min(c.nu, 0.4999));
-                        const std::string sid = v.formulation == "displacement" ? "loops-1e-6" : st.id;
-                        tcases.push_back({v.id + "-" + sid + "-" + scheme + "-" + c.sweep + "-" + fmt(c.value, 4), c.sweep, "", c.dt * c0 / std::min(c.L / c.nx, c.h / c.ny),
-                                          c.dt, c.nu, j, lim, false});
-                    }
+                        for (const char* scheme : {"euler", "bdf2"}) {
+                            if (st.strategy != "segregated") continue;
+                            if (v.formulation == "displacement" && st.id != "piso-2x4") continue;  // one setting: its loops to 1e-6
+                            if (v.formulation == "displacement" && c.nu >= 0.5) continue;  // refused (the spectra say so)
+                            if (c.sweep == "poisson" && c.nu >= 0.5) continue;             // the nu = 0.5 runs below
+                            json j = beamScene(base, c.L, c.h, c.nx, c.ny);
+                            j["formulation"] = v.formulation;
+                            if (!v.pressureBC.empty()) j["pressure_bc"] = v.pressureBC;
+                            j["material"]["nu"] = c.nu;
+                            j["material"]["E"] = c.E;
+                            // The load scaled with the modulus: the same deflection, so that the
+                            // run is the same problem in other units (a scaling check).
+                            const double tau = 1e6 * c.E / E;
+                            j["boundaries"]["right"]["traction"] = {0, tau};
+                            j["solver"] = solverOf("segregated");
+                            if (v.formulation == "velocity-pressure") j["piso"] = {{"correctors", st.correctors}, {"outer", st.outer}};
+                            // 1.5 s of the beam (at Courant number 1 for the modulus sweep: the same number of steps, 1.5 s scaled)
+                            const double end = c.sweep == "young_at_courant_1" ? std::ceil(Tsim / (dx / c0)) * c.dt : Tsim;
+                            j["time"] = {{"scheme", scheme}, {"dt", c.dt}, {"end", end}};
+                            j["output"] = {{"probe_every", std::max(1, static_cast<int>(std::lround(end / c.dt / 20000)))}};
+                            const double lim = 6 * analytic::cantileverEndDeflection(tau, c.L, c.h, c.E, std::min(c.nu, 0.4999));
+                            const std::string sid = v.formulation == "displacement" ? "loops-1e-6" : st.id;
+                            tc.push_back({v.id + "-" + sid + "-" + scheme + "-" + c.sweep + "-" + fmt(c.value, 4), c.sweep, "",
+                                          c.dt * c0 / std::min(c.L / c.nx, c.h / c.ny), c.dt, c.nu, j, lim, false});
+                        }
             }
         // Incompressible (nu = 0.5): the velocity-pressure formulation with
         // traction balance only (the scene reader refuses normal momentum there:
@@ -351,8 +435,8 @@ int main(int argc, char** argv) {
                 for (const char* scheme : {"euler", "bdf2"}) {
                     json j = timeScene(v, scheme, 1e-4, quick ? 0.02 : Tsim, 0.5);
                     j["solver"] = solverOf(strategy);
-                    tcases.push_back({v.id + "-" + strategy + "-" + scheme + "-nu0.5", "poisson_0.5", "", 1e-4 * c0 / dx, 1e-4, 0.5, j,
-                                      3 * maxAnalytic, false});
+                    tc.push_back({v.id + "-" + strategy + "-" + scheme + "-nu0.5", "poisson_0.5", "", 1e-4 * c0 / dx, 1e-4, 0.5, j,
+                                  3 * maxAnalytic, false});
                 }
         }
         // Very long runs: 1e6 steps at dt = 1e-4 s (100 s, ~330 periods), coupled,
@@ -363,12 +447,12 @@ int main(int argc, char** argv) {
                 json j = timeScene(v, scheme, 1e-4, longSteps * 1e-4, 0.3);
                 j["solver"] = {{"strategy", "coupled"}, {"propagate", true}};
                 j["output"] = {{"probe_every", 30}};
-                tcases.push_back({v.id + "-coupled-" + scheme + "-1e6steps", "long", "", 1e-4 * c0 / dx, 1e-4, 0.3, j, 3 * maxAnalytic, true});
+                tc.push_back({v.id + "-coupled-" + scheme + "-1e6steps", "long", "", 1e-4 * c0 / dx, 1e-4, 0.3, j, 3 * maxAnalytic, true});
                 // ...and the segregated loops (the paper's 2x4; displacement to 1e-6), stepped.
                 json g = timeScene(v, scheme, 1e-4, longSteps * 1e-4, 0.3);
                 g["solver"] = solverOf("segregated");
                 g["output"] = {{"probe_every", 30}};
-                tcases.push_back({v.id + "-segregated-" + scheme + "-1e6steps", "long", "", 1e-4 * c0 / dx, 1e-4, 0.3, g, 3 * maxAnalytic, true});
+                tc.push_back({v.id + "-segregated-" + scheme + "-1e6steps", "long", "", 1e-4 * c0 / dx, 1e-4, 0.3, g, 3 * maxAnalytic, true});
             }
         // A tiny step: dt = 1e-7 s, 1e5 steps (0.01 s: the load's wave crosses the
         // beam once), coupled and the paper's segregated loops.
@@ -379,27 +463,15 @@ int main(int argc, char** argv) {
                         json j = timeScene(v, scheme, 1e-7, 0.01, 0.3);
                         j["solver"] = solverOf(strategy);
                         j["output"] = {{"probe_every", 100}};
-                        tcases.push_back({v.id + "-" + strategy + "-" + scheme + "-dt1e-7", "tiny_dt", "", 1e-7 * c0 / dx, 1e-7, 0.3, j,
-                                          3 * maxAnalytic, false});
+                        tc.push_back({v.id + "-" + strategy + "-" + scheme + "-dt1e-7", "tiny_dt", "", 1e-7 * c0 / dx, 1e-7, 0.3, j,
+                                      3 * maxAnalytic, false});
                     }
+        return tc;
+    }
 
-        std::vector<Run> runs;
-        for (const TimeCase& t : tcases) runs.push_back({t.name, t.scene});
-        Runner runner(out + "/runs");
-        runner.runAll(runs, args.jobs);
-
-        std::ostringstream rcsv, rmd;
-        rcsv << "run,group,courant,dt_s,nu,steps,bounded,growth_per_period,frequency_hz,peaks,mean_drift,outer_mean,outer_max,"
-                "outer_worst_residual,outer_unconverged,wall_s,tip_final_m,note\n";
-        rmd << "| run | Courant | dt [s] | steps | bounded | growth per period % | f [Hz] | outer loops (mean/max) | worst residual | wall [s] | note |\n"
-               "|---|---|---|---|---|---|---|---|---|---|---|\n";
-        std::map<std::string, double> tipFinal;
-        struct RunRow {
-            std::string name, group;
-            bool bounded, grows;
-            double growth, drift, residual, divergedAt;
-        };
-        std::map<std::string, RunRow> rrows;
+    // Each time run read back: its rows of runs.csv and of stability.md, the
+    // README's facts, and the segregated Courant runs into the map.
+    void analyseRuns() {
         for (const TimeCase& t : tcases) {
             json s = runner.summary(t.name);
             RunStats st = statsOf(runner.probes(t.name), s, t.limit, t.longRun);
@@ -410,36 +482,39 @@ int main(int argc, char** argv) {
             double divergedAt = NAN;
             if (s.contains("diverged")) divergedAt = s["steps"].get<long>() * t.dt;
             rrows[t.name] = {t.name, t.group, st.bounded, grows, st.growthPerPeriod, st.meanDrift, o["worst_residual"].get<double>(), divergedAt};
-            rcsv << t.name << ',' << t.group << ',' << fmt(t.courant, 4) << ',' << fmt(t.dt, 4) << ',' << t.nu << ',' << s["steps"].get<long>() << ','
-                 << (st.bounded ? "yes" : "no") << ',' << (std::isfinite(st.growthPerPeriod) ? fmt(st.growthPerPeriod, 4) : "") << ','
-                 << (std::isfinite(st.frequency) ? fmt(st.frequency, 6) : "") << ',' << st.peaks << ','
-                 << (std::isfinite(st.meanDrift) ? fmt(st.meanDrift, 3) : "") << ',' << fmt(o["mean"].get<double>(), 4) << ','
-                 << o["max"].get<int>() << ',' << fmt(o["worst_residual"].get<double>(), 3) << ',' << o["unconverged"].get<long>() << ','
-                 << fmt(s["wall_time_s"].get<double>(), 4) << ',' << fmt(tipEnd, 8) << ',' << st.note << '\n';
-            rmd << "| " << t.name << " | " << fmt(t.courant, 3) << " | " << fmt(t.dt, 3) << " | " << s["steps"].get<long>() << " | "
-                << (st.bounded ? (grows ? "yes, **growing**" : "yes") : "**no**") << " | "
-                << (std::isfinite(st.growthPerPeriod) ? fmt(100 * st.growthPerPeriod, 3) : "") << " | "
-                << (std::isfinite(st.frequency) ? fmt(st.frequency, 4) : "") << " | " << fmt(o["mean"].get<double>(), 3) << "/"
-                << o["max"].get<int>() << " | " << fmt(o["worst_residual"].get<double>(), 2) << " | " << fmt(s["wall_time_s"].get<double>(), 3)
-                << " | " << st.note << (std::isfinite(st.meanDrift) ? " mean drift " + fmt(100 * st.meanDrift, 2) + "%" : "") << " |\n";
+            const std::string steps = std::to_string(s["steps"].get<long>());
+            runCsv.add({t.name, t.group, fmt(t.courant, 4), fmt(t.dt, 4), fmt(t.nu, 6) /* as a stream prints it */, steps,
+                        st.bounded ? "yes" : "no", num(st.growthPerPeriod, 4), num(st.frequency, 6), std::to_string(st.peaks),
+                        num(st.meanDrift, 3), fmt(o["mean"].get<double>(), 4), std::to_string(o["max"].get<int>()),
+                        fmt(o["worst_residual"].get<double>(), 3), std::to_string(o["unconverged"].get<long>()),
+                        fmt(s["wall_time_s"].get<double>(), 4), fmt(tipEnd, 8), st.note});
+            runMd.add({t.name, fmt(t.courant, 3), fmt(t.dt, 3), steps, st.bounded ? (grows ? "yes, **growing**" : "yes") : "**no**",
+                       std::isfinite(st.growthPerPeriod) ? fmt(100 * st.growthPerPeriod, 3) : "", num(st.frequency, 4),
+                       fmt(o["mean"].get<double>(), 3) + "/" + std::to_string(o["max"].get<int>()), fmt(o["worst_residual"].get<double>(), 2),
+                       fmt(s["wall_time_s"].get<double>(), 3),
+                       st.note + (std::isfinite(st.meanDrift) ? " mean drift " + fmt(100 * st.meanDrift, 2) + "%" : "")});
             if (!t.label.empty() && t.label.find("(coupled)") == std::string::npos)
                 mapRow(t.label, t.courant, st.bounded ? (grows ? 0 : 1) : 0, st.growthPerPeriod);
         }
-        // The tiny step: segregated against coupled at the end.
-        std::ostringstream tiny;
-        if (!quick) {
-            tiny << "| formulation | scheme | tip at 0.01 s, coupled [m] | segregated [m] | relative difference |\n|---|---|---|---|---|\n";
-            for (const Variant& v : variants)
-                for (const char* scheme : {"euler", "bdf2"}) {
-                    const double a = tipFinal[v.id + "-coupled-" + scheme + "-dt1e-7"], b = tipFinal[v.id + "-segregated-" + scheme + "-dt1e-7"];
-                    tiny << "| " << v.id << " | " << scheme << " | " << fmt(a, 6) << " | " << fmt(b, 6) << " | " << fmt(std::abs(b - a) / std::abs(a), 3) << " |\n";
-                }
-        }
+    }
 
+    // The tiny step: segregated against coupled at the end.
+    std::string tinyStepTable() const {
+        Table t = oneForm({"formulation", "scheme", "tip at 0.01 s, coupled [m]", "segregated [m]", "relative difference"});
+        for (const Variant& v : variants)
+            for (const char* scheme : {"euler", "bdf2"}) {
+                const double a = tipFinal.at(v.id + "-coupled-" + scheme + "-dt1e-7"), b = tipFinal.at(v.id + "-segregated-" + scheme + "-dt1e-7");
+                t.add({v.id, scheme, fmt(a, 6), fmt(b, 6), fmt(std::abs(b - a) / std::abs(a), 3)});
+            }
+        return t.markdown();
+    }
+
+    // stability.csv, runs.csv, map.csv and stability.md (the radii and the runs with their definitions).
+    void writeTables() const {
         makeDirectories(out);
-        writeFileAtomically(out + "/stability.csv", csv.str());
-        writeFileAtomically(out + "/runs.csv", rcsv.str());
-        writeFileAtomically(out + "/map.csv", map.str());
+        writeFileAtomically(out + "/stability.csv", specCsv.csv());
+        writeFileAtomically(out + "/runs.csv", runCsv.csv());
+        writeFileAtomically(out + "/map.csv", mapCsv.csv());
         std::ostringstream doc;
         doc << "# Stability map\n\nThe 20x5 beam, plane strain, E = 4e9 Pa, rho = 1450 kg/m^3, nu = 0.3 unless swept. Courant number: c dt / "
                "dx_min with c the dilatational wave speed (" << fmt(c0, 5) << " m/s at nu = 0.3).\n\n"
@@ -448,188 +523,152 @@ int main(int argc, char** argv) {
                "~1e-11); for a growing mode, omega: the frequency of the semi-discrete mode it comes from, read back from the eigenvalue through the scheme's single-oscillator relation (a complex omega: a mode of the spatial operator itself growing as exp(|Im omega| t), which the scheme's damping did not cover; README.md). 20x5 cells unless the sweep changes the mesh: aspect ratio dx/dy on the 20x5 beam; slenderness L/h with h "
                "= 5 m and 2 cells across (square cells up to 60 along, longer cells beyond L/h = 30); Young's modulus at Courant "
                "number 1 (a scaling check: the radius must not change).\n\n"
-            << md.str()
+            << specMd.markdown()
             << "\n## Time runs\n\nThe step-loaded 20x5 beam on 20x5 cells from rest, at least five periods (1.5 s) and 200 steps; "
                "bounded: the run ended and the tip stayed within " << fmt(3 * maxAnalytic, 3) << " m (three times the beam theory's "
                "dynamic maximum); growth per period: the fit exp(rate t) to the peaks above the mean after the first (negative: "
                "decay); growing: above +2% per period (below that, the beating of the bending modes in a few periods of the peaks is not told apart from growth; the spectral radius is the sharper test). Settings: coupled (the converged equations), piso-CxO (segregated, C "
                "pressure correctors, O outer loops, no tolerance), loops-1e-6 (the displacement loops to solver.tolerance 1e-6). "
                "The 1e6-step runs: mean drift = the mean of the last 10 periods minus that of the first 10, over the mean.\n\n"
-            << rmd.str();
-        if (!quick) doc << "\n## dt = 1e-7 s: segregated against coupled\n\n" << tiny.str();
+            << runMd.markdown();
+        if (!quick) doc << "\n## dt = 1e-7 s: segregated against coupled\n\n" << tiny;
         writeFileAtomically(out + "/stability.md", doc.str());
-        // README.md: the stable regions and the causes, from the numbers above.
-        auto readme = [&](const std::vector<Spec>& sp, const std::vector<std::string>& rowLabels,
-                          const std::map<std::string, std::map<double, int>>& cellMap, const std::map<std::string, RunRow>& rr,
-                          const std::string& tinyTable) {
-            std::ostringstream d;
-            auto spec = [&](const std::string& sweep, double value, const std::string& variant, const std::string& scheme) -> const Spec* {
-                for (const Spec& x : sp)
-                    if (x.sweep == sweep && std::abs(x.value / value - 1) < 1e-6 && x.variant == variant && x.scheme == scheme) return &x;
-                return nullptr;
-            };
-            auto run = [&](const std::string& name) -> const RunRow* {
-                auto it = rr.find(name);
-                return it == rr.end() ? nullptr : &it->second;
-            };
-            d << "# Where each formulation and scheme is stable\n\nGenerated by `make study-stability` from the numbers in "
-                 "stability.md and runs.csv (this folder): regenerate rather than edit. The 20x5 beam, plane strain; Courant "
-                 "number c dt / dx with c the dilatational wave speed.\n\n## Against the Courant number\n\nCoupled rows: the "
-                 "spectral radius of the step map (stable: at most 1 + 1e-8); the other rows: time runs of the segregated loops "
-                 "(stable: bounded, and not growing by more than 2% per period). yes: stable; **no**: growing or diverged. Also "
-                 "as a figure: fig_stability_map.png.\n\n| setting |";
-            std::set<double> cour;
-            for (const auto& [l, m] : cellMap)
-                for (const auto& [c, st] : m) cour.insert(c);
-            for (double c : cour) d << ' ' << fmt(c, 2) << " |";
-            d << "\n|---|";
-            for (size_t i = 0; i < cour.size(); ++i) d << "---|";
-            d << "\n";
-            for (const std::string& l : rowLabels) {
-                d << "| " << l << " |";
-                for (double c : cour) {
-                    auto it = cellMap.at(l).find(c);
-                    d << ' ' << (it == cellMap.at(l).end() ? "" : it->second == 1 ? "yes" : it->second == 0 ? "**no**" : "refused") << " |";
-                }
-                d << "\n";
-            }
-            d << "\n## The coupled equations: every sweep\n\n";
-            for (const Variant& v : variants)
-                for (const char* scheme : {"euler", "bdf2"}) {
-                    int n = 0, ok = 0, refused = 0;
-                    std::string bad;
-                    for (const Spec& x : sp) {
-                        if (x.variant != v.id || x.scheme != scheme) continue;
-                        ++n;
-                        if (!std::isfinite(x.radius)) ++refused;
-                        else if (x.radius <= 1 + 1e-8) ++ok;
-                        else bad += std::string(bad.empty() ? "" : "; ") + x.sweep + " " + fmt(x.value, 3) + " (" + fmt(x.radius - 1, 2) + " per step)";
-                    }
-                    d << "- **" << v.id << ", " << scheme << "**: stable in " << ok << " of " << n << " cases"
-                      << (refused ? " (" + std::to_string(refused) + " refused: nu = 0.5)" : "") << (bad.empty() ? "." : "; growing at " + bad + ".")
-                      << "\n";
-                }
-            // Cause 1: the operator's growing pair, and where each scheme's damping covers it.
-            auto threshold = [&](std::complex<double> w, an::SchemeKind kind) -> double {
-                // The dt at which the scheme's damping per step at Re omega equals
-                // the mode's growth |Im omega| dt (damping grows faster with dt).
-                auto f = [&](double dt) { return (1 - an::schemeProperties(kind, w.real() * dt).amplitudePerStep) - std::abs(w.imag()) * dt; };
-                double lo = 1e-10, hi = 1 / w.real();  // up to omega dt = 1
-                if (f(lo) > 0 || f(hi) < 0) return NAN;
-                for (int i = 0; i < 100; ++i) {
-                    const double mid = std::sqrt(lo * hi);
-                    (f(mid) < 0 ? lo : hi) = mid;
-                }
-                return std::sqrt(lo * hi);
-            };
-            const Spec* tb = spec("courant", 0.01, "vp-traction-balance", "bdf2");
-            const Spec* nm = spec("courant", 0.01, "vp-normal-momentum", "euler");
-            d << "\n## Causes\n\n**1. A growing mode of the velocity-pressure spatial operator, uncovered where the time scheme damps "
-                 "too little.** Read back through the scheme's single-oscillator relation, the growing eigenvalue of the step "
-                 "map is the same complex frequency omega for Euler and for BDF2 and nearly the same at every dt: it belongs to "
-                 "the semi-discrete operator, not to the time scheme.";
-            if (tb && nm && std::isfinite(tb->w.real()) && std::isfinite(nm->w.real())) {
-                d << " On 20x5 cells: traction balance omega = " << fmt(tb->w.real(), 5) << " +/- " << fmt(std::abs(tb->w.imag()), 3)
-                  << "i rad/s (growth " << fmt(std::abs(tb->w.imag()), 3) << " /s), normal momentum " << fmt(nm->w.real(), 5) << " +/- "
-                  << fmt(std::abs(nm->w.imag()), 3) << "i rad/s (" << fmt(std::abs(nm->w.imag()), 3)
-                  << " /s). A conjugate pair of complex frequencies means the operator is not self-adjoint: its interior is "
-                     "symmetric, but at traction faces the boundary velocity flux of continuity (the face value D_b, Eqs. 13-16, "
-                     "extrapolated with the cell gradient) is not the adjoint of the boundary closure of the pressure gradient in "
-                     "momentum (Eq. 12). With the owner cell's velocity as that flux the pair becomes real and the traction-balance "
-                     "map stable at every dt, but the beam then stiffens by 5-7% (a diagnostic measured in issue 6, not kept). "
-                     "A scheme covers the pair while its damping per step at Re omega exceeds |Im omega| dt; below that dt the "
-                     "mode grows. Predicted from analytic/time_schemes (the dt where the two are equal):\n\n"
-                     "| pressure condition | Euler: grows below dt [s] | BDF2: grows below dt [s] |\n|---|---|---|\n"
-                  << "| traction balance | " << fmt(threshold(tb->w, an::SchemeKind::velocityPressureEuler), 2) << " | "
-                  << fmt(threshold(tb->w, an::SchemeKind::velocityPressureBDF2), 2) << " |\n"
-                  << "| normal momentum | " << fmt(threshold(nm->w, an::SchemeKind::velocityPressureEuler), 2) << " | "
-                  << fmt(threshold(nm->w, an::SchemeKind::velocityPressureBDF2), 2) << " |\n\n"
-                  << "against the Courant sweep's dt of 1e-7, 5.19e-6, 5.19e-5, 5.19e-4 s ... (the table above). The mode and its "
-                     "growth depend on the mesh (on 40x10 the normal-momentum BDF2 runs of Table 2 at dt = 1e-4 s are stable, and "
-                     "diverge at 3e-5 s: reports/tradeoff/tradeoff.md), so these dt are for 20x5 cells. The displacement "
-                     "formulation's operator has such pairs too (|Im omega| of 1.0-1.2 /s on 20x6, 24x6 and 40x10 cells, "
-                     "measured with diagnostic code in issue 6), but its schemes (the derivative applied twice) damp far more "
-                     "and cover them at every dt tested here.\n";
-            }
-            const RunRow* nmLong = run("vp-normal-momentum-coupled-bdf2-1e6steps");
-            const Spec* nmBdf2 = spec("poisson", 0.3, "vp-normal-momentum", "bdf2");
-            if (nmLong && nmBdf2 && std::isfinite(nmLong->divergedAt))
-                d << "\nThe 1e6-step runs confirm it in time: normal momentum with BDF2 at dt = 1e-4 s (radius " << fmt(nmBdf2->radius, 7)
-                  << " per step) leaves the domain at t = " << fmt(nmLong->divergedAt, 3) << " s, where growth from round-off (1e-16) "
-                  << "to 1000 domain sizes predicts " << fmt(std::log(1e19) / std::log(nmBdf2->radius) * 1e-4, 3) << " s.\n";
-            d << "\n**2. The segregated loops' splitting error.** The PISO loops at a fixed count (no tolerance) leave each step "
-                 "unconverged; where the loops' own iteration does not contract, the error they leave grows from step to step, "
-                 "though the equations they approximate (the coupled rows) are stable there.";
-            auto res = [&](const std::string& name) { const RunRow* r = run(name); return r ? fmt(r->residual, 2) : std::string("?"); };
-            d << " At Courant number 10 the worst momentum residual after the loops is " << res("vp-traction-balance-piso-2x4-euler-courant10")
-              << " (traction balance, 2x4, diverges), " << res("vp-traction-balance-piso-2x20-euler-courant10") << " with 20 outer loops "
-              << "(bounded), " << res("vp-normal-momentum-piso-2x4-euler-courant10") << " for normal momentum at 2x4 (diverges), against "
-              << res("vp-traction-balance-piso-2x4-euler-courant1") << " and " << res("vp-normal-momentum-piso-2x4-euler-courant1")
-              << " at Courant number 1 (bounded). The fewer the loops, the narrower the stable range (the "
-                 "table: 1x1, 2x4, 2x20); no fixed count is stable at Courant number 100. The displacement loops to 1e-6 converge at every Courant number but "
-                 "at 100 hit max_outer (100) with residual " << res("displacement-loops-1e-6-euler-courant100") << ".\n";
-            auto runState = [&](const std::string& name) {
-                const RunRow* r = run(name);
-                if (!r) return std::string("?");
-                if (!r->bounded) return std::isfinite(r->divergedAt) ? "diverges at t = " + fmt(r->divergedAt, 3) + " s" : std::string("unbounded");
-                return std::string(r->grows ? "bounded but growing" : "bounded");
-            };
-            d << "\n**3. Incompressible (nu = 0.5).** The displacement formulation refuses it (lambda is infinite). The velocity-"
-                 "pressure coupled equations with traction balance are stable with both schemes (radius in the Poisson sweep). Segregated "
-                 "(2x4): traction balance with Euler " << runState("vp-traction-balance-segregated-euler-nu0.5") << ", with BDF2 "
-              << runState("vp-traction-balance-segregated-bdf2-nu0.5") << ". Normal momentum is refused by the scene reader at "
-                 "nu = 0.5 in plane strain: with every pressure condition of Neumann type the pressure level is free (pinned in one "
-                 "cell), and the version that still ran it diverged at t = 0.0003 s with the loop unconverged (residual 0.95).\n";
-            {
-                int n = 0;
-                std::string bad;
-                for (const auto& [name, r] : rr) {
-                    if (r.group != "poisson" && r.group != "aspect_ratio" && r.group != "slenderness" && r.group != "young_at_courant_1") continue;
-                    ++n;
-                    if (!r.bounded || r.grows) bad += std::string(bad.empty() ? "" : "; ") + name + ": " + runState(name);
-                }
-                d << "\n**The Poisson, aspect-ratio, slenderness and modulus sweeps with the segregated loops** (PISO 1x1, 2x4 "
-                     "and 2x20, the displacement loops to 1e-6; dt = 1e-4 s, 1.5 s; the modulus sweep at Courant number 1): " << n << " runs, "
-                  << (bad.empty() ? std::string("all bounded and none growing.") : "not stable: " + bad + ".") << "\n";
-            }
-            d << "\n**4. Very long runs (1e6 steps, dt = 1e-4 s; coupled, and the segregated 2x4 / 1e-6 loops).**";
-            for (const Variant& v : variants)
-                for (const char* strategy : {"coupled", "segregated"})
-                for (const char* scheme : {"euler", "bdf2"}) {
-                    const RunRow* r = run(v.id + "-" + strategy + "-" + scheme + "-1e6steps");
-                    if (!r) continue;
-                    d << " " << v.id << " " << strategy << " " << scheme << ": " << runState(r->name);
-                    if (std::isfinite(r->growth)) d << ", " << fmt(100 * r->growth, 2) << "% per period";
-                    if (std::isfinite(r->drift)) d << ", mean drift " << fmt(100 * r->drift, 2) << "%";
-                    d << ";";
-                }
-            d << " (negative: decay, the scheme's damping; the drift compares the mean of the last 10 periods with the first 10).\n";
-            d << "\n**5. Round-off (dt = 1e-7 s, 1e5 steps).** The segregated loops and the coupled solve still agree at the end "
-                 "(below; the largest difference, the displacement loops', is of the size of their tolerance 1e-6 per step "
-                 "accumulated, not a loss of digits). The velocity-pressure growth at this dt is cause 1 (the same omega as at "
-                 "5.19e-6 s) except for normal momentum with BDF2, whose growing mode there is no oscillation of the operator "
-                 "(|omega| dt of order 100: a mode of the three-level history at the normal-momentum boundary; not analysed "
-                 "further). The two growing rows at aspect ratio 50 (normal momentum, 1.4e-8 and 1.8e-8 per step) are of the "
-                 "same kind and at the level of the probes' round-off for such stretched cells.\n\n" << tinyTable
-              << "\n**Locking** (the displacement formulation as nu -> 0.5) is a loss of accuracy, not of stability, for its "
-                 "equations: the coupled step map's radius stays below 1 up to nu = 0.4999 (stability.md); its segregated loops "
-                 "are another matter (the sweeps above). The velocity-pressure formulation carries the pressure as an unknown "
-                 "and has no such limit.\n";
-            return d.str();
-        };
-        if (!quick) writeFileAtomically(out + "/README.md", readme(specs, labels, cells, rrows, tiny.str()));
-        if (!quick) {
-            for (const char* term : {"png", "svg"})
-                gnuplot("studies/plot_stability.gp", {{"data", out + "/map.csv"}, {"out", out + "/fig_stability_map." + term}, {"term", term}});
-            writeIndex("reports", "stability", "make study-stability",
-                       {{"stability.md", "stability map: spectral radius of the coupled step map (Courant number down to dt = 1e-7 s, Poisson's ratio, aspect ratio, slenderness, Young's modulus) and time runs (PISO settings, nu = 0.5, 1e6 steps, dt = 1e-7 s) per formulation and scheme (also stability.csv, runs.csv)"},
-                        {"fig_stability_map.png", "stable (green) or growing (red) against the Courant number, per formulation, scheme and solution setting (also .svg; data map.csv)"},
-                        {"README.md", "the stable region of each formulation and scheme, and the cause of each failure"}});
-        }
-        std::fprintf(stderr, "study_stability: wrote %s/stability.md\n", out.c_str());
-    } catch (const std::exception& e) {
-        std::cerr << "study_stability: error: " << e.what() << "\n";
-        return 1;
     }
-    return 0;
-}
+
+    // The README's look-ups: a case the full study plans, or an error (its
+    // prose, studies/templates/stability.md, speaks of every one).
+    const Spec& spec(const std::string& sweep, double value, const std::string& variant, const std::string& scheme) const {
+        for (const Spec& x : specs)
+            if (x.sweep == sweep && std::abs(x.value / value - 1) < 1e-6 && x.variant == variant && x.scheme == scheme) return x;
+        throw std::runtime_error("README: no spectrum " + sweep + " " + fmt(value) + " " + variant + " " + scheme);
+    }
+    const RunRow& runRow(const std::string& name) const {
+        const auto it = rrows.find(name);
+        if (it == rrows.end()) throw std::runtime_error("README: no run " + name);
+        return it->second;
+    }
+    std::string runState(const std::string& name) const {
+        const RunRow& r = runRow(name);
+        if (!r.bounded) return std::isfinite(r.divergedAt) ? "diverges at t = " + fmt(r.divergedAt, 3) + " s" : std::string("unbounded");
+        return r.grows ? "bounded but growing" : "bounded";
+    }
+
+    // The stable/growing table against the Courant number, one row per map label.
+    std::string courantTable() const {
+        std::set<double> cour;
+        for (const auto& [l, m] : cells)
+            for (const auto& [c, st] : m) cour.insert(c);
+        std::vector<std::string> headers{"setting"};
+        for (double c : cour) headers.push_back(fmt(c, 2));
+        Table t = oneForm(headers);
+        for (const std::string& l : labels) {
+            std::vector<std::string> row{l};
+            for (double c : cour) {
+                auto it = cells.at(l).find(c);
+                row.push_back(it == cells.at(l).end() ? "" : it->second == 1 ? "yes" : it->second == 0 ? "**no**" : "refused");
+            }
+            t.add(row);
+        }
+        return t.markdown();
+    }
+
+    // Per variant and scheme: how many spectral cases are stable, and which grow.
+    std::string coupledSweeps() const {
+        std::ostringstream d;
+        for (const Variant& v : variants)
+            for (const char* scheme : {"euler", "bdf2"}) {
+                int n = 0, ok = 0, refused = 0;
+                std::string bad;
+                for (const Spec& x : specs) {
+                    if (x.variant != v.id || x.scheme != scheme) continue;
+                    ++n;
+                    if (!std::isfinite(x.radius)) ++refused;
+                    else if (x.radius <= 1 + 1e-8) ++ok;
+                    else bad += std::string(bad.empty() ? "" : "; ") + x.sweep + " " + fmt(x.value, 3) + " (" + fmt(x.radius - 1, 2) + " per step)";
+                }
+                d << "- **" << v.id << ", " << scheme << "**: stable in " << ok << " of " << n << " cases"
+                  << (refused ? " (" + std::to_string(refused) + " refused: nu = 0.5)" : "") << (bad.empty() ? "." : "; growing at " + bad + ".")
+                  << "\n";
+            }
+        return d.str();
+    }
+
+    // README.md: the stable regions and the causes (studies/templates/stability.md), from the numbers above.
+    std::string readme() const {
+        std::map<std::string, std::string> v;
+        v["courant_table"] = courantTable();
+        v["coupled_sweeps"] = coupledSweeps();
+        // Cause 1: the operator's growing pair at Courant number 0.01, and where each scheme's damping covers it.
+        const Spec& tb = spec("courant", 0.01, "vp-traction-balance", "bdf2");
+        const Spec& nm = spec("courant", 0.01, "vp-normal-momentum", "euler");
+        if (!std::isfinite(tb.w.real()) || !std::isfinite(nm.w.real()))
+            throw std::runtime_error("README: cause 1 speaks of a growing velocity-pressure mode at Courant number 0.01, and there is none: "
+                                     "revise studies/templates/stability.md");
+        v["tb_omega_re"] = fmt(tb.w.real(), 5);
+        v["tb_omega_im"] = fmt(std::abs(tb.w.imag()), 3);
+        v["nm_omega_re"] = fmt(nm.w.real(), 5);
+        v["nm_omega_im"] = fmt(std::abs(nm.w.imag()), 3);
+        v["tb_euler_dt"] = fmt(growthThreshold(tb.w, an::SchemeKind::velocityPressureEuler), 2);
+        v["tb_bdf2_dt"] = fmt(growthThreshold(tb.w, an::SchemeKind::velocityPressureBDF2), 2);
+        v["nm_euler_dt"] = fmt(growthThreshold(nm.w, an::SchemeKind::velocityPressureEuler), 2);
+        v["nm_bdf2_dt"] = fmt(growthThreshold(nm.w, an::SchemeKind::velocityPressureBDF2), 2);
+        // ...seen in time: the normal-momentum BDF2 1e6-step run's divergence against its radius.
+        const RunRow& nmLong = runRow("vp-normal-momentum-coupled-bdf2-1e6steps");
+        const Spec& nmBdf2 = spec("poisson", 0.3, "vp-normal-momentum", "bdf2");
+        if (!std::isfinite(nmLong.divergedAt))
+            throw std::runtime_error("README: cause 1 says the normal-momentum BDF2 1e6-step run diverges, and it does not: "
+                                     "revise studies/templates/stability.md");
+        v["nm_bdf2_radius"] = fmt(nmBdf2.radius, 7);
+        v["nm_long_diverged_at"] = fmt(nmLong.divergedAt, 3);
+        v["nm_long_predicted"] = fmt(std::log(1e19) / std::log(nmBdf2.radius) * 1e-4, 3);  // round-off 1e-16 to 1000 domain sizes
+        // Cause 2: the loops' worst residuals.
+        auto res = [&](const std::string& name) { return fmt(runRow(name).residual, 2); };
+        v["res_tb_2x4_c10"] = res("vp-traction-balance-piso-2x4-euler-courant10");
+        v["res_tb_2x20_c10"] = res("vp-traction-balance-piso-2x20-euler-courant10");
+        v["res_nm_2x4_c10"] = res("vp-normal-momentum-piso-2x4-euler-courant10");
+        v["res_tb_2x4_c1"] = res("vp-traction-balance-piso-2x4-euler-courant1");
+        v["res_nm_2x4_c1"] = res("vp-normal-momentum-piso-2x4-euler-courant1");
+        v["res_disp_c100"] = res("displacement-loops-1e-6-euler-courant100");
+        // Cause 3: nu = 0.5, segregated.
+        v["nu05_euler"] = runState("vp-traction-balance-segregated-euler-nu0.5");
+        v["nu05_bdf2"] = runState("vp-traction-balance-segregated-bdf2-nu0.5");
+        // The other sweeps in time: the runs that are not stable.
+        int n = 0;
+        std::string bad;
+        for (const auto& [name, r] : rrows) {
+            if (!isOtherSweep(r.group)) continue;
+            ++n;
+            if (!r.bounded || r.grows) bad += std::string(bad.empty() ? "" : "; ") + name + ": " + runState(name);
+        }
+        v["sweep_runs"] = std::to_string(n);
+        v["sweep_verdict"] = bad.empty() ? std::string("all bounded and none growing.") : "not stable: " + bad + ".";
+        // Cause 4: the 1e6-step runs, one clause each.
+        std::ostringstream longRuns;
+        for (const Variant& var : variants)
+            for (const char* strategy : {"coupled", "segregated"})
+                for (const char* scheme : {"euler", "bdf2"}) {
+                    const RunRow& r = runRow(var.id + "-" + strategy + "-" + scheme + "-1e6steps");
+                    longRuns << " " << var.id << " " << strategy << " " << scheme << ": " << runState(r.name);
+                    if (std::isfinite(r.growth)) longRuns << ", " << fmt(100 * r.growth, 2) << "% per period";
+                    if (std::isfinite(r.drift)) longRuns << ", mean drift " << fmt(100 * r.drift, 2) << "%";
+                    longRuns << ";";
+                }
+        v["long_runs"] = longRuns.str();
+        // Cause 5: dt = 1e-7 s.
+        v["tiny_table"] = tiny;
+        return fillTemplate("studies/templates/stability.md", v);
+    }
+
+    void figureAndIndex() const {
+        for (const char* term : {"png", "svg"})
+            gnuplot("studies/plot_stability.gp", {{"data", out + "/map.csv"}, {"out", out + "/fig_stability_map." + term}, {"term", term}});
+        writeIndex("reports", "stability", "make study-stability",
+                   {{"stability.md", "stability map: spectral radius of the coupled step map (Courant number down to dt = 1e-7 s, Poisson's ratio, aspect ratio, slenderness, Young's modulus) and time runs (PISO settings, nu = 0.5, 1e6 steps, dt = 1e-7 s) per formulation and scheme (also stability.csv, runs.csv)"},
+                    {"fig_stability_map.png", "stable (green) or growing (red) against the Courant number, per formulation, scheme and solution setting (also .svg; data map.csv)"},
+                    {"README.md", "the stable region of each formulation and scheme, and the cause of each failure"}});
+    }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) { return studyMain<StabilityStudy>(argc, argv, "study_stability", usage, "reports/stability"); }
