@@ -515,24 +515,13 @@ private:
         writeFileAtomically(out + "/stability.csv", specCsv.csv());
         writeFileAtomically(out + "/runs.csv", runCsv.csv());
         writeFileAtomically(out + "/map.csv", mapCsv.csv());
-        std::ostringstream doc;
-        doc << "# Stability map\n\nThe 20x5 beam, plane strain, E = 4e9 Pa, rho = 1450 kg/m^3, nu = 0.3 unless swept. Courant number: c dt / "
-               "dx_min with c the dilatational wave speed (" << fmt(c0, 5) << " m/s at nu = 0.3).\n\n"
-            << "## Spectral radius of the coupled step map\n\nThe largest |eigenvalue| of the homogeneous map of one step (the "
-               "converged equations, coupled strategy), after BDF2's start-up; stable: at most 1 + 1e-8 (the probes' round-off is "
-               "~1e-11); for a growing mode, omega: the frequency of the semi-discrete mode it comes from, read back from the eigenvalue through the scheme's single-oscillator relation (a complex omega: a mode of the spatial operator itself growing as exp(|Im omega| t), which the scheme's damping did not cover; README.md). 20x5 cells unless the sweep changes the mesh: aspect ratio dx/dy on the 20x5 beam; slenderness L/h with h "
-               "= 5 m and 2 cells across (square cells up to 60 along, longer cells beyond L/h = 30); Young's modulus at Courant "
-               "number 1 (a scaling check: the radius must not change).\n\n"
-            << specMd.markdown()
-            << "\n## Time runs\n\nThe step-loaded 20x5 beam on 20x5 cells from rest, at least five periods (1.5 s) and 200 steps; "
-               "bounded: the run ended and the tip stayed within " << fmt(3 * maxAnalytic, 3) << " m (three times the beam theory's "
-               "dynamic maximum); growth per period: the fit exp(rate t) to the peaks above the mean after the first (negative: "
-               "decay); growing: above +2% per period (below that, the beating of the bending modes in a few periods of the peaks is not told apart from growth; the spectral radius is the sharper test). Settings: coupled (the converged equations), piso-CxO (segregated, C "
-               "pressure correctors, O outer loops, no tolerance), loops-1e-6 (the displacement loops to solver.tolerance 1e-6). "
-               "The 1e6-step runs: mean drift = the mean of the last 10 periods minus that of the first 10, over the mean.\n\n"
-            << runMd.markdown();
-        if (!quick) doc << "\n## dt = 1e-7 s: segregated against coupled\n\n" << tiny;
-        writeFileAtomically(out + "/stability.md", doc.str());
+        writeFileAtomically(out + "/stability.md",
+                            fillTemplate("studies/templates/stability_tables.md",
+                                         {{"wave_speed", fmt(c0, 5)},
+                                          {"spectra", specMd.markdown()},
+                                          {"bound", fmt(3 * maxAnalytic, 3)},
+                                          {"runs", runMd.markdown()},
+                                          {"tiny", quick ? std::string() : "\n## dt = 1e-7 s: segregated against coupled\n\n" + tiny}}));
     }
 
     // The README's look-ups: a case the full study plans, or an error (its
