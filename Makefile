@@ -24,8 +24,9 @@ FUZZ_PACKAGES := clang libfuzzer-14-dev
 PARAVIEW_PACKAGES := paraview python3-paraview xvfb xauth
 PANDOC_PACKAGES := pandoc
 # The tests read the VTK files back with VTK's own reader (its Python module:
-# 75 packages, against several hundred for libvtk9-dev and its -dev tree).
-TEST_PACKAGES := python3-vtk9
+# 75 packages, against several hundred for libvtk9-dev and its -dev tree), and
+# run a study's job list with GNU parallel.
+TEST_PACKAGES := python3-vtk9 parallel
 
 LIB_SRC  := $(wildcard solver/*.cpp) $(wildcard analytic/*.cpp)
 LIB_SRC  := $(filter-out solver/main.cpp,$(LIB_SRC))
@@ -54,6 +55,7 @@ help:
 	@echo "make study-layered   several materials on one grid (layered bar, compound cylinder, layered cantilever) into reports/layered/"
 	@echo "make study-stability  step-map spectra and time runs (the stability map) into reports/stability/"
 	@echo "make study-tradeoff  wall time against error per formulation, scheme, dt and mesh (Pareto) into reports/tradeoff/"
+	@echo "  (any study) ENGINE=parallel JOBS=N: a study's runs as a job list run by GNU parallel, then collected"
 	@echo "make bench        time a step per formulation, strategy and mesh into reports/bench/"
 	@echo "make bench-output the cost of the VTK frames (output.fields_every) into reports/output/output_cost.md"
 	@echo "make render-paraview  ParaView (offscreen, installed if missing) renders a run's frames: reports/beam/paraview_beam20x5.png"
@@ -71,7 +73,7 @@ help:
 # the package lists of a new machine are empty.
 # The goals that run the tests need TEST_PACKAGES too: one list, so one
 # `apt-get update`.
-DEPS_PACKAGES := $(PACKAGES) $(if $(filter test asan,$(MAKECMDGOALS)),$(TEST_PACKAGES))
+DEPS_PACKAGES := $(PACKAGES) $(if $(filter test asan,$(MAKECMDGOALS)),$(TEST_PACKAGES)) $(if $(filter parallel,$(ENGINE)),parallel)
 deps deps-fuzz deps-paraview deps-pandoc:
 	@pkgs="$(if $(filter deps-fuzz,$@),$(FUZZ_PACKAGES),$(if $(filter deps-paraview,$@),$(PARAVIEW_PACKAGES),$(if $(filter deps-pandoc,$@),$(PANDOC_PACKAGES),$(DEPS_PACKAGES))))"; \
 	if command -v dpkg-query >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1; then \
@@ -185,25 +187,38 @@ worksheets: deps-pandoc
 test: deps $(BUILD)/tests $(BUILD)/unifsi $(STUDY_BIN) $(EXERCISE_BIN)
 	cd $(BUILD) && ./tests
 
+# A study runs its runs itself (ENGINE=self, the default), or as a job list
+# run by GNU parallel, JOBS at a time, then builds its report from the cache:
+#   make study-stability ENGINE=parallel JOBS=8
+# (parallel's --sshlogin spreads the same list over machines; studies/README.md).
+ENGINE ?= self
+JOBS   ?= 2
+ifeq ($(filter self parallel,$(ENGINE)),)
+$(error ENGINE=$(ENGINE): use self or parallel)
+endif
+# $(call study,NAME,ARGS)
+study = $(if $(filter parallel,$(ENGINE)),$(BUILD)/$(1) $(2) --emit-jobs $(BUILD)/jobs/$(1).txt && \
+	  parallel --jobs $(JOBS) < $(BUILD)/jobs/$(1).txt; $(BUILD)/$(1) $(2) --collect,$(BUILD)/$(1) $(2))
+
 study-beam: all
-	$(BUILD)/study_beam
+	$(call study,study_beam)
 
 study-dissipation: all
-	$(BUILD)/study_dissipation
+	$(call study,study_dissipation)
 
 study-cylinder: all
-	$(BUILD)/study_cylinder
+	$(call study,study_cylinder)
 
 study-layered: all
-	$(BUILD)/study_layered --jobs 2
+	$(call study,study_layered,--jobs 2)
 
 # Two runs at a time (its time runs' wall times are not part of its results).
 study-stability: all
-	$(BUILD)/study_stability --jobs 2
+	$(call study,study_stability,--jobs 2)
 
 # Two runs at a time: the machine has 2 cores (the report says so beside the wall times).
 study-tradeoff: all
-	$(BUILD)/study_tradeoff --jobs 2
+	$(call study,study_tradeoff,--jobs 2)
 
 bench: all
 	$(BUILD)/bench

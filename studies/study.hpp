@@ -127,6 +127,25 @@ struct Run {
     json scene;
 };
 
+// Where a study's runs are made: by the study itself (in this process or its
+// children), or by other tools from a job list: --emit-jobs FILE writes the
+// runs the cache lacks as lines of FILE, to be run by GNU parallel, Slurm or
+// a shell, and --collect builds the report from the cache alone.  Set once
+// from the command line (parseStudyArgs), read by Runner::runAll.
+struct RunPlace {
+    std::string emitJobs;  // non-empty: the job list to write instead of running
+    bool collect = false;  // run nothing: a run missing from the cache is an error naming them all
+    std::string unifsi = "build/unifsi";  // the program the job lines call: the one beside the study
+};
+inline RunPlace& runPlace() {
+    static RunPlace place;
+    return place;
+}
+// Thrown once the job list is written: the study ends there (exit status 0).
+struct JobsWritten : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 // Runs each scene into dir/<name>/ unless that folder already holds the
 // results of the same scene and program version (the cache key), printing
 // "run i/N" with the time left, estimated from the runs done so far.
@@ -138,6 +157,8 @@ public:
     // jobs > 1: that many runs at a time, each in a child process (its wall
     // time then shares the machine: say so where it is reported).
     void runAll(const std::vector<Run>& runs, int jobs = 1) {
+        if (!runPlace().emitJobs.empty()) writeJobs(runs, runPlace().emitJobs);  // throws JobsWritten
+        if (runPlace().collect) requireCached(runs);
         auto start = std::chrono::steady_clock::now();
         int executed = 0, pending = 0, failed = 0;
         for (const auto& r : runs) pending += cached(r) ? 0 : 1;
@@ -200,6 +221,40 @@ public:
 
 private:
     std::string dir_;
+
+    // The runs the cache lacks as a job list: one line each, a self-contained
+    // `unifsi run SCENE --out DIR` (through studies/run_job.sh, which then
+    // writes the cache key, as runOne does); the scenes and keys in FILE.d/.
+    // Paths are relative to the repository's top folder, where the lines run.
+    void writeJobs(const std::vector<Run>& runs, const std::string& file) const {
+        const std::string scenes = file + ".d";
+        std::filesystem::create_directories(scenes);
+        std::filesystem::create_directories(dir_);
+        std::ostringstream lines;
+        int n = 0;
+        for (const Run& r : runs) {
+            if (cached(r)) continue;
+            const std::string scene = scenes + "/" + r.name + ".json", keyFile = scenes + "/" + r.name + ".key";
+            writeFileAtomically(scene, r.scene.dump(2) + "\n");
+            writeFileAtomically(keyFile, key(r));
+            lines << "sh studies/run_job.sh '" << runPlace().unifsi << "' '" << scene << "' '" << folder(r.name) << "' '" << keyFile << "'\n";
+            ++n;
+        }
+        writeFileAtomically(file, lines.str());
+        throw JobsWritten(std::to_string(n) + " of " + std::to_string(runs.size()) + " runs written as jobs to " + file +
+                          " (the others are cached); run its lines from the top folder (e.g. parallel --jobs 2 < " + file +
+                          "), then the study again with --collect");
+    }
+    void requireCached(const std::vector<Run>& runs) const {
+        std::string missing;
+        int n = 0;
+        for (const Run& r : runs)
+            if (!cached(r)) missing += (n++ ? ", " : "") + r.name;
+        if (n > 0)
+            throw InputError("--collect: " + std::to_string(n) + " of " + std::to_string(runs.size()) +
+                             " runs are not in the cache " + dir_ + " (not run, failed, or made by other library sources): " +
+                             missing);
+    }
     // A run that diverged is a result (the studies of stability report it);
     // one that did not converge without solver.allow_unconverged is not
     // cached and counts as failed: a study sets that key where it measures
@@ -234,15 +289,27 @@ struct StudyArgs {
     int jobs = 1;
 };
 inline int parseStudyArgs(int argc, char** argv, const char* name, const char* usage, StudyArgs& a) {
+    const std::string self = argv[0];
+    if (self.find('/') != std::string::npos) runPlace().unifsi = self.substr(0, self.find_last_of('/') + 1) + "unifsi";
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--help" || arg == "-h") {
             std::fputs(usage, stdout);
+            std::fputs("Every study also takes:\n"
+                       "  --emit-jobs FILE  write the runs the cache lacks as a job list (one `unifsi run` line each,\n"
+                       "                    the scenes in FILE.d/) instead of running them: run its lines from the\n"
+                       "                    top folder, with GNU parallel (make study-X ENGINE=parallel) or any shell\n"
+                       "  --collect         run nothing: build the report from the cache, or list the runs missing\n",
+                       stdout);
             return 0;
         } else if (arg == "--out" && i + 1 < argc) {
             a.out = argv[++i];
         } else if (arg == "--quick") {
             a.quick = true;
+        } else if (arg == "--emit-jobs" && i + 1 < argc) {
+            runPlace().emitJobs = argv[++i];
+        } else if (arg == "--collect") {
+            runPlace().collect = true;
         } else if (arg == "--jobs" && i + 1 < argc) {
             try {
                 a.jobs = std::stoi(argv[++i]);
@@ -258,6 +325,10 @@ inline int parseStudyArgs(int argc, char** argv, const char* name, const char* u
             return 2;
         }
     }
+    if (!runPlace().emitJobs.empty() && runPlace().collect) {
+        std::fprintf(stderr, "%s: --emit-jobs and --collect exclude each other\n", name);
+        return 2;
+    }
     return -1;
 }
 
@@ -271,6 +342,9 @@ int studyMain(int argc, char** argv, const char* name, const char* usage, const 
     try {
         Study(args.out, args.quick).run(args.jobs);
         std::fprintf(stderr, "%s: results in %s/\n", name, args.out.c_str());
+        return 0;
+    } catch (const JobsWritten& e) {
+        std::fprintf(stderr, "%s: %s\n", name, e.what());
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s: error: %s\n", name, e.what());

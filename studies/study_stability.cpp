@@ -231,11 +231,11 @@ public:
 
     void run(int jobs) {
         cases = spectralCases();
-        spectra();
         tcases = timeCases();
         std::vector<Run> runs;
         for (const TimeCase& t : tcases) runs.push_back({t.name, t.scene});
-        runner.runAll(runs, jobs);
+        runner.runAll(runs, jobs);  // first: with --emit-jobs the study ends here
+        spectra();
         analyseRuns();
         if (!quick) tiny = tinyStepTable();
         writeTables();

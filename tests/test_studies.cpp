@@ -103,6 +103,34 @@ TEST_CASE("study_dissipation --quick writes the loss table in the documented for
         CHECK(exists(std::string("test-dissipation/") + f));
 }
 
+// The job-list path (--emit-jobs, GNU parallel, --collect) against the study
+// running its own runs: the same tables, to the byte (the same program makes
+// each run, `unifsi run` instead of the study's process).
+TEST_CASE("a study's job list run by GNU parallel gives the tables of the study's own runs", "[study][jobs]") {
+    const std::string b = std::filesystem::current_path().filename().string();
+    auto sh = [&](const std::string& cmd) { return std::system(("cd .. && " + cmd + " >/dev/null 2>&1").c_str()); };
+    REQUIRE(sh("rm -rf " + b + "/test-jobs " + b + "/test-jobs-self " + b + "/test-jobs.txt " + b + "/test-jobs.txt.d") == 0);
+    const std::string study = b + "/study_cylinder --quick --out " + b + "/test-jobs";
+    CHECK(sh(study + " --collect") != 0);  // nothing run yet: refused, the missing runs named
+    REQUIRE(sh(study + " --emit-jobs " + b + "/test-jobs.txt") == 0);
+    std::ifstream list("test-jobs.txt");
+    int lines = 0;
+    for (std::string l; std::getline(list, l);) lines += l.rfind("sh studies/run_job.sh ", 0) == 0;
+    CHECK(lines == 30);  // 3 variants x (2 grids x 2 meshes + 6 tubes)
+    REQUIRE(sh("parallel --jobs 2 < " + b + "/test-jobs.txt") == 0);
+    REQUIRE(sh(study + " --collect") == 0);
+    REQUIRE(sh(b + "/study_cylinder --quick --out " + b + "/test-jobs-self") == 0);
+    for (const char* f : {"convergence.csv", "interface.csv", "profiles_45deg.csv", "convergence.md", "README.md"}) {
+        INFO(f);
+        std::ifstream x(std::string("test-jobs/") + f), y(std::string("test-jobs-self/") + f);
+        std::stringstream a, c;
+        a << x.rdbuf();
+        c << y.rdbuf();
+        CHECK(!a.str().empty());
+        CHECK(a.str() == c.str());
+    }
+}
+
 TEST_CASE("study_cylinder --quick writes the convergence and interface tables", "[study][cylinder]") {
     runQuick("study_cylinder", "test-cylinder");
     const Csv t = readCsv("test-cylinder/interface.csv");
