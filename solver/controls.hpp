@@ -26,9 +26,13 @@ enum class PressureBC {
                       // normal gives dp/dn = n.(div dev(sigma) + f - rho dU/dt)
     tractionBalance,  // ours: p = n.dev(sigma).n - t.n on the face, with the boundary
                       // gradient that satisfies sigma n = t (Dirichlet)
+    cellPressure,     // energy-stable (solver/README.md): the traction condition is closed
+                      // with the boundary cell's own pressure, dev(sigma_b) n - p_P n = t,
+                      // and continuity takes the displacement flux D_b . S that results
 };
 inline const char* pressureBCName(PressureBC b) {
-    return b == PressureBC::normalMomentum ? "normal-momentum" : "traction-balance";
+    return b == PressureBC::normalMomentum ? "normal-momentum"
+           : b == PressureBC::tractionBalance ? "traction-balance" : "cell-pressure";
 }
 
 struct PisoControls {

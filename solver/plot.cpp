@@ -249,7 +249,8 @@ size_t nearestFrame(const Run& r, double t) {
 std::string formulationLabel(const Scene& s) {
     if (s.formulation == FormulationKind::displacement) return "displacement formulation";
     return std::string("velocity-pressure, ") +
-           (s.pressureBC == PressureBC::tractionBalance ? "traction balance" : "normal momentum");
+           (s.pressureBC == PressureBC::tractionBalance ? "traction balance"
+            : s.pressureBC == PressureBC::normalMomentum ? "normal momentum" : "cell pressure");
 }
 
 // Bounding box of a set of deformed panels, with a margin.

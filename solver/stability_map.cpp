@@ -43,13 +43,14 @@ std::vector<std::string> knownGrowth(const Scene& s) {
     // The operator's growing complex pair (section 1; issue 19): a scheme hides
     // it while its damping per step exceeds |Im omega| dt.  Thresholds measured
     // and predicted on the 20x5 beam's 20x5 cells (dx = 1 m, c = 1927 m/s).
+    // The cell-pressure closure has no such pair (energy-stable: solver/README.md).
     const double threshold = nm ? (bdf2 ? 0.29 : 0.027) : (bdf2 ? 0.11 : 0.001);
-    if (C < threshold)
+    if (s.pressureBC != PressureBC::cellPressure && C < threshold)
         w.push_back(at + "the velocity-pressure operator has a slowly growing complex pair (" +
                     std::string(nm ? "normal-momentum: 3533 +- 45i" : "traction-balance: 2388 +- 0.73i") +
                     " rad/s on the 20x5 beam's 20x5 cells) that " + (bdf2 ? "BDF2" : "Euler") +
                     "'s damping hides only above Courant number about " + num(threshold) +
-                    " there (reports/stability/README.md): a long run may grow");
+                    " there (reports/stability/README.md): a long run may grow; pressure_bc \"cell-pressure\" has no such mode");
     return w;
 }
 

@@ -49,6 +49,20 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
         const auto& bc = *bcs_[static_cast<int>(mesh.sideOfFace(mesh.nInternalFaces() + b))];
         faceKind_[b] = bc.givesTraction() ? FaceKind::traction : FaceKind::givenFlux;
     }
+    // d(D_b . S)/d(p_b) of each traction condition: it is affine in p_b (the
+    // difference of two evaluations at zero displacement and gradient).
+    compliance_.assign(nb, 0.0);
+    pOfDb_.assign(nb, 0.0);
+    for (int b = 0; b < nb; ++b) {
+        if (faceKind_[b] != FaceKind::traction) continue;
+        const int f = mesh.nInternalFaces() + b, P = mesh.owner[f];
+        const auto& bc = *bcs_[static_cast<int>(mesh.sideOfFace(f))];
+        Vec2 D1, D0;
+        Tensor2 G;
+        bc.evaluate(FaceGeometry::of(mesh, f), Vec2::Zero(), Tensor2::Zero(), devSigma_.law(P), 1.0, D1, G);
+        bc.evaluate(FaceGeometry::of(mesh, f), Vec2::Zero(), Tensor2::Zero(), devSigma_.law(P), 0.0, D0, G);
+        compliance_[b] = (D1 - D0).dot(mesh.Sf[f]);
+    }
     f_.assign(n, Vec2::Zero());
     pTraction_.assign(nb, 0.0);
     pSnGrad_.assign(nb, 0.0);
@@ -57,7 +71,9 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
     // With psi = 0 and no face where p is given, the pressure equation fixes p
     // only up to a constant: its level is then pinned in cell 0.
     bool anyDirichlet = false;
-    for (const auto& bc : bcs_) anyDirichlet = anyDirichlet || (bc->givesTraction() && controls.pressureBC == PressureBC::tractionBalance);
+    // (The cell-pressure closure fixes it too: D_b . S moves with p_P.)
+    for (const auto& bc : bcs_)
+        anyDirichlet = anyDirichlet || (bc->givesTraction() && controls.pressureBC != PressureBC::normalMomentum);
     const bool incompressible = std::all_of(psi_.begin(), psi_.end(), [](double x) { return x == 0.0; });
     pressureLevelFree_ = incompressible && !anyDirichlet;
     pJumps_.faces = &devSigma_.interfaces();
@@ -70,6 +86,7 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
 void VelocityPressureSolver::updateD() {
     for (int i = 0; i < mesh_.nCells(); ++i) D_.cells[i] = Dstar_.cells[i] + half_ * U_.cells[i];
     devSigma_.correctBoundary(D_, &p_.boundary, &p_.cells);
+    pOfDb_ = p_.boundary;
 }
 
 // grad(p), Gauss, with each cell's own pressure on the material interfaces:
@@ -100,6 +117,7 @@ void VelocityPressureSolver::updateBoundaryPressure() {
     for (int f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
         int b = f - mesh_.nInternalFaces(), P = mesh_.owner[f];
         if (faceKind_[b] != FaceKind::traction) p_.boundary[b] = p_.cells[P];
+        else if (controls_.pressureBC == PressureBC::cellPressure) p_.boundary[b] = p_.cells[P];
         else if (controls_.pressureBC == PressureBC::tractionBalance) p_.boundary[b] = pTraction_[b];
         else p_.boundary[b] = p_.cells[P] + FaceGeometry::of(mesh_, f).dn * pSnGrad_[b];
     }
@@ -123,6 +141,16 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
         if (faceKind_[b] != FaceKind::traction) {
             // Prescribed displacement: the flux is known and p needs no condition.
             flux[f] = cond.displacementFlux(D_.boundary[b], mesh_.Sf[f]);
+            continue;
+        }
+        if (controls_.pressureBC == PressureBC::cellPressure) {
+            // D_b . S of the traction condition closed with p_P (no Rhie-Chow
+            // part: p needs no condition here).  D_b moves with p_P by the
+            // compliance c: that part is implicit (pressureEquation), its lagged
+            // share returned here, so that at convergence the flux is D_b . S.
+            // (Lagged, the loop p_P -> D_b -> div D -> p_P has a gain of about
+            // K/(2mu - a) > 1.)
+            flux[f] = D_.boundary[b].dot(mesh_.Sf[f]) - compliance_[b] * pOfDb_[b];
             continue;
         }
         FaceGeometry g = FaceGeometry::of(mesh_, f);
@@ -220,6 +248,8 @@ void VelocityPressureSolver::pressureEquation(const FvMatrix<Vec2>& UEqn, bool i
     pEqn.add(lapP_, -1.0, what);
     fvc::div(m, w.flux, divFlux_);
     pEqn += divFlux_;
+    if (controls_.pressureBC == PressureBC::cellPressure && what == Assemble::whole)
+        for (int b = 0; b < m.nBoundaryFaces(); ++b) pEqn.diag[m.owner[m.nInternalFaces() + b]] += compliance_[b];
     if (pressureLevelFree_ && what == Assemble::whole) pEqn.diag[0] += pEqn.diag[0];  // OpenFOAM's setReference: p = 0 in cell 0
 }
 

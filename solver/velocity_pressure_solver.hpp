@@ -100,6 +100,10 @@ private:
     std::vector<Vec2> divDev_;           // div(dev sigma(D)) per cell, from momentumEquation
     std::vector<double> pTraction_;      // Dirichlet pressure (traction balance) per boundary face
     std::vector<double> pSnGrad_;        // normal pressure gradient (normal momentum) per boundary face
+    // Cell pressure: how the displacement flux D_b . S of each traction face
+    // moves with the pressure in its traction condition [m^3/Pa], and the
+    // pressure D_b was last computed with.
+    std::vector<double> compliance_, pOfDb_;
     std::vector<LinearSolver> Usolvers_, pSolver_;
     bool pressureLevelFree_ = false;     // psi = 0 and no Dirichlet pressure: fix the level
 

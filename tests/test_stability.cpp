@@ -146,3 +146,63 @@ TEST_CASE("nu = 0.5 runs in the velocity-pressure formulation: bounded, no growi
         CHECK(r.maxAbs < 2 * kBeam20x5DynamicMax);
     }
 }
+
+// The cell-pressure closure (solver/README.md, "An energy-stable closure of
+// traction faces"): the semi-discrete operator is self-adjoint in the energy
+// inner product, so no mode grows at any dt -- only the trapezoidal rule's
+// marginal modes (|r| = 1) remain.  1e-10 is the issue's bound, 100 times the
+// eigensolver's round-off measured here (radius - 1 <= 1e-14).
+TEST_CASE("velocity-pressure, cell pressure: no growing mode from Courant number 1e-4 to 100", "[stability][vp]") {
+    const double c = analytic::dilatationalSpeedPlaneStrain(4e9, 0.3, 1450);
+    for (const char* scheme : {"euler", "bdf2"})
+        for (double courant : {1e-4, 1e-2, 1.0, 100.0}) {
+            json j = beam("velocity-pressure", courant * 1.0 / c);  // dx = 1 m
+            j["pressure_bc"] = "cell-pressure";
+            j["time"]["scheme"] = scheme;
+            j["time"]["end"] = 10 * j["time"]["dt"].get<double>();
+            const double rho = spectralRadius(j);
+            INFO(scheme << " at Courant number " << courant << ": spectral radius - 1 = " << rho - 1);
+            CHECK(rho <= 1.0 + 1e-10);
+        }
+}
+
+namespace {
+// The root mean square of the tip deflection's third difference over the
+// second and the last tenth of a run, and their ratio: the growth of the high
+// modes over the run.  The fundamental's third difference is (omega_1 dt)^3
+// ~ 1e-15 of its amplitude, below the high modes' (and the probes' round-off):
+// the ratio sees those modes alone; each window spans several periods of them.
+double highModeGrowth(const json& j) {
+    Scene s = parseScene(j);
+    RunResult r = runScene(s, false);
+    REQUIRE(r.divergence.empty());
+    std::vector<double> y;
+    for (const Vec2& v : r.probes.at(0).values) y.push_back(v.y());
+    const size_t n = y.size(), tenth = n / 10;
+    auto rms = [&](size_t from, size_t to) {
+        double m = 0;
+        for (size_t k = from; k + 2 < to; ++k) m += std::pow(y[k + 2] - 3 * y[k + 1] + 3 * y[k] - y[k - 1], 2);
+        return std::sqrt(m / (to - from));
+    };
+    return rms(n - tenth, n) / rms(tenth, 2 * tenth);
+}
+}  // namespace
+
+TEST_CASE("velocity-pressure, cell pressure: 1e5 steps at Courant number 1e-3 bounded", "[stability][vp][long]") {
+    // At this dt Euler damps the high modes by less than 1e-5 per step, so a
+    // growing pair like the normal-momentum closure's (2.3e-5 per step here,
+    // the spectrum) shows over the run: measured 2.5 (the other high modes
+    // share the RMS), against 0.995 for the cell-pressure closure.  The second
+    // CHECK shows the test can fail.
+    const double c = analytic::dilatationalSpeedPlaneStrain(4e9, 0.3, 1450), dt = 1e-3 / c;
+    json j = beam("velocity-pressure", dt);
+    j["time"] = {{"scheme", "euler"}, {"dt", dt}, {"end", 1e5 * dt}};
+    j["output"] = {{"probe_every", 1}};
+    j["pressure_bc"] = "cell-pressure";
+    const double stable = highModeGrowth(j);
+    j["pressure_bc"] = "normal-momentum";
+    const double old = highModeGrowth(j);
+    INFO("high-mode growth over 1e5 steps: cell pressure " << stable << ", normal momentum " << old);
+    CHECK(stable < 1.2);
+    CHECK(old > 2.0);
+}
