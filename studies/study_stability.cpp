@@ -48,7 +48,11 @@ struct Variant {
 };
 const std::vector<Variant> variants = {{"displacement", "displacement", ""},
                                        {"vp-traction-balance", "velocity-pressure", "traction-balance"},
-                                       {"vp-normal-momentum", "velocity-pressure", "normal-momentum"}};
+                                       {"vp-normal-momentum", "velocity-pressure", "normal-momentum"},
+                                       {"vp-cell-pressure", "velocity-pressure", "cell-pressure"}};
+// Stable: a spectral radius of at most this (issue 19's bound; the
+// eigensolver's round-off on these meshes is ~1e-14).
+constexpr double kStableRadius = 1 + 1e-10;
 
 // The dilatational (fastest) wave speed, plane strain: sqrt((lambda + 2mu)/rho).
 double waveSpeed(double E, double nu, double rho) {
@@ -292,7 +296,7 @@ private:
     // aspect ratio, slenderness and Young's modulus at Courant number 1.
     std::vector<Case> spectralCases() const {
         std::vector<Case> cs;
-        const std::vector<double> courants = quick ? std::vector<double>{0.1, 10} : std::vector<double>{0.01, 0.1, 1, 10, 100};
+        const std::vector<double> courants = quick ? std::vector<double>{0.1, 10} : std::vector<double>{1e-4, 0.01, 0.1, 1, 10, 100};
         for (double C : courants) cs.push_back({"courant", C, E, 0.3, C * dx / c0, L0, h0, 20, 5});
         if (!quick) cs.push_back({"courant", 1e-7 * c0 / dx, E, 0.3, 1e-7, L0, h0, 20, 5});  // dt = 1e-7 s: round-off
         const std::vector<double> nus = quick ? std::vector<double>{0.3, 0.5} : std::vector<double>{0, 0.3, 0.49, 0.499, 0.4999, 0.5};
@@ -335,10 +339,10 @@ private:
                     const double r = spectralRadius(j, why, top);
                     // The growing mode's operator frequency (the cause: complex omega).
                     std::complex<double> w(NAN, NAN);
-                    if (std::isfinite(r) && r > 1 + 1e-8)
+                    if (std::isfinite(r) && r > kStableRadius)
                         w = operatorFrequency(top, c.dt, v.formulation == "velocity-pressure", std::string(scheme) == "bdf2");
                     const double courant = c.dt * waveSpeed(c.E, c.nu, rho) / std::min(c.L / c.nx, c.h / c.ny);
-                    const bool known = std::isfinite(r), stable = known && r <= 1 + 1e-8;
+                    const bool known = std::isfinite(r), stable = known && r <= kStableRadius;
                     specCsv.add({c.sweep, fmt(c.value, 6), v.formulation, v.pressureBC, scheme, fmt(c.dt, 6), fmt(courant, 4),
                                  std::to_string(c.nx), std::to_string(c.ny), num(r, 15), known ? fmt(std::pow(r, 1000.0), 6) : "",
                                  known ? (stable ? "yes" : "no") : "", num(w.real(), 6), num(w.imag(), 4), why});
@@ -572,7 +576,7 @@ private:
                     if (x.variant != v.id || x.scheme != scheme) continue;
                     ++n;
                     if (!std::isfinite(x.radius)) ++refused;
-                    else if (x.radius <= 1 + 1e-8) ++ok;
+                    else if (x.radius <= kStableRadius) ++ok;
                     else bad += std::string(bad.empty() ? "" : "; ") + x.sweep + " " + fmt(x.value, 3) + " (" + fmt(x.radius - 1, 2) + " per step)";
                 }
                 d << "- **" << v.id << ", " << scheme << "**: stable in " << ok << " of " << n << " cases"
@@ -587,6 +591,19 @@ private:
         std::map<std::string, std::string> v;
         v["courant_table"] = courantTable();
         v["coupled_sweeps"] = coupledSweeps();
+        // The energy-stable closure: its spectra, all of them.
+        {
+            int n = 0, ok = 0;
+            double worst = -1;
+            for (const Spec& x : specs) {
+                if (x.variant != "vp-cell-pressure" || !std::isfinite(x.radius)) continue;
+                ++n;
+                ok += x.radius <= kStableRadius;
+                worst = std::max(worst, x.radius - 1);
+            }
+            v["cell_pressure_verdict"] = "stable in " + std::to_string(ok) + " of " + std::to_string(n) +
+                                         " spectral cases (both schemes), the largest radius 1 + " + fmt(worst, 2) + ".";
+        }
         // Cause 1: the operator's growing pair at Courant number 0.01, and where each scheme's damping covers it.
         const Spec& tb = spec("courant", 0.01, "vp-traction-balance", "bdf2");
         const Spec& nm = spec("courant", 0.01, "vp-normal-momentum", "euler");
