@@ -24,6 +24,14 @@ namespace an = unifsi::analytic;
 
 namespace {
 
+// The pressure closures of the runs: the paper's normal momentum (nm),
+// traction balance (tb), the energy-stable cell pressure (cp).
+const char* const kClosures[] = {"nm", "tb", "cp"};
+std::string closureName(const std::string& id) {
+    return id == "nm" ? "normal-momentum" : id == "tb" ? "traction-balance" : "cell-pressure";
+}
+
+
 const char* usage = R"(study_dissipation - the paper's Figures 4-7 (numerical dissipation)
 
 Usage: study_dissipation [--out DIR] [--quick] [--jobs N]
@@ -122,10 +130,10 @@ private:
         vp4["solver"] = solverOf("segregated");
         runs.push_back({"fig4-vp-4loops", vp4});
         // Figures 5-7: converged (coupled) velocity-pressure runs, with the
-        // paper's normal-momentum pressure condition (nm) and with traction
-        // balance (tb), which stays stable at the smallest steps.
+        // paper's normal-momentum pressure condition (nm), with traction
+        // balance (tb), and with the energy-stable cell-pressure closure (cp).
         std::vector<Case> cases;
-        for (const char* bc : {"nm", "tb"}) {
+        for (const char* bc : kClosures) {
             const std::string b = bc;
             cases.push_back({b + "-euler-1e-4", "euler", "coupled", 1e-4, b == "nm" ? T100 : T30, 10, false});
             cases.push_back({b + "-bdf2-1e-4", "bdf2", "coupled", 1e-4, T30, 10, false});
@@ -134,7 +142,7 @@ private:
         }
         for (const Case& c : cases) {
             json j = vp;
-            j["pressure_bc"] = c.name.rfind("nm", 0) == 0 ? "normal-momentum" : "traction-balance";
+            j["pressure_bc"] = closureName(c.name.substr(0, 2));
             j["time"] = {{"scheme", c.scheme}, {"dt", c.dt}, {"end", c.end}};
             j["solver"] = solverOf(c.strategy);
             if (c.propagate) j["solver"]["propagate"] = true;
@@ -174,7 +182,8 @@ private:
     void writeCurves() const {
         tipCsv({"fig4-displacement", "fig4-vp-4loops", "nm-euler-1e-4"}, "fig4_formulations", false, T4);
         tipCsv({"nm-euler-1e-4", "nm-bdf2-1e-4", "tb-euler-1e-4", "tb-bdf2-1e-4"}, "fig5_euler_bdf2", true, T100);
-        tipCsv({"nm-euler-1e-4", "nm-euler-1e-5", "nm-euler-1e-6", "tb-euler-1e-4", "tb-euler-1e-5", "tb-euler-1e-6"},
+        tipCsv({"nm-euler-1e-4", "nm-euler-1e-5", "nm-euler-1e-6", "tb-euler-1e-4", "tb-euler-1e-5", "tb-euler-1e-6",
+                "cp-euler-1e-4", "cp-euler-1e-5", "cp-euler-1e-6"},
                "fig6_time_step", true, T30);
         tipCsv({"nm-euler-1e-5", "nm-bdf2-1e-4", "tb-euler-1e-5", "tb-bdf2-1e-4"}, "fig7_euler1e-5_bdf2", true, T30);
     }
@@ -193,7 +202,7 @@ private:
     void measure() {
         const auto E = an::SchemeKind::velocityPressureEuler, B = an::SchemeKind::velocityPressureBDF2;
         addRow("fig4-vp-4loops", "euler", "segregated (4 outer loops)", 1e-4, T4, E, NAN);
-        for (const char* bc : {"nm", "tb"}) {
+        for (const char* bc : kClosures) {
             const std::string b = bc;
             const bool nm = b == "nm";
             addRow(b + "-euler-1e-4", "euler", "coupled", 1e-4, T30, E, nm ? 14.7 : NAN);
@@ -221,9 +230,9 @@ private:
                              Cmp{"Euler 1e-5 → 1e-6 s", "euler-1e-5", "euler-1e-6", "0.62"},
                              Cmp{"Euler 1e-5 minus BDF2 1e-4", "euler-1e-5", "bdf2-1e-4", "1.2"}}) {
             md << "| " << c.label;
-            for (const char* bc : {"nm-", "tb-"}) {
-                const Row& a = rowOf(bc + std::string(c.a), T30);
-                const Row& b = rowOf(bc + std::string(c.b), T30);
+            for (const char* bc : kClosures) {
+                const Row& a = rowOf(bc + std::string("-") + c.a, T30);
+                const Row& b = rowOf(bc + std::string("-") + c.b, T30);
                 md << " | " << (a.diverged.empty() && b.diverged.empty() ? num(a.loss.peakLoss - b.loss.peakLoss, 3) : "diverged")
                    << " | " << num(a.loss.predicted - b.loss.predicted, 3);
             }
@@ -236,7 +245,8 @@ private:
     std::string differences() const {
         const Row &e4 = rowOf("nm-euler-1e-4", T30), &e4l = rowOf("nm-euler-1e-4", T100), &b4 = rowOf("nm-bdf2-1e-4", T30),
                   &e5 = rowOf("nm-euler-1e-5", T30), &tb5 = rowOf("tb-euler-1e-5", T30), &tb6 = rowOf("tb-euler-1e-6", T30),
-                  &tbb = rowOf("tb-bdf2-1e-4", T30), &nm6 = rowOf("nm-euler-1e-6", T30), &f4 = rowOf("fig4-vp-4loops", T4);
+                  &tbb = rowOf("tb-bdf2-1e-4", T30), &nm6 = rowOf("nm-euler-1e-6", T30), &f4 = rowOf("fig4-vp-4loops", T4),
+                  &cp6 = rowOf("cp-euler-1e-6", T30), &cp5 = rowOf("cp-euler-1e-5", T30);
         const std::map<std::string, std::string> v = {
             {"e4_loss", num(e4.loss.peakLoss, 3)}, {"e4l_loss", num(e4l.loss.peakLoss, 3)},
             {"e4_theory", num(e4.loss.predicted, 3)}, {"e4l_theory", num(e4l.loss.predicted, 3)},
@@ -251,7 +261,14 @@ private:
                         : "- **The normal-momentum condition diverges at dt = 1e-6 s** (" + nm6.diverged +
                               "): its step map has a growing mode there (spectral radius 1.0000518 per step on 40x10, "
                               "solver/README.md); traction balance runs the " + std::to_string(tb6.steps) + " steps in " +
-                              num(tb6.wall, 3) + " s.\n"}};
+                              num(tb6.wall, 3) + " s.\n"},
+            {"cp6", cp6.diverged.empty()
+                        ? "- **The cell-pressure closure runs every step bounded** (no growing mode at any dt: solver/README.md): "
+                          "Euler at dt = 1e-6 s over " + fmt(T30) + " s (" + std::to_string(cp6.steps) + " steps) loses " +
+                              num(cp6.loss.peakLoss, 3) + "% (theory " + num(cp6.loss.predicted, 3) + "%), at 1e-5 s " +
+                              num(cp5.loss.peakLoss, 3) + "%: from 1e-5 to 1e-6 s the loss falls by " +
+                              num(cp5.loss.peakLoss - cp6.loss.peakLoss, 3) + " points, against the paper's 0.62.\n"
+                        : "- **The cell-pressure run at dt = 1e-6 s diverged** (" + cp6.diverged + "): against its spectrum.\n"}};
         return fillTemplate("studies/templates/dissipation_differences.md", v);
     }
 
@@ -303,7 +320,8 @@ private:
             {"fig5_euler_bdf2", "Fig. 5: envelope of the end displacement, Euler vs BDF2 (dt = 1e-4 s)",
              "envelope (peak per period) [m]", "nm-euler-1e-4 nm-bdf2-1e-4 tb-euler-1e-4 tb-bdf2-1e-4", T100, "lines"},
             {"fig6_time_step", "Fig. 6: envelope, Euler at dt = 1e-4, 1e-5, 1e-6 s", "envelope (peak per period) [m]",
-             "nm-euler-1e-4 nm-euler-1e-5 nm-euler-1e-6 tb-euler-1e-4 tb-euler-1e-5 tb-euler-1e-6", T30, "lines"},
+             "nm-euler-1e-4 nm-euler-1e-5 nm-euler-1e-6 tb-euler-1e-4 tb-euler-1e-5 tb-euler-1e-6 cp-euler-1e-4 cp-euler-1e-5 cp-euler-1e-6",
+             T30, "lines"},
             {"fig7_euler1e-5_bdf2", "Fig. 7: envelope, Euler at dt = 1e-5 s vs BDF2 at dt = 1e-4 s",
              "envelope (peak per period) [m]", "nm-euler-1e-5 nm-bdf2-1e-4 tb-euler-1e-5 tb-bdf2-1e-4", T30, "lines"},
         };
