@@ -64,14 +64,16 @@ public:
 
     void run(int jobs) {
         std::vector<Run> runs = table2Runs();
-        const std::vector<Run> extended = extendedRuns(), pictures = pictureRuns();
+        const std::vector<Run> extended = extendedRuns(), pictures = pictureRuns(), vp = vpRuns();
         runs.insert(runs.end(), extended.begin(), extended.end());
         runs.insert(runs.end(), pictures.begin(), pictures.end());
+        runs.insert(runs.end(), vp.begin(), vp.end());
         makeDirectories(out + "/runs");
         runner.runAll(runs, jobs);
         table2 = std::vector<Run>(runs.begin(), runs.begin() + beams.size());
         writeTable2();
         writeExtendedTable();
+        writeCellPressureTables();
         writeTipFigures();
         writePictures(pictures);
         writeReadme();
@@ -130,11 +132,8 @@ private:
                     j["output"] = {{"fundamental_frequency", true}};
                     runs.push_back({extName("static", b.id, plane, ny), j});
                 }
-                // BDF2 at ~1000 steps per period of the fundamental (period error
-                // ~(omega dt)^2/12 = 3e-6), 2.5 periods of the Euler-Bernoulli frequency.
-                const double period = 1 / b.analyticFreq;
-                const double dt = quick ? 5e-4 * b.L / 20 : (b.L == 10 ? 7.5e-5 : b.L == 20 ? 3e-4 : 1.2e-3);
-                const long steps = std::lround(std::ceil((quick ? 0.8 : 2.5) * period / dt));
+                const double dt = transientDt(b);
+                const long steps = transientSteps(b, quick ? 0.8 : 2.5);
                 for (int ny : transientNy) {
                     json j = base;
                     j["mesh"]["nx"] = nx10 * ny / 10;
@@ -144,6 +143,53 @@ private:
                     runs.push_back({extName("transient", b.id, plane, ny), j});
                 }
             }
+        return runs;
+    }
+
+    // The extended table's step responses: BDF2 at ~1000 steps per period of
+    // the fundamental (period error ~(omega dt)^2/12 = 3e-6), for `periods`
+    // periods of the Euler-Bernoulli frequency.
+    double transientDt(const Beam& b) const {
+        return quick ? 5e-4 * b.L / 20 : (b.L == 10 ? 7.5e-5 : b.L == 20 ? 3e-4 : 1.2e-3);
+    }
+    long transientSteps(const Beam& b, double periods) const {
+        return std::lround(std::ceil(periods / b.analyticFreq / transientDt(b)));
+    }
+    std::string beamOf(const std::string& runName) const {
+        for (const Beam& b : beams)
+            if (runName.find("-" + b.id + "-") != std::string::npos) return b.id;
+        throw std::runtime_error("study_beam: no beam in run name " + runName);
+    }
+    const Beam& beam(const std::string& id) const {
+        for (const Beam& b : beams)
+            if (b.id == id) return b;
+        throw std::runtime_error("study_beam: no beam " + id);
+    }
+
+    // 1d. The energy-stable closure (pressure_bc "cell-pressure", issue 19):
+    //     the paper's runs with it, and the velocity-pressure formulation's own
+    //     converged answers on the extended table's meshes (coupled: static
+    //     deflection on four, the step response's maximum and frequency on three).
+    std::vector<Run> vpRuns() const {
+        std::vector<Run> runs;
+        for (const Run& r : table2Runs()) {
+            json j = r.scene;
+            j["pressure_bc"] = "cell-pressure";
+            runs.push_back({r.name + "-cell-pressure", j});
+        }
+        for (const Run& r : extendedRuns()) {
+            json j = r.scene;
+            j["formulation"] = "velocity-pressure";
+            j["pressure_bc"] = "cell-pressure";
+            j["output"].erase("fundamental_frequency");  // the displacement formulation's only
+            // The step responses over 6 periods: the frequency from 5 crossings
+            // (the maximum is taken over the displacement runs' 2.5 periods).
+            if (r.name.rfind("ext-transient", 0) == 0) {
+                const Beam& b = beam(beamOf(r.name));
+                j["time"]["end"] = transientSteps(b, quick ? 1.6 : 6) * transientDt(b);
+            }
+            runs.push_back({"vp" + r.name, j});
+        }
         return runs;
     }
 
@@ -293,6 +339,55 @@ private:
         return d.str();
     }
 
+    // 3c. The cell-pressure closure: Table 2's runs with it against the paper's
+    //     normal momentum, and its converged values against the displacement
+    //     formulation's (the extended table; issue 19 asks 0.1%).
+    void writeCellPressureTables() const {
+        std::ostringstream csv, t2, ext;
+        csv << "table,beam,plane,quantity,value_dx0,value_dx0_2,value_dx0_4,value_dx0_8,observed_order,richardson,"
+               "displacement_richardson,difference_pct,normal_momentum,change_pct\n";
+        for (size_t i = 0; i < beams.size(); ++i) {
+            const Beam& b = beams[i];
+            const Tip nm = tipOf(i);
+            const json& tip = runner.summary(table2[i].name + "-cell-pressure")["probes"]["tip"]["y"];
+            const double mx = tip["max"].get<double>(), fr = tip["frequency_hz"].get<double>();
+            t2 << "| " << b.id << " | " << fmt(nm.max, 5) << " | " << fmt(mx, 5) << " | " << fmt(100 * (mx / nm.max - 1), 3) << " | "
+               << fmt(nm.frequency, 5) << " | " << fmt(fr, 5) << " | " << fmt(100 * (fr / nm.frequency - 1), 3) << " |\n";
+            csv << "table2," << b.id << ",strain,max_m," << fmt(mx, 7) << ",,,,,,,," << fmt(nm.max, 7) << ','
+                << fmt(100 * (mx / nm.max - 1), 4) << '\n';
+            csv << "table2," << b.id << ",strain,freq_hz," << fmt(fr, 7) << ",,,,,,,," << fmt(nm.frequency, 7) << ','
+                << fmt(100 * (fr / nm.frequency - 1), 4) << '\n';
+        }
+        for (const Beam& b : beams)
+            for (const char* plane : {"stress", "strain"}) {
+                std::vector<double> st, mx, fr;
+                for (int ny : staticNy) st.push_back(runner.summary("vp" + extName("static", b.id, plane, ny))["probes"]["tip"]["y"]["final"].get<double>());
+                const double window = transientSteps(b, quick ? 0.8 : 2.5) * transientDt(b) * (1 + 1e-9);
+                for (int ny : transientNy) {
+                    const std::string name = "vp" + extName("transient", b.id, plane, ny);
+                    fr.push_back(runner.summary(name)["probes"]["tip"]["y"]["frequency_hz"].get<double>());
+                    const Series p = runner.probes(name);
+                    double m = -INFINITY;
+                    for (size_t k = 0; k < p.t.size() && p.t[k] <= window; ++k) m = std::max(m, p.column("tip_y")[k]);
+                    mx.push_back(m);
+                }
+                for (const auto& [q, c] : {std::pair{"static_m", converge(st)}, {"max_m", converge(mx)}, {"freq_hz", converge(fr)}}) {
+                    const double ref = rich.at(b.id + plane + q), diff = 100 * (c.richardson / ref - 1);
+                    auto val = [&](size_t k, int d) { return k < c.v.size() ? fmt(c.v[k], d) : std::string(); };
+                    auto num = [](double x, int d) { return std::isfinite(x) ? fmt(x, d) : std::string(); };
+                    ext << "| " << b.id << " | " << plane << " | " << q << " | " << val(0, 5) << " | " << val(1, 5) << " | " << val(2, 5)
+                        << " | " << val(3, 5) << " | " << num(c.order, 3) << " | " << num(c.richardson, 5) << " | " << fmt(ref, 5) << " | "
+                        << num(diff, 3) << " |\n";
+                    csv << "extended," << b.id << ',' << plane << ',' << q << ',' << val(0, 7) << ',' << val(1, 7) << ',' << val(2, 7)
+                        << ',' << val(3, 7) << ',' << num(c.order, 3) << ',' << num(c.richardson, 7) << ',' << fmt(ref, 7) << ','
+                        << num(diff, 4) << ",,\n";
+                }
+            }
+        writeFileAtomically(out + "/cell_pressure.csv", csv.str());
+        writeFileAtomically(out + "/cell_pressure.md", fillTemplate("studies/templates/beam_cell_pressure.md",
+                                                                    {{"table2_rows", t2.str()}, {"extended_rows", ext.str()}}));
+    }
+
     // 4. Figures 8 and 9: the tip displacement against time, with the
     //    analytic static deflection and maximum as reference lines.
     void writeTipFigures() const {
@@ -360,6 +455,7 @@ private:
                    {{"table2.md", "Table 2 regenerated: maximum end displacement and frequency of the three beams, analytic, paper and predicted (also .csv, .tex)"},
                     {"fig8_beam10x5.png", "Figure 8: end displacement of the 10x5 beam against time, with the analytic static deflection and maximum (also .svg, data .csv)"},
                     {"fig9_beam40x5.png", "Figure 9: the same for the 40x5 beam (also .svg, data .csv)"},
+                    {"cell_pressure.md", "the energy-stable cell-pressure closure (issue 19): Table 2's runs with it against the paper's normal momentum, and its converged (Richardson) values against the displacement formulation's (also .csv)"},
                     {"table2_extended.md", "Table 2 extended: static deflection, maximum and frequency of the three beams in both planes on refined meshes, Richardson values, beam-theory and Timoshenko references, and where the paper's difference comes from (also .csv)"},
                     {"fig_deformed_sxx.png", "the deformed 20x5 beam at its first maximum coloured by sigma_xx, the displacement and the velocity-pressure formulations side by side (also .svg; ParaView files in runs/picture-20x5-*/fields.pvd)"},
                     {"fig_pressure_conditions.png", "the velocity-pressure pressure field of the 20x5 beam at its first maximum, the traction-balance and the normal-momentum conditions side by side, and their difference (also .svg)"},
