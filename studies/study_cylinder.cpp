@@ -82,7 +82,8 @@ std::string order(double coarse, double fine) {
 
 const std::vector<Variant> variants = {{"displacement", "displacement", ""},
                                        {"vp-traction-balance", "velocity-pressure", "traction-balance"},
-                                       {"vp-normal-momentum", "velocity-pressure", "normal-momentum"}};
+                                       {"vp-normal-momentum", "velocity-pressure", "normal-momentum"},
+                                       {"vp-cell-pressure", "velocity-pressure", "cell-pressure"}};
 
 // The study: plan the runs, run (or reuse) them, then one function per report
 // file; the tables' prose in studies/templates/cylinder_{convergence,interface}.md,
@@ -214,7 +215,8 @@ private:
         std::ostringstream icsv, rows;
         icsv << "h_over_ri,psi_over_pfi_analytic,psi_over_pfi_vp_traction_balance,psi_over_pfi_vp_normal_momentum,"
                 "psi_over_pfi_displacement,stt_over_pfi_analytic,stt_over_pfi_vp_traction_balance,"
-                "stt_over_pfi_vp_normal_momentum,stt_over_pfi_displacement\n";
+                "stt_over_pfi_vp_normal_momentum,stt_over_pfi_displacement,psi_over_pfi_vp_cell_pressure,"
+                "stt_over_pfi_vp_cell_pressure\n";
         for (double x : ratios) {
             std::vector<double> ps, st;
             for (const auto& v : variants) {
@@ -234,9 +236,12 @@ private:
             }
             const double pa = an::interfacePressureRatio(x, nu), sa = an::interfaceHoopRatio(x);
             icsv << fmt(x) << ',' << fmt(pa, 7) << ',' << fmt(ps[1], 7) << ',' << fmt(ps[2], 7) << ',' << fmt(ps[0], 7) << ','
-                 << fmt(sa, 7) << ',' << fmt(st[1], 7) << ',' << fmt(st[2], 7) << ',' << fmt(st[0], 7) << '\n';
-            rows << "| " << fmt(x) << " | " << fmt(pa, 5) << " | " << fmt(ps[1], 5) << " | " << fmt(ps[2], 5) << " | " << fmt(ps[0], 5)
-                 << " | " << fmt(sa, 5) << " | " << fmt(st[1], 5) << " | " << fmt(st[2], 5) << " | " << fmt(st[0], 5) << " |\n";
+                 << fmt(sa, 7) << ',' << fmt(st[1], 7) << ',' << fmt(st[2], 7) << ',' << fmt(st[0], 7) << ',' << fmt(ps[3], 7) << ','
+                 << fmt(st[3], 7) << '\n';
+            rows << "| " << fmt(x) << " | " << fmt(pa, 5) << " | " << fmt(ps[1], 5) << " | " << fmt(ps[2], 5) << " | " << fmt(ps[3], 5)
+                 << " | " << fmt(100 * (ps[3] / ps[1] - 1), 3) << " | " << fmt(ps[0], 5) << " | " << fmt(sa, 5) << " | " << fmt(st[1], 5)
+                 << " | " << fmt(st[2], 5) << " | " << fmt(st[3], 5) << " | " << fmt(100 * (st[3] / st[1] - 1), 3) << " | " << fmt(st[0], 5)
+                 << " |\n";
         }
         std::ostringstream nuText;
         nuText << nu;
@@ -264,13 +269,16 @@ private:
     void writeReadme() const {
         const std::string m = std::to_string(nrs.back()) + "x" + std::to_string(2 * nrs.back());
         const CellError &tb = finest.at("vp-traction-balanceorthogonal"), &nm = finest.at("vp-normal-momentumorthogonal"),
-                        &df = finest.at("displacementorthogonal");
+                        &df = finest.at("displacementorthogonal"), &cp = finest.at("vp-cell-pressureorthogonal");
         const bool tbBetter = tb.l2p < nm.l2p;
         const std::map<std::string, std::string> v = {
             {"version", unifsiVersion()}, {"mesh", m},
             {"df_u", fmt(df.l2u, 2)}, {"df_t", fmt(df.l2t, 2)}, {"df_p", fmt(df.l2p, 2)},
             {"tb_u", fmt(tb.l2u, 2)}, {"tb_t", fmt(tb.l2t, 2)}, {"tb_p", fmt(tb.l2p, 2)},
             {"nm_u", fmt(nm.l2u, 2)}, {"nm_t", fmt(nm.l2t, 2)}, {"nm_p", fmt(nm.l2p, 2)},
+            {"cp_u", fmt(cp.l2u, 2)}, {"cp_t", fmt(cp.l2t, 2)}, {"cp_p", fmt(cp.l2p, 2)},
+            {"order_cp", fmt(orderU.at("vp-cell-pressureorthogonal"), 3)},
+            {"order_cp_skewed", fmt(orderU.at("vp-cell-pressureskewed"), 3)},
             {"order_df", fmt(orderU.at("displacementorthogonal"), 3)}, {"order_tb", fmt(orderU.at("vp-traction-balanceorthogonal"), 3)},
             {"order_nm", fmt(orderU.at("vp-normal-momentumorthogonal"), 3)}, {"order_df_skewed", fmt(orderU.at("displacementskewed"), 3)},
             {"order_tb_skewed", fmt(orderU.at("vp-traction-balanceskewed"), 3)},
