@@ -349,7 +349,7 @@ private:
         for (size_t i = 0; i < beams.size(); ++i) {
             const Beam& b = beams[i];
             const Tip nm = tipOf(i);
-            const json& tip = runner.summary(table2[i].name + "-cell-pressure")["probes"]["tip"]["y"];
+            const json tip = runner.summary(table2[i].name + "-cell-pressure")["probes"]["tip"]["y"];
             const double mx = tip["max"].get<double>(), fr = tip["frequency_hz"].get<double>();
             t2 << "| " << b.id << " | " << fmt(nm.max, 5) << " | " << fmt(mx, 5) << " | " << fmt(100 * (mx / nm.max - 1), 3) << " | "
                << fmt(nm.frequency, 5) << " | " << fmt(fr, 5) << " | " << fmt(100 * (fr / nm.frequency - 1), 3) << " |\n";
