@@ -186,7 +186,7 @@ private:
             // (the maximum is taken over the displacement runs' 2.5 periods).
             if (r.name.rfind("ext-transient", 0) == 0) {
                 const Beam& b = beam(beamOf(r.name));
-                j["time"]["end"] = transientSteps(b, quick ? 1.6 : 6) * transientDt(b);
+                j["time"]["end"] = transientSteps(b, quick ? 2.2 : 6) * transientDt(b);
             }
             runs.push_back({"vp" + r.name, j});
         }
@@ -339,6 +339,9 @@ private:
         return d.str();
     }
 
+    // A summary's number, NaN where the run had none (a frequency needs two crossings).
+    static double numberOr(const json& x) { return x.is_number() ? x.get<double>() : std::nan(""); }
+
     // 3c. The cell-pressure closure: Table 2's runs with it against the paper's
     //     normal momentum, and its converged values against the displacement
     //     formulation's (the extended table; issue 19 asks 0.1%).
@@ -350,7 +353,7 @@ private:
             const Beam& b = beams[i];
             const Tip nm = tipOf(i);
             const json tip = runner.summary(table2[i].name + "-cell-pressure")["probes"]["tip"]["y"];
-            const double mx = tip["max"].get<double>(), fr = tip["frequency_hz"].get<double>();
+            const double mx = tip["max"].get<double>(), fr = numberOr(tip["frequency_hz"]);
             t2 << "| " << b.id << " | " << fmt(nm.max, 5) << " | " << fmt(mx, 5) << " | " << fmt(100 * (mx / nm.max - 1), 3) << " | "
                << fmt(nm.frequency, 5) << " | " << fmt(fr, 5) << " | " << fmt(100 * (fr / nm.frequency - 1), 3) << " |\n";
             csv << "table2," << b.id << ",strain,max_m," << fmt(mx, 7) << ",,,,,,,," << fmt(nm.max, 7) << ','
@@ -365,7 +368,7 @@ private:
                 const double window = transientSteps(b, quick ? 0.8 : 2.5) * transientDt(b) * (1 + 1e-9);
                 for (int ny : transientNy) {
                     const std::string name = "vp" + extName("transient", b.id, plane, ny);
-                    fr.push_back(runner.summary(name)["probes"]["tip"]["y"]["frequency_hz"].get<double>());
+                    fr.push_back(numberOr(runner.summary(name)["probes"]["tip"]["y"]["frequency_hz"]));
                     const Series p = runner.probes(name);
                     double m = -INFINITY;
                     for (size_t k = 0; k < p.t.size() && p.t[k] <= window; ++k) m = std::max(m, p.column("tip_y")[k]);

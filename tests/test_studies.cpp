@@ -70,7 +70,16 @@ TEST_CASE("study_beam --quick writes Table 2 in the documented format", "[study]
         CHECK(std::stod(f[11]) > 0);  // the beam-theory reference
     }
     CHECK(e.rows.size() == 18);
-    for (const char* f : {"table2.md", "table2.tex", "table2_extended.md", "fig8_beam10x5.csv", "fig9_beam40x5.csv", "README.md",
+    // The cell-pressure closure's tables: Table 2's three runs (max, frequency)
+    // and the extended table's 18 rows, every value run finite and positive.
+    const Csv cp = readCsv("test-reports/beam/cell_pressure.csv");
+    CHECK(cp.rows.size() == 6 + 18);
+    for (const auto& f : cp.rows) {
+        INFO(f[0] << " " << f[1] << " " << f[2] << " " << f[3]);
+        REQUIRE(f.size() >= 5);
+        CHECK(std::stod(f[4]) > 0);
+    }
+    for (const char* f : {"table2.md", "cell_pressure.md", "table2.tex", "table2_extended.md", "fig8_beam10x5.csv", "fig9_beam40x5.csv", "README.md",
                           "fig_deformed_sxx.png", "fig_deformed_sxx.svg", "fig_pressure_conditions.png", "anim_beam40x5.gif"})
         CHECK(exists(std::string("test-reports/beam/") + f));
     // The pictures' runs leave their VTK frames (every 2.5 ms of 0.4 s: 161 frames).
@@ -97,7 +106,7 @@ TEST_CASE("study_dissipation --quick writes the loss table in the documented for
         // reads it to within a point.
         if (f[3].rfind("coupled", 0) == 0) CHECK(std::abs(loss - predicted) < 1.0);
     }
-    CHECK(t.rows.size() == 10);
+    CHECK(t.rows.size() == 14);  // Figure 4's run; 4 per closure (nm, tb, cp) and nm's 100 s span
     for (const char* f : {"dissipation.md", "fig4_formulations.csv", "fig5_euler_bdf2.csv", "fig6_time_step.csv",
                           "fig7_euler1e-5_bdf2.csv"})
         CHECK(exists(std::string("test-dissipation/") + f));
@@ -116,7 +125,7 @@ TEST_CASE("a study's job list run by GNU parallel gives the tables of the study'
     std::ifstream list("test-jobs.txt");
     int lines = 0;
     for (std::string l; std::getline(list, l);) lines += l.rfind("sh studies/run_job.sh ", 0) == 0;
-    CHECK(lines == 30);  // 3 variants x (2 grids x 2 meshes + 6 tubes)
+    CHECK(lines == 40);  // 4 variants x (2 grids x 2 meshes + 6 tubes)
     REQUIRE(sh("parallel --jobs 2 < " + b + "/test-jobs.txt") == 0);
     REQUIRE(sh(study + " --collect") == 0);
     REQUIRE(sh(b + "/study_cylinder --quick --out " + b + "/test-jobs-self") == 0);
@@ -136,7 +145,7 @@ TEST_CASE("study_cylinder --quick writes the convergence and interface tables", 
     const Csv t = readCsv("test-cylinder/interface.csv");
     CHECK(t.header.rfind("h_over_ri,psi_over_pfi_analytic,", 0) == 0);
     for (const auto& f : t.rows) {
-        REQUIRE(f.size() == 9);
+        REQUIRE(f.size() == 11);
         std::vector<double> v;
         for (const auto& x : f) v.push_back(std::stod(x));
         INFO("h/r_i " << v[0]);
@@ -144,14 +153,20 @@ TEST_CASE("study_cylinder --quick writes the convergence and interface tables", 
         // ratio of thin tubes (h/r_i <= 0.1, the paper's point) within 3% of
         // Eq. 17 (measured at most 1.9%) and of the right sign for every tube,
         // the hoop ratio within 20% (measured at most 15%, at h/r_i = 2).
-        for (int k : {2, 3, 4}) {
+        for (int k : {2, 3, 4, 9}) {  // traction balance, normal momentum, displacement, cell pressure
             CHECK(v[k] * v[1] > 0);
             if (v[0] <= 0.1) CHECK(std::abs(v[k] / v[1] - 1) < 0.03);
         }
         for (int k : {6, 7, 8}) CHECK(std::abs(v[k] / v[5] - 1) < 0.2);
+        // Cell pressure: its boundary cells' pressure (and so s_tt there) is
+        // first order, with a larger constant on coarse thick walls (measured
+        // 21% at h/r_i = 2 on 4 cells; the first ring's p converges as 1/nr
+        // there: 28.5% -> 3.5% off Eq. 17 from 8 to 64 radial cells, traction
+        // balance 6.1% -> 3.0%, while mid-wall both are within 0.05% at 64).
+        CHECK(std::abs(v[10] / v[5] - 1) < 0.25);
     }
     CHECK(t.rows.size() == 6);
-    CHECK(readCsv("test-cylinder/convergence.csv").rows.size() == 12);  // 3 variants x 2 grids x 2 meshes
+    CHECK(readCsv("test-cylinder/convergence.csv").rows.size() == 16);  // 4 variants x 2 grids x 2 meshes
     CHECK(exists("test-cylinder/README.md"));
     CHECK(exists("test-cylinder/fig_hoop_stress.png"));
 }
@@ -161,7 +176,7 @@ TEST_CASE("study_stability --quick writes the stability map", "[study][stability
     const Csv t = readCsv("test-stability/stability.csv");
     CHECK(t.header == "sweep,value,formulation,pressure_bc,scheme,dt_s,courant,nx,ny,spectral_radius,growth_per_1000_steps,stable,"
                       "omega_re_rad_s,omega_im_rad_s,note");
-    CHECK(t.rows.size() == 48);  // (2 Courant + 2 nu + 1 aspect + 1 slenderness + 2 E) x 3 formulations x 2 schemes
+    CHECK(t.rows.size() == 64);  // (2 Courant + 2 nu + 1 aspect + 1 slenderness + 2 E) x 4 variants x 2 schemes
     int refused = 0;
     for (const auto& f : t.rows) {
         REQUIRE(f.size() >= 12);
@@ -193,7 +208,7 @@ TEST_CASE("study_stability --quick writes the stability map", "[study][stability
         }
         if (f[0] == "vp-normal-momentum-piso-2x4-euler-courant10") CHECK(f[6] == "no");
     }
-    CHECK(coupled == 6);
+    CHECK(coupled == 8);
 }
 
 TEST_CASE("study_tradeoff --quick: the runs' table, and Euler's extra loss as the time-scheme theory predicts", "[study][tradeoff]") {
