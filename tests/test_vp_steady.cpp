@@ -55,6 +55,16 @@ TEST_CASE("bar under uniform traction: the traction-balance pressure condition i
     }
 }
 
+TEST_CASE("bar under uniform traction: the cell-pressure closure is exact, incompressible too", "[vp][static][exact]") {
+    // A uniform stress has p_b = p_P: the closure changes nothing in the exact answer.
+    for (auto [plane, nu] : {std::pair{Plane::strain, 0.3}, std::pair{Plane::strain, 0.5}, std::pair{Plane::stress, 0.3}}) {
+        BarResult r = bar(plane, nu, PressureBC::cellPressure);
+        INFO("plane " << planeName(plane) << " nu " << nu << ": D error " << r.maxDispError << ", p error " << r.maxPressureError);
+        CHECK(r.maxDispError < 1e-8);
+        CHECK(r.maxPressureError < 1e-8);
+    }
+}
+
 TEST_CASE("bar under uniform traction: the normal-momentum pressure condition is exact when compressible",
           "[vp][static][exact]") {
     for (auto [plane, nu] : {std::pair{Plane::strain, 0.3}, std::pair{Plane::stress, 0.3}, std::pair{Plane::strain, 0.49}}) {
@@ -104,7 +114,7 @@ TEST_CASE("steady limit: the velocity-pressure static deflection equals the disp
     // The two discretisations differ by O(h^2) (measured 2.0% on 40x10, 0.6% on
     // 80x20): compared on 160x40, where the difference is 0.2%.
     double dDisp = staticTip(FormulationKind::displacement, PressureBC::tractionBalance, 160, 40);
-    for (PressureBC pbc : {PressureBC::tractionBalance, PressureBC::normalMomentum}) {
+    for (PressureBC pbc : {PressureBC::tractionBalance, PressureBC::normalMomentum, PressureBC::cellPressure}) {
         double dVP = staticTip(FormulationKind::velocityPressure, pbc, 160, 40);
         INFO(pressureBCName(pbc) << ": velocity-pressure " << dVP << " m, displacement " << dDisp << " m");
         CHECK(std::abs(dVP / dDisp - 1) < 0.005);
