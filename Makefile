@@ -113,12 +113,19 @@ check-deps:
 # finished runs: the studies' cache key) live in one
 # generated file, rewritten only when they change, so that a new commit does
 # not rebuild everything.
+# The flags that can change a run's rounding (optimisation, floating-point
+# and target options; band_lu.o's own are fixed below): with the compiler,
+# part of the studies' cache key, so that results made by another build are
+# not mixed in.
+BAND_LU_FLAGS  := -O3 -ffp-contract=off
+ROUNDING_FLAGS = $(filter -O% -f% -m%,$(CXXFLAGS)) (band LU: $(BAND_LU_FLAGS))
 $(BUILD)/version.cpp: FORCE
 	@mkdir -p $(BUILD)
 	@v=$$(git describe --always 2>/dev/null || echo unknown); \
 	git diff --quiet HEAD -- solver analytic studies tests Makefile 2>/dev/null || v="$$v-modified"; \
 	h=$$(cat $$(ls solver/*.cpp solver/*.hpp analytic/*.cpp analytic/*.hpp | grep -v '^solver/plot\.') | sha1sum | cut -c1-16); \
-	line="const char* unifsiVersion() { return \"$$v\"; } const char* unifsiSourceHash() { return \"$$h\"; }"; \
+	c=$$($(CXX) --version 2>/dev/null | head -n 1 | tr -d '"\\'); \
+	line="const char* unifsiVersion() { return \"$$v\"; } const char* unifsiSourceHash() { return \"$$h\"; } const char* unifsiBuild() { return \"$$c; $(ROUNDING_FLAGS)\"; }"; \
 	[ -f $@ ] && [ "$$(cat $@)" = "$$line" ] || echo "$$line" > $@
 
 $(BUILD)/obj/version.o: $(BUILD)/version.cpp
@@ -132,7 +139,7 @@ $(BUILD)/obj/%.o: %.cpp | deps
 # The band LU's sweeps are plain loops of unknown length: -O3 vectorises them
 # (-O2's cost model does not), which halves the coupled step on small meshes;
 # no fused multiply-adds, so that its AVX versions round as the plain one.
-$(BUILD)/obj/solver/band_lu.o: CXXFLAGS += -O3 -ffp-contract=off
+$(BUILD)/obj/solver/band_lu.o: CXXFLAGS += $(BAND_LU_FLAGS)
 
 $(BUILD)/libunifsi.a: $(LIB_OBJ)
 	ar rcs $@ $^

@@ -14,6 +14,7 @@
 
 const char* unifsiVersion();
 const char* unifsiSourceHash();
+const char* unifsiBuild();
 
 namespace unifsi {
 
@@ -315,6 +316,7 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
     j["program"] = "unifsi";
     j["version"] = unifsiVersion();
     j["source_hash"] = unifsiSourceHash();  // of solver/ and analytic/: what computed this run
+    j["build"] = unifsiBuild();             // the compiler and the flags that change rounding
     j["scene"] = s.resolved;
     j["cells"] = s.mesh.nx * s.mesh.ny;
     j["steps"] = r.steps;

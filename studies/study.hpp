@@ -23,6 +23,7 @@
 
 const char* unifsiVersion();
 const char* unifsiSourceHash();
+const char* unifsiBuild();
 
 namespace unifsi::study {
 
@@ -246,14 +247,27 @@ private:
                           "), then the study again with --collect");
     }
     void requireCached(const std::vector<Run>& runs) const {
-        std::string missing;
-        int n = 0;
-        for (const Run& r : runs)
-            if (!cached(r)) missing += (n++ ? ", " : "") + r.name;
+        std::string missing, foreign;
+        int n = 0, nForeign = 0;
+        for (const Run& r : runs) {
+            if (cached(r)) continue;
+            // A result for this scene, made by other sources or another build: named, with both.
+            const std::string why = madeHere(r.name);
+            if (readFile(folder(r.name) + "/cache-key").find("\n" + r.scene.dump() + "\n") != std::string::npos && !why.empty() &&
+                why != "no summary.json") {
+                foreign += std::string(nForeign++ ? "; " : "") + r.name + ": " + why;
+                continue;
+            }
+            missing += (n++ ? ", " : "") + r.name;
+        }
+        if (nForeign > 0)
+            throw InputError("--collect: " + std::to_string(nForeign) + " run(s) in " + dir_ +
+                             " were made by another program, and are refused (rerun them with this build): " + foreign +
+                             (n ? "; and " + std::to_string(n) + " are not in the cache: " + missing : std::string()));
         if (n > 0)
             throw InputError("--collect: " + std::to_string(n) + " of " + std::to_string(runs.size()) +
-                             " runs are not in the cache " + dir_ + " (not run, failed, or made by other library sources): " +
-                             missing);
+                             " runs are not in the cache " + dir_ + " (not run, failed, or made for another scene or "
+                             "program): " + missing);
     }
     // A run that diverged is a result (the studies of stability report it);
     // one that did not converge without solver.allow_unconverged is not
@@ -274,10 +288,29 @@ private:
     }
     // The library sources that compute a run (not the study's own tables and
     // plots, nor the tests and documents), and the scene.
-    static std::string key(const Run& r) { return std::string("library ") + unifsiSourceHash() + "\n" + r.scene.dump() + "\n"; }
-    bool cached(const Run& r) const {
-        return readFile(folder(r.name) + "/cache-key") == key(r) &&
-               std::ifstream(folder(r.name) + "/summary.json").good();
+    // ...and the build that makes them (the compiler, the flags that change
+    // rounding): results must not depend on where a run ran.
+    static std::string key(const Run& r) {
+        return std::string("library ") + unifsiSourceHash() + "\nbuild " + unifsiBuild() + "\n" + r.scene.dump() + "\n";
+    }
+    // Cached: the key matches and the run's own summary says it was made by
+    // these sources and this build (a job list's run_job.sh copies the key
+    // the study wrote, whatever program then ran the line).
+    bool cached(const Run& r) const { return readFile(folder(r.name) + "/cache-key") == key(r) && madeHere(r.name).empty(); }
+    // Empty if the run's summary.json was made by these library sources and
+    // this build; else why not (missing, or which sources and build made it).
+    std::string madeHere(const std::string& name) const {
+        const std::string path = folder(name) + "/summary.json";
+        if (!std::ifstream(path).good()) return "no summary.json";
+        try {
+            const json s = loadJson(path);
+            const std::string h = s.value("source_hash", std::string("?")), b = s.value("build", std::string("?"));
+            if (h == unifsiSourceHash() && b == unifsiBuild()) return "";
+            return "made by library sources " + h + ", build \"" + b + "\"; this study is " + unifsiSourceHash() + ", \"" +
+                   unifsiBuild() + "\"";
+        } catch (const std::exception& e) {
+            return std::string("unreadable summary.json: ") + e.what();
+        }
     }
 };
 

@@ -3,6 +3,7 @@
 #include "time_schemes.hpp"
 #include "fields.hpp"
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +11,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+using json = nlohmann::json;
 
 namespace {
 // Runs build/<study> --quick into build/<dir> (the tests run in build/; the
@@ -128,6 +131,28 @@ TEST_CASE("a study's job list run by GNU parallel gives the tables of the study'
     CHECK(lines == 40);  // 4 variants x (2 grids x 2 meshes + 6 tubes)
     REQUIRE(sh("parallel --jobs 2 < " + b + "/test-jobs.txt") == 0);
     REQUIRE(sh(study + " --collect") == 0);
+    // A run made by another build (its summary says so) is refused by --collect, named.
+    {
+        const std::string run = "test-jobs/runs/conv-displacement-orthogonal-4/summary.json";
+        std::ifstream in(run);
+        REQUIRE(in.good());
+        json s = json::parse(in);
+        in.close();
+        const std::string mine = s["build"].get<std::string>();
+        s["build"] = "clang++ 99; -Ofast";
+        std::ofstream(run) << s.dump();
+        CHECK(std::system(("cd .. && " + study + " --collect 2> " + b + "/test-jobs.err >/dev/null").c_str()) != 0);
+        std::ifstream err("test-jobs.err");
+        std::stringstream e;
+        e << err.rdbuf();
+        INFO(e.str());
+        CHECK(e.str().find("made by another program") != std::string::npos);
+        CHECK(e.str().find("conv-displacement-orthogonal-4") != std::string::npos);
+        CHECK(e.str().find("clang++ 99; -Ofast") != std::string::npos);
+        s["build"] = mine;
+        std::ofstream(run) << s.dump();
+        CHECK(sh(study + " --collect") == 0);
+    }
     REQUIRE(sh(b + "/study_cylinder --quick --out " + b + "/test-jobs-self") == 0);
     for (const char* f : {"convergence.csv", "interface.csv", "profiles_45deg.csv", "convergence.md", "README.md"}) {
         INFO(f);
