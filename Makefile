@@ -23,6 +23,7 @@ PACKAGES := g++ make libeigen3-dev libgsl-dev nlohmann-json3-dev catch2 gnuplot-
 FUZZ_PACKAGES := clang libfuzzer-14-dev
 PARAVIEW_PACKAGES := paraview python3-paraview xvfb xauth
 PANDOC_PACKAGES := pandoc
+SLURM_PACKAGES := slurm-wlm munge
 # The tests read the VTK files back with VTK's own reader (its Python module:
 # 75 packages, against several hundred for libvtk9-dev and its -dev tree), and
 # run a study's job list with GNU parallel.
@@ -40,7 +41,7 @@ EXERCISE_SRC   := $(wildcard studies/exercises/*/exercise.cpp)
 EXERCISE_NAMES := $(patsubst studies/exercises/%/exercise.cpp,%,$(EXERCISE_SRC))
 EXERCISE_BIN   := $(EXERCISE_NAMES:%=$(BUILD)/exercises/%)
 
-.PHONY: all exercises answers worksheets deps check-deps deps-pandoc deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-layered study-stability study-tradeoff bench bench-output render-paraview deps-paraview FORCE
+.PHONY: all exercises answers worksheets deps check-deps deps-pandoc deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-layered study-stability study-tradeoff bench bench-output render-paraview deps-paraview deps-slurm test-slurm FORCE
 # Keep the object files of the study programs (make would delete them as intermediates).
 .SECONDARY:
 
@@ -63,6 +64,7 @@ help:
 	@echo "                  SET='key=value ...' a variant, SCENE=my.json your own scene, ANSWERS=1 the answer key"
 	@echo "make exercises    all the exercises;  make answers  all of them with their answer keys"
 	@echo "make worksheets   the worksheets as printable HTML with their figures (installs pandoc)"
+	@echo "make test-slurm   the job lists as a Slurm job array on a single-node Slurm started here (as root; installs slurm-wlm)"
 	@echo "make asan         build everything with AddressSanitizer and UBSan into build-asan/ and run the tests"
 	@echo "make fuzz         fuzz the scene reader with libFuzzer (FUZZ_SECONDS=600); corpus in tests/fuzz/corpus"
 	@echo "make faults       kill -9 runs and a study at random moments (FAULT_TRIALS=20 each) and check the results"
@@ -74,8 +76,8 @@ help:
 # The goals that run the tests need TEST_PACKAGES too: one list, so one
 # `apt-get update`.
 DEPS_PACKAGES := $(PACKAGES) $(if $(filter test asan,$(MAKECMDGOALS)),$(TEST_PACKAGES)) $(if $(filter parallel,$(ENGINE)),parallel)
-deps deps-fuzz deps-paraview deps-pandoc:
-	@pkgs="$(if $(filter deps-fuzz,$@),$(FUZZ_PACKAGES),$(if $(filter deps-paraview,$@),$(PARAVIEW_PACKAGES),$(if $(filter deps-pandoc,$@),$(PANDOC_PACKAGES),$(DEPS_PACKAGES))))"; \
+deps deps-fuzz deps-paraview deps-pandoc deps-slurm:
+	@pkgs="$(if $(filter deps-fuzz,$@),$(FUZZ_PACKAGES),$(if $(filter deps-paraview,$@),$(PARAVIEW_PACKAGES),$(if $(filter deps-pandoc,$@),$(PANDOC_PACKAGES),$(if $(filter deps-slurm,$@),$(SLURM_PACKAGES),$(DEPS_PACKAGES)))))"; \
 	if command -v dpkg-query >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1; then \
 	  missing=""; for p in $$pkgs; do \
 	    dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
@@ -193,6 +195,11 @@ worksheets: deps-pandoc
 # The test binary prints "N passed, N failed" as its last line.
 test: deps $(BUILD)/tests $(BUILD)/unifsi $(STUDY_BIN) $(EXERCISE_BIN)
 	cd $(BUILD) && ./tests
+
+# The Slurm path of the job lists (studies/slurm_jobs.sh) on a single-node
+# Slurm started on this machine (as root; installs slurm-wlm and munge).
+test-slurm: deps deps-slurm $(BUILD)/unifsi $(BUILD)/study_cylinder
+	sh tests/slurm.sh $(BUILD)
 
 # A study runs its runs itself (ENGINE=self, the default), or as a job list
 # run by GNU parallel, JOBS at a time, then builds its report from the cache:
