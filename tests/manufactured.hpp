@@ -3,6 +3,7 @@
 // with the body force f = -div(sigma(D)) and the exact stress, so that a
 // solver's discretisation error can be measured on any grid.
 #pragma once
+#include "displacement_bc.hpp"
 #include "material.hpp"
 #include <cmath>
 
@@ -30,6 +31,20 @@ struct Manufactured {
         Vec2 div((2 * mu + lambda) * uxx + mu * uyy + (lambda + mu) * vxy,
                  mu * vxx + (2 * mu + lambda) * vyy + (lambda + mu) * uxy);
         return -s * div;
+    }
+
+    // The unit square's conditions for this field: left and bottom fixed to
+    // it, right and top given its traction (or fixed too).
+    DisplacementBCs boundaries(bool withTraction) const {
+        const Manufactured m = *this;
+        auto exact = [m](const Vec2& x) { return m.D(x); };
+        auto traction = [m](const Vec2& x, const Vec2& nrm) { return Vec2(m.sigma(x) * nrm); };
+        DisplacementBCs bcs;
+        bcs[0] = fixedBC(exact);  // left
+        bcs[1] = withTraction ? tractionBC(traction) : fixedBC(exact);
+        bcs[2] = fixedBC(exact);
+        bcs[3] = withTraction ? tractionBC(traction) : fixedBC(exact);
+        return bcs;
     }
 };
 

@@ -15,12 +15,7 @@ double mmsError(int n, double skew, bool withTraction) {
     test::Manufactured mms{Elasticity{1.0, 0.3, 1.0, Plane::strain}};
     Mesh mesh = rectangleMesh(0, 0, 1, 1, n, n, 1.0, skew);
     auto exact = [mms](const Vec2& x) { return mms.D(x); };
-    auto traction = [mms](const Vec2& x, const Vec2& nrm) { return Vec2(mms.sigma(x) * nrm); };
-    DisplacementBCs bcs;
-    bcs[0] = fixedBC(exact);  // left
-    bcs[1] = withTraction ? tractionBC(traction) : fixedBC(exact);
-    bcs[2] = fixedBC(exact);
-    bcs[3] = withTraction ? tractionBC(traction) : fixedBC(exact);
+    DisplacementBCs bcs = mms.boundaries(withTraction);
     SolverControls controls;
     controls.tolerance = 1e-11;
     controls.maxOuter = 5000;

@@ -18,12 +18,7 @@ Errors vpMmsError(int n, double skew, PressureBC closure) {
     test::Manufactured mms{Elasticity{1.0, 0.3, 1.0, Plane::strain}};
     Mesh mesh = rectangleMesh(0, 0, 1, 1, n, n, 1.0, skew);
     auto exact = [mms](const Vec2& x) { return mms.D(x); };
-    auto traction = [mms](const Vec2& x, const Vec2& nrm) { return Vec2(mms.sigma(x) * nrm); };
-    DisplacementBCs bcs;
-    bcs[0] = fixedBC(exact);  // left and bottom fixed, right and top traction
-    bcs[1] = tractionBC(traction);
-    bcs[2] = fixedBC(exact);
-    bcs[3] = tractionBC(traction);
+    DisplacementBCs bcs = mms.boundaries(true);  // left and bottom fixed, right and top traction
     SolverControls controls;
     controls.pressureBC = closure;
     controls.strategy = Strategy::coupled;

@@ -46,23 +46,17 @@ BarResult bar(Plane plane, double nu, PressureBC pbc) {
 }
 }  // namespace
 
-TEST_CASE("bar under uniform traction: the traction-balance pressure condition is exact", "[vp][static][exact]") {
-    for (auto [plane, nu] : {std::pair{Plane::strain, 0.3}, std::pair{Plane::strain, 0.5}, std::pair{Plane::stress, 0.3}}) {
-        BarResult r = bar(plane, nu, PressureBC::tractionBalance);
-        INFO("plane " << planeName(plane) << " nu " << nu << ": D error " << r.maxDispError << ", p error " << r.maxPressureError);
-        CHECK(r.maxDispError < 1e-8);
-        CHECK(r.maxPressureError < 1e-8);
-    }
-}
-
-TEST_CASE("bar under uniform traction: the cell-pressure closure is exact, incompressible too", "[vp][static][exact]") {
-    // A uniform stress has p_b = p_P: the closure changes nothing in the exact answer.
-    for (auto [plane, nu] : {std::pair{Plane::strain, 0.3}, std::pair{Plane::strain, 0.5}, std::pair{Plane::stress, 0.3}}) {
-        BarResult r = bar(plane, nu, PressureBC::cellPressure);
-        INFO("plane " << planeName(plane) << " nu " << nu << ": D error " << r.maxDispError << ", p error " << r.maxPressureError);
-        CHECK(r.maxDispError < 1e-8);
-        CHECK(r.maxPressureError < 1e-8);
-    }
+TEST_CASE("bar under uniform traction: the traction-balance and cell-pressure closures are exact, incompressible too",
+          "[vp][static][exact]") {
+    // A uniform stress has p_b = p_P: the cell-pressure closure changes nothing in the exact answer.
+    for (PressureBC pbc : {PressureBC::tractionBalance, PressureBC::cellPressure})
+        for (auto [plane, nu] : {std::pair{Plane::strain, 0.3}, std::pair{Plane::strain, 0.5}, std::pair{Plane::stress, 0.3}}) {
+            BarResult r = bar(plane, nu, pbc);
+            INFO(pressureBCName(pbc) << ", plane " << planeName(plane) << " nu " << nu << ": D error " << r.maxDispError
+                                     << ", p error " << r.maxPressureError);
+            CHECK(r.maxDispError < 1e-8);
+            CHECK(r.maxPressureError < 1e-8);
+        }
 }
 
 TEST_CASE("bar under uniform traction: the normal-momentum pressure condition is exact when compressible",
