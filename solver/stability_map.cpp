@@ -40,6 +40,16 @@ std::vector<std::string> knownGrowth(const Scene& s) {
         w.push_back(at + "the stability map (reports/stability/README.md) measured every fixed PISO loop count "
                          "(1x1, the paper's 2x4, 2x20) growing or diverging at Courant numbers 10 and 100 (worst momentum "
                          "residual 0.38-0.49 at 10); use solver.strategy \"coupled\" or a smaller time.dt");
+    // One outer loop a step (the map's PISO 1x1): diverging at Courant numbers
+    // 0.1 and 1 and in every sweep at dt = 1e-4 s with normal momentum, and
+    // with cell pressure under BDF2 (its boundary flux lags the velocity by
+    // the step); traction balance and cell pressure with Euler held there.
+    const bool cp = s.pressureBC == PressureBC::cellPressure;
+    if (s.strategy == Strategy::segregated && s.piso.outer == 1 && s.piso.tolerance <= 0 && (nm || (cp && bdf2)))
+        w.push_back(at + "the stability map (reports/stability/README.md) measured one PISO outer loop a step (1x1) with " +
+                    std::string(nm ? "normal momentum" : "cell pressure and BDF2") +
+                    " diverging at Courant numbers 0.1 and 1 and across its sweeps at dt = 1e-4 s; use piso.outer >= 2 "
+                    "or solver.strategy \"coupled\"");
     // The operator's growing complex pair (section 1; issue 19): a scheme hides
     // it while its damping per step exceeds |Im omega| dt.  Thresholds measured
     // and predicted on the 20x5 beam's 20x5 cells (dx = 1 m, c = 1927 m/s).

@@ -120,6 +120,21 @@ TEST_CASE("an unconverged segregated solve fails loudly: stderr, exit status 1, 
     CHECK(json::parse(slurp("unconverged-run/summary.json"))["verdict"] == "ok");
 }
 
+TEST_CASE("one PISO outer loop with cell pressure and BDF2: the stability map's warning, none with two", "[defaults][stability]") {
+    // Measured diverging at Courant numbers 0.1 and 1 (reports/stability/README.md).
+    json j = json::parse(slurp("../studies/scenes/beam20x5_vp.json"));
+    j["pressure_bc"] = "cell-pressure";
+    j["piso"] = {{"correctors", 1}, {"outer", 1}};
+    const Scene s = parseScene(j);
+    REQUIRE(s.warnings.size() == 1);
+    CHECK_THAT(s.warnings[0], Catch::Matchers::Contains("one PISO outer loop a step (1x1) with cell pressure and BDF2"));
+    j["piso"]["outer"] = 2;
+    CHECK(parseScene(j).warnings.empty());  // two outer loops: no finding of the map
+    j["piso"]["outer"] = 1;
+    j["time"]["scheme"] = "euler";
+    CHECK(parseScene(j).warnings.empty());  // Euler held at 1x1
+}
+
 TEST_CASE("the paper's 2x4 PISO at Courant number 11.6: unconverged steps and the stability map's warning", "[defaults][unconverged]") {
     // The 20x5 beam on 40x10 cells, normal momentum, dt = 3e-3 s (c dt / dx = 11.6), 5 steps.
     json j = json::parse(slurp("../studies/scenes/beam20x5.json"));
