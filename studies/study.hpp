@@ -321,28 +321,57 @@ struct StudyArgs {
     bool quick = false;
     int jobs = 1;
 };
+// The job-list arguments every study and exercise takes, written once: the
+// program the job lines call (the unifsi beside the driver, or one folder up
+// for build/exercises/), --emit-jobs FILE and --collect.
+constexpr const char* kJobListUsage =
+    "Every study also takes:\n"
+    "  --emit-jobs FILE  write the runs the cache lacks as a job list (one `unifsi run` line each,\n"
+    "                    the scenes in FILE.d/) instead of running them: run its lines from the\n"
+    "                    top folder, with GNU parallel (make study-X ENGINE=parallel), Slurm\n"
+    "                    (studies/slurm_jobs.sh) or any shell\n"
+    "  --collect         run nothing: build the report from the cache, or list the runs missing\n";
+inline void locateUnifsi(const std::string& self) {
+    if (self.find('/') == std::string::npos) return;
+    const std::string dir = self.substr(0, self.find_last_of('/') + 1);
+    runPlace().unifsi = std::filesystem::exists(dir + "unifsi") || !std::filesystem::exists(dir + "../unifsi") ? dir + "unifsi"
+                                                                                                          : dir + "../unifsi";
+}
+// True if argv[i] is one of them (i then past its value).
+inline bool jobListArgument(int argc, char** argv, int& i) {
+    const std::string arg = argv[i];
+    if (arg == "--emit-jobs" && i + 1 < argc) {
+        runPlace().emitJobs = argv[++i];
+        return true;
+    }
+    if (arg == "--collect") {
+        runPlace().collect = true;
+        return true;
+    }
+    return false;
+}
+// 2 (with the message) if they conflict, else -1.
+inline int checkJobListArguments(const char* name) {
+    if (!runPlace().emitJobs.empty() && runPlace().collect) {
+        std::fprintf(stderr, "%s: --emit-jobs and --collect exclude each other\n", name);
+        return 2;
+    }
+    return -1;
+}
+
 inline int parseStudyArgs(int argc, char** argv, const char* name, const char* usage, StudyArgs& a) {
-    const std::string self = argv[0];
-    if (self.find('/') != std::string::npos) runPlace().unifsi = self.substr(0, self.find_last_of('/') + 1) + "unifsi";
+    locateUnifsi(argv[0]);
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--help" || arg == "-h") {
             std::fputs(usage, stdout);
-            std::fputs("Every study also takes:\n"
-                       "  --emit-jobs FILE  write the runs the cache lacks as a job list (one `unifsi run` line each,\n"
-                       "                    the scenes in FILE.d/) instead of running them: run its lines from the\n"
-                       "                    top folder, with GNU parallel (make study-X ENGINE=parallel) or any shell\n"
-                       "  --collect         run nothing: build the report from the cache, or list the runs missing\n",
-                       stdout);
+            std::fputs(kJobListUsage, stdout);
             return 0;
         } else if (arg == "--out" && i + 1 < argc) {
             a.out = argv[++i];
         } else if (arg == "--quick") {
             a.quick = true;
-        } else if (arg == "--emit-jobs" && i + 1 < argc) {
-            runPlace().emitJobs = argv[++i];
-        } else if (arg == "--collect") {
-            runPlace().collect = true;
+        } else if (jobListArgument(argc, argv, i)) {
         } else if (arg == "--jobs" && i + 1 < argc) {
             try {
                 a.jobs = std::stoi(argv[++i]);
@@ -358,11 +387,7 @@ inline int parseStudyArgs(int argc, char** argv, const char* name, const char* u
             return 2;
         }
     }
-    if (!runPlace().emitJobs.empty() && runPlace().collect) {
-        std::fprintf(stderr, "%s: --emit-jobs and --collect exclude each other\n", name);
-        return 2;
-    }
-    return -1;
+    return checkJobListArguments(name);
 }
 
 // The whole main() of a study driver: its command line (parseStudyArgs),

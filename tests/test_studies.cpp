@@ -42,6 +42,19 @@ Csv readCsv(const std::string& path) {
 }
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+// Each file of one folder byte for byte the same as in the other, and not empty.
+void checkSameFiles(const std::string& a, const std::string& b, std::initializer_list<const char*> files) {
+    for (const char* f : files) {
+        INFO(f);
+        std::ifstream x(a + "/" + f), y(b + "/" + f);
+        std::stringstream sa, sb;
+        sa << x.rdbuf();
+        sb << y.rdbuf();
+        CHECK(!sa.str().empty());
+        CHECK(sa.str() == sb.str());
+    }
+}
 }  // namespace
 
 TEST_CASE("study_beam --quick writes Table 2 in the documented format", "[study]") {
@@ -154,15 +167,22 @@ TEST_CASE("a study's job list run by GNU parallel gives the tables of the study'
         CHECK(sh(study + " --collect") == 0);
     }
     REQUIRE(sh(b + "/study_cylinder --quick --out " + b + "/test-jobs-self") == 0);
-    for (const char* f : {"convergence.csv", "interface.csv", "profiles_45deg.csv", "convergence.md", "README.md"}) {
-        INFO(f);
-        std::ifstream x(std::string("test-jobs/") + f), y(std::string("test-jobs-self/") + f);
-        std::stringstream a, c;
-        a << x.rdbuf();
-        c << y.rdbuf();
-        CHECK(!a.str().empty());
-        CHECK(a.str() == c.str());
-    }
+    checkSameFiles("test-jobs", "test-jobs-self", {"convergence.csv", "interface.csv", "profiles_45deg.csv", "convergence.md", "README.md"});
+}
+
+// The exercises take the same job-list arguments: exercise 05's runs as a
+// list run by a plain shell, then --collect, give its own tables.
+TEST_CASE("an exercise's job list gives the tables of the exercise's own runs", "[study][jobs][exercise]") {
+    const std::string b = std::filesystem::current_path().filename().string();
+    auto sh = [&](const std::string& cmd) { return std::system(("cd .. && " + cmd + " >/dev/null 2>&1").c_str()); };
+    REQUIRE(sh("rm -rf " + b + "/test-ex-jobs " + b + "/test-ex-self " + b + "/test-ex-jobs.txt " + b + "/test-ex-jobs.txt.d") == 0);
+    const std::string ex = b + "/exercises/05-stability --quick --out " + b + "/test-ex-jobs";
+    REQUIRE(sh(ex + " --emit-jobs " + b + "/test-ex-jobs.txt") == 0);
+    CHECK(sh(ex + " --collect") != 0);  // nothing run yet
+    REQUIRE(sh("sh -e " + b + "/test-ex-jobs.txt") == 0);
+    REQUIRE(sh(ex + " --collect") == 0);
+    REQUIRE(sh(b + "/exercises/05-stability --quick --out " + b + "/test-ex-self") == 0);
+    checkSameFiles("test-ex-jobs", "test-ex-self", {"stability.csv", "stability.md"});
 }
 
 TEST_CASE("study_cylinder --quick writes the convergence and interface tables", "[study][cylinder]") {

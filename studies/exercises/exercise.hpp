@@ -24,6 +24,7 @@ struct Args {
 
 // -1 to go on, or the exit status (0 after --help, 2 for a bad argument).
 inline int parseArgs(int argc, char** argv, const char* name, const char* usage, Args& a) {
+    study::locateUnifsi(argv[0]);
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         auto value = [&]() -> std::string {
@@ -35,7 +36,9 @@ inline int parseArgs(int argc, char** argv, const char* name, const char* usage,
         };
         if (arg == "--help" || arg == "-h") {
             std::fputs(usage, stdout);
+            std::fputs(study::kJobListUsage, stdout);
             return 0;
+        } else if (study::jobListArgument(argc, argv, i)) {
         } else if (arg == "--out") {
             if ((a.out = value()).empty()) return 2;
         } else if (arg == "--scene") {
@@ -53,7 +56,7 @@ inline int parseArgs(int argc, char** argv, const char* name, const char* usage,
             return 2;
         }
     }
-    return -1;
+    return study::checkJobListArguments(name);
 }
 
 // The exercise's base scene: --scene if given, else its own file; with the
@@ -147,6 +150,9 @@ int mainOf(int argc, char** argv, const char* name, const char* usage, std::stri
         body(a);
         if (a.out.rfind("reports/exercises/", 0) == 0) indexExercises();
         std::fprintf(stderr, "%s: results in %s/%s\n", name, a.out.c_str(), a.answers ? " (with answers.md)" : "");
+        return 0;
+    } catch (const study::JobsWritten& e) {
+        std::fprintf(stderr, "%s: %s\n", name, e.what());
         return 0;
     } catch (const InputError& e) {
         std::fprintf(stderr, "%s: error: %s\n", name, e.what());
