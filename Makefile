@@ -24,6 +24,7 @@ FUZZ_PACKAGES := clang libfuzzer-14-dev
 PARAVIEW_PACKAGES := paraview python3-paraview xvfb xauth
 PANDOC_PACKAGES := pandoc
 SLURM_PACKAGES := slurm-wlm munge
+SSH_PACKAGES := parallel openssh-server
 # The tests read the VTK files back with VTK's own reader (its Python module:
 # 75 packages, against several hundred for libvtk9-dev and its -dev tree), and
 # run a study's job list with GNU parallel.
@@ -41,7 +42,7 @@ EXERCISE_SRC   := $(wildcard studies/exercises/*/exercise.cpp)
 EXERCISE_NAMES := $(patsubst studies/exercises/%/exercise.cpp,%,$(EXERCISE_SRC))
 EXERCISE_BIN   := $(EXERCISE_NAMES:%=$(BUILD)/exercises/%)
 
-.PHONY: all exercises answers worksheets deps check-deps deps-pandoc deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-layered study-stability study-tradeoff bench bench-output render-paraview deps-paraview deps-slurm test-slurm FORCE
+.PHONY: all exercises answers worksheets deps check-deps deps-pandoc deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-layered study-stability study-tradeoff bench bench-output render-paraview deps-paraview deps-slurm test-slurm deps-ssh test-sshlogin FORCE
 # Keep the object files of the study programs (make would delete them as intermediates).
 .SECONDARY:
 
@@ -64,6 +65,7 @@ help:
 	@echo "                  SET='key=value ...' a variant, SCENE=my.json your own scene, ANSWERS=1 the answer key"
 	@echo "make exercises    all the exercises;  make answers  all of them with their answer keys"
 	@echo "make worksheets   the worksheets as printable HTML with their figures (installs pandoc)"
+	@echo "make test-sshlogin the job lists by GNU parallel --sshlogin over ssh to this machine (as root; installs openssh-server)"
 	@echo "make test-slurm   the job lists as a Slurm job array on a single-node Slurm started here (as root; installs slurm-wlm)"
 	@echo "make asan         build everything with AddressSanitizer and UBSan into build-asan/ and run the tests"
 	@echo "make fuzz         fuzz the scene reader with libFuzzer (FUZZ_SECONDS=600); corpus in tests/fuzz/corpus"
@@ -76,8 +78,8 @@ help:
 # The goals that run the tests need TEST_PACKAGES too: one list, so one
 # `apt-get update`.
 DEPS_PACKAGES := $(PACKAGES) $(if $(filter test asan,$(MAKECMDGOALS)),$(TEST_PACKAGES)) $(if $(filter parallel,$(ENGINE)),parallel)
-deps deps-fuzz deps-paraview deps-pandoc deps-slurm:
-	@pkgs="$(if $(filter deps-fuzz,$@),$(FUZZ_PACKAGES),$(if $(filter deps-paraview,$@),$(PARAVIEW_PACKAGES),$(if $(filter deps-pandoc,$@),$(PANDOC_PACKAGES),$(if $(filter deps-slurm,$@),$(SLURM_PACKAGES),$(DEPS_PACKAGES)))))"; \
+deps deps-fuzz deps-paraview deps-pandoc deps-slurm deps-ssh:
+	@pkgs="$(if $(filter deps-fuzz,$@),$(FUZZ_PACKAGES),$(if $(filter deps-paraview,$@),$(PARAVIEW_PACKAGES),$(if $(filter deps-pandoc,$@),$(PANDOC_PACKAGES),$(if $(filter deps-slurm,$@),$(SLURM_PACKAGES),$(if $(filter deps-ssh,$@),$(SSH_PACKAGES),$(DEPS_PACKAGES))))))"; \
 	if command -v dpkg-query >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1; then \
 	  missing=""; for p in $$pkgs; do \
 	    dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
@@ -200,6 +202,11 @@ test: deps $(BUILD)/tests $(BUILD)/unifsi $(STUDY_BIN) $(EXERCISE_BIN)
 # Slurm started on this machine (as root; installs slurm-wlm and munge).
 test-slurm: deps deps-slurm $(BUILD)/unifsi $(BUILD)/study_cylinder
 	sh tests/slurm.sh $(BUILD)
+
+# The same list spread by GNU parallel's --sshlogin, over ssh to this machine
+# (an sshd on 127.0.0.1:2222 with its own keys; as root; installs openssh-server).
+test-sshlogin: deps deps-ssh $(BUILD)/unifsi $(BUILD)/study_cylinder
+	sh tests/sshlogin.sh $(BUILD)
 
 # A study runs its runs itself (ENGINE=self, the default), or as a job list
 # run by GNU parallel, JOBS at a time, then builds its report from the cache:
