@@ -6,11 +6,8 @@
 # --collect, whose tables must equal, byte for byte, those of the study
 # running its own runs.  Run from the top folder:  sh tests/slurm.sh BUILD
 set -u
-b=${1:-build}
-top=$(pwd)
-w=$top/$b/slurm
-fail() { echo "test-slurm: FAILED: $*" >&2; exit 1; }
-[ "$(id -u)" = 0 ] || fail "starts the Slurm daemons: run it as root"
+name=test-slurm sub=slurm
+. tests/job_list_check.sh  # b, top, w=$top/$b/$sub
 for c in munged slurmctld slurmd sbatch sinfo; do command -v $c >/dev/null 2>&1 || [ -x /usr/sbin/$c ] || fail "no $c (Debian: slurm-wlm, munge)"; done
 rm -rf "$w" && mkdir -p "$w/state" "$w/spool" "$w/log" || fail "cannot make $w"
 
@@ -61,21 +58,12 @@ until sinfo -h -o %t 2>/dev/null | grep -q idle; do
     sleep 1
 done
 
-list=$b/test-slurm.txt
-rm -rf "$b/test-slurm" "$b/test-slurm-self" "$list" "$list.d"
-"$b/study_cylinder" --quick --out "$b/test-slurm" --emit-jobs "$list" 2>/dev/null || fail "study_cylinder --emit-jobs"
-n=$(wc -l < "$list")
-[ "$n" -gt 0 ] || fail "an empty job list"
-"$b/study_cylinder" --quick --out "$b/test-slurm" --collect >/dev/null 2>&1 && fail "--collect before any run succeeded"
+emit_jobs test-slurm
 for pass in 1 2; do
     sbatch --wait --array=1-"$n" --chdir="$top" --output="$w/log/pass$pass-%a.out" studies/slurm_jobs.sh "$list" >/dev/null \
         || fail "the job array (pass $pass) failed: $(cat "$w"/log/pass$pass-*.out 2>/dev/null | head -5)"
 done
 skipped=$(grep -l "is up to date" "$w"/log/pass2-*.out 2>/dev/null | wc -l)
 [ "$skipped" -eq "$n" ] || fail "pass 2 redid runs: $skipped of $n tasks found theirs up to date"
-"$b/study_cylinder" --quick --out "$b/test-slurm" --collect >/dev/null 2>&1 || fail "--collect after the array"
-"$b/study_cylinder" --quick --out "$b/test-slurm-self" >/dev/null 2>&1 || fail "the study's own runs"
-for f in convergence.csv interface.csv profiles_45deg.csv convergence.md README.md; do
-    cmp -s "$b/test-slurm/$f" "$b/test-slurm-self/$f" || fail "$f differs between the Slurm runs and the study's own"
-done
+collect_and_compare test-slurm Slurm
 echo "test-slurm: passed: $n runs as a Slurm job array on $host ($(sinfo -V)), resumed (all $n skipped the second time), collected; the tables equal the study's own runs"

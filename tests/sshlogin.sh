@@ -6,11 +6,8 @@
 # byte for byte, those of the study running its own runs.  As root, from the
 # top folder:  sh tests/sshlogin.sh BUILD
 set -u
-b=${1:-build}
-top=$(pwd)
-w=$top/$b/ssh
-fail() { echo "test-sshlogin: FAILED: $*" >&2; exit 1; }
-[ "$(id -u)" = 0 ] || fail "starts an sshd: run it as root"
+name=test-sshlogin sub=ssh
+. tests/job_list_check.sh  # b, top, w=$top/$b/$sub
 command -v parallel >/dev/null 2>&1 || fail "no GNU parallel (Debian: parallel)"
 [ -x /usr/sbin/sshd ] || fail "no sshd (Debian: openssh-server)"
 rm -rf "$w" && mkdir -p "$w" && chmod 700 "$w" || fail "cannot make $w"
@@ -35,15 +32,8 @@ trap '[ -f "$w/sshd.pid" ] && kill "$(cat "$w/sshd.pid")" 2>/dev/null' EXIT
 ssh="ssh -p 2222 -i $w/client_key -o StrictHostKeyChecking=no -o UserKnownHostsFile=/dev/null -o LogLevel=ERROR -o BatchMode=yes"
 $ssh root@127.0.0.1 true || fail "ssh to 127.0.0.1:2222 refused ($w/sshd.log)"
 
-list=$b/test-ssh.txt
-rm -rf "$b/test-ssh" "$b/test-ssh-self" "$list" "$list.d"
-"$b/study_cylinder" --quick --out "$b/test-ssh" --emit-jobs "$list" 2>/dev/null || fail "study_cylinder --emit-jobs"
-n=$(wc -l < "$list")
+emit_jobs test-ssh
 parallel --ssh "$ssh" --sshlogin 2/root@127.0.0.1 --workdir "$top" < "$list" >/dev/null 2>"$w/parallel.err" \
     || fail "parallel --sshlogin: $(head -3 "$w/parallel.err")"
-"$b/study_cylinder" --quick --out "$b/test-ssh" --collect >/dev/null 2>&1 || fail "--collect after the ssh runs"
-"$b/study_cylinder" --quick --out "$b/test-ssh-self" >/dev/null 2>&1 || fail "the study's own runs"
-for f in convergence.csv interface.csv profiles_45deg.csv convergence.md README.md; do
-    cmp -s "$b/test-ssh/$f" "$b/test-ssh-self/$f" || fail "$f differs between the ssh runs and the study's own"
-done
+collect_and_compare test-ssh ssh
 echo "test-sshlogin: passed: $n runs by GNU parallel $(parallel --version | head -1 | cut -d' ' -f3) over ssh (--sshlogin 2/root@127.0.0.1), collected; the tables equal the study's own runs"
