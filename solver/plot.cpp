@@ -248,9 +248,9 @@ size_t nearestFrame(const Run& r, double t) {
 
 std::string formulationLabel(const Scene& s) {
     if (s.formulation == FormulationKind::displacement) return "displacement formulation";
-    return std::string("velocity-pressure, ") +
-           (s.pressureBC == PressureBC::tractionBalance ? "traction balance"
-            : s.pressureBC == PressureBC::normalMomentum ? "normal momentum" : "cell pressure");
+    std::string closure = pressureBCName(s.pressureBC);  // "traction-balance" -> "traction balance"
+    std::replace(closure.begin(), closure.end(), '-', ' ');
+    return "velocity-pressure, " + closure;
 }
 
 // Bounding box of a set of deformed panels, with a margin.

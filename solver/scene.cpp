@@ -465,10 +465,12 @@ void readVelocityPressure(Reader& top, Scene& s) {
     bool anyTraction = false;
     for (const auto& b : s.boundaries) anyTraction = anyTraction || b.type == "traction";
     if (anyTraction || top.has("pressure_bc")) {
-        std::string pb = top.choice("pressure_bc", {"normal-momentum", "traction-balance", "cell-pressure"});
-        s.pressureBC = pb == "normal-momentum"     ? PressureBC::normalMomentum
-                       : pb == "traction-balance" ? PressureBC::tractionBalance
-                                                  : PressureBC::cellPressure;
+        const PressureBC closures[] = {PressureBC::normalMomentum, PressureBC::tractionBalance, PressureBC::cellPressure};
+        std::vector<std::string> names;
+        for (PressureBC b : closures) names.push_back(pressureBCName(b));
+        const std::string pb = top.choice("pressure_bc", names);
+        for (PressureBC b : closures)
+            if (pb == pressureBCName(b)) s.pressureBC = b;
         // With every pressure condition of Neumann type the level of p is free
         // (pinned in one cell) and the incompressible answer is wrong.
         if (s.pressureBC == PressureBC::normalMomentum && s.material.plane == Plane::strain && s.material.nu >= 0.5)

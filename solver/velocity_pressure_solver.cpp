@@ -70,12 +70,12 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
     pSolver_.emplace_back(controls.linear);
     // With psi = 0 and no face where p is given, the pressure equation fixes p
     // only up to a constant: its level is then pinned in cell 0.
-    bool anyDirichlet = false;
     // (The cell-pressure closure fixes it too: D_b . S moves with p_P.)
+    bool levelFixed = false;
     for (const auto& bc : bcs_)
-        anyDirichlet = anyDirichlet || (bc->givesTraction() && controls.pressureBC != PressureBC::normalMomentum);
+        levelFixed = levelFixed || (bc->givesTraction() && controls.pressureBC != PressureBC::normalMomentum);
     const bool incompressible = std::all_of(psi_.begin(), psi_.end(), [](double x) { return x == 0.0; });
-    pressureLevelFree_ = incompressible && !anyDirichlet;
+    pressureLevelFree_ = incompressible && !levelFixed;
     pJumps_.faces = &devSigma_.interfaces();
     pJumps_.owner.resize(devSigma_.interfaces().size());
     pJumps_.neighbour.resize(devSigma_.interfaces().size());
@@ -86,7 +86,7 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
 void VelocityPressureSolver::updateD() {
     for (int i = 0; i < mesh_.nCells(); ++i) D_.cells[i] = Dstar_.cells[i] + half_ * U_.cells[i];
     devSigma_.correctBoundary(D_, &p_.boundary, &p_.cells);
-    pOfDb_ = p_.boundary;
+    if (controls_.pressureBC == PressureBC::cellPressure) pOfDb_ = p_.boundary;
 }
 
 // grad(p), Gauss, with each cell's own pressure on the material interfaces:
@@ -116,8 +116,7 @@ void VelocityPressureSolver::pressureGradient(std::vector<Vec2>& gradp) const {
 void VelocityPressureSolver::updateBoundaryPressure() {
     for (int f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
         int b = f - mesh_.nInternalFaces(), P = mesh_.owner[f];
-        if (faceKind_[b] != FaceKind::traction) p_.boundary[b] = p_.cells[P];
-        else if (controls_.pressureBC == PressureBC::cellPressure) p_.boundary[b] = p_.cells[P];
+        if (faceKind_[b] != FaceKind::traction || controls_.pressureBC == PressureBC::cellPressure) p_.boundary[b] = p_.cells[P];
         else if (controls_.pressureBC == PressureBC::tractionBalance) p_.boundary[b] = pTraction_[b];
         else p_.boundary[b] = p_.cells[P] + FaceGeometry::of(mesh_, f).dn * pSnGrad_[b];
     }
