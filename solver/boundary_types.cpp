@@ -5,7 +5,7 @@ namespace unifsi {
 
 const std::vector<BoundaryType>& boundaryTypes() {
     static const std::vector<BoundaryType> types = {fixedBoundary(), tractionBoundary(), symmetryBoundary(),
-                                                    springBoundary()};
+                                                    springBoundary(), pressureBoundary()};
     return types;
 }
 

@@ -1,5 +1,5 @@
 // The boundary conditions a scene can name (boundaries.<side>.type).  Each is
-// one file (fixed_bc.cpp, traction_bc.cpp, symmetry_bc.cpp, spring_bc.cpp):
+// one file (fixed_bc.cpp, traction_bc.cpp, symmetry_bc.cpp, spring_bc.cpp, pressure_bc.cpp):
 // its DisplacementBC, its scene keys and how it constrains the side, gathered
 // in one BoundaryType; boundary_types.cpp lists them.  A new condition is its
 // file, its line in that list and its lines in README.md's scene keys.
@@ -55,5 +55,6 @@ const BoundaryType& fixedBoundary();
 const BoundaryType& tractionBoundary();
 const BoundaryType& symmetryBoundary();
 const BoundaryType& springBoundary();
+const BoundaryType& pressureBoundary();
 
 }  // namespace unifsi

@@ -9,6 +9,7 @@ double LoadHistory::factor(double t) const {
         case Kind::ramp: return duration > 0 ? std::min(1.0, std::max(0.0, t / duration)) : 1.0;
         case Kind::removed: return t < at ? 1.0 : 0.0;
         case Kind::harmonic: return std::sin(2 * M_PI * frequency * t + phase);
+        case Kind::pulse: return t < duration ? std::pow(std::sin(M_PI * t / duration), 2) : 0.0;
         case Kind::held: break;
     }
     return 1.0;

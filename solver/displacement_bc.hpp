@@ -30,9 +30,11 @@ struct FaceGeometry {
 // factor g(t) that multiplies it.  held: 1 from t = 0 on (the step load the
 // paper applies); ramp: t/duration up to 1; removed: 1 before `at`, 0 from it
 // on (at = 0: a body released from a loaded state); harmonic: sin(2 pi f t +
-// phase).  A static solve takes the full load (g = 1).
+// phase); pulse: sin^2(pi t/duration) up to `duration`, 0 after (a smooth
+// pulse: its value and slope vanish at both ends).  A static solve takes the
+// full load (g = 1).
 struct LoadHistory {
-    enum class Kind { held, ramp, removed, harmonic } kind = Kind::held;
+    enum class Kind { held, ramp, removed, harmonic, pulse } kind = Kind::held;
     double duration = 0, at = 0, frequency = 0, phase = 0;  // s, s, Hz, rad
     double factor(double t) const;
     bool constant() const { return kind == Kind::held; }

@@ -27,7 +27,7 @@ Polar polarStress(const Tensor2& s, double theta) {
 }
 
 FieldFrame fieldFrame(const Mesh& mesh, const Elasticity& mat, const Formulation& form, const Constraints& sides,
-                      bool polar, long step) {
+                      bool polar, long step, const Materials* media) {
     const int n = mesh.nCells();
     const std::vector<Tensor2> sig = form.stress();
     const std::vector<double> p = form.pressure();
@@ -60,6 +60,10 @@ FieldFrame fieldFrame(const Mesh& mesh, const Elasticity& mat, const Formulation
         column("srr", "Pa", [&](int i) { return polarStress(sig[i], theta(i)).rr; });
         column("stt", "Pa", [&](int i) { return polarStress(sig[i], theta(i)).tt; });
         column("srt", "Pa", [&](int i) { return polarStress(sig[i], theta(i)).rt; });
+    }
+    if (media && media->list.size() > 1) {
+        column("region", "1", [&](int i) { return double(media->ofCell[i]); });
+        column("fluid", "1", [&](int i) { return media->isFluid(i) ? 1.0 : 0.0; });
     }
     fr.nodeD = nodeDisplacements(mesh, form, sides);
     return fr;

@@ -12,7 +12,7 @@
 // one per output time, listed with their times by a .pvd collection.
 #pragma once
 #include "interpolation.hpp"
-#include "material.hpp"
+#include "materials.hpp"
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,9 +33,11 @@ struct FieldFrame {
 };
 
 // The frame of a formulation now (after prepareOutput()).  polar: add the
-// components about the origin (an annulus mesh).
+// components about the origin (an annulus mesh).  media: a scene with regions
+// adds "region" (0: the scene's material, k: regions[k-1]) and "fluid" (1 in a
+// fluid region), so that a viewer can colour the media.
 FieldFrame fieldFrame(const Mesh& mesh, const Elasticity& mat, const Formulation& form, const Constraints& sides,
-                      bool polar, long step);
+                      bool polar, long step, const Materials* media = nullptr);
 
 // The derived stresses, written once: the out-of-plane stress from the 3D
 // pressure (plane strain) or 0 (plane stress), the 3D von Mises stress, and a

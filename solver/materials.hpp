@@ -1,8 +1,11 @@
 // The material of every cell: a scene's "regions" give cells materials of
 // their own, the rest keep the scene's "material".  All share one plane
 // (strain or stress).  A face whose two cells have different materials is a
-// material interface (HookeOperator closes it with one-sided gradients).
+// material interface (HookeOperator closes it with one-sided gradients); a
+// fluid region (fluid.hpp) is held as the solid of its bulk modulus with the
+// regularising shear modulus, and marked as a fluid.
 #pragma once
+#include "fluid.hpp"
 #include "material.hpp"
 #include "mesh.hpp"
 #include <algorithm>
@@ -12,9 +15,20 @@ namespace unifsi {
 struct Materials {
     std::vector<Elasticity> list;  // list[0]: the scene's "material"
     std::vector<int> ofCell;       // index into list, per cell
+    std::vector<char> fluid;       // per material: a fluid region's (fluid.hpp)
+    std::vector<double> viscosity; // per material: eta [Pa s] (0 for solids)
 
     Materials() = default;
-    Materials(const Elasticity& m, int nCells) : list{m}, ofCell(nCells, 0) {}
+    Materials(const Elasticity& m, int nCells) : list{m}, ofCell(nCells, 0), fluid{0}, viscosity{0.0} {}
+    void add(const Elasticity& e) { list.push_back(e), fluid.push_back(0), viscosity.push_back(0.0); }
+    void add(const Fluid& f) { list.push_back(f.elastic()), fluid.push_back(1), viscosity.push_back(f.viscosity); }
+
+    bool isFluid(int cell) const { return fluid[ofCell[cell]]; }
+    bool anyFluid() const {
+        for (size_t i = 0; i < ofCell.size(); ++i)
+            if (isFluid(int(i))) return true;
+        return false;
+    }
 
     const Elasticity& cell(int i) const { return list[ofCell[i]]; }
     Plane plane() const { return list.front().plane; }

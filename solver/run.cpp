@@ -78,7 +78,7 @@ std::vector<std::string> probeColumns(const Scene& s, const ProbeSpec& p) {
 class FrameWriter {
 public:
     FrameWriter(const ResultDir* dir, const Scene& s, const Mesh& mesh)
-        : dir_(dir), scene_(s), mesh_(mesh), sides_(constraintsOf(s)) {
+        : dir_(dir), scene_(s), mesh_(mesh), sides_(constraintsOf(s)), media_(buildMaterials(s, mesh)) {
         if (dir_) makeDirectories(dir_->path() + "/fields");
     }
     // final: the run's last frame (written, or listed if it was written just before).
@@ -89,7 +89,7 @@ public:
             return;
         }
         form.prepareOutput();
-        const FieldFrame fr = fieldFrame(mesh_, scene_.material, form, sides_, scene_.mesh.type == "annulus", step);
+        const FieldFrame fr = fieldFrame(mesh_, scene_.material, form, sides_, scene_.mesh.type == "annulus", step, &media_);
         char name[40];
         std::snprintf(name, sizeof name, "fields/step_%010ld.vts", step);
         dir_->write(name, vtsText(mesh_, fr));
@@ -111,6 +111,7 @@ private:
     const Scene& scene_;
     const Mesh& mesh_;
     Constraints sides_;
+    Materials media_;
     std::string entries_;  // the collection's, one line per frame
     long count_ = 0, lastStep_ = -1;
     std::chrono::steady_clock::time_point listed_{};
@@ -297,7 +298,8 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
     form->prepareOutput();
     frames.write(*form, r.steps, true);  // the final fields (unless just written), and the whole collection
     r.frames = frames.count();
-    r.fieldsCsv = fieldsCsv(mesh, fieldFrame(mesh, s.material, *form, sides, polar, r.steps));
+    const Materials media = buildMaterials(s, mesh);
+    r.fieldsCsv = fieldsCsv(mesh, fieldFrame(mesh, s.material, *form, sides, polar, r.steps, &media));
     if (const std::vector<double> pc = form->constitutivePressure(); !pc.empty() && s.material.compressibility() > 0) {
         const std::vector<double> p = form->pressure();
         double drift = 0, scale = 0;

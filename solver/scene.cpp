@@ -288,20 +288,54 @@ void readMaterial(Reader& top, Scene& s) {
     s.material = readElasticity(m, plane == "strain" ? Plane::strain : Plane::stress, s.formulation);
 }
 
+// A fluid region's medium: rho, bulk_modulus (K of Eq. 14), viscosity (eta of Eq. 6).
+Fluid readFluid(Reader& m, const Scene& s) {
+    for (const char* k : {"E", "nu"})
+        if (m.has(k)) m.fail(k, "is a solid's key: a fluid takes rho, bulk_modulus and viscosity");
+    if (s.formulation != FormulationKind::velocityPressure)
+        m.fail("", "a fluid region needs the \"velocity-pressure\" formulation (its unknowns are U and p)");
+    if (s.material.plane != Plane::strain)
+        m.fail("", "a fluid region needs \"plane\": \"strain\" (a fluid layer of plane flow; plane stress has no meaning for it)");
+    Fluid f;
+    f.rho = m.number("rho");
+    positive(m, "rho", f.rho);
+    if (f.rho < 1e-6 || f.rho > 1e6) m.fail("rho", "must be in [1e-6, 1e6] kg/m^3 (got " + show(f.rho) + ")");
+    f.bulkModulus = m.number("bulk_modulus");
+    positive(m, "bulk_modulus", f.bulkModulus);
+    if (f.bulkModulus < 1e-3 || f.bulkModulus > 1e15)
+        m.fail("bulk_modulus", "must be in [1e-3, 1e15] Pa (got " + show(f.bulkModulus) + "; an incompressible fluid is "
+                               "not supported yet)");
+    f.viscosity = m.number("viscosity", 0.0);
+    if (!(f.viscosity >= 0 && f.viscosity <= 1e12)) m.fail("viscosity", "must be in [0, 1e12] Pa s (got " + show(f.viscosity) + ")");
+    if (f.viscosity > 0)
+        m.fail("viscosity", "a viscous fluid is not implemented yet (issue 20): give 0, an inviscid (acoustic) fluid");
+    m.finish();
+    return f;
+}
+
 // regions[]: {"name", "material": {E, nu, rho}, "cells": one of {"box": [[x0, y0], [x1, y1]]},
 // {"rows": [j0, j1]}, {"columns": [i0, i1]} (mesh indices, inclusive), {"radius": [r0, r1]}}.
 void readRegions(Reader& top, Scene& s) {
     std::unordered_set<std::string> names;
-    top.objects("regions", "{\"name\", \"material\", \"cells\"}", 1000, [&](Reader& r, size_t) {
+    top.objects("regions", "{\"name\", \"material\" or \"fluid\", \"cells\"}", 1000, [&](Reader& r, size_t) {
         RegionSpec reg;
         reg.name = r.string("name");
         if (reg.name.empty() || reg.name.size() > 64) r.fail("name", "must be 1 to 64 characters");
         if (!names.insert(reg.name).second) r.fail("name", show(json(reg.name)) + " is used twice");
-        Reader m = r.object("material");
-        reg.material = readElasticity(m, s.material.plane, s.formulation);
-        if (s.formulation == FormulationKind::velocityPressure && reg.material.compressibility() == 0)
-            m.fail("nu", "an incompressible region (nu = 0.5 in plane strain) is not supported yet: its pressure level "
-                         "would be free between interfaces");
+        if (r.has("material") == r.has("fluid"))
+            r.fail("", "must give exactly one of \"material\" (a solid: {E, nu, rho}) and \"fluid\" ({rho, bulk_modulus, viscosity})");
+        if (r.has("fluid")) {
+            Reader m = r.object("fluid");
+            reg.isFluid = true;
+            reg.fluid = readFluid(m, s);
+            reg.material = reg.fluid.elastic();
+        } else {
+            Reader m = r.object("material");
+            reg.material = readElasticity(m, s.material.plane, s.formulation);
+            if (s.formulation == FormulationKind::velocityPressure && reg.material.compressibility() == 0)
+                m.fail("nu", "an incompressible region (nu = 0.5 in plane strain) is not supported yet: its pressure level "
+                             "would be free between interfaces");
+        }
         Reader c = r.object("cells");
         int given = 0;
         for (const char* k : {"box", "rows", "columns", "radius"}) given += c.has(k);
@@ -352,10 +386,14 @@ void readRegions(Reader& top, Scene& s) {
 // boundaries.<side>.history: how a traction varies in time (displacement_bc.hpp).
 void readHistory(Reader& side, LoadHistory& h) {
     Reader r = side.section("history");
-    const std::string type = r.choice("type", {"held", "ramp", "removed", "harmonic"}, "held");
+    const std::string type = r.choice("type", {"held", "ramp", "removed", "harmonic", "pulse"}, "held");
     using K = LoadHistory::Kind;
-    h.kind = type == "ramp" ? K::ramp : type == "removed" ? K::removed : type == "harmonic" ? K::harmonic : K::held;
-    if (h.kind == K::ramp) {
+    h.kind = type == "ramp"       ? K::ramp
+             : type == "removed"  ? K::removed
+             : type == "harmonic" ? K::harmonic
+             : type == "pulse"    ? K::pulse
+                                  : K::held;
+    if (h.kind == K::ramp || h.kind == K::pulse) {
         h.duration = r.number("duration");
         positive(r, "duration", h.duration);
     } else if (h.kind == K::removed) {
@@ -367,7 +405,7 @@ void readHistory(Reader& side, LoadHistory& h) {
         h.phase = r.number("phase", 0.0) * M_PI / 180;  // given in degrees
     }
     for (const char* k : {"duration", "at", "frequency", "phase"})
-        if (r.has(k) && !((h.kind == K::ramp && !std::strcmp(k, "duration")) || (h.kind == K::removed && !std::strcmp(k, "at")) ||
+        if (r.has(k) && !(((h.kind == K::ramp || h.kind == K::pulse) && !std::strcmp(k, "duration")) || (h.kind == K::removed && !std::strcmp(k, "at")) ||
                           (h.kind == K::harmonic && (!std::strcmp(k, "frequency") || !std::strcmp(k, "phase")))))
             r.fail(k, "does not belong to a \"" + type + "\" history");
     r.finish();
@@ -463,7 +501,7 @@ void readVelocityPressure(Reader& top, Scene& s) {
         return;
     }
     bool anyTraction = false;
-    for (const auto& b : s.boundaries) anyTraction = anyTraction || b.type == "traction";
+    for (const auto& b : s.boundaries) anyTraction = anyTraction || b.type == "traction" || b.type == "pressure";
     if (anyTraction || top.has("pressure_bc")) {
         const PressureBC closures[] = {PressureBC::normalMomentum, PressureBC::tractionBalance, PressureBC::cellPressure};
         std::vector<std::string> names;
@@ -672,6 +710,42 @@ void chooseStrategy(Reader& top, Scene& s, const Limits& limits) {
                              " (output.probe_every), or a larger --max-memory");
 }
 
+// Fluid regions: no cell claimed by a fluid and another region (which medium
+// it holds would hang on the order of the list), and each side's condition one
+// that the media it touches take: a fluid boundary is a wall ("fixed", no
+// slip), a slip wall ("symmetry") or a given pressure ("pressure"); "pressure"
+// is a fluid's condition only (a solid's is "traction" with its "pressure" key).
+void checkFluids(Reader& top, const Scene& s, const Mesh& mesh) {
+    bool anyFluid = false;
+    for (const auto& r : s.regions) anyFluid = anyFluid || r.isFluid;
+    if (!anyFluid) return;
+    for (int i = 0; i < mesh.nCells(); ++i) {
+        int first = -1;
+        for (size_t r = 0; r < s.regions.size(); ++r) {
+            if (!s.regions[r].contains(mesh, i)) continue;
+            if (first >= 0 && (s.regions[first].isFluid || s.regions[r].isFluid))
+                top.fail("regions[" + std::to_string(r) + "].cells",
+                         "overlaps regions[" + std::to_string(first) + "] (\"" + s.regions[first].name +
+                             "\") at the cell centred at (" + show(mesh.C[i].x()) + ", " + show(mesh.C[i].y()) +
+                             "): regions with a fluid must not overlap");
+            first = static_cast<int>(r);
+        }
+    }
+    const Materials media = buildMaterials(s, mesh);
+    for (int f = mesh.nInternalFaces(); f < mesh.nFaces(); ++f) {
+        const int side = static_cast<int>(mesh.sideOfFace(f));
+        const std::string& type = s.boundaries[side].type;
+        const bool fluid = media.isFluid(mesh.owner[f]);
+        const std::string key = std::string("boundaries.") + sideName(static_cast<Side>(side)) + ".type";
+        if (fluid && (type == "traction" || type == "spring"))
+            top.fail(key, "\"" + type + "\" is a solid's condition, and this side touches a fluid region: a fluid "
+                          "boundary is \"fixed\" (a no-slip wall), \"symmetry\" (a slip wall) or \"pressure\"");
+        if (!fluid && type == "pressure")
+            top.fail(key, "\"pressure\" is a fluid's condition, and this side touches a solid: give the solid's "
+                          "\"traction\" with its \"pressure\" key (or put the side's cells in a fluid region)");
+    }
+}
+
 // Each region must select a cell (a box or a radius range that misses the mesh is a mistake).
 void checkRegions(Reader& top, const Scene& s) {
     if (s.regions.empty()) return;
@@ -682,6 +756,7 @@ void checkRegions(Reader& top, const Scene& s) {
         if (!any) top.fail("regions[" + std::to_string(r) + "].cells", "selects no cell of the mesh (a cell belongs to a "
                                                                         "region when its centre does)");
     }
+    checkFluids(top, s, mesh);
 }
 
 void locateProbes(Reader& top, const Scene& s) {
@@ -817,7 +892,8 @@ bool RegionSpec::contains(const Mesh& m, int cell) const {
 Materials buildMaterials(const Scene& s, const Mesh& mesh) {
     Materials m(s.material, mesh.nCells());
     for (const auto& r : s.regions) {
-        m.list.push_back(r.material);
+        if (r.isFluid) m.add(r.fluid);
+        else m.add(r.material);
         const int k = static_cast<int>(m.list.size()) - 1;
         for (int i = 0; i < mesh.nCells(); ++i)
             if (r.contains(mesh, i)) m.ofCell[i] = k;

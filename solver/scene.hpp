@@ -29,10 +29,13 @@ struct MeshSpec {
 };
 
 // regions[]: cells with a material of their own (the others keep "material").
-// A later region overrides an earlier one where they overlap.
+// A later region overrides an earlier one where they overlap (refused when a
+// fluid region is one of them).  A region holds a solid ("material") or a fluid.
 struct RegionSpec {
     std::string name;
-    Elasticity material;
+    Elasticity material;  // a fluid's: Fluid::elastic()
+    bool isFluid = false;
+    Fluid fluid;
     enum class Cells { box, rows, columns, radius } cells = Cells::box;
     Vec2 lo{0, 0}, hi{0, 0};  // box corners; radius: [lo.x, hi.x]; rows, columns: [lo.x, hi.x] (indices)
     bool contains(const Mesh& m, int cell) const;

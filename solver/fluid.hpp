@@ -1,0 +1,40 @@
+// A Newtonian fluid (the paper's Eq. 6), barotropic with the linearised Eq. 14:
+//   sigma = 2 eta dev(eps_dot) - p I,   psi dp/dt + div(U) = 0,  psi = 1/K (per unit rho0).
+// On the velocity-pressure unknowns it is the solid of Eqs. 12-14 with no shear
+// modulus: integrated in time, Eq. 14 is p = -K div(D), the solid's relation.
+//
+// A shear modulus of exactly zero leaves a fluid's displacement free where no
+// inertia holds it (the static solve: a fluid at rest carries only its pressure,
+// so its rotational displacement is arbitrary) and makes a pressure face's
+// traction condition singular.  A fluid is therefore given the shear modulus
+// kShearRegulariser * K, 1e-8 of its bulk modulus: the shear wave it allows is
+// 1e-4 of the sound speed, and it changes pressures, stresses and wave speeds by
+// about 1e-8 relative, far below any mesh error reported (solver/README.md,
+// "Fluid regions").
+#pragma once
+#include "material.hpp"
+#include <limits>
+
+namespace unifsi {
+
+struct Fluid {
+    double rho = 0;          // density [kg/m^3]
+    double bulkModulus = 0;  // K [Pa] of the barotropic law (Eq. 14)
+    double viscosity = 0;    // dynamic viscosity eta [Pa s]
+    static constexpr double kShearRegulariser = 1e-8;
+
+    double soundSpeed() const { return std::sqrt(bulkModulus / rho); }
+    // The solid of the velocity-pressure formulation with this fluid's bulk
+    // modulus and the regularising shear modulus (plane strain).
+    Elasticity elastic() const {
+        const double K = bulkModulus, mu = kShearRegulariser * K;
+        Elasticity e;
+        e.E = 9 * K * mu / (3 * K + mu);
+        e.nu = (3 * K - 2 * mu) / (2 * (3 * K + mu));
+        e.rho = rho;
+        e.plane = Plane::strain;
+        return e;
+    }
+};
+
+}  // namespace unifsi
