@@ -4,6 +4,7 @@
 #include "layered_beam.hpp"
 #include "layered_cylinder.hpp"
 #include "lame.hpp"
+#include "plane_wave.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <gsl/gsl_errno.h>
@@ -180,4 +181,23 @@ TEST_CASE("layered cylinder: two equal layers are Lame's cylinder; unequal ones 
     // The pressure is constant in each layer (-2K A) and jumps at the interface.
     CHECK(two.solidPressure(1.1) == Approx(two.solidPressure(1.45)).epsilon(1e-12));
     CHECK(std::abs(two.solidPressure(1.45) - two.solidPressure(1.55)) > 0.1 * 1e6);
+}
+
+TEST_CASE("plane wave on water-steel: the speeds, impedances and R of the tables; energy conserved", "[analytic][fsi]") {
+    // Published (Olympus NDT velocity and impedance tables; Kinsler et al.):
+    // water 1480 m/s, 1.48 MRayl; steel (1020) longitudinal 5890 m/s, 46 MRayl.
+    const PlaneWaveInterface w{1000, 2.2e9, 200e9, 0.3, 7850};
+    CHECK(w.fluidSpeed() == Approx(1480).epsilon(0.005));
+    CHECK(w.solidSpeed() == Approx(5890).epsilon(0.01));
+    CHECK(w.fluidImpedance() == Approx(1.48e6).epsilon(0.005));
+    CHECK(w.solidImpedance() == Approx(46e6).epsilon(0.01));
+    CHECK(w.reflection() == Approx((46 - 1.48) / (46 + 1.48)).epsilon(0.002));
+    // T = 1 + R (continuity of stress), and the reflected and transmitted
+    // energy fluxes add up to the incident one: R^2 + (Z_f/Z_s) T^2 = 1.
+    CHECK(w.transmission() == Approx(1 + w.reflection()).epsilon(1e-14));
+    CHECK(w.reflection() * w.reflection() + w.fluidImpedance() / w.solidImpedance() * w.transmission() * w.transmission() ==
+          Approx(1.0).epsilon(1e-14));
+    // The solid pressure over the normal stress in uniaxial strain, K/(lambda+2mu)
+    const double mu = 200e9 / 2.6, lambda = 200e9 * 0.3 / (1.3 * 0.4);
+    CHECK(w.pressureJump() == Approx((lambda + 2 * mu / 3) / (lambda + 2 * mu)).epsilon(1e-14));
 }

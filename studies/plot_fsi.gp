@@ -1,0 +1,26 @@
+# The fluid-solid interface figures.  Variables (gnuplot -e): what (wave|cylinder),
+# data, out, term (png|svg|pdf).
+if (term eq "png") { set terminal pngcairo size 1000,600 font ",11" } else { if (term eq "svg") { set terminal svg size 1000,600 } else { set terminal pdfcairo size 6in,3.6in } }
+set output out
+set termoption noenhanced
+set datafile separator ","
+set grid
+set key outside right
+if (what eq "wave") {
+    set title "Plane pulse, water on steel (finest mesh): the water at 0.25 m (incident, then reflected), the steel at 0.75 m, and both sides of the interface" noenhanced
+    set xlabel "time t [ms]"
+    set ylabel "pressure or stress [kPa]"
+    plot data using ($1*1e3):($2/1e3) skip 1 with lines lw 2 lc 1 title "p, water at 0.25 m", \
+         data using ($1*1e3):(-$4/1e3) skip 1 with lines lw 2 lc 2 title "-s_xx, steel at 0.75 m", \
+         data using ($1*1e3):($3/1e3) skip 1 with lines lc 3 title "p = -tr(s)/3, steel at 0.75 m", \
+         data using ($1*1e3):($5/1e3) skip 1 with lines dt 2 lc 4 title "p, last water cell", \
+         data using ($1*1e3):($6/1e3) skip 1 with lines dt 2 lc 7 title "p, first steel cell", \
+         data using ($1*1e3):($7/1e3) skip 1 with lines lc 8 title "p, one water cell at 0.25 m (with the odd-even wave)"
+} else {
+    set title "Lame cylinder with the gas inside (h/r_i = 1): pressure along the first ray, finest mesh" noenhanced
+    set xlabel "radius r [m]"
+    set ylabel "pressure p [Pa]"
+    set arrow from 1, graph 0 to 1, graph 1 nohead dt 3
+    plot data using 1:3 skip 1 with lines lw 2 lc 1 title "exact (gas: p_in; wall: Lame)", \
+         data using 1:2 skip 1 with points pt 7 ps 0.6 lc 2 title "computed"
+}

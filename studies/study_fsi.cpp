@@ -1,0 +1,331 @@
+// study_fsi: fluid and solid cells on one grid, one set of unknowns (U, p),
+// one algorithm (issue 20), against exact interface solutions:
+//  1. a plane pulse at normal incidence on a fluid-solid interface, three pairs
+//     of impedance ratio 0.30 to 31: reflected and transmitted amplitudes
+//     against R and T, and the pressure jump p_s/p_f = (1+nu)/(3(1-nu));
+//  2. the Lame cylinder with the gas inside (the paper's Eqs. 17-20): the
+//     interface ratio p_si/p_fi for h/r_i from 0.01 to 2, the gas uniform.
+// Each on meshes refined by 2, with the three closures of the fluid's pressure
+// side (pressure_bc) and, for the waves, both strategies.
+#include "lame.hpp"
+#include "plane_wave.hpp"
+#include "study.hpp"
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+using namespace unifsi;
+using namespace unifsi::study;
+namespace an = unifsi::analytic;
+
+namespace {
+
+const char* usage = R"(study_fsi - fluid-solid interfaces on one grid against exact answers (issue 20)
+
+Usage: study_fsi [--out DIR] [--quick] [--jobs N]
+  --out DIR   where to write (default reports/fsi)
+  --quick     two coarse meshes, one closure (for the tests)
+  --jobs N    N runs at a time, each in its own process (default 1)
+Writes waves.csv/.md/.tex, cylinder.csv/.md/.tex, fig_wave, fig_cylinder (.png, .svg),
+their data (wave_signals.csv, cylinder_profile.csv), README.md and the runs under DIR/runs/;
+regenerates reports/index.md.  Runs whose scene and program version are unchanged are not rerun.
+)";
+
+struct Pair {
+    std::string id, label;
+    an::PlaneWaveInterface w;
+};
+// Water on three solids: steel (Z_s/Z_f = 31), PMMA (2.2) and a light foam
+// (0.30, R < 0).  Steel 1020 and PMMA as the ultrasonic tables give them
+// (c_L 5890 and 2750 m/s); the foam's moduli chosen for c_L = 1500 m/s.
+const std::vector<Pair> pairs = {
+    {"steel", "water on steel", {1000, 2.2e9, 200e9, 0.3, 7850}},
+    {"pmma", "water on PMMA", {1000, 2.2e9, 5.6e9, 0.35, 1190}},
+    {"foam", "water on a light foam", {1000, 2.2e9, 5.014e8, 0.3, 300}},
+};
+const std::vector<std::string> closures = {"cell-pressure", "traction-balance", "normal-momentum"};
+
+// The wave case's geometry and pulse: water over [0, 0.5] m, the solid over
+// [0.5, 1.5] m, a sin^2 pressure pulse of 1e5 Pa and 135 us at x = 0 (0.2 m
+// long in water), probes at 0.25 m (incident, then reflected) and 0.75 m.
+constexpr double kInterface = 0.5, kLength = 1.5, kPulse = 1.35e-4, kP0 = 1e5, kEnd = 6.75e-4;
+constexpr double kFluidProbe = 0.25, kSolidProbe = 0.75;
+
+double peakOf(const std::vector<double>& t, const std::vector<double>& v, double from, double to, bool absolute) {
+    double best = 0;
+    for (size_t i = 0; i < t.size(); ++i)
+        if (t[i] >= from && t[i] < to && (absolute ? std::abs(v[i]) > std::abs(best) : v[i] > best)) best = v[i];
+    return best;
+}
+
+// The mean of a quantity on the two cells either side of a probe's point.
+std::vector<double> faceSignal(const Series& s, const std::string& probe, const std::string& q) {
+    const auto &a = s.column(probe + "_a_" + q), &b = s.column(probe + "_b_" + q);
+    std::vector<double> m(a.size());
+    for (size_t i = 0; i < a.size(); ++i) m[i] = 0.5 * (a[i] + b[i]);
+    return m;
+}
+
+class FsiStudy {
+public:
+    FsiStudy(std::string out, bool quick)
+        : out(std::move(out)), quick(quick), runner(this->out + "/runs"),
+          levels(quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 4, 8}),
+          waveClosures(quick ? std::vector<std::string>{"cell-pressure"} : closures),
+          strategies(quick ? std::vector<std::string>{"coupled"} : std::vector<std::string>{"coupled", "segregated"}),
+          cylClosures(quick ? std::vector<std::string>{"cell-pressure"} : closures),
+          solidCells(quick ? std::vector<int>{4, 8} : std::vector<int>{8, 16, 32}) {}
+
+    void run(int jobs) {
+        std::vector<Run> runs = planWaves();
+        const std::vector<Run> cyl = planCylinder();
+        runs.insert(runs.end(), cyl.begin(), cyl.end());
+        runner.runAll(runs, jobs);
+        writeWaves();
+        writeCylinder();
+        writeFigures();
+        writeReadme();
+    }
+
+private:
+    const std::string out;
+    const bool quick;
+    Runner runner;
+    const std::vector<int> levels;  // mesh k: dx = 5 mm / k, dt = 1.6875 us / k (fluid Courant 0.5)
+    const std::vector<std::string> waveClosures, strategies, cylClosures;
+    const std::vector<double> ratios = {0.01, 0.05, 0.1, 0.5, 1, 2};
+    const std::vector<int> solidCells;  // radial cells in the wall
+    std::map<std::string, std::string> summary;  // README values
+
+    static std::string waveName(const Pair& p, int k, const std::string& c, const std::string& s) {
+        return "wave-" + p.id + "-k" + std::to_string(k) + "-" + c + "-" + s;
+    }
+    static std::string cylName(double x, int ns, const std::string& c) { return "cyl-" + fmt(x) + "-" + std::to_string(ns) + "-" + c; }
+
+    json waveScene(const Pair& p, int k, const std::string& closure, const std::string& strategy) const {
+        const double dx = 0.005 / k;
+        json probes = json::array();
+        auto probe = [&](const char* name, double x, json q) { probes.push_back({{"name", name}, {"point", {x, dx / 2}}, {"quantity", q}}); };
+        // Each signal is read on the two cells either side of its point and
+        // averaged (the value on the face between them): the cell values carry
+        // an odd-even (checkerboard) wave besides the pulse (README, case 1).
+        probe("fluid_a", kFluidProbe - dx / 2, {"p"});
+        probe("fluid_b", kFluidProbe + dx / 2, {"p"});
+        probe("solid_a", kSolidProbe - dx / 2, {"p", "sigma"});
+        probe("solid_b", kSolidProbe + dx / 2, {"p", "sigma"});
+        probe("fluid_side", kInterface - dx / 2, {"p"});  // the cells on either side of the interface
+        probe("solid_side", kInterface + dx / 2, {"p", "sigma"});
+        json j = {{"title", "plane pulse, " + p.label}, {"formulation", "velocity-pressure"}, {"plane", "strain"},
+                  {"pressure_bc", closure},
+                  {"mesh", {{"type", "rectangle"}, {"length", kLength}, {"height", dx}, {"nx", 300 * k}, {"ny", 1}}},
+                  {"material", {{"E", p.w.E}, {"nu", p.w.nu}, {"rho", p.w.rhoS}}},
+                  {"regions", {{{"name", "water"}, {"fluid", {{"rho", p.w.rhoF}, {"bulk_modulus", p.w.K}}},
+                                {"cells", {{"box", {{0, 0}, {kInterface, dx}}}}}}}},
+                  {"boundaries", {{"left", {{"type", "pressure"}, {"pressure", kP0}, {"history", {{"type", "pulse"}, {"duration", kPulse}}}}},
+                                  {"right", {{"type", "fixed"}}}, {"bottom", {{"type", "symmetry"}}}, {"top", {{"type", "symmetry"}}}}},
+                  {"time", {{"scheme", "bdf2"}, {"dt", 1.6875e-6 / k}, {"end", kEnd}}},
+                  {"solver", {{"strategy", strategy}}},
+                  {"probes", probes}};
+        return j;
+    }
+
+    std::vector<Run> planWaves() const {
+        std::vector<Run> runs;
+        for (const auto& p : pairs)
+            for (int k : levels)
+                for (const auto& c : waveClosures)
+                    for (const auto& s : strategies) runs.push_back({waveName(p, k, c, s), waveScene(p, k, c, s)});
+        return runs;
+    }
+
+    // The gas annulus [r_i - g, r_i] inside the wall [r_i, r_i + h] (r_i = 1),
+    // g = min(h, 0.5) so that the radial cells are of one size, the wall's ns.
+    static double gasThickness(double x) { return std::min(x, 0.5); }
+    json cylScene(double x, int ns, const std::string& closure) const {
+        const double g = gasThickness(x), dr = x / ns;
+        const int ng = static_cast<int>(std::lround(g / dr));
+        const int nt = std::clamp(static_cast<int>(std::lround(0.5 * M_PI * (1 + x / 2) / (2 * dr))), 16, quick ? 64 : 400);
+        json j = loadJson("studies/scenes/fsi_cylinder.json");
+        j["mesh"]["inner_radius"] = 1 - g;
+        j["mesh"]["thickness"] = g + x;
+        j["mesh"]["nx"] = ns + ng;
+        j["mesh"]["ny"] = nt;
+        j["regions"][0]["cells"]["radius"] = {1 - g - 1e-9, 1.0};
+        j["pressure_bc"] = closure;
+        j.erase("probes");
+        return j;
+    }
+    std::vector<Run> planCylinder() const {
+        std::vector<Run> runs;
+        for (double x : ratios)
+            for (int ns : solidCells)
+                for (const auto& c : cylClosures) runs.push_back({cylName(x, ns, c), cylScene(x, ns, c)});
+        return runs;
+    }
+
+    // 1. The waves: per pair, mesh, closure and strategy, R, T and the jump.
+    void writeWaves() {
+        Table t({"pair", "zs_over_zf", "mesh_cells", "pressure_bc", "strategy", "incident_pa", "odd_even_pct", "R", "R_exact", "R_error_pct",
+                 "T", "T_exact", "T_error_pct", "jump", "jump_exact", "jump_error_pct", "wall_s"},
+                {"pair", "Z_s/Z_f", "cells", "pressure_bc", "strategy", "incident [Pa]", "odd-even %", "R", "R exact", "R err %", "T", "T exact",
+                 "T err %", "p_s/p_f", "exact", "err %", "wall [s]"});
+        std::ostringstream order;
+        for (const auto& p : pairs) {
+            const double cf = p.w.fluidSpeed(), cs = p.w.solidSpeed();
+            // The reflected pulse passes the fluid probe after the incident one has;
+            // the transmitted one passes the solid probe before its echo from the far end.
+            const double split = kInterface / cf + 0.5 * kPulse;  // between the two peaks' arrivals
+            const double solidUntil = kInterface / cf + (kSolidProbe - kInterface) / cs + 2 * (kLength - kSolidProbe) / cs;
+            for (const auto& c : waveClosures)
+                for (const auto& s : strategies) {
+                    std::vector<double> eR, eT, eJ;
+                    for (int k : levels) {
+                        const std::string name = waveName(p, k, c, s);
+                        const Series sr = readProbes(runner.folder(name) + "/probes.csv");
+                        const auto& tt = sr.t;
+                        const std::vector<double> fp = faceSignal(sr, "fluid", "p"), sxx = faceSignal(sr, "solid", "sxx");
+                        const double inc = peakOf(tt, fp, 0, split, false);
+                        const double ref = peakOf(tt, fp, split, 1e9, true);
+                        const double trs = -peakOf(tt, sxx, 0, solidUntil, true);
+                        // The odd-even part: half the difference of the two cells, largest while the incident passes
+                        const auto &pa = sr.column("fluid_a_p"), &pb = sr.column("fluid_b_p");
+                        double oddEven = 0;
+                        for (size_t i = 0; i < tt.size(); ++i)
+                            if (tt[i] < split) oddEven = std::max(oddEven, 0.5 * std::abs(pa[i] - pb[i]));
+                        // The jump when the fluid side's pressure peaks
+                        const auto& pf = sr.column("fluid_side_p");
+                        const size_t at = std::max_element(pf.begin(), pf.end()) - pf.begin();
+                        const double jump = sr.column("solid_side_p")[at] / pf[at];
+                        const double R = ref / inc, T = trs / inc;
+                        eR.push_back(100 * (R / p.w.reflection() - 1));
+                        eT.push_back(100 * (T / p.w.transmission() - 1));
+                        eJ.push_back(100 * (jump / p.w.pressureJump() - 1));
+                        const json sm = runner.summary(name);
+                        t.add({p.id, fmt(p.w.solidImpedance() / p.w.fluidImpedance(), 3), std::to_string(300 * k), c, s, fmt(inc, 6),
+                               fmt(100 * oddEven / inc, 3),
+                               fmt(R, 5), fmt(p.w.reflection(), 5), fmt(eR.back(), 3), fmt(T, 5), fmt(p.w.transmission(), 5),
+                               fmt(eT.back(), 3), fmt(jump, 5), fmt(p.w.pressureJump(), 5), fmt(eJ.back(), 3),
+                               fmt(sm["wall_time_s"].get<double>(), 3)});
+                    }
+                    auto ord = [](const std::vector<double>& e) {
+                        const size_t n = e.size();
+                        return n >= 2 && e[n - 1] != 0 ? fmt(std::log2(std::abs(e[n - 2] / e[n - 1])), 3) : std::string("");
+                    };
+                    order << "| " << p.id << " | " << c << " | " << s << " | " << fmt(eR.back(), 3) << " | " << ord(eR) << " | "
+                          << fmt(eT.back(), 3) << " | " << ord(eT) << " | " << fmt(eJ.back(), 3) << " | " << ord(eJ) << " |\n";
+                    const std::string key = p.id + "-" + c + "-" + s;
+                    finestR[key] = eR.back(), finestT[key] = eT.back(), finestJ[key] = eJ.back();
+                }
+        }
+        t.write(out + "/waves");
+        summary["wave_rows"] = t.markdown();
+        summary["wave_orders"] = order.str();
+        summary["wave_cells"] = std::to_string(300 * levels.back());
+        // The incident, reflected and transmitted signals of the finest steel run (figure)
+        const Pair& p = pairs[0];
+        const Series sr = readProbes(runner.folder(waveName(p, levels.back(), waveClosures[0], strategies[0])) + "/probes.csv");
+        std::ostringstream csv;
+        const std::vector<double> fp = faceSignal(sr, "fluid", "p"), sp = faceSignal(sr, "solid", "p"), sxx = faceSignal(sr, "solid", "sxx");
+        csv << "t_s,fluid_p_pa,solid_p_pa,solid_sxx_pa,fluid_side_p_pa,solid_side_p_pa,fluid_cell_p_pa\n";
+        for (size_t i = 0; i < sr.t.size(); ++i)
+            csv << fmt(sr.t[i], 8) << ',' << fmt(fp[i], 8) << ',' << fmt(sp[i], 8) << ',' << fmt(sxx[i], 8) << ','
+                << fmt(sr.column("fluid_side_p")[i], 8) << ',' << fmt(sr.column("solid_side_p")[i], 8) << ','
+                << fmt(sr.column("fluid_a_p")[i], 8) << '\n';
+        writeFileAtomically(out + "/wave_signals.csv", csv.str());
+    }
+
+    // 2. The cylinder: p_si/p_fi (the wall's first ring over the gas's last), the gas's spread.
+    void writeCylinder() {
+        const json base = loadJson("studies/scenes/fsi_cylinder.json");
+        const double nu = base["material"]["nu"].get<double>(), pIn = base["boundaries"]["left"]["pressure"].get<double>();
+        Table t({"h_over_ri", "wall_cells", "pressure_bc", "psi_over_pfi", "exact", "error_pct", "wall_mean_error_pct",
+                 "gas_spread", "pfi_over_p_in", "wall_s"},
+                {"h/r_i", "wall cells", "pressure_bc", "p_si/p_fi", "exact", "err %", "wall mean err %", "gas (max-min)/p_in",
+                 "p_fi/p_in", "wall [s]"});
+        for (double x : ratios)
+            for (const auto& c : cylClosures)
+                for (int ns : solidCells) {
+                    const std::string name = cylName(x, ns, c);
+                    const CellTable f = readFieldsCsv(runner.folder(name) + "/fields.csv");
+                    const auto &X = f.column("x"), &Y = f.column("y"), &P = f.column("p"), &F = f.column("fluid");
+                    const int nr = cylScene(x, ns, c)["mesh"]["nx"].get<int>(), ng = nr - ns;
+                    double gmin = 1e300, gmax = -1e300, pfi = 0, psi = 0, wall = 0, V = 0;
+                    int nt = 0;
+                    for (size_t i = 0; i < P.size(); ++i) {
+                        const int ir = static_cast<int>(i) % nr;
+                        if (F[i] > 0.5) gmin = std::min(gmin, P[i]), gmax = std::max(gmax, P[i]);
+                        if (ir == ng - 1) pfi += P[i], ++nt;
+                        if (ir == ng) psi += P[i];
+                        if (ir >= ng) {
+                            const double r = std::hypot(X[i], Y[i]);
+                            wall += r * P[i], V += r;  // cells of one angle: area ~ r
+                        }
+                    }
+                    pfi /= nt, psi /= nt, wall /= V;
+                    const double exact = an::interfacePressureRatio(x, nu);
+                    t.add({fmt(x), std::to_string(ns), c, fmt(psi / pfi, 6), fmt(exact, 6), fmt(100 * (psi / pfi / exact - 1), 3),
+                           fmt(100 * (wall / pfi / exact - 1), 3), fmt((gmax - gmin) / pIn, 3), fmt(pfi / pIn, 9),
+                           fmt(runner.summary(name)["wall_time_s"].get<double>(), 3)});
+                    if (ns == solidCells.back()) cylFinest[fmt(x) + c] = 100 * (psi / pfi / exact - 1);
+                }
+        t.write(out + "/cylinder");
+        summary["cylinder_rows"] = t.markdown();
+        // The pressure through gas and wall along the first ray, h/r_i = 1, finest mesh
+        const double x = 1;
+        const std::string name = cylName(x, solidCells.back(), cylClosures[0]);
+        const CellTable f = readFieldsCsv(runner.folder(name) + "/fields.csv");
+        const int nr = cylScene(x, solidCells.back(), cylClosures[0])["mesh"]["nx"].get<int>();
+        const an::LameCylinder lame(1.0, x, 1.0, base["material"]["E"].get<double>(), nu);
+        std::ostringstream csv;
+        csv << "r_m,p_pa,exact_p_pa\n";
+        for (int i = 0; i < nr; ++i) {
+            const double r = std::hypot(f.column("x")[i], f.column("y")[i]);
+            const double exact = r < 1 ? pIn : lame.solidPressure(r) * pIn;
+            csv << fmt(r, 8) << ',' << fmt(f.column("p")[i], 8) << ',' << fmt(exact, 8) << '\n';
+        }
+        writeFileAtomically(out + "/cylinder_profile.csv", csv.str());
+    }
+
+    void writeFigures() const {
+        for (const char* term : {"png", "svg"}) {
+            gnuplot("studies/plot_fsi.gp", {{"what", "wave"}, {"data", out + "/wave_signals.csv"}, {"out", out + "/fig_wave." + term},
+                                            {"term", term}});
+            gnuplot("studies/plot_fsi.gp", {{"what", "cylinder"}, {"data", out + "/cylinder_profile.csv"},
+                                            {"out", out + "/fig_cylinder." + term}, {"term", term}});
+        }
+    }
+
+    std::map<std::string, double> finestR, finestT, finestJ, cylFinest;
+
+    void writeReadme() {
+        auto worst = [&](const std::map<std::string, double>& m, const std::string& filter) {
+            double w = 0;
+            for (const auto& [k, v] : m)
+                if (k.find(filter) != std::string::npos) w = std::max(w, std::abs(v));
+            return fmt(w, 3);
+        };
+        std::map<std::string, std::string> v = summary;
+        v["version"] = unifsiVersion();
+        v["worst_R"] = worst(finestR, "coupled");
+        v["worst_T"] = worst(finestT, "coupled");
+        v["worst_J"] = worst(finestJ, "coupled");
+        v["worst_R_seg"] = quick ? "-" : worst(finestR, "segregated");
+        double cw = 0;
+        for (const auto& [k, e] : cylFinest)
+            if (k.rfind("0.01", 0) != 0) cw = std::max(cw, std::abs(e));
+        v["worst_cyl"] = fmt(cw, 3);
+        v["cyl_thin"] = worst(cylFinest, "0.01");
+        writeFileAtomically(out + "/README.md", fillTemplate("studies/templates/fsi.md", v));
+        if (quick) return;
+        writeIndex("reports", "fsi", "make study-fsi",
+                   {{"waves.md", "plane pulse through water on steel, PMMA and foam: R, T and the pressure jump against the exact ones, 4 meshes, 3 closures, both strategies (also .csv, .tex)"},
+                    {"cylinder.md", "the Lame cylinder with the gas inside: p_si/p_fi against h/r_i, 3 wall meshes, 3 closures, the gas's uniformity (also .csv, .tex)"},
+                    {"fig_wave.png", "the pulse in the water before and after the steel, and in the steel, with the pressure on both sides of the interface (data wave_signals.csv)"},
+                    {"fig_cylinder.png", "the pressure through the gas and the wall, h/r_i = 1, computed and exact (data cylinder_profile.csv)"},
+                    {"README.md", "what the unified method does at a fluid-solid interface, with numbers"}});
+    }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) { return studyMain<FsiStudy>(argc, argv, "study_fsi", usage, "reports/fsi"); }
