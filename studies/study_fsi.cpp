@@ -315,6 +315,18 @@ private:
             if (k.rfind("0.01", 0) != 0) cw = std::max(cw, std::abs(e));
         v["worst_cyl"] = fmt(cw, 3);
         v["cyl_thin"] = worst(cylFinest, "0.01");
+        // Per closure of the fluid's pressure side: the worst finest-mesh error of each case
+        std::ostringstream per;
+        for (const auto& c : closures) {
+            if (std::find(waveClosures.begin(), waveClosures.end(), c) == waveClosures.end()) continue;
+            double cyl = 0;
+            for (const auto& [k, e] : cylFinest)
+                if (k.size() > c.size() && k.compare(k.size() - c.size(), c.size(), c) == 0 && k.rfind("0.01", 0) != 0)
+                    cyl = std::max(cyl, std::abs(e));
+            per << "| " << c << " | " << worst(finestR, "-" + c + "-coupled") << " | " << worst(finestT, "-" + c + "-coupled") << " | "
+                << worst(finestJ, "-" + c + "-coupled") << " | " << fmt(cyl, 3) << " |\n";
+        }
+        v["per_closure"] = per.str();
         writeFileAtomically(out + "/README.md", fillTemplate("studies/templates/fsi.md", v));
         if (quick) return;
         writeIndex("reports", "fsi", "make study-fsi",

@@ -5,6 +5,7 @@
 #include "layered_cylinder.hpp"
 #include "lame.hpp"
 #include "plane_wave.hpp"
+#include "oscillating_shear.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <gsl/gsl_errno.h>
@@ -200,4 +201,31 @@ TEST_CASE("plane wave on water-steel: the speeds, impedances and R of the tables
     // The solid pressure over the normal stress in uniaxial strain, K/(lambda+2mu)
     const double mu = 200e9 / 2.6, lambda = 200e9 * 0.3 / (1.3 * 0.4);
     CHECK(w.pressureJump() == Approx((lambda + 2 * mu / 3) / (lambda + 2 * mu)).epsilon(1e-14));
+}
+
+TEST_CASE("oscillating shear: Stokes' second problem, the ODEs and the interface conditions hold", "[analytic][fsi]") {
+    // A water layer 10 delta deep on a nearly rigid layer: Stokes' second
+    // problem, |U|/V = exp(-s/delta) at the distance s below the moving wall,
+    // the phase lagging by s/delta (Stokes 1851; Schlichting, Boundary-Layer Theory, sec. 5.3).
+    const double omega = 2 * M_PI * 10, eta = 1e-3, rho = 1000, delta = std::sqrt(2 * eta / (rho * omega));
+    const OscillatingShear stokes{rho, eta, 10 * delta, 7850, 80e9, 1e-9, 1.0, omega};
+    CHECK(stokes.penetrationDepth() == Approx(delta));
+    for (double s : {0.5, 1.0, 2.0}) {
+        const auto U = stokes.amplitude(stokes.Hs + stokes.Hf - s * delta);
+        CHECK(std::abs(U) == Approx(std::exp(-s)).epsilon(1e-6));
+        CHECK(std::arg(U) == Approx(-s).epsilon(1e-6));
+    }
+    // A soft solid under a viscous layer: each ODE by central differences, the
+    // velocity and the shear stress continuous at the interface, U = V on top.
+    const OscillatingShear os{1000, 0.5, 0.02, 1100, 2e4, 0.01, 0.1, 2 * M_PI * 20};
+    const double h = 1e-6;
+    auto second = [&](double y) { return (os.amplitude(y + h) - 2.0 * os.amplitude(y) + os.amplitude(y - h)) / (h * h); };
+    const double k2 = os.omega * os.omega * os.rhoS / os.muS;
+    const std::complex<double> q2(0, os.omega * os.rhoF / os.eta);
+    CHECK(std::abs(second(0.005) + k2 * os.amplitude(0.005)) < 1e-5 * k2 * std::abs(os.amplitude(0.005)));
+    CHECK(std::abs(second(0.02) - q2 * os.amplitude(0.02)) < 1e-5 * std::abs(q2) * std::abs(os.amplitude(0.02)));
+    CHECK(std::abs(os.amplitude(os.Hs + 1e-12) - os.amplitude(os.Hs)) < 1e-9);
+    CHECK(os.shearStress(os.Hs + 1e-12, 0.013) == Approx(os.shearStress(os.Hs, 0.013)).epsilon(1e-6));
+    CHECK(std::abs(os.amplitude(0.0)) < 1e-15);
+    CHECK(os.velocity(os.Hs + os.Hf, 0.0123) == Approx(0.1 * std::sin(os.omega * 0.0123)).epsilon(1e-12));
 }

@@ -8,14 +8,24 @@
 //    transmitted amplitudes against the impedances and the pressure jump;
 //  - the Lame cylinder with a gas annulus inside (the paper's Eqs. 17-20);
 //  - bad fluid scenes refused with a message naming the key.
+#include "lame.hpp"
+#include "plane_wave.hpp"
 #include "run.hpp"
 #include "scene.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
 
 using namespace unifsi;
+namespace an = unifsi::analytic;
 
 namespace {
+
+json loadJson_(const std::string& path) {
+    std::ifstream in(path);
+    REQUIRE(in);
+    return json::parse(in);
+}
 
 json fluidOnSolidColumn(const std::string& pressureBC, const std::string& strategy) {
     json j = {{"formulation", "velocity-pressure"}, {"plane", "strain"}, {"pressure_bc", pressureBC},
@@ -115,4 +125,81 @@ TEST_CASE("bad fluid scenes are refused, naming the key", "[fsi][input]") {
     j = ok;
     j["plane"] = "stress";
     refused(j, "regions[0].fluid", "plane");
+}
+
+namespace {
+// The plane-pulse scene of study_fsi (studies/scenes/fsi_plane_wave.json) on
+// 600 cells (dx = 2.5 mm, 80 cells over the pulse in water), dt = 0.84375 us.
+json planeWave(double E, double nu, double rho) {
+    json j = loadJson_("../studies/scenes/fsi_plane_wave.json");
+    j["mesh"]["nx"] = 600;
+    j["mesh"]["height"] = 0.0025;
+    j["regions"][0]["cells"]["box"] = {{0, 0}, {0.5, 0.0025}};
+    j["time"]["dt"] = 0.84375e-6;
+    j["material"] = {{"E", E}, {"nu", nu}, {"rho", rho}};
+    j.erase("probes");
+    return j;
+}
+}  // namespace
+
+// R and T read, as study_fsi reads them, on the mean of the two cells either
+// side of 0.25 m (water) and 0.75 m (solid); the jump on the interface cells.
+// Measured on this mesh: R within 0.08% (steel) and 0.18% (foam), T 0.17% and
+// 0.12%, the jump 0.003% and 0.014% (reports/fsi/waves.md); the bounds leave a
+// factor of about 3 (a wrong interface traction moves R by its own size).
+TEST_CASE("plane pulse through water on steel and on foam: R, T and the pressure jump", "[fsi][waves]") {
+    struct Solid { double E, nu, rho; };
+    for (const Solid& sd : {Solid{200e9, 0.3, 7850}, Solid{5.014e8, 0.3, 300}}) {
+        CAPTURE(sd.E);
+        const an::PlaneWaveInterface w{1000, 2.2e9, sd.E, sd.nu, sd.rho};
+        Scene s = parseScene(planeWave(sd.E, sd.nu, sd.rho));
+        const Mesh mesh = buildMesh(s.mesh);
+        auto f = makeFormulation(s, mesh);
+        const double split = 0.5 / w.fluidSpeed() + 0.5 * 1.35e-4;
+        double inc = 0, ref = 0, trs = 0, jumpAtPeak = 0, pfPeak = 0;
+        for (long n = 0; n < s.time.steps; ++n) {
+            f->advance();
+            f->prepareOutput();
+            const std::vector<double> p = f->pressure();
+            const std::vector<Tensor2> sig = f->stress();
+            const double t = f->time(), pf = 0.5 * (p[99] + p[100]), sxx = 0.5 * (sig[299](0, 0) + sig[300](0, 0));
+            if (t < split) inc = std::max(inc, pf);
+            else if (std::abs(pf) > std::abs(ref)) ref = pf;
+            if (std::abs(sxx) > std::abs(trs)) trs = sxx;  // its echo returns after the end
+            if (p[199] > pfPeak) pfPeak = p[199], jumpAtPeak = p[200] / p[199];
+        }
+        CHECK(ref / inc == Approx(w.reflection()).epsilon(0.005));
+        CHECK(-trs / inc == Approx(w.transmission()).epsilon(0.005));
+        CHECK(jumpAtPeak == Approx(w.pressureJump()).epsilon(5e-4));
+    }
+}
+
+// The paper's Eqs. 17-20 with the gas modelled: h/r_i = 0.1, 8 cells through
+// the wall and 8 through the gas.  Measured: p_si/p_fi 0.17% off (the first
+// ring's pressure, first order; 0.32% on 4 cells), the gas uniform to 5e-11.
+TEST_CASE("Lame cylinder with the gas inside: the gas uniform, p_si/p_fi against Eq. 17", "[fsi][lame]") {
+    json j = loadJson_("../studies/scenes/fsi_cylinder.json");
+    const double x = 0.1, nu = 0.3, pIn = 1e3;
+    j["mesh"]["inner_radius"] = 1 - x;
+    j["mesh"]["thickness"] = 2 * x;
+    j["mesh"]["nx"] = 16;
+    j["mesh"]["ny"] = 98;
+    j["regions"][0]["cells"]["radius"] = {1 - x - 1e-9, 1.0};
+    j.erase("probes");
+    Scene s = parseScene(j);
+    const Mesh mesh = buildMesh(s.mesh);
+    auto f = makeFormulation(s, mesh);
+    REQUIRE(f->solveSteady().converged);
+    f->prepareOutput();
+    const std::vector<double> p = f->pressure();
+    double gmin = 1e300, gmax = -1e300, pfi = 0, psi = 0;
+    for (int i = 0; i < mesh.nCells(); ++i) {
+        const int ir = i % 16;
+        if (ir < 8) gmin = std::min(gmin, p[i]), gmax = std::max(gmax, p[i]);
+        if (ir == 7) pfi += p[i] / 98;
+        if (ir == 8) psi += p[i] / 98;
+    }
+    CHECK((gmax - gmin) / pIn < 1e-9);
+    CHECK(pfi / pIn == Approx(1.0).epsilon(1e-7));  // the regulariser's share: 1.6e-8
+    CHECK(psi / pfi == Approx(an::interfacePressureRatio(x, nu)).epsilon(0.005));
 }
