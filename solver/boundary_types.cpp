@@ -5,7 +5,8 @@ namespace unifsi {
 
 const std::vector<BoundaryType>& boundaryTypes() {
     static const std::vector<BoundaryType> types = {fixedBoundary(), tractionBoundary(), symmetryBoundary(),
-                                                    springBoundary(), pressureBoundary()};
+                                                    springBoundary(), pressureBoundary(),
+                                                    velocityBoundary(), zeroGradientBoundary()};
     return types;
 }
 

@@ -1,5 +1,6 @@
 // The boundary conditions a scene can name (boundaries.<side>.type).  Each is
-// one file (fixed_bc.cpp, traction_bc.cpp, symmetry_bc.cpp, spring_bc.cpp, pressure_bc.cpp):
+// one file (fixed_bc.cpp, traction_bc.cpp, symmetry_bc.cpp, spring_bc.cpp, pressure_bc.cpp,
+// velocity_bc.cpp, zero_gradient_bc.cpp):
 // its DisplacementBC, its scene keys and how it constrains the side, gathered
 // in one BoundaryType; boundary_types.cpp lists them.  A new condition is its
 // file, its line in that list and its lines in README.md's scene keys.
@@ -22,6 +23,7 @@ struct BoundarySpec {
     double pressure = 0;
     LoadHistory history;      // traction: how t varies in time (held by default)
     double stiffness = 0;     // spring: k [Pa/m], the traction -k (D - D0)
+    Vec2 velocity{0, 0};      // velocity: the wall's velocity V (times the history's g(t))
 };
 
 // The keys a condition reads from its side's object.  scene.cpp implements
@@ -56,5 +58,7 @@ const BoundaryType& tractionBoundary();
 const BoundaryType& symmetryBoundary();
 const BoundaryType& springBoundary();
 const BoundaryType& pressureBoundary();
+const BoundaryType& velocityBoundary();
+const BoundaryType& zeroGradientBoundary();
 
 }  // namespace unifsi

@@ -198,6 +198,14 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
         rowScale_[i] = 1.0 / rowScale_[i];
     }
     Js = rowScale_.asDiagonal() * Js;
+    // An unknown no equation depends on: name it (the LU would name a permuted column).
+    for (int k = 0; k < Js.outerSize(); ++k) {
+        bool any = false;
+        for (Eigen::SparseMatrix<double>::InnerIterator it(Js, k); it && !any; ++it) any = it.value() != 0.0;
+        if (!any)
+            throw std::runtime_error("coupled strategy: no equation depends on unknown " + std::to_string(k) + " (of cell " +
+                                     std::to_string(step_.xCell[k]) + "): the system is singular");
+    }
     factorise(mesh, Js);
     setHat();
 }

@@ -15,6 +15,28 @@ double LoadHistory::factor(double t) const {
     return 1.0;
 }
 
+double LoadHistory::integral(double t) const {
+    if (t <= 0) return 0.0;
+    switch (kind) {
+        case Kind::ramp: return duration > 0 && t < duration ? 0.5 * t * t / duration : t - 0.5 * duration;
+        case Kind::removed: return std::min(t, at);
+        case Kind::harmonic: {
+            const double w = 2 * M_PI * frequency;
+            return (std::cos(phase) - std::cos(w * t + phase)) / w;
+        }
+        case Kind::pulse: {
+            const double s = std::min(t, duration);
+            return 0.5 * s - duration / (4 * M_PI) * std::sin(2 * M_PI * s / duration);
+        }
+        case Kind::held: break;
+    }
+    return t;
+}
+
+std::unique_ptr<DisplacementBC> DisplacementBC::rateCondition() const {
+    return tractionBC([](const Vec2&, const Vec2&) { return Vec2(0, 0); });
+}
+
 FaceGeometry FaceGeometry::of(const Mesh& m, int f) {
     FaceGeometry g;
     g.x = m.Cf[f];

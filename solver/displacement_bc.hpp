@@ -37,6 +37,7 @@ struct LoadHistory {
     enum class Kind { held, ramp, removed, harmonic, pulse } kind = Kind::held;
     double duration = 0, at = 0, frequency = 0, phase = 0;  // s, s, Hz, rad
     double factor(double t) const;
+    double integral(double t) const;  // the integral of g from 0 to t [s] (a velocity's displacement)
     bool constant() const { return kind == Kind::held; }
 };
 
@@ -61,6 +62,12 @@ public:
                           Vec2& Db, Tensor2& Gb) const = 0;
     virtual void snGrad(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Vec2& Db,
                         const Tensor2& Gb, const Hooke& law, Vec2& internal, Vec2& boundary) const = 0;
+    // The condition the velocity meets on this side, for a stress that acts on
+    // U (a fluid's viscous stress, hooke_operator.hpp): by default the side's
+    // traction is carried by the part that acts on D and by the pressure, and
+    // the viscous traction is 0; a side that gives the displacement gives the
+    // velocity (its rate), a symmetry plane is one for U too.
+    virtual std::unique_ptr<DisplacementBC> rateCondition() const;
 };
 
 using VectorOfPoint = std::function<Vec2(const Vec2& x)>;
@@ -76,6 +83,11 @@ std::unique_ptr<DisplacementBC> tractionBC(TractionOfPoint traction, LoadHistory
 std::unique_ptr<DisplacementBC> symmetryBC();
 // An elastic support (a Winkler bed): the traction -k (D_b - D0).
 std::unique_ptr<DisplacementBC> springBC(double stiffness, Vec2 rest);
+// A wall moving in time: the velocity V g(t), so the displacement V G(t), G = integral of g.
+std::unique_ptr<DisplacementBC> velocityBC(Vec2 velocity, LoadHistory history);
+// No normal derivative (D_b = D_P', the cell's value at the foot of the face
+// normal; G_b its tangential gradient): exact for fields that do not vary across the side.
+std::unique_ptr<DisplacementBC> zeroGradientBC();
 
 // Boundary gradient whose normal derivative is (Db - D_P')/dn, D_P' being
 // D_P moved to the foot of the face normal (the non-orthogonal correction),

@@ -19,6 +19,10 @@ public:
         internal = Vec2::Constant(-1.0 / g.dn);
         boundary = (Db - GP * (g.d - g.dn * g.n)) / g.dn;
     }
+    // A displacement that does not change: the velocity is 0 (a no-slip wall).
+    std::unique_ptr<DisplacementBC> rateCondition() const override {
+        return fixedBC([](const Vec2&) { return Vec2(0, 0); });
+    }
 
 private:
     VectorOfPoint D_;

@@ -7,9 +7,11 @@
 // inertia holds it (the static solve: a fluid at rest carries only its pressure,
 // so its rotational displacement is arbitrary) and makes a pressure face's
 // traction condition singular.  A fluid is therefore given the shear modulus
-// kShearRegulariser * K, 1e-8 of its bulk modulus: the shear wave it allows is
-// 1e-4 of the sound speed, and it changes pressures, stresses and wave speeds by
-// about 1e-8 relative, far below any mesh error reported (solver/README.md,
+// kShearRegulariser = 1e-8 times the smallest of its bulk modulus and the shear
+// moduli of the solids on the grid (Materials): small against every stress the
+// scene's physics carries -- the fluid's pressure, and the shear stresses of
+// the solids and so of a viscous layer driving them -- so that pressures,
+// stresses and wave speeds move by about 1e-8 relative (solver/README.md,
 // "Fluid regions").
 #pragma once
 #include "material.hpp"
@@ -25,9 +27,9 @@ struct Fluid {
 
     double soundSpeed() const { return std::sqrt(bulkModulus / rho); }
     // The solid of the velocity-pressure formulation with this fluid's bulk
-    // modulus and the regularising shear modulus (plane strain).
-    Elasticity elastic() const {
-        const double K = bulkModulus, mu = kShearRegulariser * K;
+    // modulus and the shear modulus mu (plane strain).
+    Elasticity elastic(double mu) const {
+        const double K = bulkModulus;
         Elasticity e;
         e.E = 9 * K * mu / (3 * K + mu);
         e.nu = (3 * K - 2 * mu) / (2 * (3 * K + mu));
@@ -35,6 +37,7 @@ struct Fluid {
         e.plane = Plane::strain;
         return e;
     }
+    Elasticity elastic() const { return elastic(kShearRegulariser * bulkModulus); }
 };
 
 }  // namespace unifsi

@@ -32,14 +32,40 @@ HookeOperator::HookeOperator(const Mesh& mesh, std::vector<Hooke> laws, std::vec
     tf_.assign(interfaces_.size(), Vec2::Zero());
     pOwner_.assign(interfaces_.size(), 0.0);
     pNeighbour_ = pOwner_;
+    computeCompliance();
+}
+
+namespace {
+// The normal stiffness tensor mu I + (mu + lambda) n n^T of a law
+Tensor2 normalStiffness(const Hooke& a, const Tensor2& nn) { return a.mu * Tensor2::Identity() + (a.mu + a.lambda) * nn; }
+}  // namespace
+
+// n.M^{-1}.n of each interface, M = A_P/d_P + A_N/d_N (+ the rate part's A/(h d)).
+void HookeOperator::computeCompliance() {
+    compliance_.clear();
     for (int f : interfaces_) {
-        const Vec2 n = mesh.Sf[f] / mesh.magSf[f];
-        const auto [dP, dN] = sideDistances(mesh, f);
-        const Tensor2 nn = n * n.transpose(), I = Tensor2::Identity();
-        const Hooke &a = law(mesh.owner[f]), &c = law(mesh.neighbour[f]);
-        const Tensor2 M = (a.mu * I + (a.mu + a.lambda) * nn) / dP + (c.mu * I + (c.mu + c.lambda) * nn) / dN;
-        compliance_.push_back(n.dot(M.inverse() * n));
+        const Vec2 n = mesh_.Sf[f] / mesh_.magSf[f];
+        const auto [dP, dN] = sideDistances(mesh_, f);
+        const Tensor2 nn = n * n.transpose();
+        const int P = mesh_.owner[f], N = mesh_.neighbour[f];
+        Tensor2 M = normalStiffness(law(P), nn) / dP + normalStiffness(law(N), nn) / dN;
+        if (rate_.op) M += normalStiffness(rate_.op->law(P), nn) / (rate_.h * dP) + normalStiffness(rate_.op->law(N), nn) / (rate_.h * dN);
+        // (Two zero laws, the rate operator's solid-solid faces: nothing moves the face.)
+        compliance_.push_back(M.determinant() != 0 ? n.dot(M.inverse() * n) : 0.0);
     }
+}
+
+void HookeOperator::setRate(const RatePart* rate) {
+    rate_ = rate ? *rate : RatePart();
+    Uf_.assign(interfaces_.size(), Vec2::Zero());
+    vP_.assign(interfaces_.size(), Vec2::Zero());
+    computeCompliance();
+}
+
+void HookeOperator::setInterfaceValues(const std::vector<Vec2>& values, const std::vector<Vec2>& ownerTraction) {
+    givenInterfaces_ = true;
+    Df_.owner = values;
+    tf_ = ownerTraction;
 }
 
 void HookeOperator::correctBoundary(VectorField& D, const std::vector<double>* pb, const std::vector<double>* pc) {
@@ -51,10 +77,15 @@ void HookeOperator::correctBoundary(VectorField& D, const std::vector<double>* p
     for (int f = mesh_.nInternalFaces(); f < mesh_.nFaces(); ++f) {
         int b = f - mesh_.nInternalFaces(), P = mesh_.owner[f];
         const auto& bc = *bcs_[static_cast<int>(mesh_.sideOfFace(f))];
-        bc.evaluate(FaceGeometry::of(mesh_, f), D.cells[P], grad_[P], law(P), pb ? (*pb)[b] : 0.0, D.boundary[b],
-                    gradb_[b]);
+        const FaceGeometry g = FaceGeometry::of(mesh_, f);
+        if (zeroLaw(P)) {  // no stress: no condition to meet (the cell's value, not its gradient: that loop can be free)
+            gradb_[b] = grad_[P];
+            D.boundary[b] = D.cells[P];
+            continue;
+        }
+        bc.evaluate(g, D.cells[P], grad_[P], law(P), pb ? (*pb)[b] : 0.0, D.boundary[b], gradb_[b]);
     }
-    closeInterfaces(D, pc);
+    if (!givenInterfaces_) closeInterfaces(D, pc);
 }
 
 // The one-sided closure of each interface (see the header):
@@ -76,10 +107,34 @@ void HookeOperator::closeInterfaces(const VectorField& D, const std::vector<doub
         const Vec2 footN = D.cells[N] + grad_[N] * (mesh_.Cf[f] - mesh_.C[N] + dN * n);
         pOwner_[k] = pc ? (*pc)[P] : 0.0;
         pNeighbour_[k] = pc ? (*pc)[N] : 0.0;
-        const Tensor2 M = AP / dP + AN / dN;
-        const Vec2 Df = M.inverse() * (AP * footP / dP + AN * footN / dN + bN - bP - (pNeighbour_[k] - pOwner_[k]) * n);
+        Tensor2 M = AP / dP + AN / dN;
+        Vec2 rhs = AP * footP / dP + AN * footN / dN + bN - bP - (pNeighbour_[k] - pOwner_[k]) * n;
+        // The rate part: A_v (U_f - U_X')/d_X + b_v on each side, U_f = (D_f - D*_f)/h
+        Tensor2 AvP = Tensor2::Zero();
+        Vec2 footUP = Vec2::Zero(), bvP = Vec2::Zero();
+        if (rate_.op) {
+            const Hooke &va = rate_.op->law(P), &vc = rate_.op->law(N);
+            const std::vector<Tensor2>& GU = rate_.op->grad();
+            const std::vector<Vec2>& U = *rate_.U;
+            const Vec2& Ds = (*rate_.Dstar)[k];
+            AvP = normalStiffness(va, nn);
+            const Tensor2 AvN = normalStiffness(vc, nn), GtUP = GU[P] * T, GtUN = GU[N] * T;
+            bvP = va.mu * GtUP.transpose() * n + va.lambda * GtUP.trace() * n;
+            const Vec2 bvN = vc.mu * GtUN.transpose() * n + vc.lambda * GtUN.trace() * n;
+            footUP = U[P] + GU[P] * (mesh_.Cf[f] - mesh_.C[P] - dP * n);
+            const Vec2 footUN = U[N] + GU[N] * (mesh_.Cf[f] - mesh_.C[N] + dN * n);
+            const double h = rate_.h;
+            M += AvP / (h * dP) + AvN / (h * dN);
+            rhs += AvP * (footUP + Ds / h) / dP + AvN * (footUN + Ds / h) / dN + bvN - bvP;
+        }
+        const Vec2 Df = M.inverse() * rhs;
         Df_.owner[k] = Df;
         tf_[k] = AP * (Df - footP) / dP + bP - pOwner_[k] * n;
+        if (rate_.op) {
+            Uf_[k] = (Df - (*rate_.Dstar)[k]) / rate_.h;
+            vP_[k] = AvP * (Uf_[k] - footUP) / dP + bvP;
+            tf_[k] += vP_[k];
+        }
     }
 }
 
@@ -95,6 +150,10 @@ void HookeOperator::divSigma(const VectorField& D, FvMatrix<Vec2>& M, Assemble w
     bc_.boundary.resize(m.nBoundaryFaces());
     for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) {
         int b = f - m.nInternalFaces(), P = m.owner[f];
+        if (zeroLaw(P)) {
+            bc_.internal[b] = bc_.boundary[b] = Vec2::Zero();
+            continue;
+        }
         bcs_[static_cast<int>(m.sideOfFace(f))]->snGrad(FaceGeometry::of(m, f), D.cells[P], grad_[P], D.boundary[b],
                                                         gradb_[b], law(P), bc_.internal[b], bc_.boundary[b]);
     }
@@ -123,7 +182,9 @@ void HookeOperator::divSigma(const VectorField& D, FvMatrix<Vec2>& M, Assemble w
             const Tensor2 gf = m.w[f] * grad_[P] + (1.0 - m.w[f]) * grad_[N];
             laplacianFlux += stiffness_[f] * (gf * m.k[f]);
         }
-        flux_[f] = tf_[k] * m.magSf[f] + pOwner_[k] * m.Sf[f] - laplacianFlux;
+        // (With a rate part, its share of the traction is the rate operator's flux.)
+        const Vec2 t = rate_.op ? Vec2(tf_[k] - vP_[k]) : tf_[k];
+        flux_[f] = t * m.magSf[f] + pOwner_[k] * m.Sf[f] - laplacianFlux;
     }
     fvc::div(m, flux_, explicit_);
     // The neighbour sees the face with its own pressure: -(t + p_N n)|S| in all

@@ -24,11 +24,31 @@
 // each cell's own pressure (velocity-pressure; 0 otherwise).  The face's flux
 // is that traction; D_f enters the Gauss gradient.  The implicit part keeps
 // the distance-weighted harmonic mean of 2mu+lambda, the rest is deferred.
+//
+// A stress with a rate part (Kelvin-Voigt, a viscous fluid's: sigma = L(grad D) +
+// L_v(grad U), U = dD/dt) takes two operators: this one on D, and one on U with
+// the laws L_v (zero in the solids).  Their interfaces are closed together, by
+// this operator (setRate): one face displacement D_f and face velocity
+// U_f = (D_f - D*_f)/h (the trapezoidal rule of Eq. 8 on the face), the traction
+// of both parts balanced; the operator on U takes its face values and its share
+// of the traction from there (setInterfaceValues).  A law of zero (L_v in a
+// solid) gives no flux and needs no condition: its boundary values are the
+// cell's.
 #pragma once
 #include "displacement_bc.hpp"
 #include "operators.hpp"
 
 namespace unifsi {
+
+class HookeOperator;
+// The rate part of the stress for the interface closure: its operator (laws and
+// cell gradients of U), the cell velocities, D* = D^n + h U^n on each interface, h.
+struct RatePart {
+    const HookeOperator* op = nullptr;
+    const std::vector<Vec2>* U = nullptr;
+    const std::vector<Vec2>* Dstar = nullptr;
+    double h = 0;
+};
 
 class HookeOperator {
 public:
@@ -60,6 +80,17 @@ public:
     // cells' pressures D_f was last computed with.
     const std::vector<double>& interfaceCompliance() const { return compliance_; }
     double interfacePressureJump(size_t k) const { return pNeighbour_[k] - pOwner_[k]; }
+    // The rate part closed with this operator's interfaces (nullptr: none);
+    // the compliance then includes it (its stiffness L_v/h on D).
+    void setRate(const RatePart* rate);
+    // With a rate part: the face velocity of each interface and the rate part
+    // of the owner side's traction, from the last closure.
+    const std::vector<Vec2>& interfaceVelocity() const { return Uf_; }
+    const std::vector<Vec2>& interfaceRateTraction() const { return vP_; }
+    // For the operator on U: its interface values and owner-side traction are
+    // given (the closure of the operator on D), not closed here.
+    void setInterfaceValues(const std::vector<Vec2>& values, const std::vector<Vec2>& ownerTraction);
+    bool zeroLaw(int cell) const { return law(cell).mu == 0 && law(cell).lambda == 0; }
 
 private:
     const Mesh& mesh_;
@@ -73,7 +104,11 @@ private:
     std::vector<Vec2> tf_;           // the traction on each interface, sigma n (n from owner to neighbour)
     std::vector<double> pOwner_, pNeighbour_;  // the cells' pressures tf_ was computed with
     std::vector<double> compliance_;           // n.M^{-1}.n per interface
+    RatePart rate_;                            // rate.op null: none
+    std::vector<Vec2> Uf_, vP_;                // with a rate part: U_f and the owner's rate traction
+    bool givenInterfaces_ = false;             // setInterfaceValues: no closure here
     void closeInterfaces(const VectorField& D, const std::vector<double>* pc);
+    void computeCompliance();
     // Work storage of divSigma, kept so that a time loop does not allocate
     mutable BoundaryCoeffs<Vec2> bc_;
     mutable std::vector<Tensor2> Gf_;

@@ -21,7 +21,12 @@ struct Materials {
     Materials() = default;
     Materials(const Elasticity& m, int nCells) : list{m}, ofCell(nCells, 0), fluid{0}, viscosity{0.0} {}
     void add(const Elasticity& e) { list.push_back(e), fluid.push_back(0), viscosity.push_back(0.0); }
-    void add(const Fluid& f) { list.push_back(f.elastic()), fluid.push_back(1), viscosity.push_back(f.viscosity); }
+    // A fluid with the regularising shear modulus of its own bulk modulus and
+    // the solids' smallest shear modulus, minSolidMu (fluid.hpp).
+    void add(const Fluid& f, double minSolidMu) {
+        const double mu = Fluid::kShearRegulariser * std::min(f.bulkModulus, minSolidMu);
+        list.push_back(f.elastic(mu)), fluid.push_back(1), viscosity.push_back(f.viscosity);
+    }
 
     bool isFluid(int cell) const { return fluid[ofCell[cell]]; }
     bool anyFluid() const {
@@ -54,6 +59,18 @@ struct Materials {
         std::vector<Hooke> h;
         for (const auto& e : list) h.push_back(deviatoric ? e.deviatoric() : e.hooke());
         return h;
+    }
+    // The viscous stress 2 eta dev(sym grad U) = eta (G + G^T) - (2/3) eta tr(G) I
+    // of each material, a Hooke-type law on U (zero for the solids).
+    std::vector<Hooke> viscousLaws() const {
+        std::vector<Hooke> h;
+        for (double eta : viscosity) h.push_back({eta, -2.0 * eta / 3.0});
+        return h;
+    }
+    bool anyViscous() const {
+        for (size_t k = 0; k < viscosity.size(); ++k)
+            if (viscosity[k] > 0 && std::count(ofCell.begin(), ofCell.end(), int(k))) return true;
+        return false;
     }
     double maxE() const {
         double E = 0;

@@ -307,8 +307,6 @@ Fluid readFluid(Reader& m, const Scene& s) {
                                "not supported yet)");
     f.viscosity = m.number("viscosity", 0.0);
     if (!(f.viscosity >= 0 && f.viscosity <= 1e12)) m.fail("viscosity", "must be in [0, 1e12] Pa s (got " + show(f.viscosity) + ")");
-    if (f.viscosity > 0)
-        m.fail("viscosity", "a viscous fluid is not implemented yet (issue 20): give 0, an inviscid (acoustic) fluid");
     m.finish();
     return f;
 }
@@ -419,6 +417,10 @@ void readBodyAndStart(Reader& top, Scene& s) {
     if (s.time.steady) {
         if (top.has("initial")) top.fail("initial", "is the start of a transient run: a static scene has none");
         top.markUsed("initial");
+        for (int side = 0; side < 4; ++side)
+            if (s.boundaries[side].type == "velocity")
+                top.fail(std::string("boundaries.") + sideName(static_cast<Side>(side)) + ".type",
+                         "a moving wall (\"velocity\") needs a transient time scheme: a static solve has no velocity");
         for (int side = 0; side < 4; ++side)
             if (!s.boundaries[side].history.constant())
                 top.fail(std::string("boundaries.") + sideName(static_cast<Side>(side)) + ".history",
@@ -891,8 +893,11 @@ bool RegionSpec::contains(const Mesh& m, int cell) const {
 
 Materials buildMaterials(const Scene& s, const Mesh& mesh) {
     Materials m(s.material, mesh.nCells());
+    double minSolidMu = s.material.mu();
+    for (const auto& r : s.regions)
+        if (!r.isFluid) minSolidMu = std::min(minSolidMu, r.material.mu());
     for (const auto& r : s.regions) {
-        if (r.isFluid) m.add(r.fluid);
+        if (r.isFluid) m.add(r.fluid, minSolidMu);
         else m.add(r.material);
         const int k = static_cast<int>(m.list.size()) - 1;
         for (int i = 0; i < mesh.nCells(); ++i)

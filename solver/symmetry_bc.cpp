@@ -32,6 +32,7 @@ public:
             boundary[i] = -g.n[i] * (g.n[j] * DP[j] + g.n.dot(c)) / g.dn;
         }
     }
+    std::unique_ptr<DisplacementBC> rateCondition() const override { return symmetryBC(); }  // a slip wall
 };
 
 }  // namespace

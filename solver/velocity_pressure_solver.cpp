@@ -79,13 +79,39 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
     pJumps_.faces = &devSigma_.interfaces();
     pJumps_.owner.resize(devSigma_.interfaces().size());
     pJumps_.neighbour.resize(devSigma_.interfaces().size());
+    if (mat.anyViscous()) {
+        for (int k = 0; k < 4; ++k) rateBcs_[k] = bcs_[k]->rateCondition();
+        viscous_ = std::make_unique<HookeOperator>(mesh, mat.viscousLaws(), mat.ofCell, rateBcs_);
+        rate_ = {viscous_.get(), &U_.cells, &DstarF_, 0.0};
+        DstarF_.assign(devSigma_.interfaces().size(), Vec2::Zero());
+        DstarNextF_ = UfNow_ = DstarF_;
+        viscEqn_ = std::make_unique<FvMatrix<Vec2>>(mesh);
+    }
+}
+
+// The viscous stress enters the transient steps (h = dt/2), not the static solve.
+void VelocityPressureSolver::setRateActive(bool on) {
+    on = on && viscous_;
+    if (on == rateActive_ && (!on || rate_.h == half_)) return;
+    rateActive_ = on;
+    rate_.h = half_;
+    devSigma_.setRate(on ? &rate_ : nullptr);
 }
 
 // D^{n+1} = D* + h U (Eq. 8, h = dt/2), and its boundary values from the
 // conditions, the face pressure entering the traction target.
+// With a viscous fluid, grad U first (with the interfaces' U_f of their current
+// D_f), then the closure of both parts, whose U_f and viscous traction the
+// operator on U takes.
 void VelocityPressureSolver::updateD() {
     for (int i = 0; i < mesh_.nCells(); ++i) D_.cells[i] = Dstar_.cells[i] + half_ * U_.cells[i];
+    if (rateActive_) {
+        for (size_t k = 0; k < UfNow_.size(); ++k) UfNow_[k] = (devSigma_.interfaceD()[k] - DstarF_[k]) / half_;
+        viscous_->setInterfaceValues(UfNow_, devSigma_.interfaceRateTraction());
+        viscous_->correctBoundary(U_);
+    }
     devSigma_.correctBoundary(D_, &p_.boundary, &p_.cells);
+    if (rateActive_) viscous_->setInterfaceValues(devSigma_.interfaceVelocity(), devSigma_.interfaceRateTraction());
     if (controls_.pressureBC == PressureBC::cellPressure) pOfDb_ = p_.boundary;
 }
 
@@ -194,6 +220,14 @@ void VelocityPressureSolver::momentumEquation(bool inertia, Assemble what, FvMat
     // Its value at D, for the normal-momentum pressure condition of the same loop
     if (controls_.pressureBC == PressureBC::normalMomentum) divDevEqn_.value(D_.cells, divDev_);
     divDevEqn_.substitute(Dstar_.cells, half_, UEqn, what);
+    if (rateActive_ && inertia) {  // + div(2 eta dev(sym grad U)), implicit in U
+        viscous_->divSigma(U_, *viscEqn_, what);
+        if (controls_.pressureBC == PressureBC::normalMomentum) {
+            viscEqn_->value(U_.cells, divVisc_);
+            for (size_t i = 0; i < divVisc_.size(); ++i) divDev_[i] += divVisc_[i];
+        }
+        UEqn.add(*viscEqn_, 1.0, what);
+    }
     UEqn += f_;
     UEqn.scale(-1.0, what);
     if (inertia) {
@@ -313,6 +347,9 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
     for (int b = 0; b < nb; ++b) s.xCell.insert(s.xCell.end(), {mesh_.owner[ni + b], mesh_.owner[ni + b]});
     for (int f : devSigma_.interfaces()) s.xCell.insert(s.xCell.end(), {mesh_.owner[f], mesh_.owner[f]});
     const int nI = static_cast<int>(devSigma_.interfaces().size());
+    const bool rate = rateActive_ && inertia;  // then also U on the boundary faces (lagged by the viscous operator)
+    if (rate)
+        for (int b = 0; b < nb; ++b) s.xCell.insert(s.xCell.end(), {mesh_.owner[ni + b], mesh_.owner[ni + b]});
     s.xScale.assign(s.xCell.size(), 1.0);
     std::fill(s.xScale.begin() + 2 * n, s.xScale.begin() + 3 * n + nb, pScale);
     if (inertia) {
@@ -320,10 +357,12 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
             for (int i = 0; i < n; ++i) s.yCell.insert(s.yCell.end(), {i, i});
         for (int k = 0; k < 2; ++k)
             for (int b = 0; b < nb; ++b) s.yCell.push_back(mesh_.owner[ni + b]);
+        if (rate)  // D* on the interfaces
+            for (int f : devSigma_.interfaces()) s.yCell.insert(s.yCell.end(), {mesh_.owner[f], mesh_.owner[f]});
     }
     s.yScale.assign(s.yCell.size(), 1.0);
-    s.evaluate = [this, inertia, n, nb, nI](const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
-                                            Eigen::VectorXd& yNew) {
+    s.evaluate = [this, inertia, n, nb, nI, rate](const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
+                                                  Eigen::VectorXd& yNew) {
         assembledFor_ = AssemblyKey();  // assembled whole here, and so at the next loop
         unpackUnknowns(x);
         if (inertia) {
@@ -333,10 +372,12 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
                 Dstar_.cells[i] = y.segment<2>(2 * i) + half_ * Uhist_.old[i];
             }
             for (int b = 0; b < nb; ++b) PhiStarB_[b] = y[6 * n + b] + half_ * y[6 * n + nb + b];
+            if (rate)
+                for (int k = 0; k < nI; ++k) DstarF_[k] = y.segment<2>(6 * n + 2 * nb + 2 * k);
             updateDisplacementFluxStar();
         }
         const std::vector<double> pb = p_.boundary;
-        const std::vector<Vec2> Db = D_.boundary, Df = devSigma_.interfaceD();
+        const std::vector<Vec2> Db = D_.boundary, Df = devSigma_.interfaceD(), Ub = U_.boundary;
         std::vector<Vec2> gradp;
         pressureGradient(gradp);
         updateD();
@@ -346,7 +387,7 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
         const std::vector<double> rp = pEqn_.residual(p_.cells);
         updateBoundaryVelocityFlux(work_);
         updateBoundaryPressure();
-        r.resize(3 * n + 3 * nb + 2 * nI);
+        r.resize(3 * n + 3 * nb + 2 * nI + (rate ? 2 * nb : 0));
         for (int i = 0; i < n; ++i) {
             r.segment<2>(2 * i) = -rU[i];
             r[2 * n + i] = -rp[i];
@@ -356,6 +397,8 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
             r.segment<2>(3 * n + nb + 2 * b) = Db[b] - D_.boundary[b];
         }
         for (int k = 0; k < nI; ++k) r.segment<2>(3 * n + 3 * nb + 2 * k) = Df[k] - devSigma_.interfaceD()[k];
+        if (rate)
+            for (int b = 0; b < nb; ++b) r.segment<2>(3 * n + 3 * nb + 2 * nI + 2 * b) = Ub[b] - U_.boundary[b];
         yNew.resize(y.size());
         if (!inertia) return;
         for (int i = 0; i < n; ++i) {
@@ -367,6 +410,8 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
             yNew[6 * n + b] = PhiStarB_[b] + half_ * phiB_[b];
             yNew[6 * n + nb + b] = phiB_[b];
         }
+        if (rate)  // the next step's D* = D_f + h U_f = 2 D_f - D* (Eq. 8 on the face)
+            for (int k = 0; k < nI; ++k) yNew.segment<2>(6 * n + 2 * nb + 2 * k) = 2.0 * devSigma_.interfaceD()[k] - DstarF_[k];
     };
     return s;
 }
@@ -378,7 +423,7 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     const int k = CoupledSteps::index(inertia, scheme_);
     Eigen::VectorXd& x = coupledX_;
     Eigen::VectorXd& y = coupledY_;
-    x.resize(3 * n + 3 * nb + 2 * static_cast<int>(devSigma_.interfaces().size()));
+    x.resize(3 * n + 3 * nb + 2 * static_cast<int>(devSigma_.interfaces().size()) + (rateActive_ && inertia ? 2 * nb : 0));
     packHistory(inertia);
     // The probes disturb the fields; all of them are set from x and y below.
     coupled_.at(k, mesh_, [&] { return affineStep(inertia); }, controls_.factorisation, bodyForce_ || loadsVary())
@@ -412,14 +457,21 @@ void VelocityPressureSolver::unpackUnknowns(const Eigen::VectorXd& x) {
     }
     std::vector<Vec2>& Df = devSigma_.interfaceD();
     for (size_t k = 0; k < Df.size(); ++k) Df[k] = x.segment<2>(3 * n + 3 * nb + 2 * k);
+    const int nI = static_cast<int>(Df.size());
+    if (rateActive_ && x.size() > 3 * n + 3 * nb + 2 * nI)
+        for (int b = 0; b < nb; ++b) U_.boundary[b] = x.segment<2>(3 * n + 3 * nb + 2 * nI + 2 * b);
 }
 
 // The history y = (D^n, U^n, U^{n-1}, Phi_b^n, phi_b^n) of the coupled step.
 void VelocityPressureSolver::packHistory(bool inertia) {
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
     Eigen::VectorXd& y = coupledY_;
-    y.resize(inertia ? 6 * n + 2 * nb : 0);
+    const bool rate = rateActive_ && inertia;
+    const int nI = static_cast<int>(DstarNextF_.size());
+    y.resize(inertia ? 6 * n + 2 * nb + (rate ? 2 * nI : 0) : 0);
     if (!inertia) return;
+    if (rate)  // D* of the step about to be taken
+        for (int k = 0; k < nI; ++k) y.segment<2>(6 * n + 2 * nb + 2 * k) = DstarNextF_[k];
     for (int i = 0; i < n; ++i) {
         y.segment<2>(2 * i) = D_.cells[i];
         y.segment<2>(2 * n + 2 * i) = Uhist_.old[i];
@@ -434,6 +486,8 @@ void VelocityPressureSolver::packHistory(bool inertia) {
 void VelocityPressureSolver::unpackHistory() {
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
     const Eigen::VectorXd& y = coupledY_;
+    if (y.size() > 6 * n + 2 * nb)
+        for (size_t k = 0; k < DstarNextF_.size(); ++k) DstarNextF_[k] = y.segment<2>(6 * n + 2 * nb + 2 * k);
     for (int i = 0; i < n; ++i) {
         D_.cells[i] = y.segment<2>(2 * i);
         Uhist_.old[i] = y.segment<2>(2 * n + 2 * i);
@@ -459,12 +513,18 @@ void VelocityPressureSolver::advanceMany(long steps) {
 
 void VelocityPressureSolver::prepareOutput() {
     if (!stale_) return;
+    if (rateActive_) {
+        viscous_->setInterfaceValues(devSigma_.interfaceVelocity(), devSigma_.interfaceRateTraction());
+        viscous_->correctBoundary(U_);
+    }
     devSigma_.correctBoundary(D_, &p_.boundary, &p_.cells);
     stale_ = false;
 }
 
 void VelocityPressureSolver::finishStep() {
     updateD();
+    if (rateActive_)
+        for (size_t k = 0; k < DstarF_.size(); ++k) DstarNextF_[k] = 2.0 * devSigma_.interfaceD()[k] - DstarF_[k];
     for (int b = 0; b < mesh_.nBoundaryFaces(); ++b) PhiB_[b] = PhiStarB_[b] + half_ * phiB_[b];
     for (const Vec2& d : D_.cells)
         if (!std::isfinite(d.x()) || !std::isfinite(d.y()))
@@ -531,9 +591,13 @@ StepInfo VelocityPressureSolver::advance() {
     scheme_.start = time_ == 0.0;
     time_ += scheme_.dt;
     for (auto& bc : bcs_) bc->setTime(time_);  // implicit: the loads at t^{n+1}
+    if (viscous_)
+        for (auto& bc : rateBcs_) bc->setTime(time_);
     if (bodyForce_)
         for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(i, time_);
     half_ = 0.5 * scheme_.dt;
+    setRateActive(true);
+    if (rateActive_) DstarF_ = DstarNextF_;
     // D* = D^n + h U^n
     for (int i = 0; i < mesh_.nCells(); ++i) Dstar_.cells[i] = D_.cells[i] + half_ * U_.cells[i];
     for (int b = 0; b < mesh_.nBoundaryFaces(); ++b) PhiStarB_[b] = PhiB_[b] + half_ * phiB_[b];
@@ -549,6 +613,7 @@ StepInfo VelocityPressureSolver::solveSteady() {
     if (bodyForce_)
         for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(i, time_);
     half_ = 1.0;
+    setRateActive(false);
     Dstar_ = D_;
     PhiStarB_ = PhiB_;
     std::fill(phiB_.begin(), phiB_.end(), 0.0);
@@ -613,6 +678,7 @@ StepInfo VelocityPressureSolver::solveSteady() {
 }
 
 void VelocityPressureSolver::finishSteady() {
+    if (viscous_) DstarNextF_ = devSigma_.interfaceD();  // at rest: U_f = 0
     for (int b = 0; b < mesh_.nBoundaryFaces(); ++b) PhiB_[b] = PhiStarB_[b] + half_ * phiB_[b];
     Dstar_ = D_;  // the next transient step starts from rest in this state
     std::fill(U_.cells.begin(), U_.cells.end(), Vec2::Zero());
@@ -626,6 +692,8 @@ Vec2 VelocityPressureSolver::displacementAt(int cell, const Vec2& x) const {
 std::vector<Tensor2> VelocityPressureSolver::stress() const {
     std::vector<Tensor2> s(mesh_.nCells());
     for (int i = 0; i < mesh_.nCells(); ++i) s[i] = devSigma_.law(i).stress(gradD()[i]) - p_.cells[i] * Tensor2::Identity();
+    if (rateActive_)  // + the viscous stress
+        for (int i = 0; i < mesh_.nCells(); ++i) s[i] += viscous_->law(i).stress(viscous_->grad()[i]);
     return s;
 }
 

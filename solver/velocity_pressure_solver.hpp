@@ -75,6 +75,18 @@ private:
     SolverControls controls_;
     BodyForce bodyForce_;
     HookeOperator devSigma_;  // div(dev sigma) with the deviatoric Hooke-type law
+    // A viscous fluid's stress 2 eta dev(sym grad U) (Eq. 6), on U: its
+    // operator (null without a viscous fluid), the velocity's conditions, and
+    // the interfaces' D* = D^n + h U_f^n of the step and of the next one.
+    // Transient steps only (a static solve has no velocity: the fluid at rest).
+    DisplacementBCs rateBcs_;
+    std::unique_ptr<HookeOperator> viscous_;
+    RatePart rate_;
+    bool rateActive_ = false;
+    std::vector<Vec2> DstarF_, DstarNextF_, UfNow_;
+    std::unique_ptr<FvMatrix<Vec2>> viscEqn_;
+    std::vector<Vec2> divVisc_;
+    void setRateActive(bool on);
     std::vector<double> psi_; // 1/K per cell (0: incompressible)
     double half_ = 0.0;       // dt/2 of Eq. 8 (1 in the static solve: D = D* + U)
     VectorField D_, U_;       // D and U at t^{n+1} (current iterate)

@@ -16,6 +16,14 @@ if (what eq "wave") {
          data using ($1*1e3):($5/1e3) skip 1 with lines dt 2 lc 4 title "p, last water cell", \
          data using ($1*1e3):($6/1e3) skip 1 with lines dt 2 lc 7 title "p, first steel cell", \
          data using ($1*1e3):($7/1e3) skip 1 with lines lc 8 title "p, one water cell at 0.25 m (with the odd-even wave)"
+} else { if (what eq "shear") {
+    set title "Oscillating shear: velocity across the gel (y < 1 cm) and the fluid, four phases of the last period" noenhanced
+    set xlabel "velocity u [mm/s]"
+    set ylabel "y [mm]"
+    set arrow from graph 0, first 10 to graph 1, first 10 nohead dt 3
+    sel(ph, v) = ($2 == ph) ? v : NaN
+    plot for [ph in "0 90 180 270"] data using (sel(ph+0, $4*1e3)):($1*1e3) skip 1 with lines lw 2 title sprintf("exact, %s deg", ph), \
+         for [ph in "0 90 180 270"] data using (sel(ph+0, $3*1e3)):($1*1e3) skip 1 every 4 with points pt 7 ps 0.5 title sprintf("computed, %s deg", ph)
 } else {
     set title "Lame cylinder with the gas inside (h/r_i = 1): pressure along the first ray, finest mesh" noenhanced
     set xlabel "radius r [m]"
@@ -23,4 +31,5 @@ if (what eq "wave") {
     set arrow from 1, graph 0 to 1, graph 1 nohead dt 3
     plot data using 1:3 skip 1 with lines lw 2 lc 1 title "exact (gas: p_in; wall: Lame)", \
          data using 1:2 skip 1 with points pt 7 ps 0.6 lc 2 title "computed"
+}
 }

@@ -4,10 +4,13 @@
 //     of impedance ratio 0.30 to 31: reflected and transmitted amplitudes
 //     against R and T, and the pressure jump p_s/p_f = (1+nu)/(3(1-nu));
 //  2. the Lame cylinder with the gas inside (the paper's Eqs. 17-20): the
-//     interface ratio p_si/p_fi for h/r_i from 0.01 to 2, the gas uniform.
+//     interface ratio p_si/p_fi for h/r_i from 0.01 to 2, the gas uniform;
+//  3. oscillating shear through a viscous fluid layer into an elastic layer:
+//     the velocity profiles at four phases against the time-periodic solution.
 // Each on meshes refined by 2, with the three closures of the fluid's pressure
 // side (pressure_bc) and, for the waves, both strategies.
 #include "lame.hpp"
+#include "oscillating_shear.hpp"
 #include "plane_wave.hpp"
 #include "study.hpp"
 #include <algorithm>
@@ -26,8 +29,9 @@ Usage: study_fsi [--out DIR] [--quick] [--jobs N]
   --out DIR   where to write (default reports/fsi)
   --quick     two coarse meshes, one closure (for the tests)
   --jobs N    N runs at a time, each in its own process (default 1)
-Writes waves.csv/.md/.tex, cylinder.csv/.md/.tex, fig_wave, fig_cylinder (.png, .svg),
-their data (wave_signals.csv, cylinder_profile.csv), README.md and the runs under DIR/runs/;
+Writes waves.csv/.md/.tex, cylinder.csv/.md/.tex, shear.csv/.md/.tex, fig_wave, fig_cylinder,
+fig_shear (.png, .svg), their data (wave_signals.csv, cylinder_profile.csv, shear_profiles.csv),
+README.md and the runs under DIR/runs/;
 regenerates reports/index.md.  Runs whose scene and program version are unchanged are not rerun.
 )";
 
@@ -74,15 +78,18 @@ public:
           waveClosures(quick ? std::vector<std::string>{"cell-pressure"} : closures),
           strategies(quick ? std::vector<std::string>{"coupled"} : std::vector<std::string>{"coupled", "segregated"}),
           cylClosures(quick ? std::vector<std::string>{"cell-pressure"} : closures),
-          solidCells(quick ? std::vector<int>{4, 8} : std::vector<int>{8, 16, 32}) {}
+          solidCells(quick ? std::vector<int>{4, 8} : std::vector<int>{8, 16, 32}),
+          shearCells(quick ? std::vector<int>{30, 60} : std::vector<int>{30, 60, 120, 240}) {}
 
     void run(int jobs) {
         std::vector<Run> runs = planWaves();
-        const std::vector<Run> cyl = planCylinder();
+        const std::vector<Run> cyl = planCylinder(), shear = planShear();
         runs.insert(runs.end(), cyl.begin(), cyl.end());
+        runs.insert(runs.end(), shear.begin(), shear.end());
         runner.runAll(runs, jobs);
         writeWaves();
         writeCylinder();
+        writeShear();
         writeFigures();
         writeReadme();
     }
@@ -95,6 +102,7 @@ private:
     const std::vector<std::string> waveClosures, strategies, cylClosures;
     const std::vector<double> ratios = {0.01, 0.05, 0.1, 0.5, 1, 2};
     const std::vector<int> solidCells;  // radial cells in the wall
+    const std::vector<int> shearCells;  // cells across the shear layers (3 cm): dt = T/200 on 30, with the mesh
     std::map<std::string, std::string> summary;  // README values
 
     static std::string waveName(const Pair& p, int k, const std::string& c, const std::string& s) {
@@ -155,6 +163,41 @@ private:
         j.erase("probes");
         return j;
     }
+    // 3. The shear layers: probes at every cell centre, recorded every quarter
+    // period; 20 periods, the last one compared.
+    static std::string shearName(int ny, const std::string& s) { return "shear-" + std::to_string(ny) + "-" + s; }
+    json shearScene(int ny, const std::string& strategy) const {
+        json j = loadJson("studies/scenes/fsi_shear.json");
+        const double H = j["mesh"]["height"].get<double>(), f = j["boundaries"]["top"]["history"]["frequency"].get<double>();
+        const int k = ny / 30;
+        const long perQuarter = 50L * k;  // steps in T/4 with dt = T/(200 k)
+        j["mesh"]["ny"] = ny;
+        j["time"]["dt"] = 1.0 / (f * 200 * k);
+        j["solver"]["strategy"] = strategy;
+        j["output"] = {{"probe_every", perQuarter}};
+        json probes = json::array();
+        for (int i = 0; i < ny; ++i)
+            probes.push_back({{"name", "c" + std::to_string(i)}, {"point", {0.0005, (i + 0.5) * H / ny}}, {"quantity", {"U"}}});
+        j["probes"] = probes;
+        return j;
+    }
+    std::vector<Run> planShear() const {
+        std::vector<Run> runs;
+        for (int ny : shearCells)
+            for (const auto& s : strategies) runs.push_back({shearName(ny, s), shearScene(ny, s)});
+        return runs;
+    }
+    an::OscillatingShear shearExact() const {
+        const json j = loadJson("studies/scenes/fsi_shear.json");
+        const json& m = j["material"];
+        const json& fl = j["regions"][0]["fluid"];
+        const double Hs = j["regions"][0]["cells"]["box"][0][1].get<double>(), H = j["mesh"]["height"].get<double>();
+        const double E = m["E"].get<double>(), nu = m["nu"].get<double>();
+        return {fl["rho"].get<double>(), fl["viscosity"].get<double>(), H - Hs, m["rho"].get<double>(), E / (2 * (1 + nu)), Hs,
+                j["boundaries"]["top"]["velocity"][0].get<double>(),
+                2 * M_PI * j["boundaries"]["top"]["history"]["frequency"].get<double>()};
+    }
+
     std::vector<Run> planCylinder() const {
         std::vector<Run> runs;
         for (double x : ratios)
@@ -286,12 +329,63 @@ private:
         writeFileAtomically(out + "/cylinder_profile.csv", csv.str());
     }
 
+    // The L2 error of u over the cells at the last period's four phases, over
+    // the largest velocity amplitude in the layers, and its observed order.
+    void writeShear() {
+        const an::OscillatingShear ex = shearExact();
+        const double H = ex.Hs + ex.Hf, T = 2 * M_PI / ex.omega;
+        double scale = 0;
+        for (int i = 0; i <= 1000; ++i) scale = std::max(scale, std::abs(ex.amplitude(H * i / 1000)));
+        Table t({"cells", "strategy", "phase_deg", "l2_error_pct", "order", "wall_s"}, {"cells", "strategy", "phase [deg]", "L2 err %", "order", "wall [s]"});
+        std::ostringstream prof;
+        prof << "y_m,phase_deg,u_ms,u_exact_ms\n";
+        for (const auto& s : strategies) {
+            std::vector<double> prev(4, NAN);
+            for (int ny : shearCells) {
+                const std::string name = shearName(ny, s);
+                const Series sr = readProbes(runner.folder(name) + "/probes.csv");
+                const double end = sr.t.back();
+                for (int q = 0; q < 4; ++q) {
+                    const double tq = end - T + q * T / 4;
+                    size_t row = 0;
+                    for (size_t i = 0; i < sr.t.size(); ++i)
+                        if (std::abs(sr.t[i] - tq) < std::abs(sr.t[row] - tq)) row = i;
+                    double e2 = 0;
+                    for (int i = 0; i < ny; ++i) {
+                        const double y = (i + 0.5) * H / ny, u = sr.column("c" + std::to_string(i) + "_Ux")[row];
+                        const double ue = ex.velocity(y, sr.t[row]);
+                        e2 += (u - ue) * (u - ue);
+                        if (ny == shearCells.back() && s == strategies[0])
+                            prof << fmt(y, 8) << ',' << 90 * q << ',' << fmt(u, 8) << ',' << fmt(ue, 8) << '\n';
+                    }
+                    const double e = 100 * std::sqrt(e2 / ny) / scale;
+                    const std::string order = std::isfinite(prev[q]) ? fmt(std::log2(prev[q] / e), 3) : "";
+                    t.add({std::to_string(ny), s, std::to_string(90 * q), fmt(e, 3), order,
+                           fmt(runner.summary(name)["wall_time_s"].get<double>(), 3)});
+                    if (ny == shearCells.back()) {
+                        shearWorst[s] = std::max(shearWorst[s], e);
+                        if (std::isfinite(prev[q])) shearOrder[s] = std::min(shearOrder.count(s) ? shearOrder[s] : 1e9, std::log2(prev[q] / e));
+                    }
+                    prev[q] = e;
+                }
+            }
+        }
+        t.write(out + "/shear");
+        writeFileAtomically(out + "/shear_profiles.csv", prof.str());
+        summary["shear_rows"] = t.markdown();
+        summary["shear_delta_mm"] = fmt(1e3 * ex.penetrationDepth(), 3);
+        summary["shear_kHs"] = fmt(ex.omega * std::sqrt(ex.rhoS / ex.muS) * ex.Hs, 3);
+    }
+    std::map<std::string, double> shearWorst, shearOrder;
+
     void writeFigures() const {
         for (const char* term : {"png", "svg"}) {
             gnuplot("studies/plot_fsi.gp", {{"what", "wave"}, {"data", out + "/wave_signals.csv"}, {"out", out + "/fig_wave." + term},
                                             {"term", term}});
             gnuplot("studies/plot_fsi.gp", {{"what", "cylinder"}, {"data", out + "/cylinder_profile.csv"},
                                             {"out", out + "/fig_cylinder." + term}, {"term", term}});
+            gnuplot("studies/plot_fsi.gp", {{"what", "shear"}, {"data", out + "/shear_profiles.csv"},
+                                            {"out", out + "/fig_shear." + term}, {"term", term}});
         }
     }
 
@@ -327,6 +421,10 @@ private:
                 << worst(finestJ, "-" + c + "-coupled") << " | " << fmt(cyl, 3) << " |\n";
         }
         v["per_closure"] = per.str();
+        v["shear_cells"] = std::to_string(shearCells.back());
+        v["shear_worst"] = fmt(shearWorst["coupled"], 3);
+        v["shear_order"] = fmt(shearOrder["coupled"], 3);
+        v["shear_worst_seg"] = quick ? "-" : fmt(shearWorst["segregated"], 3);
         writeFileAtomically(out + "/README.md", fillTemplate("studies/templates/fsi.md", v));
         if (quick) return;
         writeIndex("reports", "fsi", "make study-fsi",
@@ -334,6 +432,8 @@ private:
                     {"cylinder.md", "the Lame cylinder with the gas inside: p_si/p_fi against h/r_i, 3 wall meshes, 3 closures, the gas's uniformity (also .csv, .tex)"},
                     {"fig_wave.png", "the pulse in the water before and after the steel, and in the steel, with the pressure on both sides of the interface (data wave_signals.csv)"},
                     {"fig_cylinder.png", "the pressure through the gas and the wall, h/r_i = 1, computed and exact (data cylinder_profile.csv)"},
+                    {"shear.md", "oscillating shear through a viscous layer into a gel layer: L2 error of the velocity at four phases, 4 meshes, both strategies, observed order (also .csv, .tex)"},
+                    {"fig_shear.png", "the velocity profiles at four phases, computed (finest mesh) and exact (data shear_profiles.csv)"},
                     {"README.md", "what the unified method does at a fluid-solid interface, with numbers"}});
     }
 };

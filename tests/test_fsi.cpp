@@ -1,4 +1,4 @@
-// Fluid regions (issue 20): an inviscid barotropic fluid on the velocity-
+// Fluid regions (issue 20): a barotropic fluid on the velocity-
 // pressure unknowns, one grid with the solid, against exact answers:
 //  - a fluid column on a solid column at rest under a pressure (uniaxial
 //    strain): uniform pressures, the jump p_s/p_f = (1+nu)/(3(1-nu)) and
@@ -7,8 +7,10 @@
 //  - a plane pulse through a water-steel interface: the reflected and
 //    transmitted amplitudes against the impedances and the pressure jump;
 //  - the Lame cylinder with a gas annulus inside (the paper's Eqs. 17-20);
+//  - oscillating shear through a viscous fluid layer into a gel layer;
 //  - bad fluid scenes refused with a message naming the key.
 #include "lame.hpp"
+#include "oscillating_shear.hpp"
 #include "plane_wave.hpp"
 #include "run.hpp"
 #include "scene.hpp"
@@ -202,4 +204,66 @@ TEST_CASE("Lame cylinder with the gas inside: the gas uniform, p_si/p_fi against
     CHECK((gmax - gmin) / pIn < 1e-9);
     CHECK(pfi / pIn == Approx(1.0).epsilon(1e-7));  // the regulariser's share: 1.6e-8
     CHECK(psi / pfi == Approx(an::interfacePressureRatio(x, nu)).epsilon(0.005));
+}
+
+// Case 3 of study_fsi on its coarsest mesh (30 cells across the layers, dt =
+// T/200, 20 periods): measured L2 errors 0.19% (0 and 180 deg) and 0.13% (90,
+// 270 deg) of the largest amplitude, 0.050% and 0.031% on 60 cells (order
+// 1.9-2.0).  Bounds: 0.3% here; and the error must fall by at least 3 from 30
+// to 60 cells (second order gives 4; a first-order interface or wall would
+// give 2).  Both strategies.
+TEST_CASE("oscillating shear through a viscous fluid into a gel: velocity profiles at four phases", "[fsi][viscous][order]") {
+    const json base = loadJson_("../studies/scenes/fsi_shear.json");
+    const double E = 290, nu = 0.45, H = 0.03, T = 0.1;
+    const an::OscillatingShear ex{1000, 1.0, 0.02, 1000, E / (2 * (1 + nu)), 0.01, 0.1, 2 * M_PI / T};
+    double scale = 0;
+    for (int i = 0; i <= 1000; ++i) scale = std::max(scale, std::abs(ex.amplitude(H * i / 1000)));
+    for (const char* strategy : {"coupled", "segregated"}) {
+        CAPTURE(strategy);
+        std::vector<double> worst;
+        for (int ny : {30, 60}) {
+            json j = base;
+            j["mesh"]["ny"] = ny;
+            j["time"]["dt"] = T / (200.0 * ny / 30);
+            j["solver"]["strategy"] = strategy;
+            j.erase("probes");
+            Scene s = parseScene(j);
+            const Mesh mesh = buildMesh(s.mesh);
+            auto f = makeFormulation(s, mesh);
+            const long quarter = 50L * ny / 30, last = s.time.steps - 4 * quarter;
+            double w = 0;
+            for (long n = 1; n <= s.time.steps; ++n) {
+                f->advance();
+                if (n <= last || (n - last) % quarter != 0) continue;
+                const VectorField& U = *f->velocity();
+                double e2 = 0;
+                for (int i = 0; i < ny; ++i) e2 += std::pow(U.cells[i].x() - ex.velocity(mesh.C[i].y(), f->time()), 2);
+                w = std::max(w, std::sqrt(e2 / ny) / scale);
+            }
+            worst.push_back(w);
+        }
+        CHECK(worst[0] < 0.003);
+        CHECK(worst[0] / worst[1] > 3.0);
+    }
+}
+
+TEST_CASE("a moving wall in a static scene, and velocity without its vector, are refused", "[fsi][input]") {
+    json j = loadJson_("../studies/scenes/fsi_shear.json");
+    j["time"] = {{"scheme", "static"}};
+    j["boundaries"]["top"].erase("history");
+    try {
+        parseScene(j);
+        FAIL("a static scene with a moving wall was accepted");
+    } catch (const InputError& e) {
+        CHECK(std::string(e.what()).find("boundaries.top.type") != std::string::npos);
+        CHECK(std::string(e.what()).find("transient") != std::string::npos);
+    }
+    j = loadJson_("../studies/scenes/fsi_shear.json");
+    j["boundaries"]["top"].erase("velocity");
+    try {
+        parseScene(j);
+        FAIL("a velocity side without its velocity was accepted");
+    } catch (const InputError& e) {
+        CHECK(std::string(e.what()).find("boundaries.top.velocity") != std::string::npos);
+    }
 }
