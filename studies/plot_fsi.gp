@@ -7,7 +7,7 @@ set datafile separator ","
 set grid
 set key outside right
 if (what eq "wave") {
-    set title "Plane pulse, water on steel (finest mesh): the water at 0.25 m (incident, then reflected), the steel at 0.75 m, and both sides of the interface" noenhanced
+    set title "Plane pulse, water on steel (finest mesh): water at 0.25 m, steel at 0.75 m, both sides of the interface" noenhanced
     set xlabel "time t [ms]"
     set ylabel "pressure or stress [kPa]"
     plot data using ($1*1e3):($2/1e3) skip 1 with lines lw 2 lc 1 title "p, water at 0.25 m", \
@@ -16,14 +16,21 @@ if (what eq "wave") {
          data using ($1*1e3):($5/1e3) skip 1 with lines dt 2 lc 4 title "p, last water cell", \
          data using ($1*1e3):($6/1e3) skip 1 with lines dt 2 lc 7 title "p, first steel cell", \
          data using ($1*1e3):($7/1e3) skip 1 with lines lc 8 title "p, one water cell at 0.25 m (with the odd-even wave)"
+} else { if (what eq "profile") {
+    set title "Pulse at the water-steel interface (x = 0.5 m): p jumps, s_xx does not" noenhanced
+    set xlabel "x [m]"
+    set ylabel "[kPa]"
+    set arrow from 0.5, graph 0 to 0.5, graph 1 nohead dt 3
+    plot data using 1:($2/1e3) skip 1 with lines lw 2 lc 1 title "p (water: the fluid's; steel: -tr(s)/3)", \
+         data using 1:(-$3/1e3) skip 1 with lines lw 2 dt 2 lc 2 title "-s_xx"
 } else { if (what eq "shear") {
-    set title "Oscillating shear: velocity across the gel (y < 1 cm) and the fluid, four phases of the last period" noenhanced
+    set title "Oscillating shear: gel (y < 10 mm) and fluid, four phases of the last period" noenhanced
     set xlabel "velocity u [mm/s]"
     set ylabel "y [mm]"
     set arrow from graph 0, first 10 to graph 1, first 10 nohead dt 3
     sel(ph, v) = ($2 == ph) ? v : NaN
-    plot for [ph in "0 90 180 270"] data using (sel(ph+0, $4*1e3)):($1*1e3) skip 1 with lines lw 2 title sprintf("exact, %s deg", ph), \
-         for [ph in "0 90 180 270"] data using (sel(ph+0, $3*1e3)):($1*1e3) skip 1 every 4 with points pt 7 ps 0.5 title sprintf("computed, %s deg", ph)
+    plot for [i=0:3] data using (sel(90*i, $4*1e3)):($1*1e3) skip 1 with lines lw 2 lc i+1 title sprintf("exact, %d deg", 90*i), \
+         for [i=0:3] data using (sel(90*i, $3*1e3)):($1*1e3) skip 1 every 4 with points pt 6 ps 0.8 lc i+1 title sprintf("computed, %d deg", 90*i)
 } else {
     set title "Lame cylinder with the gas inside (h/r_i = 1): pressure along the first ray, finest mesh" noenhanced
     set xlabel "radius r [m]"
@@ -31,5 +38,6 @@ if (what eq "wave") {
     set arrow from 1, graph 0 to 1, graph 1 nohead dt 3
     plot data using 1:3 skip 1 with lines lw 2 lc 1 title "exact (gas: p_in; wall: Lame)", \
          data using 1:2 skip 1 with points pt 7 ps 0.6 lc 2 title "computed"
+}
 }
 }

@@ -29,8 +29,9 @@ Usage: study_fsi [--out DIR] [--quick] [--jobs N]
   --out DIR   where to write (default reports/fsi)
   --quick     two coarse meshes, one closure (for the tests)
   --jobs N    N runs at a time, each in its own process (default 1)
-Writes waves.csv/.md/.tex, cylinder.csv/.md/.tex, shear.csv/.md/.tex, fig_wave, fig_cylinder,
-fig_shear (.png, .svg), their data (wave_signals.csv, cylinder_profile.csv, shear_profiles.csv),
+Writes waves.csv/.md/.tex, cylinder.csv/.md/.tex, shear.csv/.md/.tex, fig_wave, fig_wave_profile,
+fig_cylinder, fig_shear (.png, .svg), their data (wave_signals.csv, wave_profile.csv,
+cylinder_profile.csv, shear_profiles.csv),
 README.md and the runs under DIR/runs/;
 regenerates reports/index.md.  Runs whose scene and program version are unchanged are not rerun.
 )";
@@ -137,8 +138,21 @@ private:
         return j;
     }
 
+    // The snapshot: water on steel on the third mesh, stopped when the pulse's
+    // peak reaches the interface (0.5 m / c_f + T/2: its fields.csv is the
+    // profile along the axis, both media, with the jump).
+    static std::string snapshotName() { return "wave-steel-snapshot"; }
+    json snapshotScene() const {
+        const int k = levels.size() > 2 ? levels[2] : levels.back();
+        json j = waveScene(pairs[0], k, waveClosures[0], strategies[0]);
+        const double dt = j["time"]["dt"].get<double>();
+        j["time"]["end"] = dt * std::lround((kInterface / pairs[0].w.fluidSpeed() + 0.5 * kPulse) / dt);
+        j.erase("probes");
+        return j;
+    }
+
     std::vector<Run> planWaves() const {
-        std::vector<Run> runs;
+        std::vector<Run> runs{{snapshotName(), snapshotScene()}};
         for (const auto& p : pairs)
             for (int k : levels)
                 for (const auto& c : waveClosures)
@@ -198,10 +212,17 @@ private:
                 2 * M_PI * j["boundaries"]["top"]["history"]["frequency"].get<double>()};
     }
 
+    // The wall cells of a ratio: one more level for the thick walls, whose
+    // first ring's pressure is first order with a large constant.
+    std::vector<int> wallCells(double x) const {
+        std::vector<int> v = solidCells;
+        if (!quick && x >= 0.5) v.push_back(2 * v.back());
+        return v;
+    }
     std::vector<Run> planCylinder() const {
         std::vector<Run> runs;
         for (double x : ratios)
-            for (int ns : solidCells)
+            for (int ns : wallCells(x))
                 for (const auto& c : cylClosures) runs.push_back({cylName(x, ns, c), cylScene(x, ns, c)});
         return runs;
     }
@@ -275,6 +296,14 @@ private:
                 << fmt(sr.column("fluid_side_p")[i], 8) << ',' << fmt(sr.column("solid_side_p")[i], 8) << ','
                 << fmt(sr.column("fluid_a_p")[i], 8) << '\n';
         writeFileAtomically(out + "/wave_signals.csv", csv.str());
+        // The profile along the axis at the snapshot: p in both media, -tr(sigma)/3 = p, sxx
+        const CellTable f = readFieldsCsv(runner.folder(snapshotName()) + "/fields.csv");
+        std::ostringstream prof;
+        prof << "x_m,p_pa,sxx_pa,fluid\n";
+        for (size_t i = 0; i < f.column("x").size(); ++i)
+            prof << fmt(f.column("x")[i], 8) << ',' << fmt(f.column("p")[i], 8) << ',' << fmt(f.column("sxx")[i], 8) << ','
+                 << f.column("fluid")[i] << '\n';
+        writeFileAtomically(out + "/wave_profile.csv", prof.str());
     }
 
     // 2. The cylinder: p_si/p_fi (the wall's first ring over the gas's last), the gas's spread.
@@ -282,15 +311,15 @@ private:
         const json base = loadJson("studies/scenes/fsi_cylinder.json");
         const double nu = base["material"]["nu"].get<double>(), pIn = base["boundaries"]["left"]["pressure"].get<double>();
         Table t({"h_over_ri", "wall_cells", "pressure_bc", "psi_over_pfi", "exact", "error_pct", "wall_mean_error_pct",
-                 "gas_spread", "pfi_over_p_in", "wall_s"},
-                {"h/r_i", "wall cells", "pressure_bc", "p_si/p_fi", "exact", "err %", "wall mean err %", "gas (max-min)/p_in",
-                 "p_fi/p_in", "wall [s]"});
+                 "stt_l2_error_pct", "gas_spread", "pfi_over_p_in", "wall_s"},
+                {"h/r_i", "wall cells", "pressure_bc", "p_si/p_fi", "exact", "err %", "wall mean err %", "s_tt L2 err %",
+                 "gas (max-min)/p_in", "p_fi/p_in", "wall [s]"});
         for (double x : ratios)
             for (const auto& c : cylClosures)
-                for (int ns : solidCells) {
+                for (int ns : wallCells(x)) {
                     const std::string name = cylName(x, ns, c);
                     const CellTable f = readFieldsCsv(runner.folder(name) + "/fields.csv");
-                    const auto &X = f.column("x"), &Y = f.column("y"), &P = f.column("p"), &F = f.column("fluid");
+                    const auto &X = f.column("x"), &Y = f.column("y"), &P = f.column("p"), &F = f.column("fluid"), &STT = f.column("stt");
                     const int nr = cylScene(x, ns, c)["mesh"]["nx"].get<int>(), ng = nr - ns;
                     double gmin = 1e300, gmax = -1e300, pfi = 0, psi = 0, wall = 0, V = 0;
                     int nt = 0;
@@ -305,19 +334,31 @@ private:
                         }
                     }
                     pfi /= nt, psi /= nt, wall /= V;
+                    // The wall's hoop stress against Lame's for the gas pressure at the interface
+                    const an::LameCylinder lame(1.0, x, pfi, base["material"]["E"].get<double>(), nu);
+                    double e2 = 0, w2 = 0, smax = std::abs(lame.sigmaTT(1.0));
+                    for (size_t i = 0; i < P.size(); ++i) {
+                        if (static_cast<int>(i) % nr < ng) continue;
+                        const double r = std::hypot(X[i], Y[i]), d = (STT[i] - lame.sigmaTT(r)) / smax;
+                        e2 += r * d * d, w2 += r;
+                    }
                     const double exact = an::interfacePressureRatio(x, nu);
                     t.add({fmt(x), std::to_string(ns), c, fmt(psi / pfi, 6), fmt(exact, 6), fmt(100 * (psi / pfi / exact - 1), 3),
-                           fmt(100 * (wall / pfi / exact - 1), 3), fmt((gmax - gmin) / pIn, 3), fmt(pfi / pIn, 9),
+                           fmt(100 * (wall / pfi / exact - 1), 3), fmt(100 * std::sqrt(e2 / w2), 3), fmt((gmax - gmin) / pIn, 3),
+                           fmt(pfi / pIn, 9),
                            fmt(runner.summary(name)["wall_time_s"].get<double>(), 3)});
-                    if (ns == solidCells.back()) cylFinest[fmt(x) + c] = 100 * (psi / pfi / exact - 1);
+                    if (ns == wallCells(x).back()) {
+                        cylFinest[fmt(x) + c] = 100 * (psi / pfi / exact - 1);
+                        cylFinestMean[fmt(x) + c] = 100 * (wall / pfi / exact - 1);
+                    }
                 }
         t.write(out + "/cylinder");
         summary["cylinder_rows"] = t.markdown();
         // The pressure through gas and wall along the first ray, h/r_i = 1, finest mesh
         const double x = 1;
-        const std::string name = cylName(x, solidCells.back(), cylClosures[0]);
+        const std::string name = cylName(x, wallCells(x).back(), cylClosures[0]);
         const CellTable f = readFieldsCsv(runner.folder(name) + "/fields.csv");
-        const int nr = cylScene(x, solidCells.back(), cylClosures[0])["mesh"]["nx"].get<int>();
+        const int nr = cylScene(x, wallCells(x).back(), cylClosures[0])["mesh"]["nx"].get<int>();
         const an::LameCylinder lame(1.0, x, 1.0, base["material"]["E"].get<double>(), nu);
         std::ostringstream csv;
         csv << "r_m,p_pa,exact_p_pa\n";
@@ -382,6 +423,8 @@ private:
         for (const char* term : {"png", "svg"}) {
             gnuplot("studies/plot_fsi.gp", {{"what", "wave"}, {"data", out + "/wave_signals.csv"}, {"out", out + "/fig_wave." + term},
                                             {"term", term}});
+            gnuplot("studies/plot_fsi.gp", {{"what", "profile"}, {"data", out + "/wave_profile.csv"},
+                                            {"out", out + "/fig_wave_profile." + term}, {"term", term}});
             gnuplot("studies/plot_fsi.gp", {{"what", "cylinder"}, {"data", out + "/cylinder_profile.csv"},
                                             {"out", out + "/fig_cylinder." + term}, {"term", term}});
             gnuplot("studies/plot_fsi.gp", {{"what", "shear"}, {"data", out + "/shear_profiles.csv"},
@@ -389,7 +432,7 @@ private:
         }
     }
 
-    std::map<std::string, double> finestR, finestT, finestJ, cylFinest;
+    std::map<std::string, double> finestR, finestT, finestJ, cylFinest, cylFinestMean;
 
     void writeReadme() {
         auto worst = [&](const std::map<std::string, double>& m, const std::string& filter) {
@@ -408,6 +451,13 @@ private:
         for (const auto& [k, e] : cylFinest)
             if (k.rfind("0.01", 0) != 0) cw = std::max(cw, std::abs(e));
         v["worst_cyl"] = fmt(cw, 3);
+        double cm = 0;
+        for (const auto& [k, e] : cylFinestMean) cm = std::max(cm, std::abs(e));
+        v["worst_cyl_mean"] = fmt(cm, 3);
+        double c1 = 0;
+        for (const auto& [k, e] : cylFinest)
+            if (std::stod(k) < 1.5) c1 = std::max(c1, std::abs(e));
+        v["worst_cyl_to1"] = fmt(c1, 3);
         v["cyl_thin"] = worst(cylFinest, "0.01");
         // Per closure of the fluid's pressure side: the worst finest-mesh error of each case
         std::ostringstream per;
@@ -431,6 +481,7 @@ private:
                    {{"waves.md", "plane pulse through water on steel, PMMA and foam: R, T and the pressure jump against the exact ones, 4 meshes, 3 closures, both strategies (also .csv, .tex)"},
                     {"cylinder.md", "the Lame cylinder with the gas inside: p_si/p_fi against h/r_i, 3 wall meshes, 3 closures, the gas's uniformity (also .csv, .tex)"},
                     {"fig_wave.png", "the pulse in the water before and after the steel, and in the steel, with the pressure on both sides of the interface (data wave_signals.csv)"},
+                    {"fig_wave_profile.png", "the pulse at the water-steel interface: p (= -tr(sigma)/3 in the steel) and -s_xx along the axis, the pressure jump (data wave_profile.csv)"},
                     {"fig_cylinder.png", "the pressure through the gas and the wall, h/r_i = 1, computed and exact (data cylinder_profile.csv)"},
                     {"shear.md", "oscillating shear through a viscous layer into a gel layer: L2 error of the velocity at four phases, 4 meshes, both strategies, observed order (also .csv, .tex)"},
                     {"fig_shear.png", "the velocity profiles at four phases, computed (finest mesh) and exact (data shear_profiles.csv)"},
