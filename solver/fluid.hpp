@@ -15,13 +15,14 @@
 // "Fluid regions").
 #pragma once
 #include "material.hpp"
+#include <cmath>
 #include <limits>
 
 namespace unifsi {
 
 struct Fluid {
     double rho = 0;          // density [kg/m^3]
-    double bulkModulus = 0;  // K [Pa] of the barotropic law (Eq. 14)
+    double bulkModulus = 0;  // K [Pa] of the barotropic law (Eq. 14); infinite: incompressible
     double viscosity = 0;    // dynamic viscosity eta [Pa s]
     static constexpr double kShearRegulariser = 1e-8;
 
@@ -31,13 +32,13 @@ struct Fluid {
     Elasticity elastic(double mu) const {
         const double K = bulkModulus;
         Elasticity e;
-        e.E = 9 * K * mu / (3 * K + mu);
-        e.nu = (3 * K - 2 * mu) / (2 * (3 * K + mu));
+        const bool incompressible = std::isinf(K);  // nu = 0.5: psi = 0 (Elasticity::compressibility)
+        e.E = incompressible ? 3 * mu : 9 * K * mu / (3 * K + mu);
+        e.nu = incompressible ? 0.5 : (3 * K - 2 * mu) / (2 * (3 * K + mu));
         e.rho = rho;
         e.plane = Plane::strain;
         return e;
     }
-    Elasticity elastic() const { return elastic(kShearRegulariser * bulkModulus); }
 };
 
 }  // namespace unifsi

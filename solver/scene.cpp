@@ -300,11 +300,16 @@ Fluid readFluid(Reader& m, const Scene& s) {
     f.rho = m.number("rho");
     positive(m, "rho", f.rho);
     if (f.rho < 1e-6 || f.rho > 1e6) m.fail("rho", "must be in [1e-6, 1e6] kg/m^3 (got " + show(f.rho) + ")");
-    f.bulkModulus = m.number("bulk_modulus");
-    positive(m, "bulk_modulus", f.bulkModulus);
-    if (f.bulkModulus < 1e-3 || f.bulkModulus > 1e15)
-        m.fail("bulk_modulus", "must be in [1e-3, 1e15] Pa (got " + show(f.bulkModulus) + "; an incompressible fluid is "
-                               "not supported yet)");
+    if (m.has("bulk_modulus") && m.raw("bulk_modulus").is_string()) {
+        if (m.string("bulk_modulus") != "incompressible")
+            m.fail("bulk_modulus", "must be a number (Pa) or \"incompressible\", got " + show(m.raw("bulk_modulus")));
+        f.bulkModulus = std::numeric_limits<double>::infinity();  // psi = 0: div U = 0
+    } else {
+        f.bulkModulus = m.number("bulk_modulus");
+        positive(m, "bulk_modulus", f.bulkModulus);
+        if (f.bulkModulus < 1e-3 || f.bulkModulus > 1e15)
+            m.fail("bulk_modulus", "must be in [1e-3, 1e15] Pa (got " + show(f.bulkModulus) + "), or \"incompressible\"");
+    }
     f.viscosity = m.number("viscosity", 0.0);
     if (!(f.viscosity >= 0 && f.viscosity <= 1e12)) m.fail("viscosity", "must be in [0, 1e12] Pa s (got " + show(f.viscosity) + ")");
     m.finish();
@@ -326,7 +331,7 @@ void readRegions(Reader& top, Scene& s) {
             Reader m = r.object("fluid");
             reg.isFluid = true;
             reg.fluid = readFluid(m, s);
-            reg.material = reg.fluid.elastic();
+            reg.material = reg.fluid.elastic(Fluid::kShearRegulariser * std::min(reg.fluid.bulkModulus, s.material.mu()));
         } else {
             Reader m = r.object("material");
             reg.material = readElasticity(m, s.material.plane, s.formulation);
@@ -712,6 +717,12 @@ void chooseStrategy(Reader& top, Scene& s, const Limits& limits) {
                              " (output.probe_every), or a larger --max-memory");
 }
 
+[[noreturn]] void refusePressureOnSolid(Reader& top, int side) {
+    top.fail(std::string("boundaries.") + sideName(static_cast<Side>(side)) + ".type",
+             "\"pressure\" is a fluid's condition, and this side touches a solid: give the solid's \"traction\" with its "
+             "\"pressure\" key (or put the side's cells in a fluid region)");
+}
+
 // Fluid regions: no cell claimed by a fluid and another region (which medium
 // it holds would hang on the order of the list), and each side's condition one
 // that the media it touches take: a fluid boundary is a wall ("fixed", no
@@ -742,15 +753,18 @@ void checkFluids(Reader& top, const Scene& s, const Mesh& mesh) {
         if (fluid && (type == "traction" || type == "spring"))
             top.fail(key, "\"" + type + "\" is a solid's condition, and this side touches a fluid region: a fluid "
                           "boundary is \"fixed\" (a no-slip wall), \"symmetry\" (a slip wall) or \"pressure\"");
-        if (!fluid && type == "pressure")
-            top.fail(key, "\"pressure\" is a fluid's condition, and this side touches a solid: give the solid's "
-                          "\"traction\" with its \"pressure\" key (or put the side's cells in a fluid region)");
+        if (!fluid && type == "pressure") refusePressureOnSolid(top, side);
     }
 }
 
 // Each region must select a cell (a box or a radius range that misses the mesh is a mistake).
 void checkRegions(Reader& top, const Scene& s) {
-    if (s.regions.empty()) return;
+    if (s.regions.empty()) {  // all solid: "pressure" is a fluid's condition
+        for (int side = 0; side < 4; ++side)
+            if (s.boundaries[side].type == "pressure")
+                refusePressureOnSolid(top, side);
+        return;
+    }
     const Mesh mesh = buildMesh(s.mesh);
     for (size_t r = 0; r < s.regions.size(); ++r) {
         bool any = false;

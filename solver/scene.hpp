@@ -33,7 +33,7 @@ struct MeshSpec {
 // fluid region is one of them).  A region holds a solid ("material") or a fluid.
 struct RegionSpec {
     std::string name;
-    Elasticity material;  // a fluid's: Fluid::elastic()
+    Elasticity material;  // a fluid's: Fluid::elastic (Materials holds the one the run uses)
     bool isFluid = false;
     Fluid fluid;
     enum class Cells { box, rows, columns, radius } cells = Cells::box;

@@ -17,6 +17,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 using namespace unifsi;
 namespace an = unifsi::analytic;
@@ -48,13 +49,18 @@ json fluidOnSolidColumn(const std::string& pressureBC, const std::string& strate
 }  // namespace
 
 TEST_CASE("fluid column on a solid column at rest: pressures, the jump and D exact (to the regulariser)", "[fsi][exact]") {
-    const double p0 = 1e6, K = 2.2e9, E = 200e9, nu = 0.3;
+    // (Also with an incompressible fluid: its displacement is then uniform.)
+    const double p0 = 1e6, E = 200e9, nu = 0.3;
     const double M = E * (1 - nu) / ((1 + nu) * (1 - 2 * nu));  // lambda + 2 mu of the steel
     const double jump = (1 + nu) / (3 * (1 - nu));                 // p_s / p_f in uniaxial strain
+    for (const bool incompressible : {false, true})
     for (const char* strategy : {"coupled", "segregated"})
         for (const char* pbc : {"cell-pressure", "traction-balance", "normal-momentum"}) {
-            CAPTURE(strategy, pbc);
-            Scene s = parseScene(fluidOnSolidColumn(pbc, strategy));
+            CAPTURE(incompressible, strategy, pbc);
+            json j = fluidOnSolidColumn(pbc, strategy);
+            if (incompressible) j["regions"][0]["fluid"]["bulk_modulus"] = "incompressible";
+            const double K = incompressible ? std::numeric_limits<double>::infinity() : 2.2e9;
+            Scene s = parseScene(j);
             const Mesh mesh = buildMesh(s.mesh);
             auto f = makeFormulation(s, mesh);
             REQUIRE(f->solveSteady().converged);
@@ -68,7 +74,7 @@ TEST_CASE("fluid column on a solid column at rest: pressures, the jump and D exa
                 const double u = x > 1 ? p0 / M * (2 - x) : p0 / M * 1 + p0 / K * (1 - x);
                 const double pe = x > 1 ? jump * p0 : p0;
                 ep = std::max(ep, std::abs(p[i] - pe) / p0);
-                eD = std::max(eD, std::abs(D.cells[i].x() - u) / (p0 / K) + std::abs(D.cells[i].y()) / (p0 / K));
+                eD = std::max(eD, std::abs(D.cells[i].x() - u) / (p0 / 2.2e9) + std::abs(D.cells[i].y()) / (p0 / 2.2e9));
             }
             CHECK(ep < 1e-7);
             CHECK(eD < 1e-7);
