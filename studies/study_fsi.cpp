@@ -261,6 +261,8 @@ private:
                         const size_t at = std::max_element(pf.begin(), pf.end()) - pf.begin();
                         const double jump = sr.column("solid_side_p")[at] / pf[at];
                         const double R = ref / inc, T = trs / inc;
+                        double& oe = oddEvenWorst[c + " | " + s][k];
+                        oe = std::max(oe, 100 * oddEven / inc);
                         eR.push_back(100 * (R / p.w.reflection() - 1));
                         eT.push_back(100 * (T / p.w.transmission() - 1));
                         eJ.push_back(100 * (jump / p.w.pressureJump() - 1));
@@ -282,6 +284,16 @@ private:
                 }
         }
         t.write(out + "/waves");
+        std::ostringstream oe;
+        for (const auto& [key, byMesh] : oddEvenWorst) {
+            oe << "| " << key;
+            for (int k : levels) oe << " | " << fmt(byMesh.at(k), 3);
+            oe << " |\n";
+        }
+        summary["odd_even_rows"] = oe.str();
+        std::string head = "| pressure_bc | strategy", rule = "|---|---";
+        for (int k : levels) head += " | " + std::to_string(300 * k) + " cells", rule += "|---";
+        summary["odd_even_head"] = head + " |\n" + rule + "|";
         summary["wave_rows"] = t.markdown();
         summary["wave_orders"] = order.str();
         summary["wave_cells"] = std::to_string(300 * levels.back());
@@ -433,6 +445,7 @@ private:
     }
 
     std::map<std::string, double> finestR, finestT, finestJ, cylFinest, cylFinestMean;
+    std::map<std::string, std::map<int, double>> oddEvenWorst;  // closure | strategy -> mesh k -> % of the pulse
 
     void writeReadme() {
         auto worst = [&](const std::map<std::string, double>& m, const std::string& filter) {

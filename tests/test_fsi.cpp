@@ -273,3 +273,20 @@ TEST_CASE("a moving wall in a static scene, and velocity without its vector, are
         CHECK(std::string(e.what()).find("boundaries.top.velocity") != std::string::npos);
     }
 }
+
+TEST_CASE("traction balance on a fluid's pressure side under the segregated loops is warned of", "[fsi][defaults]") {
+    json j = loadJson_("../studies/scenes/fsi_plane_wave.json");
+    j["solver"]["strategy"] = "segregated";
+    j["pressure_bc"] = "traction-balance";
+    auto warned = [](const Scene& s) {
+        for (const auto& w : s.warnings)
+            if (w.find("odd-even") != std::string::npos) return true;
+        return false;
+    };
+    CHECK(warned(parseScene(j)));
+    j["pressure_bc"] = "cell-pressure";
+    CHECK_FALSE(warned(parseScene(j)));
+    j["pressure_bc"] = "traction-balance";
+    j["solver"]["strategy"] = "coupled";
+    CHECK_FALSE(warned(parseScene(j)));
+}
