@@ -33,6 +33,19 @@ double LoadHistory::integral(double t) const {
     return t;
 }
 
+void GivenValueBC::evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke&, double, Vec2& Db,
+                            Tensor2& Gb) const {
+    Db = value(g);
+    Gb = gradientWithNormalDerivative(g, DP, GP, Db);
+}
+
+// snGrad = (D_b - D_P')/dn with D_P' = D_P + G_P (d - dn n): implicit in D_P.
+void GivenValueBC::snGrad(const FaceGeometry& g, const Vec2&, const Tensor2& GP, const Vec2& Db, const Tensor2&, const Hooke&,
+                          Vec2& internal, Vec2& boundary) const {
+    internal = Vec2::Constant(-1.0 / g.dn);
+    boundary = (Db - GP * (g.d - g.dn * g.n)) / g.dn;
+}
+
 std::unique_ptr<DisplacementBC> DisplacementBC::rateCondition() const {
     return tractionBC([](const Vec2&, const Vec2&) { return Vec2(0, 0); });
 }

@@ -70,6 +70,18 @@ public:
     virtual std::unique_ptr<DisplacementBC> rateCondition() const;
 };
 
+// A condition that gives the boundary value (a Dirichlet condition per
+// component: "fixed", "velocity"): D_b from value(), the boundary gradient
+// with the normal derivative (D_b - D_P')/dn, implicit in D_P.
+class GivenValueBC : public DisplacementBC {
+public:
+    virtual Vec2 value(const FaceGeometry& g) const = 0;
+    void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke&, double, Vec2& Db,
+                  Tensor2& Gb) const override;
+    void snGrad(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Vec2& Db, const Tensor2& Gb,
+                const Hooke& law, Vec2& internal, Vec2& boundary) const override;
+};
+
 using VectorOfPoint = std::function<Vec2(const Vec2& x)>;
 using TractionOfPoint = std::function<Vec2(const Vec2& x, const Vec2& n)>;
 using BodyForce = std::function<Vec2(int cell, double t)>;  // per unit volume, in a cell

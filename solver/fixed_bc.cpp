@@ -4,21 +4,11 @@
 namespace unifsi {
 namespace {
 
-class FixedBC : public DisplacementBC {
+class FixedBC : public GivenValueBC {
 public:
     explicit FixedBC(VectorOfPoint D) : D_(std::move(D)) {}
     const char* type() const override { return "fixed"; }
-    void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke&, double, Vec2& Db,
-                  Tensor2& Gb) const override {
-        Db = D_(g.x);
-        Gb = gradientWithNormalDerivative(g, DP, GP, Db);
-    }
-    // snGrad = (D_b - D_P')/dn with D_P' = D_P + G_P (d - dn n): implicit in D_P.
-    void snGrad(const FaceGeometry& g, const Vec2&, const Tensor2& GP, const Vec2& Db, const Tensor2&, const Hooke&,
-                Vec2& internal, Vec2& boundary) const override {
-        internal = Vec2::Constant(-1.0 / g.dn);
-        boundary = (Db - GP * (g.d - g.dn * g.n)) / g.dn;
-    }
+    Vec2 value(const FaceGeometry& g) const override { return D_(g.x); }
     // A displacement that does not change: the velocity is 0 (a no-slip wall).
     std::unique_ptr<DisplacementBC> rateCondition() const override {
         return fixedBC([](const Vec2&) { return Vec2(0, 0); });

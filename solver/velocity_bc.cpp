@@ -8,22 +8,13 @@
 namespace unifsi {
 namespace {
 
-class VelocityBC : public DisplacementBC {
+class VelocityBC : public GivenValueBC {
 public:
     VelocityBC(Vec2 V, LoadHistory h) : V_(V), history_(h) {}
     const char* type() const override { return "velocity"; }
     void setTime(double t) override { G_ = history_.integral(t); }
     bool timeDependent() const override { return V_.norm() > 0; }
-    void evaluate(const FaceGeometry& g, const Vec2& DP, const Tensor2& GP, const Hooke&, double, Vec2& Db,
-                  Tensor2& Gb) const override {
-        Db = G_ * V_;
-        Gb = gradientWithNormalDerivative(g, DP, GP, Db);
-    }
-    void snGrad(const FaceGeometry& g, const Vec2&, const Tensor2& GP, const Vec2& Db, const Tensor2&, const Hooke&,
-                Vec2& internal, Vec2& boundary) const override {
-        internal = Vec2::Constant(-1.0 / g.dn);
-        boundary = (Db - GP * (g.d - g.dn * g.n)) / g.dn;
-    }
+    Vec2 value(const FaceGeometry&) const override { return G_ * V_; }
     // The velocity itself: a prescribed value V g(t)
     std::unique_ptr<DisplacementBC> rateCondition() const override {
         class Rate : public VelocityBC {

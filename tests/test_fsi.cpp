@@ -17,6 +17,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <limits>
 
 using namespace unifsi;
@@ -28,6 +29,16 @@ json loadJson_(const std::string& path) {
     std::ifstream in(path);
     REQUIRE(in);
     return json::parse(in);
+}
+
+// The static solution of a scene, handed to check (with its mesh), fields up to date.
+void solveStatic(const json& j, const std::function<void(const Mesh&, Formulation&)>& check) {
+    Scene s = parseScene(j);
+    const Mesh mesh = buildMesh(s.mesh);
+    auto f = makeFormulation(s, mesh);
+    REQUIRE(f->solveSteady().converged);
+    f->prepareOutput();
+    check(mesh, *f);
 }
 
 json fluidOnSolidColumn(const std::string& pressureBC, const std::string& strategy) {
@@ -54,31 +65,28 @@ TEST_CASE("fluid column on a solid column at rest: pressures, the jump and D exa
     const double M = E * (1 - nu) / ((1 + nu) * (1 - 2 * nu));  // lambda + 2 mu of the steel
     const double jump = (1 + nu) / (3 * (1 - nu));                 // p_s / p_f in uniaxial strain
     for (const bool incompressible : {false, true})
-    for (const char* strategy : {"coupled", "segregated"})
-        for (const char* pbc : {"cell-pressure", "traction-balance", "normal-momentum"}) {
-            CAPTURE(incompressible, strategy, pbc);
-            json j = fluidOnSolidColumn(pbc, strategy);
-            if (incompressible) j["regions"][0]["fluid"]["bulk_modulus"] = "incompressible";
-            const double K = incompressible ? std::numeric_limits<double>::infinity() : 2.2e9;
-            Scene s = parseScene(j);
-            const Mesh mesh = buildMesh(s.mesh);
-            auto f = makeFormulation(s, mesh);
-            REQUIRE(f->solveSteady().converged);
-            f->prepareOutput();
-            const std::vector<double> p = f->pressure();
-            const VectorField& D = f->displacement();
-            double ep = 0, eD = 0;
-            for (int i = 0; i < mesh.nCells(); ++i) {
-                const double x = mesh.C[i].x();
-                // u(2) = 0, strain -p0/M in the steel (x > 1), -p0/K in the water
-                const double u = x > 1 ? p0 / M * (2 - x) : p0 / M * 1 + p0 / K * (1 - x);
-                const double pe = x > 1 ? jump * p0 : p0;
-                ep = std::max(ep, std::abs(p[i] - pe) / p0);
-                eD = std::max(eD, std::abs(D.cells[i].x() - u) / (p0 / 2.2e9) + std::abs(D.cells[i].y()) / (p0 / 2.2e9));
+        for (const char* strategy : {"coupled", "segregated"})
+            for (const char* pbc : {"cell-pressure", "traction-balance", "normal-momentum"}) {
+                CAPTURE(incompressible, strategy, pbc);
+                json j = fluidOnSolidColumn(pbc, strategy);
+                if (incompressible) j["regions"][0]["fluid"]["bulk_modulus"] = "incompressible";
+                const double K = incompressible ? std::numeric_limits<double>::infinity() : 2.2e9;
+                solveStatic(j, [&](const Mesh& mesh, Formulation& f) {
+                    const std::vector<double> p = f.pressure();
+                    const VectorField& D = f.displacement();
+                    double ep = 0, eD = 0;
+                    for (int i = 0; i < mesh.nCells(); ++i) {
+                        const double x = mesh.C[i].x();
+                        // u(2) = 0, strain -p0/M in the steel (x > 1), -p0/K in the water
+                        const double u = x > 1 ? p0 / M * (2 - x) : p0 / M * 1 + p0 / K * (1 - x);
+                        const double pe = x > 1 ? jump * p0 : p0;
+                        ep = std::max(ep, std::abs(p[i] - pe) / p0);
+                        eD = std::max(eD, std::abs(D.cells[i].x() - u) / (p0 / 2.2e9) + std::abs(D.cells[i].y()) / (p0 / 2.2e9));
+                    }
+                    CHECK(ep < 1e-7);
+                    CHECK(eD < 1e-7);
+                });
             }
-            CHECK(ep < 1e-7);
-            CHECK(eD < 1e-7);
-        }
 }
 
 TEST_CASE("bad fluid scenes are refused, naming the key", "[fsi][input]") {
@@ -194,22 +202,19 @@ TEST_CASE("Lame cylinder with the gas inside: the gas uniform, p_si/p_fi against
     j["mesh"]["ny"] = 98;
     j["regions"][0]["cells"]["radius"] = {1 - x - 1e-9, 1.0};
     j.erase("probes");
-    Scene s = parseScene(j);
-    const Mesh mesh = buildMesh(s.mesh);
-    auto f = makeFormulation(s, mesh);
-    REQUIRE(f->solveSteady().converged);
-    f->prepareOutput();
-    const std::vector<double> p = f->pressure();
-    double gmin = 1e300, gmax = -1e300, pfi = 0, psi = 0;
-    for (int i = 0; i < mesh.nCells(); ++i) {
-        const int ir = i % 16;
-        if (ir < 8) gmin = std::min(gmin, p[i]), gmax = std::max(gmax, p[i]);
-        if (ir == 7) pfi += p[i] / 98;
-        if (ir == 8) psi += p[i] / 98;
-    }
-    CHECK((gmax - gmin) / pIn < 1e-9);
-    CHECK(pfi / pIn == Approx(1.0).epsilon(1e-7));  // the regulariser's share: 1.6e-8
-    CHECK(psi / pfi == Approx(an::interfacePressureRatio(x, nu)).epsilon(0.005));
+    solveStatic(j, [&](const Mesh& mesh, Formulation& f) {
+        const std::vector<double> p = f.pressure();
+        double gmin = 1e300, gmax = -1e300, pfi = 0, psi = 0;
+        for (int i = 0; i < mesh.nCells(); ++i) {
+            const int ir = i % 16;
+            if (ir < 8) gmin = std::min(gmin, p[i]), gmax = std::max(gmax, p[i]);
+            if (ir == 7) pfi += p[i] / 98;
+            if (ir == 8) psi += p[i] / 98;
+        }
+        CHECK((gmax - gmin) / pIn < 1e-9);
+        CHECK(pfi / pIn == Approx(1.0).epsilon(1e-7));  // the regulariser's share: 1.6e-8
+        CHECK(psi / pfi == Approx(an::interfacePressureRatio(x, nu)).epsilon(0.005));
+    });
 }
 
 // Case 3 of study_fsi on its coarsest mesh (30 cells across the layers, dt =
