@@ -51,15 +51,15 @@ std::vector<std::string> knownGrowth(const Scene& s) {
                     " diverging at Courant numbers 0.1 and 1 and across its sweeps at dt = 1e-4 s; use piso.outer >= 2 "
                     "or solver.strategy \"coupled\"");
     // A fluid's pressure side under the segregated loops with traction balance:
-    // the plane pulse of reports/fsi/waves.md (fluid Courant number 0.5) carried
-    // an odd-even wave of 350% of the pulse on 300 cells, 19% on 2400 (the
-    // other closures, and the coupled strategy: 0.5-4%).
+    // the plane pulses of reports/fsi/waves.md (fluid Courant number 0.5)
+    // carried an odd-even wave of 2 to 7.6 times the pulse on 300 to 2400 cells
+    // (the other closures, and the coupled strategy: 0.5-4.4%).
     bool fluidPressureSide = false;
     for (const auto& b : s.boundaries) fluidPressureSide = fluidPressureSide || b.type == "pressure";
     if (fluidPressureSide && s.strategy == Strategy::segregated && s.pressureBC == PressureBC::tractionBalance)
         w.push_back("a fluid's pressure side with traction balance under the segregated loops: the plane pulse of "
-                    "reports/fsi/waves.md carried a parasitic odd-even wave of up to 3.5 times the pulse (300 cells) and "
-                    "19% of it on 2400; use pressure_bc \"cell-pressure\" or solver.strategy \"coupled\"");
+                    "reports/fsi/waves.md carried a parasitic odd-even wave larger than the pulse itself on every mesh (the "
+                    "other closures: under 5%); use pressure_bc \"cell-pressure\" or solver.strategy \"coupled\"");
     // The operator's growing complex pair (section 1; issue 19): a scheme hides
     // it while its damping per step exceeds |Im omega| dt.  Thresholds measured
     // and predicted on the 20x5 beam's 20x5 cells (dx = 1 m, c = 1927 m/s).
