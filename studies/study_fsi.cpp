@@ -110,6 +110,17 @@ private:
         return "wave-" + p.id + "-k" + std::to_string(k) + "-" + c + "-" + s;
     }
     static std::string cylName(double x, int ns, const std::string& c) { return "cyl-" + fmt(x) + "-" + std::to_string(ns) + "-" + c; }
+    // The segregated static loop on the coarsest wall mesh (its residual stalls
+    // near 1e-9 with a fluid: tolerance 2e-9).
+    static std::string cylSegName(double x, int ns, const std::string& c) { return cylName(x, ns, c) + "-segregated"; }
+    // Not with normal momentum: with the gas its static loop does not converge
+    // (README); cell pressure and traction balance do.
+    static bool segregatedCylinder(double, const std::string& c) { return c != "normal-momentum"; }
+    json cylSegScene(double x, int ns, const std::string& c) const {
+        json j = cylScene(x, ns, c);
+        j["solver"] = {{"strategy", "segregated"}, {"tolerance", 2e-9}, {"max_outer", 20000}};
+        return j;
+    }
 
     json waveScene(const Pair& p, int k, const std::string& closure, const std::string& strategy) const {
         const double dx = 0.005 / k;
@@ -224,6 +235,9 @@ private:
         for (double x : ratios)
             for (int ns : wallCells(x))
                 for (const auto& c : cylClosures) runs.push_back({cylName(x, ns, c), cylScene(x, ns, c)});
+        for (double x : ratios)
+            for (const auto& c : cylClosures)
+                if (segregatedCylinder(x, c)) runs.push_back({cylSegName(x, solidCells.front(), c), cylSegScene(x, solidCells.front(), c)});
         return runs;
     }
 
@@ -365,6 +379,22 @@ private:
                     }
                 }
         t.write(out + "/cylinder");
+        // Both strategies on the coarsest wall mesh: the largest pressure difference, and the outer loops
+        std::ostringstream seg;
+        for (double x : ratios)
+            for (const auto& c : cylClosures) {
+                if (!segregatedCylinder(x, c)) continue;
+                const int ns = solidCells.front();
+                const CellTable ta = readFieldsCsv(runner.folder(cylName(x, ns, c)) + "/fields.csv"),
+                                tb = readFieldsCsv(runner.folder(cylSegName(x, ns, c)) + "/fields.csv");
+                const auto &a = ta.column("p"), &b = tb.column("p");
+                double d = 0;
+                for (size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+                const json sm = runner.summary(cylSegName(x, ns, c));
+                seg << "| " << fmt(x) << " | " << c << " | " << fmt(d / pIn, 3) << " | " << sm["outer_iterations"]["max"].get<long>()
+                    << " | " << fmt(sm["wall_time_s"].get<double>(), 3) << " |\n";
+            }
+        summary["cylinder_segregated"] = seg.str();
         summary["cylinder_rows"] = t.markdown();
         // The pressure through gas and wall along the first ray, h/r_i = 1, finest mesh
         const double x = 1;
