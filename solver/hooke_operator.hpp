@@ -34,6 +34,12 @@
 // of the traction from there (setInterfaceValues).  A law of zero (L_v in a
 // solid) gives no flux and needs no condition: its boundary values are the
 // cell's.
+//
+// Each side's face pressure (the paper's pressure conditions at an interface,
+// solver/README.md "The interface's pressure conditions"): the cell's own
+// (cell pressure), the constitutive p = -K tr(G_b) of each side's one-sided
+// gradient (traction balance: then the face displacement does not move with
+// the cells' pressures), or given by the caller (normal momentum).
 #pragma once
 #include "displacement_bc.hpp"
 #include "operators.hpp"
@@ -49,6 +55,9 @@ struct RatePart {
     const std::vector<Vec2>* Dstar = nullptr;
     double h = 0;
 };
+
+// Which pressure each side of an interface carries in its traction
+enum class InterfacePressure { cell, constitutive, given };
 
 class HookeOperator {
 public:
@@ -79,7 +88,14 @@ public:
     // d(D_f . n)/d(p_N - p_P) = -n.M^{-1}.n [m/Pa], M = A_P/d_P + A_N/d_N; and the
     // cells' pressures D_f was last computed with.
     const std::vector<double>& interfaceCompliance() const { return compliance_; }
-    double interfacePressureJump(size_t k) const { return pNeighbour_[k] - pOwner_[k]; }
+    double interfacePressureJump(size_t k) const { return cellJump_[k]; }
+    // The face pressure of each side of each interface, from the last closure
+    const std::vector<double>& interfaceOwnerPressure() const { return pOwner_; }
+    const std::vector<double>& interfaceNeighbourPressure() const { return pNeighbour_; }
+    // How the face pressures are found; psi: 1/K per law (constitutive), given:
+    // each side's face pressure, read at each closure (InterfacePressure::given).
+    void setInterfacePressure(InterfacePressure mode, std::vector<double> psi = {},
+                              const FaceValues<double>* given = nullptr);
     // The rate part closed with this operator's interfaces (nullptr: none);
     // the compliance then includes it (its stiffness L_v/h on D).
     void setRate(const RatePart* rate);
@@ -102,7 +118,11 @@ private:
     std::vector<int> interfaces_;
     FaceValues<Vec2> Df_;            // D on the interfaces (owner = neighbour: continuous)
     std::vector<Vec2> tf_;           // the traction on each interface, sigma n (n from owner to neighbour)
-    std::vector<double> pOwner_, pNeighbour_;  // the cells' pressures tf_ was computed with
+    std::vector<double> pOwner_, pNeighbour_;  // each side's face pressure tf_ was computed with
+    std::vector<double> cellJump_;             // p_N - p_P of the cells then (what D_f moves with)
+    InterfacePressure pressureMode_ = InterfacePressure::cell;
+    std::vector<double> psi_;                  // per law (constitutive)
+    const FaceValues<double>* givenP_ = nullptr;
     std::vector<double> compliance_;           // n.M^{-1}.n per interface
     RatePart rate_;                            // rate.op null: none
     std::vector<Vec2> Uf_, vP_;                // with a rate part: U_f and the owner's rate traction

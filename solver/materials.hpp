@@ -53,6 +53,11 @@ struct Materials {
         for (size_t i = 0; i < v.size(); ++i) v[i] = quantity(list[ofCell[i]]);
         return v;
     }
+    template <class F> std::vector<double> perLaw(F quantity) const {
+        std::vector<double> v;
+        for (const auto& e : list) v.push_back(quantity(e));
+        return v;
+    }
     // The Hooke-type law of each material: its own (displacement formulation)
     // or its deviatoric part (velocity-pressure).
     std::vector<Hooke> laws(bool deviatoric) const {

@@ -523,6 +523,9 @@ void readVelocityPressure(Reader& top, Scene& s) {
                                     "undetermined (every pressure condition is then of Neumann type) and its answer is "
                                     "wrong: use \"traction-balance\", or nu < 0.5");
     } else {
+        // No traction side: the closure then acts on the material interfaces alone,
+        // and the energy-stable one is the default there.
+        s.pressureBC = PressureBC::cellPressure;
         top.markUsed("pressure_bc");
     }
     Reader c = top.section("piso");

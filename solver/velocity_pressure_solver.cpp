@@ -3,6 +3,7 @@
 #include <limits>
 #include "anderson.hpp"
 #include <cmath>
+#include <stdexcept>
 
 namespace unifsi {
 
@@ -79,6 +80,23 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
     pJumps_.faces = &devSigma_.interfaces();
     pJumps_.owner.resize(devSigma_.interfaces().size());
     pJumps_.neighbour.resize(devSigma_.interfaces().size());
+    // The paper's pressure conditions at the material interfaces too
+    // (solver/README.md, "The interface's pressure conditions")
+    const size_t nI = devSigma_.interfaces().size();
+    if (nI && controls.pressureBC == PressureBC::tractionBalance) {
+        for (int f : devSigma_.interfaces())
+            if (psi_[mesh.owner[f]] == 0.0 && psi_[mesh.neighbour[f]] == 0.0)
+                throw std::invalid_argument("pressure_bc: \"traction-balance\" at an interface between two incompressible "
+                                            "media leaves its face pressures undetermined (use \"cell-pressure\")");
+        devSigma_.setInterfacePressure(InterfacePressure::constitutive,
+                                       mat.perLaw([](const Elasticity& e) { return e.compressibility(); }));
+    }
+    if (nI && controls.pressureBC == PressureBC::normalMomentum) {
+        pIf_ = pJumps_;
+        ifCorrP_.assign(nI, 0.0);
+        ifCorrN_.assign(nI, 0.0);
+        devSigma_.setInterfacePressure(InterfacePressure::given, {}, &pIf_);
+    }
     if (mat.anyViscous()) {
         for (int k = 0; k < 4; ++k) rateBcs_[k] = bcs_[k]->rateCondition();
         viscous_ = std::make_unique<HookeOperator>(mesh, mat.viscousLaws(), mat.ofCell, rateBcs_);
@@ -110,6 +128,7 @@ void VelocityPressureSolver::updateD() {
         viscous_->setInterfaceValues(UfNow_, devSigma_.interfaceRateTraction());
         viscous_->correctBoundary(U_);
     }
+    givenInterfacePressures();
     devSigma_.correctBoundary(D_, &p_.boundary, &p_.cells);
     if (rateActive_) viscous_->setInterfaceValues(devSigma_.interfaceVelocity(), devSigma_.interfaceRateTraction());
     if (controls_.pressureBC == PressureBC::cellPressure) pOfDb_ = p_.boundary;
@@ -122,12 +141,38 @@ void VelocityPressureSolver::updateD() {
 void VelocityPressureSolver::pressureGradient(std::vector<Vec2>& gradp) const {
     if (pJumps_.empty()) return fvc::grad(mesh_, p_, gradp);
     FaceValues<double>& j = pJumps_;  // work storage
+    const bool constitutive = controls_.pressureBC == PressureBC::tractionBalance, nm = interfaceNormalMomentum();
     for (size_t k = 0; k < j.faces->size(); ++k) {
         const int f = (*j.faces)[k];
-        j.owner[k] = p_.cells[mesh_.owner[f]];
-        j.neighbour[k] = p_.cells[mesh_.neighbour[f]];
+        j.owner[k] = constitutive ? devSigma_.interfaceOwnerPressure()[k] : p_.cells[mesh_.owner[f]] + (nm ? ifCorrP_[k] : 0.0);
+        j.neighbour[k] = constitutive ? devSigma_.interfaceNeighbourPressure()[k]
+                                      : p_.cells[mesh_.neighbour[f]] + (nm ? ifCorrN_[k] : 0.0);
     }
     fvc::grad(mesh_, p_, gradp, j);
+}
+
+// Normal momentum at the interfaces: the face pressures the closure takes, p_X + corr_X.
+void VelocityPressureSolver::givenInterfacePressures() {
+    if (!interfaceNormalMomentum()) return;
+    for (size_t k = 0; k < pIf_.faces->size(); ++k) {
+        const int f = (*pIf_.faces)[k];
+        pIf_.owner[k] = p_.cells[mesh_.owner[f]] + ifCorrP_[k];
+        pIf_.neighbour[k] = p_.cells[mesh_.neighbour[f]] + ifCorrN_[k];
+    }
+}
+
+// The paper's normal-momentum condition on each side X of an interface:
+// p_f,X = p_X + d_X n_X.(div dev(sigma) + f - rho dU/dt)_X, n_X the normal out of X,
+// from the last momentum equation (as on a traction face).
+void VelocityPressureSolver::interfacePressureCorrections(const std::vector<Vec2>& dUdt) {
+    if (!interfaceNormalMomentum()) return;
+    for (size_t k = 0; k < pIf_.faces->size(); ++k) {
+        const int f = (*pIf_.faces)[k], P = mesh_.owner[f], N = mesh_.neighbour[f];
+        const Vec2 n = mesh_.Sf[f] / mesh_.magSf[f];
+        const double dP = (mesh_.Cf[f] - mesh_.C[P]).dot(n), dN = (mesh_.C[N] - mesh_.Cf[f]).dot(n);
+        ifCorrP_[k] = dP * n.dot(divDev_[P] + f_[P] - rho_[P] * dUdt[P]);
+        ifCorrN_[k] = -dN * n.dot(divDev_[N] + f_[N] - rho_[N] * dUdt[N]);
+    }
 }
 
 // Boundary values of p for the Gauss gradient: given on traction faces; on
@@ -255,6 +300,7 @@ void VelocityPressureSolver::pressureEquation(const FvMatrix<Vec2>& UEqn, bool i
         w.rAUf[f] = m.w[f] * w.rAU[m.owner[f]] + (1 - m.w[f]) * w.rAU[m.neighbour[f]];
     for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) w.rAUf[f] = w.rAU[m.owner[f]];
     pressureBoundaryConditions(w.HbyA, w.dUdt, w.pbc, w.flux);
+    interfacePressureCorrections(w.dUdt);
     for (int f = 0; f < m.nInternalFaces(); ++f) {
         Vec2 HbyAf = m.w[f] * w.HbyA[m.owner[f]] + (1 - m.w[f]) * w.HbyA[m.neighbour[f]];
         w.flux[f] = PhiStar_[f] + half_ * HbyAf.dot(m.Sf[f]);
@@ -306,8 +352,8 @@ double VelocityPressureSolver::outerLoop(bool inertia) {
     const AssemblyKey key{half_, inertia ? scheme_.c0() : 0.0, inertia};
     const Assemble what = key == assembledFor_ ? Assemble::sourcesOnly : Assemble::whole;
     std::vector<Vec2>& gradp = gradp_;
-    pressureGradient(gradp);
     updateD();
+    pressureGradient(gradp);  // (after the closure: traction balance's face pressures are its)
     const FvMatrix<Vec2>& UEqn = UEqn_;
     momentumEquation(inertia, what, UEqn_);
     UEqnP_.assign(UEqn, what);  // with the pressure gradient (the matrices keep their storage)
@@ -350,8 +396,13 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
     const bool rate = rateActive_ && inertia;  // then also U on the boundary faces (lagged by the viscous operator)
     if (rate)
         for (int b = 0; b < nb; ++b) s.xCell.insert(s.xCell.end(), {mesh_.owner[ni + b], mesh_.owner[ni + b]});
+    const bool nm = interfaceNormalMomentum();  // then the interfaces' pressure corrections (owner's, neighbour's)
+    const size_t nmStart = s.xCell.size();
+    if (nm)
+        for (int f : devSigma_.interfaces()) s.xCell.insert(s.xCell.end(), {mesh_.owner[f], mesh_.neighbour[f]});
     s.xScale.assign(s.xCell.size(), 1.0);
     std::fill(s.xScale.begin() + 2 * n, s.xScale.begin() + 3 * n + nb, pScale);
+    std::fill(s.xScale.begin() + nmStart, s.xScale.end(), pScale);
     if (inertia) {
         for (int k = 0; k < 3; ++k)
             for (int i = 0; i < n; ++i) s.yCell.insert(s.yCell.end(), {i, i});
@@ -361,8 +412,8 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
             for (int f : devSigma_.interfaces()) s.yCell.insert(s.yCell.end(), {mesh_.owner[f], mesh_.owner[f]});
     }
     s.yScale.assign(s.yCell.size(), 1.0);
-    s.evaluate = [this, inertia, n, nb, nI, rate](const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
-                                                  Eigen::VectorXd& yNew) {
+    s.evaluate = [this, inertia, n, nb, nI, rate, nm, nmStart](const Eigen::VectorXd& x, const Eigen::VectorXd& y,
+                                                               Eigen::VectorXd& r, Eigen::VectorXd& yNew) {
         assembledFor_ = AssemblyKey();  // assembled whole here, and so at the next loop
         unpackUnknowns(x);
         if (inertia) {
@@ -378,16 +429,17 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
         }
         const std::vector<double> pb = p_.boundary;
         const std::vector<Vec2> Db = D_.boundary, Df = devSigma_.interfaceD(), Ub = U_.boundary;
+        const std::vector<double> corrP = ifCorrP_, corrN = ifCorrN_;
         std::vector<Vec2> gradp;
-        pressureGradient(gradp);
         updateD();
+        pressureGradient(gradp);
         momentumEquation(inertia, Assemble::whole, UEqn_);
         const std::vector<Vec2> rU = (UEqn_ + gradp).residual(U_.cells);  // b - A U
         pressureEquation(UEqn_, inertia, gradp, Assemble::whole, work_, pEqn_);
         const std::vector<double> rp = pEqn_.residual(p_.cells);
         updateBoundaryVelocityFlux(work_);
         updateBoundaryPressure();
-        r.resize(3 * n + 3 * nb + 2 * nI + (rate ? 2 * nb : 0));
+        r.resize(static_cast<int>(nmStart) + (nm ? 2 * nI : 0));
         for (int i = 0; i < n; ++i) {
             r.segment<2>(2 * i) = -rU[i];
             r[2 * n + i] = -rp[i];
@@ -399,6 +451,11 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
         for (int k = 0; k < nI; ++k) r.segment<2>(3 * n + 3 * nb + 2 * k) = Df[k] - devSigma_.interfaceD()[k];
         if (rate)
             for (int b = 0; b < nb; ++b) r.segment<2>(3 * n + 3 * nb + 2 * nI + 2 * b) = Ub[b] - U_.boundary[b];
+        if (nm)
+            for (int k = 0; k < nI; ++k) {
+                r[nmStart + 2 * k] = corrP[k] - ifCorrP_[k];
+                r[nmStart + 2 * k + 1] = corrN[k] - ifCorrN_[k];
+            }
         yNew.resize(y.size());
         if (!inertia) return;
         for (int i = 0; i < n; ++i) {
@@ -419,11 +476,11 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
 // One step (or the static solve) of the coupled strategy; the probes disturb
 // the state, which is set from the solution afterwards.
 StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
-    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    const int n = mesh_.nCells();
     const int k = CoupledSteps::index(inertia, scheme_);
     Eigen::VectorXd& x = coupledX_;
     Eigen::VectorXd& y = coupledY_;
-    x.resize(3 * n + 3 * nb + 2 * static_cast<int>(devSigma_.interfaces().size()) + (rateActive_ && inertia ? 2 * nb : 0));
+    x.resize(coupledUnknowns(inertia));
     packHistory(inertia);
     // The probes disturb the fields; all of them are set from x and y below.
     coupled_.at(k, mesh_, [&] { return affineStep(inertia); }, controls_.factorisation, bodyForce_ || loadsVary())
@@ -444,7 +501,14 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     return info;
 }
 
-// The coupled step's unknowns x = (U, p in the cells; p_b, D_b; D on the interfaces) into the fields.
+// U, p in the cells; p_b, D_b; D on the interfaces; U_b with a viscous fluid's
+// rate part; normal momentum's pressure corrections on the interfaces.
+int VelocityPressureSolver::coupledUnknowns(bool inertia) const {
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces(), nI = static_cast<int>(devSigma_.interfaces().size());
+    return 3 * n + 3 * nb + 2 * nI + (rateActive_ && inertia ? 2 * nb : 0) + (interfaceNormalMomentum() ? 2 * nI : 0);
+}
+
+// The coupled step's unknowns x (coupledUnknowns) into the fields.
 void VelocityPressureSolver::unpackUnknowns(const Eigen::VectorXd& x) {
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
     for (int i = 0; i < n; ++i) {
@@ -458,8 +522,16 @@ void VelocityPressureSolver::unpackUnknowns(const Eigen::VectorXd& x) {
     std::vector<Vec2>& Df = devSigma_.interfaceD();
     for (size_t k = 0; k < Df.size(); ++k) Df[k] = x.segment<2>(3 * n + 3 * nb + 2 * k);
     const int nI = static_cast<int>(Df.size());
-    if (rateActive_ && x.size() > 3 * n + 3 * nb + 2 * nI)
+    const bool rate = rateActive_ && x.size() - (interfaceNormalMomentum() ? 2 * nI : 0) > 3 * n + 3 * nb + 2 * nI;
+    if (rate)
         for (int b = 0; b < nb; ++b) U_.boundary[b] = x.segment<2>(3 * n + 3 * nb + 2 * nI + 2 * b);
+    if (interfaceNormalMomentum()) {
+        const int start = 3 * n + 3 * nb + 2 * nI + (rate ? 2 * nb : 0);
+        for (int k = 0; k < nI; ++k) {
+            ifCorrP_[k] = x[start + 2 * k];
+            ifCorrN_[k] = x[start + 2 * k + 1];
+        }
+    }
 }
 
 // The history y = (D^n, U^n, U^{n-1}, Phi_b^n, phi_b^n) of the coupled step.
@@ -517,6 +589,7 @@ void VelocityPressureSolver::prepareOutput() {
         viscous_->setInterfaceValues(devSigma_.interfaceVelocity(), devSigma_.interfaceRateTraction());
         viscous_->correctBoundary(U_);
     }
+    givenInterfacePressures();
     devSigma_.correctBoundary(D_, &p_.boundary, &p_.cells);
     stale_ = false;
 }
@@ -631,8 +704,9 @@ StepInfo VelocityPressureSolver::solveSteady() {
     const double Uscale = 1.0 / std::sqrt(mesh_.V[0] / mesh_.depth()), pscale = 1.0 / mat_.maxE();
     std::vector<Vec2>& Df = devSigma_.interfaceD();
     const int nI = static_cast<int>(Df.size());
+    const bool nm = interfaceNormalMomentum();
     auto pack = [&] {
-        Eigen::VectorXd x(3 * n + 3 * nb + 2 * nI);
+        Eigen::VectorXd x(3 * n + 3 * nb + 2 * nI + (nm ? 2 * nI : 0));
         for (int i = 0; i < n; ++i) {
             x[2 * i] = U_.cells[i].x() * Uscale;
             x[2 * i + 1] = U_.cells[i].y() * Uscale;
@@ -644,6 +718,11 @@ StepInfo VelocityPressureSolver::solveSteady() {
             x[3 * n + nb + 2 * b + 1] = D_.boundary[b].y() * Uscale;
         }
         for (int k = 0; k < nI; ++k) x.segment<2>(3 * n + 3 * nb + 2 * k) = Df[k] * Uscale;
+        if (nm)
+            for (int k = 0; k < nI; ++k) {
+                x[3 * n + 3 * nb + 2 * nI + 2 * k] = ifCorrP_[k] * pscale;
+                x[3 * n + 3 * nb + 2 * nI + 2 * k + 1] = ifCorrN_[k] * pscale;
+            }
         return x;
     };
     auto unpack = [&](const Eigen::VectorXd& x) {
@@ -656,6 +735,11 @@ StepInfo VelocityPressureSolver::solveSteady() {
             D_.boundary[b] = Vec2(x[3 * n + nb + 2 * b], x[3 * n + nb + 2 * b + 1]) / Uscale;
         }
         for (int k = 0; k < nI; ++k) Df[k] = x.segment<2>(3 * n + 3 * nb + 2 * k) / Uscale;
+        if (nm)
+            for (int k = 0; k < nI; ++k) {
+                ifCorrP_[k] = x[3 * n + 3 * nb + 2 * nI + 2 * k] / pscale;
+                ifCorrN_[k] = x[3 * n + 3 * nb + 2 * nI + 2 * k + 1] / pscale;
+            }
     };
     AndersonAccelerator anderson(50);
     StepInfo info;

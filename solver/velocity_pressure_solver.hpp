@@ -158,7 +158,15 @@ private:
     void updateDisplacementFluxStar();
     Tensor2 cellGradient(const std::vector<Vec2>& phi, int P) const;
     void pressureGradient(std::vector<Vec2>& gradp) const;
-    mutable FaceValues<double> pJumps_;  // each side's own pressure on the material interfaces
+    mutable FaceValues<double> pJumps_;  // each side's face pressure on the material interfaces
+    // Normal momentum at the interfaces: each side's face pressure is its cell's plus
+    // d n.grad(p) from its momentum equation (lagged: unknowns of the coupled step)
+    bool interfaceNormalMomentum() const { return controls_.pressureBC == PressureBC::normalMomentum && !pIf_.empty(); }
+    FaceValues<double> pIf_;             // the face pressures given to the closure
+    std::vector<double> ifCorrP_, ifCorrN_;
+    void givenInterfacePressures();
+    void interfacePressureCorrections(const std::vector<Vec2>& dUdt);
+    int coupledUnknowns(bool inertia) const;
     StepInfo iterate(bool inertia, double tolerance, int maxOuter);
     void updateD();
     void updateBoundaryPressure();
