@@ -190,8 +190,10 @@ private:
     }
     // 3. The shear layers: probes at every cell centre, recorded every quarter
     // period; 20 periods, the last one compared.
-    static std::string shearName(int ny, const std::string& s) { return "shear-" + std::to_string(ny) + "-" + s; }
-    json shearScene(int ny, const std::string& strategy) const {
+    static std::string shearName(int ny, const std::string& c, const std::string& s) {
+        return "shear-" + std::to_string(ny) + "-" + c + "-" + s;
+    }
+    json shearScene(int ny, const std::string& closure, const std::string& strategy) const {
         json j = loadJson("studies/scenes/fsi_shear.json");
         const double H = j["mesh"]["height"].get<double>(), f = j["boundaries"]["top"]["history"]["frequency"].get<double>();
         const int k = ny / 30;
@@ -199,6 +201,7 @@ private:
         j["mesh"]["ny"] = ny;
         j["time"]["dt"] = 1.0 / (f * 200 * k);
         j["solver"]["strategy"] = strategy;
+        j["pressure_bc"] = closure;  // no pressure side: it closes the interface alone
         j["output"] = {{"probe_every", perQuarter}};
         json probes = json::array();
         for (int i = 0; i < ny; ++i)
@@ -209,7 +212,8 @@ private:
     std::vector<Run> planShear() const {
         std::vector<Run> runs;
         for (int ny : shearCells)
-            for (const auto& s : strategies) runs.push_back({shearName(ny, s), shearScene(ny, s)});
+            for (const auto& c : waveClosures)
+                for (const auto& s : strategies) runs.push_back({shearName(ny, c, s), shearScene(ny, c, s)});
         return runs;
     }
     an::OscillatingShear shearExact() const {
@@ -419,13 +423,15 @@ private:
         const double H = ex.Hs + ex.Hf, T = 2 * M_PI / ex.omega;
         double scale = 0;
         for (int i = 0; i <= 1000; ++i) scale = std::max(scale, std::abs(ex.amplitude(H * i / 1000)));
-        Table t({"cells", "strategy", "phase_deg", "l2_error_pct", "order", "wall_s"}, {"cells", "strategy", "phase [deg]", "L2 err %", "order", "wall [s]"});
+        Table t({"cells", "pressure_bc", "strategy", "phase_deg", "l2_error_pct", "order", "wall_s"},
+                {"cells", "pressure_bc", "strategy", "phase [deg]", "L2 err %", "order", "wall [s]"});
         std::ostringstream prof;
         prof << "y_m,phase_deg,u_ms,u_exact_ms\n";
+        for (const auto& c : waveClosures)
         for (const auto& s : strategies) {
             std::vector<double> prev(4, NAN);
             for (int ny : shearCells) {
-                const std::string name = shearName(ny, s);
+                const std::string name = shearName(ny, c, s);
                 const Series sr = readProbes(runner.folder(name) + "/probes.csv");
                 const double end = sr.t.back();
                 for (int q = 0; q < 4; ++q) {
@@ -438,15 +444,16 @@ private:
                         const double y = (i + 0.5) * H / ny, u = sr.column("c" + std::to_string(i) + "_Ux")[row];
                         const double ue = ex.velocity(y, sr.t[row]);
                         e2 += (u - ue) * (u - ue);
-                        if (ny == shearCells.back() && s == strategies[0])
+                        if (ny == shearCells.back() && s == strategies[0] && c == waveClosures[0])
                             prof << fmt(y, 8) << ',' << 90 * q << ',' << fmt(u, 8) << ',' << fmt(ue, 8) << '\n';
                     }
                     const double e = 100 * std::sqrt(e2 / ny) / scale;
                     const std::string order = std::isfinite(prev[q]) ? fmt(std::log2(prev[q] / e), 3) : "";
-                    t.add({std::to_string(ny), s, std::to_string(90 * q), fmt(e, 3), order,
+                    t.add({std::to_string(ny), c, s, std::to_string(90 * q), fmt(e, 3), order,
                            fmt(runner.summary(name)["wall_time_s"].get<double>(), 3)});
                     if (ny == shearCells.back()) {
                         shearWorst[s] = std::max(shearWorst[s], e);
+                        if (s == "coupled") shearWorstOf[c] = std::max(shearWorstOf[c], e);
                         if (std::isfinite(prev[q])) shearOrder[s] = std::min(shearOrder.count(s) ? shearOrder[s] : 1e9, std::log2(prev[q] / e));
                     }
                     prev[q] = e;
@@ -459,7 +466,7 @@ private:
         summary["shear_delta_mm"] = fmt(1e3 * ex.penetrationDepth(), 3);
         summary["shear_kHs"] = fmt(ex.omega * std::sqrt(ex.rhoS / ex.muS) * ex.Hs, 3);
     }
-    std::map<std::string, double> shearWorst, shearOrder;
+    std::map<std::string, double> shearWorst, shearOrder, shearWorstOf;
 
     void writeFigures() const {
         for (const char* term : {"png", "svg"}) {
@@ -511,7 +518,7 @@ private:
                 if (k.size() > c.size() && k.compare(k.size() - c.size(), c.size(), c) == 0 && k.rfind("0.01", 0) != 0)
                     cyl = std::max(cyl, std::abs(e));
             per << "| " << c << " | " << worst(finestR, "-" + c + "-coupled") << " | " << worst(finestT, "-" + c + "-coupled") << " | "
-                << worst(finestJ, "-" + c + "-coupled") << " | " << fmt(cyl, 3) << " |\n";
+                << worst(finestJ, "-" + c + "-coupled") << " | " << fmt(cyl, 3) << " | " << fmt(shearWorstOf[c], 3) << " |\n";
         }
         v["per_closure"] = per.str();
         v["shear_cells"] = std::to_string(shearCells.back());
