@@ -36,11 +36,16 @@ HookeOperator::HookeOperator(const Mesh& mesh, std::vector<Hooke> laws, std::vec
     computeCompliance();
 }
 
-void HookeOperator::setInterfacePressure(InterfacePressure mode, std::vector<double> psi, const FaceValues<double>* given) {
+void HookeOperator::setInterfacePressure(InterfacePressure mode, const FaceValues<double>* given) {
     pressureMode_ = mode;
-    psi_ = std::move(psi);
     givenP_ = given;
-    computeCompliance();
+}
+
+void HookeOperator::computeConstitutivePressures(std::vector<double> psi) {
+    psi_ = std::move(psi);
+    pConstitutive_.faces = &interfaces_;
+    pConstitutive_.owner.assign(interfaces_.size(), 0.0);
+    pConstitutive_.neighbour = pConstitutive_.owner;
 }
 
 namespace {
@@ -49,10 +54,8 @@ Tensor2 normalStiffness(const Hooke& a, const Tensor2& nn) { return a.mu * Tenso
 }  // namespace
 
 // n.M^{-1}.n of each interface, M = A_P/d_P + A_N/d_N (+ the rate part's A/(h d)).
-// (Constitutive face pressures: D_f does not move with the cells' pressures.)
 void HookeOperator::computeCompliance() {
     compliance_.clear();
-    if (pressureMode_ == InterfacePressure::constitutive) return compliance_.assign(interfaces_.size(), 0.0);
     for (int f : interfaces_) {
         const Vec2 n = mesh_.Sf[f] / mesh_.magSf[f];
         const auto [dP, dN] = sideDistances(mesh_, f);
@@ -101,10 +104,10 @@ void HookeOperator::correctBoundary(VectorField& D, const std::vector<double>* p
 // The one-sided closure of each interface (see the header):
 //   (A_P/d_P + A_N/d_N) D_f = A_P D_P'/d_P + A_N D_N'/d_N + b_N - b_P - (p_N - p_P) n,
 // D_P' = D_P moved along its gradient to the foot of the face normal, p_X each
-// side's face pressure.  Constitutive face pressures add to it, for each side,
-// psi_X p_X + tr(G_b,X) = 0 with the one-sided gradient's trace
+// side's face pressure.  The constitutive face pressures: the same with, for
+// each side, psi_X p_X + tr(G_b,X) = 0, the one-sided gradient's trace
 // n.(D_f - D_P')/d_P + tr(G_t,P) (owner; the neighbour's normal points into it):
-// a 4x4 solve for D_f, p_P, p_N.
+// a 4x4 solve for D_f, p_P, p_N, of which p_P, p_N are kept.
 void HookeOperator::closeInterfaces(const VectorField& D, const std::vector<double>* pc) {
     const Tensor2 I = Tensor2::Identity();
     for (size_t k = 0; k < interfaces_.size(); ++k) {
@@ -120,15 +123,11 @@ void HookeOperator::closeInterfaces(const VectorField& D, const std::vector<doub
         const Vec2 footP = D.cells[P] + grad_[P] * (mesh_.Cf[f] - mesh_.C[P] - dP * n);
         const Vec2 footN = D.cells[N] + grad_[N] * (mesh_.Cf[f] - mesh_.C[N] + dN * n);
         cellJump_[k] = pc ? (*pc)[N] - (*pc)[P] : 0.0;
-        const bool constitutive = pressureMode_ == InterfacePressure::constitutive;
-        if (!constitutive) {
-            const bool given = pressureMode_ == InterfacePressure::given && givenP_;
-            pOwner_[k] = given ? givenP_->owner[k] : pc ? (*pc)[P] : 0.0;
-            pNeighbour_[k] = given ? givenP_->neighbour[k] : pc ? (*pc)[N] : 0.0;
-        }
+        const bool given = pressureMode_ == InterfacePressure::given && givenP_;
+        pOwner_[k] = given ? givenP_->owner[k] : pc ? (*pc)[P] : 0.0;
+        pNeighbour_[k] = given ? givenP_->neighbour[k] : pc ? (*pc)[N] : 0.0;
         Tensor2 M = AP / dP + AN / dN;
-        const double jump = constitutive ? 0.0 : pNeighbour_[k] - pOwner_[k];  // (constitutive: solved for below)
-        Vec2 rhs = AP * footP / dP + AN * footN / dN + bN - bP - jump * n;
+        Vec2 rhs = AP * footP / dP + AN * footN / dN + bN - bP - (pNeighbour_[k] - pOwner_[k]) * n;
         // The rate part: A_v (U_f - U_X')/d_X + b_v on each side, U_f = (D_f - D*_f)/h
         Tensor2 AvP = Tensor2::Zero();
         Vec2 footUP = Vec2::Zero(), bvP = Vec2::Zero();
@@ -147,8 +146,7 @@ void HookeOperator::closeInterfaces(const VectorField& D, const std::vector<doub
             M += AvP / (h * dP) + AvN / (h * dN);
             rhs += AvP * (footUP + Ds / h) / dP + AvN * (footUN + Ds / h) / dN + bvN - bvP;
         }
-        Vec2 Df;
-        if (constitutive) {
+        if (!psi_.empty()) {
             // In the unknowns D_f and p/S, the last two rows times S, S a stiffness
             // of the face: every entry then of the size of M (psi ~ 1e-12 beside
             // M ~ 1e12 is otherwise below any pivoting threshold).
@@ -163,14 +161,13 @@ void HookeOperator::closeInterfaces(const VectorField& D, const std::vector<doub
             A(2, 2) = S * S * psiP;
             A.block<1, 2>(3, 0) = -S * n.transpose() / dN;
             A(3, 3) = S * S * psiN;
-            r << rhs, S * (n.dot(footP) / dP - GtP.trace()), -S * (n.dot(footN) / dN + GtN.trace());
+            r << rhs + (pNeighbour_[k] - pOwner_[k]) * n, S * (n.dot(footP) / dP - GtP.trace()),
+                -S * (n.dot(footN) / dN + GtN.trace());
             const Eigen::Vector4d x = A.partialPivLu().solve(r);
-            Df = x.head<2>();
-            pOwner_[k] = S * x[2];
-            pNeighbour_[k] = S * x[3];
-        } else {
-            Df = M.inverse() * rhs;
+            pConstitutive_.owner[k] = S * x[2];
+            pConstitutive_.neighbour[k] = S * x[3];
         }
+        const Vec2 Df = M.inverse() * rhs;
         Df_.owner[k] = Df;
         tf_[k] = AP * (Df - footP) / dP + bP - pOwner_[k] * n;
         if (rate_.op) {

@@ -37,9 +37,10 @@
 //
 // Each side's face pressure (the paper's pressure conditions at an interface,
 // solver/README.md "The interface's pressure conditions"): the cell's own
-// (cell pressure), the constitutive p = -K tr(G_b) of each side's one-sided
-// gradient (traction balance: then the face displacement does not move with
-// the cells' pressures), or given by the caller (normal momentum).
+// (cell pressure) or given by the caller (normal momentum, traction balance).
+// For traction balance the closure also returns each side's constitutive face
+// pressure p = -K tr(G_b) of its one-sided gradient, with the face value the
+// full laws (lambda = K - a) would give (constitutivePressures).
 #pragma once
 #include "displacement_bc.hpp"
 #include "operators.hpp"
@@ -57,7 +58,7 @@ struct RatePart {
 };
 
 // Which pressure each side of an interface carries in its traction
-enum class InterfacePressure { cell, constitutive, given };
+enum class InterfacePressure { cell, given };
 
 class HookeOperator {
 public:
@@ -92,10 +93,13 @@ public:
     // The face pressure of each side of each interface, from the last closure
     const std::vector<double>& interfaceOwnerPressure() const { return pOwner_; }
     const std::vector<double>& interfaceNeighbourPressure() const { return pNeighbour_; }
-    // How the face pressures are found; psi: 1/K per law (constitutive), given:
-    // each side's face pressure, read at each closure (InterfacePressure::given).
-    void setInterfacePressure(InterfacePressure mode, std::vector<double> psi = {},
-                              const FaceValues<double>* given = nullptr);
+    // How the face pressures are found: given, each side's face pressure, read
+    // at each closure (InterfacePressure::given).
+    void setInterfacePressure(InterfacePressure mode, const FaceValues<double>* given = nullptr);
+    // psi: 1/K per law; from then on each closure also finds the constitutive
+    // face pressures (owner, neighbour side).
+    void computeConstitutivePressures(std::vector<double> psi);
+    const FaceValues<double>& constitutivePressures() const { return pConstitutive_; }
     // The rate part closed with this operator's interfaces (nullptr: none);
     // the compliance then includes it (its stiffness L_v/h on D).
     void setRate(const RatePart* rate);
@@ -121,8 +125,9 @@ private:
     std::vector<double> pOwner_, pNeighbour_;  // each side's face pressure tf_ was computed with
     std::vector<double> cellJump_;             // p_N - p_P of the cells then (what D_f moves with)
     InterfacePressure pressureMode_ = InterfacePressure::cell;
-    std::vector<double> psi_;                  // per law (constitutive)
+    std::vector<double> psi_;                  // per law (constitutive pressures; empty: not asked for)
     const FaceValues<double>* givenP_ = nullptr;
+    FaceValues<double> pConstitutive_;
     std::vector<double> compliance_;           // n.M^{-1}.n per interface
     RatePart rate_;                            // rate.op null: none
     std::vector<Vec2> Uf_, vP_;                // with a rate part: U_f and the owner's rate traction

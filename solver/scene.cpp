@@ -731,7 +731,7 @@ void chooseStrategy(Reader& top, Scene& s, const Limits& limits) {
 // that the media it touches take: a fluid boundary is a wall ("fixed", no
 // slip), a slip wall ("symmetry") or a given pressure ("pressure"); "pressure"
 // is a fluid's condition only (a solid's is "traction" with its "pressure" key).
-void checkFluids(Reader& top, const Scene& s, const Mesh& mesh) {
+void checkFluids(Reader& top, Scene& s, const Mesh& mesh) {
     bool anyFluid = false;
     for (const auto& r : s.regions) anyFluid = anyFluid || r.isFluid;
     if (!anyFluid) return;
@@ -758,10 +758,32 @@ void checkFluids(Reader& top, const Scene& s, const Mesh& mesh) {
                           "boundary is \"fixed\" (a no-slip wall), \"symmetry\" (a slip wall) or \"pressure\"");
         if (!fluid && type == "pressure") refusePressureOnSolid(top, side);
     }
+    if (s.formulation != FormulationKind::velocityPressure || s.pressureBC == PressureBC::cellPressure) return;
+    for (int f = 0; f < mesh.nInternalFaces(); ++f) {
+        const int P = mesh.owner[f], N = mesh.neighbour[f];
+        if (media.ofCell[P] == media.ofCell[N]) continue;
+        // Traction balance gives each side of an interface its face pressure from
+        // that side's compressibility: with none on either side both are free.
+        if (s.pressureBC == PressureBC::tractionBalance && media.cell(P).compressibility() == 0 &&
+            media.cell(N).compressibility() == 0)
+            top.fail("pressure_bc", "\"traction-balance\" at an interface between two incompressible media leaves "
+                                    "its face pressures undetermined (use \"cell-pressure\")");
+        // The static loop lags the interface's pressure correction; a fluid cell,
+        // held there by its regularising shear modulus alone, can answer it with
+        // a gain of about K/mu (solver/README.md): measured on the Lame cylinder
+        // with its gas (reports/fsi/README.md), while the water column converges.
+        if (s.time.steady && s.strategy == Strategy::segregated && (media.isFluid(P) || media.isFluid(N))) {
+            s.warnings.push_back("pressure_bc \"" + std::string(pressureBCName(s.pressureBC)) +
+                                 "\" at a fluid-solid interface under the segregated static loop: on the Lame cylinder "
+                                 "with its gas (reports/fsi/README.md) the loop diverged or did not converge for every "
+                                 "wall thickness; use solver.strategy \"coupled\" or pressure_bc \"cell-pressure\"");
+            return;
+        }
+    }
 }
 
 // Each region must select a cell (a box or a radius range that misses the mesh is a mistake).
-void checkRegions(Reader& top, const Scene& s) {
+void checkRegions(Reader& top, Scene& s) {
     if (s.regions.empty()) {  // all solid: "pressure" is a fluid's condition
         for (int side = 0; side < 4; ++side)
             if (s.boundaries[side].type == "pressure")

@@ -84,18 +84,17 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
     // (solver/README.md, "The interface's pressure conditions")
     const size_t nI = devSigma_.interfaces().size();
     if (nI && controls.pressureBC == PressureBC::tractionBalance) {
-        for (int f : devSigma_.interfaces())
+        for (int f : devSigma_.interfaces())  // (scene.cpp refuses it first)
             if (psi_[mesh.owner[f]] == 0.0 && psi_[mesh.neighbour[f]] == 0.0)
-                throw std::invalid_argument("pressure_bc: \"traction-balance\" at an interface between two incompressible "
-                                            "media leaves its face pressures undetermined (use \"cell-pressure\")");
-        devSigma_.setInterfacePressure(InterfacePressure::constitutive,
-                                       mat.perLaw([](const Elasticity& e) { return e.compressibility(); }));
+                throw InputError("pressure_bc: \"traction-balance\" at an interface between two incompressible "
+                                 "media leaves its face pressures undetermined (use \"cell-pressure\")");
+        devSigma_.computeConstitutivePressures(mat.perLaw([](const Elasticity& e) { return e.compressibility(); }));
     }
-    if (nI && controls.pressureBC == PressureBC::normalMomentum) {
+    if (nI && controls.pressureBC != PressureBC::cellPressure) {
         pIf_ = pJumps_;
         ifCorrP_.assign(nI, 0.0);
         ifCorrN_.assign(nI, 0.0);
-        devSigma_.setInterfacePressure(InterfacePressure::given, {}, &pIf_);
+        devSigma_.setInterfacePressure(InterfacePressure::given, &pIf_);
     }
     if (mat.anyViscous()) {
         for (int k = 0; k < 4; ++k) rateBcs_[k] = bcs_[k]->rateCondition();
@@ -141,19 +140,18 @@ void VelocityPressureSolver::updateD() {
 void VelocityPressureSolver::pressureGradient(std::vector<Vec2>& gradp) const {
     if (pJumps_.empty()) return fvc::grad(mesh_, p_, gradp);
     FaceValues<double>& j = pJumps_;  // work storage
-    const bool constitutive = controls_.pressureBC == PressureBC::tractionBalance, nm = interfaceNormalMomentum();
+    const bool corrected = interfaceGivenPressure();
     for (size_t k = 0; k < j.faces->size(); ++k) {
         const int f = (*j.faces)[k];
-        j.owner[k] = constitutive ? devSigma_.interfaceOwnerPressure()[k] : p_.cells[mesh_.owner[f]] + (nm ? ifCorrP_[k] : 0.0);
-        j.neighbour[k] = constitutive ? devSigma_.interfaceNeighbourPressure()[k]
-                                      : p_.cells[mesh_.neighbour[f]] + (nm ? ifCorrN_[k] : 0.0);
+        j.owner[k] = p_.cells[mesh_.owner[f]] + (corrected ? ifCorrP_[k] : 0.0);
+        j.neighbour[k] = p_.cells[mesh_.neighbour[f]] + (corrected ? ifCorrN_[k] : 0.0);
     }
     fvc::grad(mesh_, p_, gradp, j);
 }
 
-// Normal momentum at the interfaces: the face pressures the closure takes, p_X + corr_X.
+// The paper's conditions at the interfaces: the face pressures the closure takes, p_X + corr_X.
 void VelocityPressureSolver::givenInterfacePressures() {
-    if (!interfaceNormalMomentum()) return;
+    if (!interfaceGivenPressure()) return;
     for (size_t k = 0; k < pIf_.faces->size(); ++k) {
         const int f = (*pIf_.faces)[k];
         pIf_.owner[k] = p_.cells[mesh_.owner[f]] + ifCorrP_[k];
@@ -161,13 +159,23 @@ void VelocityPressureSolver::givenInterfacePressures() {
     }
 }
 
-// The paper's normal-momentum condition on each side X of an interface:
-// p_f,X = p_X + d_X n_X.(div dev(sigma) + f - rho dU/dt)_X, n_X the normal out of X,
-// from the last momentum equation (as on a traction face).
+// The corrections corr_X of the face pressures p_X + corr_X on each side X of
+// an interface, from the last closure and momentum equation:
+//  - normal momentum, corr_X = d_X n_X.(div dev(sigma) + f - rho dU/dt)_X, n_X the
+//    normal out of X (as on a traction face);
+//  - traction balance, corr_X = p_c,X - p_X, p_c the constitutive face pressure of
+//    the closure (HookeOperator).  Converged, the face pressure is p_c; the cell
+//    part stays implicit (D_f moves with p_X through the compliance): p_c itself,
+//    a stiffness K on the lagged D_f - D_X, made the static loop diverge at once.
 void VelocityPressureSolver::interfacePressureCorrections(const std::vector<Vec2>& dUdt) {
-    if (!interfaceNormalMomentum()) return;
+    if (!interfaceGivenPressure()) return;
     for (size_t k = 0; k < pIf_.faces->size(); ++k) {
         const int f = (*pIf_.faces)[k], P = mesh_.owner[f], N = mesh_.neighbour[f];
+        if (controls_.pressureBC == PressureBC::tractionBalance) {
+            ifCorrP_[k] = devSigma_.constitutivePressures().owner[k] - p_.cells[P];
+            ifCorrN_[k] = devSigma_.constitutivePressures().neighbour[k] - p_.cells[N];
+            continue;
+        }
         const Vec2 n = mesh_.Sf[f] / mesh_.magSf[f];
         const double dP = (mesh_.Cf[f] - mesh_.C[P]).dot(n), dN = (mesh_.C[N] - mesh_.Cf[f]).dot(n);
         ifCorrP_[k] = dP * n.dot(divDev_[P] + f_[P] - rho_[P] * dUdt[P]);
@@ -396,7 +404,7 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
     const bool rate = rateActive_ && inertia;  // then also U on the boundary faces (lagged by the viscous operator)
     if (rate)
         for (int b = 0; b < nb; ++b) s.xCell.insert(s.xCell.end(), {mesh_.owner[ni + b], mesh_.owner[ni + b]});
-    const bool nm = interfaceNormalMomentum();  // then the interfaces' pressure corrections (owner's, neighbour's)
+    const bool nm = interfaceGivenPressure();  // then the interfaces' pressure corrections (owner's, neighbour's)
     const size_t nmStart = s.xCell.size();
     if (nm)
         for (int f : devSigma_.interfaces()) s.xCell.insert(s.xCell.end(), {mesh_.owner[f], mesh_.neighbour[f]});
@@ -505,7 +513,7 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
 // rate part; normal momentum's pressure corrections on the interfaces.
 int VelocityPressureSolver::coupledUnknowns(bool inertia) const {
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces(), nI = static_cast<int>(devSigma_.interfaces().size());
-    return 3 * n + 3 * nb + 2 * nI + (rateActive_ && inertia ? 2 * nb : 0) + (interfaceNormalMomentum() ? 2 * nI : 0);
+    return 3 * n + 3 * nb + 2 * nI + (rateActive_ && inertia ? 2 * nb : 0) + (interfaceGivenPressure() ? 2 * nI : 0);
 }
 
 // The coupled step's unknowns x (coupledUnknowns) into the fields.
@@ -522,10 +530,10 @@ void VelocityPressureSolver::unpackUnknowns(const Eigen::VectorXd& x) {
     std::vector<Vec2>& Df = devSigma_.interfaceD();
     for (size_t k = 0; k < Df.size(); ++k) Df[k] = x.segment<2>(3 * n + 3 * nb + 2 * k);
     const int nI = static_cast<int>(Df.size());
-    const bool rate = rateActive_ && x.size() - (interfaceNormalMomentum() ? 2 * nI : 0) > 3 * n + 3 * nb + 2 * nI;
+    const bool rate = rateActive_ && x.size() - (interfaceGivenPressure() ? 2 * nI : 0) > 3 * n + 3 * nb + 2 * nI;
     if (rate)
         for (int b = 0; b < nb; ++b) U_.boundary[b] = x.segment<2>(3 * n + 3 * nb + 2 * nI + 2 * b);
-    if (interfaceNormalMomentum()) {
+    if (interfaceGivenPressure()) {
         const int start = 3 * n + 3 * nb + 2 * nI + (rate ? 2 * nb : 0);
         for (int k = 0; k < nI; ++k) {
             ifCorrP_[k] = x[start + 2 * k];
@@ -704,7 +712,7 @@ StepInfo VelocityPressureSolver::solveSteady() {
     const double Uscale = 1.0 / std::sqrt(mesh_.V[0] / mesh_.depth()), pscale = 1.0 / mat_.maxE();
     std::vector<Vec2>& Df = devSigma_.interfaceD();
     const int nI = static_cast<int>(Df.size());
-    const bool nm = interfaceNormalMomentum();
+    const bool nm = interfaceGivenPressure();
     auto pack = [&] {
         Eigen::VectorXd x(3 * n + 3 * nb + 2 * nI + (nm ? 2 * nI : 0));
         for (int i = 0; i < n; ++i) {

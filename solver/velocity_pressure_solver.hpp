@@ -159,9 +159,11 @@ private:
     Tensor2 cellGradient(const std::vector<Vec2>& phi, int P) const;
     void pressureGradient(std::vector<Vec2>& gradp) const;
     mutable FaceValues<double> pJumps_;  // each side's face pressure on the material interfaces
-    // Normal momentum at the interfaces: each side's face pressure is its cell's plus
-    // d n.grad(p) from its momentum equation (lagged: unknowns of the coupled step)
-    bool interfaceNormalMomentum() const { return controls_.pressureBC == PressureBC::normalMomentum && !pIf_.empty(); }
+    // The paper's conditions at the interfaces: each side's face pressure is its
+    // cell's plus a correction, lagged (unknowns of the coupled step): d n.grad(p)
+    // from its momentum equation (normal momentum), or the constitutive face
+    // pressure's difference from the cell's (traction balance).
+    bool interfaceGivenPressure() const { return controls_.pressureBC != PressureBC::cellPressure && !pIf_.empty(); }
     FaceValues<double> pIf_;             // the face pressures given to the closure
     std::vector<double> ifCorrP_, ifCorrN_;
     void givenInterfacePressures();

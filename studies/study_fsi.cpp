@@ -113,9 +113,9 @@ private:
     // The segregated static loop on the coarsest wall mesh (its residual stalls
     // near 1e-9 with a fluid: tolerance 2e-9).
     static std::string cylSegName(double x, int ns, const std::string& c) { return cylName(x, ns, c) + "-segregated"; }
-    // Not with normal momentum: with the gas its static loop does not converge
-    // (README); cell pressure and traction balance do.
-    static bool segregatedCylinder(double, const std::string& c) { return c != "normal-momentum"; }
+    // Cell pressure only: the others lag the interface's pressure correction,
+    // which the gas answers with a gain of about K/mu; the scene is refused.
+    static bool segregatedCylinder(double, const std::string& c) { return c == "cell-pressure"; }
     json cylSegScene(double x, int ns, const std::string& c) const {
         json j = cylScene(x, ns, c);
         j["solver"] = {{"strategy", "segregated"}, {"tolerance", 2e-9}, {"max_outer", 20000}};

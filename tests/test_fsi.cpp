@@ -217,6 +217,40 @@ TEST_CASE("Lame cylinder with the gas inside: the gas uniform, p_si/p_fi against
     });
 }
 
+// The paper's pressure conditions at the interface itself (solver/README.md,
+// "The interface's pressure conditions"), on a thick wall, h/r_i = 1: 8 gas and
+// 16 wall cells radially, 19 around.  Measured p_si/p_fi on the wall's first
+// ring: traction balance 0.065% off, cell pressure 2.78%, normal momentum 2.42%
+// (both first order: 13.7 -> 6.8 -> 3.5% at h/r_i = 2 for cell pressure).  Bounds:
+// traction balance within 0.3%, the others within 4%; the gas uniform in each.
+TEST_CASE("Lame cylinder, thick wall: the interface's three pressure conditions", "[fsi][lame][interface]") {
+    json j = loadJson_("../studies/scenes/fsi_cylinder.json");
+    const double x = 1, nu = 0.3, pIn = 1e3;
+    j["mesh"]["inner_radius"] = 0.5;
+    j["mesh"]["thickness"] = 1.5;
+    j["mesh"]["nx"] = 24;
+    j["mesh"]["ny"] = 19;
+    j["regions"][0]["cells"]["radius"] = {0.5 - 1e-9, 1.0};
+    j.erase("probes");
+    for (const auto& [pbc, tol] : {std::pair<std::string, double>{"traction-balance", 0.003}, {"cell-pressure", 0.04},
+                                   {"normal-momentum", 0.04}}) {
+        CAPTURE(pbc);
+        j["pressure_bc"] = pbc;
+        solveStatic(j, [&](const Mesh& mesh, Formulation& f) {
+            const std::vector<double> p = f.pressure();
+            double gmin = 1e300, gmax = -1e300, pfi = 0, psi = 0;
+            for (int i = 0; i < mesh.nCells(); ++i) {
+                const int ir = i % 24;
+                if (ir < 8) gmin = std::min(gmin, p[i]), gmax = std::max(gmax, p[i]);
+                if (ir == 7) pfi += p[i] / 19;
+                if (ir == 8) psi += p[i] / 19;
+            }
+            CHECK((gmax - gmin) / pIn < 1e-7);
+            CHECK(psi / pfi == Approx(an::interfacePressureRatio(x, nu)).epsilon(tol));
+        });
+    }
+}
+
 // Case 3 of study_fsi on its coarsest mesh (30 cells across the layers, dt =
 // T/200, 20 periods): measured L2 errors 0.19% (0 and 180 deg) and 0.13% (90,
 // 270 deg) of the largest amplitude, 0.050% and 0.031% on 60 cells (order
@@ -289,6 +323,30 @@ TEST_CASE("traction balance on a fluid's pressure side under the segregated loop
         return false;
     };
     CHECK(warned(parseScene(j)));
+    j["pressure_bc"] = "cell-pressure";
+    CHECK_FALSE(warned(parseScene(j)));
+    j["pressure_bc"] = "traction-balance";
+    j["solver"]["strategy"] = "coupled";
+    CHECK_FALSE(warned(parseScene(j)));
+}
+
+// The paper's conditions at a fluid interface under the segregated static loop:
+// the Lame cylinder with its gas diverged or stalled for every wall thickness
+// (reports/fsi/README.md), so such a scene is warned of.
+TEST_CASE("the interface's normal momentum or traction balance under the segregated static loop is warned of",
+          "[fsi][defaults]") {
+    json j = loadJson_("../studies/scenes/fsi_cylinder.json");
+    j["solver"] = {{"strategy", "segregated"}};
+    auto warned = [](const Scene& s) {
+        for (const auto& w : s.warnings)
+            if (w.find("segregated static loop") != std::string::npos) return true;
+        return false;
+    };
+    for (const char* pbc : {"normal-momentum", "traction-balance"}) {
+        CAPTURE(pbc);
+        j["pressure_bc"] = pbc;
+        CHECK(warned(parseScene(j)));
+    }
     j["pressure_bc"] = "cell-pressure";
     CHECK_FALSE(warned(parseScene(j)));
     j["pressure_bc"] = "traction-balance";
