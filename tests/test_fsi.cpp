@@ -190,6 +190,22 @@ TEST_CASE("plane pulse through water on steel and on foam: R, T and the pressure
     }
 }
 
+namespace {
+// The gas cylinder's rings (radial index fastest, nGas gas cells then the
+// wall's): the gas pressure's spread, the gas's last ring and the wall's first.
+struct Rings { double gasMin = 1e300, gasMax = -1e300, pfi = 0, psi = 0; };
+Rings rings(const Mesh& mesh, const std::vector<double>& p, int nx, int nGas, int around) {
+    Rings r;
+    for (int i = 0; i < mesh.nCells(); ++i) {
+        const int ir = i % nx;
+        if (ir < nGas) r.gasMin = std::min(r.gasMin, p[i]), r.gasMax = std::max(r.gasMax, p[i]);
+        if (ir == nGas - 1) r.pfi += p[i] / around;
+        if (ir == nGas) r.psi += p[i] / around;
+    }
+    return r;
+}
+}  // namespace
+
 // The paper's Eqs. 17-20 with the gas modelled: h/r_i = 0.1, 8 cells through
 // the wall and 8 through the gas.  Measured: p_si/p_fi 0.17% off (the first
 // ring's pressure, first order; 0.32% on 4 cells), the gas uniform to 5e-11.
@@ -203,17 +219,10 @@ TEST_CASE("Lame cylinder with the gas inside: the gas uniform, p_si/p_fi against
     j["regions"][0]["cells"]["radius"] = {1 - x - 1e-9, 1.0};
     j.erase("probes");
     solveStatic(j, [&](const Mesh& mesh, Formulation& f) {
-        const std::vector<double> p = f.pressure();
-        double gmin = 1e300, gmax = -1e300, pfi = 0, psi = 0;
-        for (int i = 0; i < mesh.nCells(); ++i) {
-            const int ir = i % 16;
-            if (ir < 8) gmin = std::min(gmin, p[i]), gmax = std::max(gmax, p[i]);
-            if (ir == 7) pfi += p[i] / 98;
-            if (ir == 8) psi += p[i] / 98;
-        }
-        CHECK((gmax - gmin) / pIn < 1e-9);
-        CHECK(pfi / pIn == Approx(1.0).epsilon(1e-7));  // the regulariser's share: 1.6e-8
-        CHECK(psi / pfi == Approx(an::interfacePressureRatio(x, nu)).epsilon(0.005));
+        const Rings r = rings(mesh, f.pressure(), 16, 8, 98);
+        CHECK((r.gasMax - r.gasMin) / pIn < 1e-9);
+        CHECK(r.pfi / pIn == Approx(1.0).epsilon(1e-7));  // the regulariser's share: 1.6e-8
+        CHECK(r.psi / r.pfi == Approx(an::interfacePressureRatio(x, nu)).epsilon(0.005));
     });
 }
 
@@ -237,16 +246,9 @@ TEST_CASE("Lame cylinder, thick wall: the interface's three pressure conditions"
         CAPTURE(pbc);
         j["pressure_bc"] = pbc;
         solveStatic(j, [&](const Mesh& mesh, Formulation& f) {
-            const std::vector<double> p = f.pressure();
-            double gmin = 1e300, gmax = -1e300, pfi = 0, psi = 0;
-            for (int i = 0; i < mesh.nCells(); ++i) {
-                const int ir = i % 24;
-                if (ir < 8) gmin = std::min(gmin, p[i]), gmax = std::max(gmax, p[i]);
-                if (ir == 7) pfi += p[i] / 19;
-                if (ir == 8) psi += p[i] / 19;
-            }
-            CHECK((gmax - gmin) / pIn < 1e-7);
-            CHECK(psi / pfi == Approx(an::interfacePressureRatio(x, nu)).epsilon(tol));
+            const Rings r = rings(mesh, f.pressure(), 24, 8, 19);
+            CHECK((r.gasMax - r.gasMin) / pIn < 1e-7);
+            CHECK(r.psi / r.pfi == Approx(an::interfacePressureRatio(x, nu)).epsilon(tol));
         });
     }
 }
