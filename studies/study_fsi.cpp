@@ -511,16 +511,21 @@ private:
         v["cyl_thin"] = worst(cylFinest, "0.01");
         // Per closure of the fluid's pressure side: the worst finest-mesh error of each case
         std::ostringstream per;
+        std::string bestCyl;
+        double bestCylErr = 0;
         for (const auto& c : closures) {
             if (std::find(waveClosures.begin(), waveClosures.end(), c) == waveClosures.end()) continue;
             double cyl = 0;
             for (const auto& [k, e] : cylFinest)
                 if (k.size() > c.size() && k.compare(k.size() - c.size(), c.size(), c) == 0 && k.rfind("0.01", 0) != 0)
                     cyl = std::max(cyl, std::abs(e));
+            if (bestCyl.empty() || cyl < bestCylErr) bestCyl = c, bestCylErr = cyl;
             per << "| " << c << " | " << worst(finestR, "-" + c + "-coupled") << " | " << worst(finestT, "-" + c + "-coupled") << " | "
                 << worst(finestJ, "-" + c + "-coupled") << " | " << fmt(cyl, 3) << " | " << fmt(shearWorstOf[c], 3) << " |\n";
         }
         v["per_closure"] = per.str();
+        v["best_cyl_closure"] = bestCyl;
+        v["best_cyl"] = fmt(bestCylErr, 3);
         v["shear_cells"] = std::to_string(shearCells.back());
         v["shear_worst"] = fmt(shearWorst["coupled"], 3);
         v["shear_order"] = fmt(shearOrder["coupled"], 3);
