@@ -56,6 +56,7 @@ struct SolverControls {
     Factorisation factorisation = Factorisation::automatic;  // coupled only
     PisoControls piso;                                       // velocity-pressure, transient
     PressureBC pressureBC = PressureBC::normalMomentum;      // velocity-pressure
+    PressureBC interfacePressureBC = PressureBC::cellPressure;  // at material interfaces
 };
 
 }  // namespace unifsi

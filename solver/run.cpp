@@ -136,6 +136,7 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
     c.factorisation = s.factorisation;
     c.piso = s.piso;
     c.pressureBC = s.pressureBC;
+    c.interfacePressureBC = s.interfacePressureBC;
     if (s.formulation == FormulationKind::velocityPressure)
         return std::make_unique<VelocityPressureSolver>(mesh, materials, displacementBCs(s), ts, c, body);
     return std::make_unique<DisplacementSolver>(mesh, materials, displacementBCs(s), ts, c, body);

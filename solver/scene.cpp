@@ -503,16 +503,16 @@ void readTime(Reader& top, Scene& s) {
 // The velocity-pressure formulation's own keys; refused for the other.
 void readVelocityPressure(Reader& top, Scene& s) {
     if (s.formulation != FormulationKind::velocityPressure) {
-        for (const char* k : {"piso", "pressure_bc"})
+        for (const char* k : {"piso", "pressure_bc", "interface_pressure_bc"})
             if (top.has(k)) top.fail(k, "belongs to the \"velocity-pressure\" formulation only");
         return;
     }
     bool anyTraction = false;
     for (const auto& b : s.boundaries) anyTraction = anyTraction || b.type == "traction" || b.type == "pressure";
+    const PressureBC closures[] = {PressureBC::normalMomentum, PressureBC::tractionBalance, PressureBC::cellPressure};
+    std::vector<std::string> names;
+    for (PressureBC b : closures) names.push_back(pressureBCName(b));
     if (anyTraction || top.has("pressure_bc")) {
-        const PressureBC closures[] = {PressureBC::normalMomentum, PressureBC::tractionBalance, PressureBC::cellPressure};
-        std::vector<std::string> names;
-        for (PressureBC b : closures) names.push_back(pressureBCName(b));
         const std::string pb = top.choice("pressure_bc", names);
         for (PressureBC b : closures)
             if (pb == pressureBCName(b)) s.pressureBC = b;
@@ -527,6 +527,13 @@ void readVelocityPressure(Reader& top, Scene& s) {
         // and the energy-stable one is the default there.
         s.pressureBC = PressureBC::cellPressure;
         top.markUsed("pressure_bc");
+    }
+    // The interfaces' own choice, where it should differ from the sides' (optional)
+    s.interfacePressureBC = s.pressureBC;
+    if (top.has("interface_pressure_bc")) {
+        const std::string ib = top.choice("interface_pressure_bc", names);
+        for (PressureBC b : closures)
+            if (ib == pressureBCName(b)) s.interfacePressureBC = b;
     }
     Reader c = top.section("piso");
     s.piso.correctors = static_cast<int>(c.integer("correctors", 1, 100, 2));
@@ -758,22 +765,23 @@ void checkFluids(Reader& top, Scene& s, const Mesh& mesh) {
                           "boundary is \"fixed\" (a no-slip wall), \"symmetry\" (a slip wall) or \"pressure\"");
         if (!fluid && type == "pressure") refusePressureOnSolid(top, side);
     }
-    if (s.formulation != FormulationKind::velocityPressure || s.pressureBC == PressureBC::cellPressure) return;
+    if (s.formulation != FormulationKind::velocityPressure || s.interfacePressureBC == PressureBC::cellPressure) return;
     for (int f = 0; f < mesh.nInternalFaces(); ++f) {
         const int P = mesh.owner[f], N = mesh.neighbour[f];
         if (media.ofCell[P] == media.ofCell[N]) continue;
         // Traction balance gives each side of an interface its face pressure from
         // that side's compressibility: with none on either side both are free.
-        if (s.pressureBC == PressureBC::tractionBalance && media.cell(P).compressibility() == 0 &&
+        if (s.interfacePressureBC == PressureBC::tractionBalance && media.cell(P).compressibility() == 0 &&
             media.cell(N).compressibility() == 0)
-            top.fail("pressure_bc", "\"traction-balance\" at an interface between two incompressible media leaves "
+            top.fail(top.has("interface_pressure_bc") ? "interface_pressure_bc" : "pressure_bc",
+                     "\"traction-balance\" at an interface between two incompressible media leaves "
                                     "its face pressures undetermined (use \"cell-pressure\")");
         // The static loop lags the interface's pressure correction; a fluid cell,
         // held there by its regularising shear modulus alone, can answer it with
         // a gain of about K/mu (solver/README.md): measured on the Lame cylinder
         // with its gas (reports/fsi/README.md), while the water column converges.
         if (s.time.steady && s.strategy == Strategy::segregated && (media.isFluid(P) || media.isFluid(N))) {
-            s.warnings.push_back("pressure_bc \"" + std::string(pressureBCName(s.pressureBC)) +
+            s.warnings.push_back("interface pressure condition \"" + std::string(pressureBCName(s.interfacePressureBC)) +
                                  "\" at a fluid-solid interface under the segregated static loop: on the Lame cylinder "
                                  "with its gas (reports/fsi/README.md) the loop diverged or did not converge for every "
                                  "wall thickness; use solver.strategy \"coupled\" or pressure_bc \"cell-pressure\"");

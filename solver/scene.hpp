@@ -102,6 +102,7 @@ struct Scene {
     // velocity-pressure formulation only
     PisoControls piso;
     PressureBC pressureBC = PressureBC::normalMomentum;
+    PressureBC interfacePressureBC = PressureBC::cellPressure;  // interface_pressure_bc (default: pressure_bc's)
     std::vector<ProbeSpec> probes;
     int probeEvery;
     long fieldsEvery = 0;  // output.fields_every: VTK frames every N steps (0: the final fields only)

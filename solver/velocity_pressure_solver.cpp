@@ -83,14 +83,14 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
     // The paper's pressure conditions at the material interfaces too
     // (solver/README.md, "The interface's pressure conditions")
     const size_t nI = devSigma_.interfaces().size();
-    if (nI && controls.pressureBC == PressureBC::tractionBalance) {
+    if (nI && controls.interfacePressureBC == PressureBC::tractionBalance) {
         for (int f : devSigma_.interfaces())  // (scene.cpp refuses it first)
             if (psi_[mesh.owner[f]] == 0.0 && psi_[mesh.neighbour[f]] == 0.0)
                 throw InputError("pressure_bc: \"traction-balance\" at an interface between two incompressible "
                                  "media leaves its face pressures undetermined (use \"cell-pressure\")");
         devSigma_.computeConstitutivePressures(mat.perLaw([](const Elasticity& e) { return e.compressibility(); }));
     }
-    if (nI && controls.pressureBC != PressureBC::cellPressure) {
+    if (nI && controls.interfacePressureBC != PressureBC::cellPressure) {
         pIf_ = pJumps_;
         ifCorrP_.assign(nI, 0.0);
         ifCorrN_.assign(nI, 0.0);
@@ -171,7 +171,7 @@ void VelocityPressureSolver::interfacePressureCorrections(const std::vector<Vec2
     if (!interfaceGivenPressure()) return;
     for (size_t k = 0; k < pIf_.faces->size(); ++k) {
         const int f = (*pIf_.faces)[k], P = mesh_.owner[f], N = mesh_.neighbour[f];
-        if (controls_.pressureBC == PressureBC::tractionBalance) {
+        if (controls_.interfacePressureBC == PressureBC::tractionBalance) {
             ifCorrP_[k] = devSigma_.constitutivePressures().owner[k] - p_.cells[P];
             ifCorrN_[k] = devSigma_.constitutivePressures().neighbour[k] - p_.cells[N];
             continue;
@@ -271,11 +271,11 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
 void VelocityPressureSolver::momentumEquation(bool inertia, Assemble what, FvMatrix<Vec2>& UEqn) {
     devSigma_.divSigma(D_, divDevEqn_, what);
     // Its value at D, for the normal-momentum pressure condition of the same loop
-    if (controls_.pressureBC == PressureBC::normalMomentum) divDevEqn_.value(D_.cells, divDev_);
+    if (normalMomentumAnywhere()) divDevEqn_.value(D_.cells, divDev_);
     divDevEqn_.substitute(Dstar_.cells, half_, UEqn, what);
     if (rateActive_ && inertia) {  // + div(2 eta dev(sym grad U)), implicit in U
         viscous_->divSigma(U_, *viscEqn_, what);
-        if (controls_.pressureBC == PressureBC::normalMomentum) {
+        if (normalMomentumAnywhere()) {
             viscEqn_->value(U_.cells, divVisc_);
             for (size_t i = 0; i < divVisc_.size(); ++i) divDev_[i] += divVisc_[i];
         }

@@ -163,7 +163,11 @@ private:
     // cell's plus a correction, lagged (unknowns of the coupled step): d n.grad(p)
     // from its momentum equation (normal momentum), or the constitutive face
     // pressure's difference from the cell's (traction balance).
-    bool interfaceGivenPressure() const { return controls_.pressureBC != PressureBC::cellPressure && !pIf_.empty(); }
+    bool interfaceGivenPressure() const { return controls_.interfacePressureBC != PressureBC::cellPressure && !pIf_.empty(); }
+    // d n.grad(p) from the momentum equation is needed (a side's or an interface's normal momentum)
+    bool normalMomentumAnywhere() const {
+        return controls_.pressureBC == PressureBC::normalMomentum || controls_.interfacePressureBC == PressureBC::normalMomentum;
+    }
     FaceValues<double> pIf_;             // the face pressures given to the closure
     std::vector<double> ifCorrP_, ifCorrN_;
     void givenInterfacePressures();

@@ -77,6 +77,7 @@ public:
         : out(std::move(out)), quick(quick), runner(this->out + "/runs"),
           levels(quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 4, 8}),
           waveClosures(quick ? std::vector<std::string>{"cell-pressure"} : closures),
+          waveVariants(quick ? waveClosures : withMixed(closures)),
           strategies(quick ? std::vector<std::string>{"coupled"} : std::vector<std::string>{"coupled", "segregated"}),
           cylClosures(quick ? std::vector<std::string>{"cell-pressure"} : closures),
           solidCells(quick ? std::vector<int>{4, 8} : std::vector<int>{8, 16, 32}),
@@ -100,7 +101,13 @@ private:
     const bool quick;
     Runner runner;
     const std::vector<int> levels;  // mesh k: dx = 5 mm / k, dt = 1.6875 us / k (fluid Courant 0.5)
-    const std::vector<std::string> waveClosures, strategies, cylClosures;
+    const std::vector<std::string> waveClosures, waveVariants, strategies, cylClosures;
+    // The waves also with the side's and the interface's conditions apart:
+    // "a+b" is pressure_bc a at the pulse's side, interface_pressure_bc b.
+    static std::vector<std::string> withMixed(std::vector<std::string> v) {
+        v.push_back("cell-pressure+traction-balance");
+        return v;
+    }
     const std::vector<double> ratios = {0.01, 0.05, 0.1, 0.5, 1, 2};
     const std::vector<int> solidCells;  // radial cells in the wall
     const std::vector<int> shearCells;  // cells across the shear layers (3 cm): dt = T/200 on 30, with the mesh
@@ -136,7 +143,7 @@ private:
         probe("fluid_side", kInterface - dx / 2, {"p"});  // the cells on either side of the interface
         probe("solid_side", kInterface + dx / 2, {"p", "sigma"});
         json j = {{"title", "plane pulse, " + p.label}, {"formulation", "velocity-pressure"}, {"plane", "strain"},
-                  {"pressure_bc", closure},
+                  {"pressure_bc", closure.substr(0, closure.find('+'))},
                   {"mesh", {{"type", "rectangle"}, {"length", kLength}, {"height", dx}, {"nx", 300 * k}, {"ny", 1}}},
                   {"material", {{"E", p.w.E}, {"nu", p.w.nu}, {"rho", p.w.rhoS}}},
                   {"regions", {{{"name", "water"}, {"fluid", {{"rho", p.w.rhoF}, {"bulk_modulus", p.w.K}}},
@@ -146,6 +153,7 @@ private:
                   {"time", {{"scheme", "bdf2"}, {"dt", 1.6875e-6 / k}, {"end", kEnd}}},
                   {"solver", {{"strategy", strategy}}},
                   {"probes", probes}};
+        if (closure.find('+') != std::string::npos) j["interface_pressure_bc"] = closure.substr(closure.find('+') + 1);
         return j;
     }
 
@@ -166,7 +174,7 @@ private:
         std::vector<Run> runs{{snapshotName(), snapshotScene()}};
         for (const auto& p : pairs)
             for (int k : levels)
-                for (const auto& c : waveClosures)
+                for (const auto& c : waveVariants)
                     for (const auto& s : strategies) runs.push_back({waveName(p, k, c, s), waveScene(p, k, c, s)});
         return runs;
     }
@@ -258,7 +266,7 @@ private:
             // the transmitted one passes the solid probe before its echo from the far end.
             const double split = kInterface / cf + 0.5 * kPulse;  // between the two peaks' arrivals
             const double solidUntil = kInterface / cf + (kSolidProbe - kInterface) / cs + 2 * (kLength - kSolidProbe) / cs;
-            for (const auto& c : waveClosures)
+            for (const auto& c : waveVariants)
                 for (const auto& s : strategies) {
                     std::vector<double> eR, eT, eJ;
                     for (int k : levels) {

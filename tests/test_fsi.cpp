@@ -163,31 +163,86 @@ json planeWave(double E, double nu, double rho) {
 // Measured on this mesh: R within 0.08% (steel) and 0.18% (foam), T 0.17% and
 // 0.12%, the jump 0.003% and 0.014% (reports/fsi/waves.md); the bounds leave a
 // factor of about 3 (a wrong interface traction moves R by its own size).
+namespace {
+struct WaveReading { double R, T, jump; };
+// A pulse run: R and T on the mean of the two cells either side of 0.25 m and
+// 0.75 m, the jump on the interface's cells when the water's peaks.
+WaveReading readWave(const json& scene, const an::PlaneWaveInterface& w) {
+    Scene s = parseScene(scene);
+    const Mesh mesh = buildMesh(s.mesh);
+    auto f = makeFormulation(s, mesh);
+    const double split = 0.5 / w.fluidSpeed() + 0.5 * 1.35e-4;
+    double inc = 0, ref = 0, trs = 0, jumpAtPeak = 0, pfPeak = 0;
+    for (long n = 0; n < s.time.steps; ++n) {
+        f->advance();
+        f->prepareOutput();
+        const std::vector<double> p = f->pressure();
+        const std::vector<Tensor2> sig = f->stress();
+        const double t = f->time(), pf = 0.5 * (p[99] + p[100]), sxx = 0.5 * (sig[299](0, 0) + sig[300](0, 0));
+        if (t < split) inc = std::max(inc, pf);
+        else if (std::abs(pf) > std::abs(ref)) ref = pf;
+        if (std::abs(sxx) > std::abs(trs)) trs = sxx;  // its echo returns after the end
+        if (p[199] > pfPeak) pfPeak = p[199], jumpAtPeak = p[200] / p[199];
+    }
+    return {ref / inc, -trs / inc, jumpAtPeak};
+}
+struct Solid { double E, nu, rho; };
+const Solid kSteel{200e9, 0.3, 7850}, kFoam{5.014e8, 0.3, 300};
+}  // namespace
+
 TEST_CASE("plane pulse through water on steel and on foam: R, T and the pressure jump", "[fsi][waves]") {
-    struct Solid { double E, nu, rho; };
-    for (const Solid& sd : {Solid{200e9, 0.3, 7850}, Solid{5.014e8, 0.3, 300}}) {
+    for (const Solid& sd : {kSteel, kFoam}) {
         CAPTURE(sd.E);
         const an::PlaneWaveInterface w{1000, 2.2e9, sd.E, sd.nu, sd.rho};
-        Scene s = parseScene(planeWave(sd.E, sd.nu, sd.rho));
-        const Mesh mesh = buildMesh(s.mesh);
-        auto f = makeFormulation(s, mesh);
-        const double split = 0.5 / w.fluidSpeed() + 0.5 * 1.35e-4;
-        double inc = 0, ref = 0, trs = 0, jumpAtPeak = 0, pfPeak = 0;
-        for (long n = 0; n < s.time.steps; ++n) {
-            f->advance();
-            f->prepareOutput();
-            const std::vector<double> p = f->pressure();
-            const std::vector<Tensor2> sig = f->stress();
-            const double t = f->time(), pf = 0.5 * (p[99] + p[100]), sxx = 0.5 * (sig[299](0, 0) + sig[300](0, 0));
-            if (t < split) inc = std::max(inc, pf);
-            else if (std::abs(pf) > std::abs(ref)) ref = pf;
-            if (std::abs(sxx) > std::abs(trs)) trs = sxx;  // its echo returns after the end
-            if (p[199] > pfPeak) pfPeak = p[199], jumpAtPeak = p[200] / p[199];
-        }
-        CHECK(ref / inc == Approx(w.reflection()).epsilon(0.005));
-        CHECK(-trs / inc == Approx(w.transmission()).epsilon(0.005));
-        CHECK(jumpAtPeak == Approx(w.pressureJump()).epsilon(5e-4));
+        const WaveReading r = readWave(planeWave(sd.E, sd.nu, sd.rho), w);
+        CHECK(r.R == Approx(w.reflection()).epsilon(0.005));
+        CHECK(r.T == Approx(w.transmission()).epsilon(0.005));
+        CHECK(r.jump == Approx(w.pressureJump()).epsilon(5e-4));
     }
+}
+
+// The paper's traction balance at the interface itself, the pulse's side closed
+// with the cell pressure (interface_pressure_bc), both strategies.  Measured on
+// this mesh: R 0.23% (steel) and 0.011% (foam) off, T 0.008% and 0.13%, the
+// jump on the interface cells 1.10% and 0.60% (coupled); the segregated PISO 2x4
+// within 2.2e-5 of the coupled R, 4e-6 of T, 1.2e-3 of the jump.  Bounds: R, T
+// 0.5% as above, the jump 1.5%, the strategies 1e-4 (R, T) and 3e-3 (the jump:
+// PISO's splitting error on the interface cells).
+TEST_CASE("plane pulse with traction balance at the interface: both strategies", "[fsi][waves][interface]") {
+    for (const Solid& sd : {kSteel, kFoam}) {
+        CAPTURE(sd.E);
+        const an::PlaneWaveInterface w{1000, 2.2e9, sd.E, sd.nu, sd.rho};
+        WaveReading r[2];
+        for (int k = 0; k < 2; ++k) {
+            json j = planeWave(sd.E, sd.nu, sd.rho);
+            j["interface_pressure_bc"] = "traction-balance";
+            j["solver"]["strategy"] = k ? "segregated" : "coupled";
+            r[k] = readWave(j, w);
+            CAPTURE(k);
+            CHECK(r[k].R == Approx(w.reflection()).epsilon(0.005));
+            CHECK(r[k].T == Approx(w.transmission()).epsilon(0.005));
+            CHECK(r[k].jump == Approx(w.pressureJump()).epsilon(0.015));
+        }
+        CHECK(r[1].R == Approx(r[0].R).epsilon(1e-4));
+        CHECK(r[1].T == Approx(r[0].T).epsilon(1e-4));
+        CHECK(r[1].jump == Approx(r[0].jump).epsilon(3e-3));
+    }
+}
+
+TEST_CASE("interface_pressure_bc: defaults to pressure_bc, its own choice, velocity-pressure only", "[fsi][input]") {
+    json j = loadJson_("../studies/scenes/fsi_plane_wave.json");
+    CHECK(parseScene(j).interfacePressureBC == PressureBC::cellPressure);
+    j["pressure_bc"] = "normal-momentum";
+    CHECK(parseScene(j).interfacePressureBC == PressureBC::normalMomentum);
+    j["interface_pressure_bc"] = "traction-balance";
+    const Scene s = parseScene(j);
+    CHECK(s.pressureBC == PressureBC::normalMomentum);
+    CHECK(s.interfacePressureBC == PressureBC::tractionBalance);
+    j["interface_pressure_bc"] = "balance";
+    CHECK_THROWS_WITH(parseScene(j), Catch::Contains("interface_pressure_bc"));
+    json d = loadJson_("../studies/scenes/beam20x5.json");
+    d["interface_pressure_bc"] = "cell-pressure";
+    CHECK_THROWS_WITH(parseScene(d), Catch::Contains("belongs to the \"velocity-pressure\" formulation only"));
 }
 
 namespace {
