@@ -370,43 +370,46 @@ TEST_CASE("a moving wall in a static scene, and velocity without its vector, are
     }
 }
 
+namespace {
+// Whether the scene's warnings include one that contains the fragment
+bool warnedOf(const json& j, const std::string& fragment) {
+    for (const auto& w : parseScene(j).warnings)
+        if (w.find(fragment) != std::string::npos) return true;
+    return false;
+}
+}  // namespace
+
 TEST_CASE("traction balance on a fluid's pressure side under the segregated loops is warned of", "[fsi][defaults]") {
     json j = loadJson_("../studies/scenes/fsi_plane_wave.json");
     j["solver"]["strategy"] = "segregated";
     j["pressure_bc"] = "traction-balance";
-    auto warned = [](const Scene& s) {
-        for (const auto& w : s.warnings)
-            if (w.find("odd-even") != std::string::npos) return true;
-        return false;
-    };
-    CHECK(warned(parseScene(j)));
+    CHECK(warnedOf(j, "odd-even"));
     j["pressure_bc"] = "cell-pressure";
-    CHECK_FALSE(warned(parseScene(j)));
+    CHECK_FALSE(warnedOf(j, "odd-even"));
     j["pressure_bc"] = "traction-balance";
     j["solver"]["strategy"] = "coupled";
-    CHECK_FALSE(warned(parseScene(j)));
+    CHECK_FALSE(warnedOf(j, "odd-even"));
 }
 
 // The paper's conditions at a fluid interface under the segregated static loop:
-// the Lame cylinder with its gas diverged or stalled for every wall thickness
-// (reports/fsi/README.md), so such a scene is warned of.
+// the Lame cylinder with its gas diverged or stalled at each wall thickness
+// measured (reports/fsi/README.md), so such a scene is warned of.
 TEST_CASE("the interface's normal momentum or traction balance under the segregated static loop is warned of",
           "[fsi][defaults]") {
+    const std::string w = "segregated static loop";
     json j = loadJson_("../studies/scenes/fsi_cylinder.json");
     j["solver"] = {{"strategy", "segregated"}};
-    auto warned = [](const Scene& s) {
-        for (const auto& w : s.warnings)
-            if (w.find("segregated static loop") != std::string::npos) return true;
-        return false;
-    };
     for (const char* pbc : {"normal-momentum", "traction-balance"}) {
         CAPTURE(pbc);
         j["pressure_bc"] = pbc;
-        CHECK(warned(parseScene(j)));
+        CHECK(warnedOf(j, w));
     }
     j["pressure_bc"] = "cell-pressure";
-    CHECK_FALSE(warned(parseScene(j)));
+    CHECK_FALSE(warnedOf(j, w));
+    j["interface_pressure_bc"] = "normal-momentum";  // the interface's own choice counts
+    CHECK(warnedOf(j, w));
     j["pressure_bc"] = "traction-balance";
+    j.erase("interface_pressure_bc");
     j["solver"]["strategy"] = "coupled";
-    CHECK_FALSE(warned(parseScene(j)));
+    CHECK_FALSE(warnedOf(j, w));
 }
