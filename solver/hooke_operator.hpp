@@ -90,9 +90,6 @@ public:
     // cells' pressures D_f was last computed with.
     const std::vector<double>& interfaceCompliance() const { return compliance_; }
     double interfacePressureJump(size_t k) const { return cellJump_[k]; }
-    // The face pressure of each side of each interface, from the last closure
-    const std::vector<double>& interfaceOwnerPressure() const { return pOwner_; }
-    const std::vector<double>& interfaceNeighbourPressure() const { return pNeighbour_; }
     // How the face pressures are found: given, each side's face pressure, read
     // at each closure (InterfacePressure::given).
     void setInterfacePressure(InterfacePressure mode, const FaceValues<double>* given = nullptr);
