@@ -119,11 +119,12 @@ public:
     static int index(bool transient, const TimeScheme& s) {
         return !transient ? 0 : (s.start && s.scheme == Scheme::bdf2) ? 1 : 2;
     }
-    // System k, probed from make() the first time it is needed; later, its
-    // constant part is re-evaluated when the loads vary in time.
+    // System k, probed from make() the first time it is needed (and every
+    // time when its matrix changes from step to step: a fluid's convection);
+    // otherwise its constant part is re-evaluated when the loads vary in time.
     template <class Make>
-    CoupledStep& at(int k, const Mesh& mesh, Make make, Factorisation how, bool constantsVary) {
-        if (!step_[k]) step_[k] = std::make_unique<CoupledStep>(mesh, make(), how);
+    CoupledStep& at(int k, const Mesh& mesh, Make make, Factorisation how, bool constantsVary, bool matrixVaries = false) {
+        if (!step_[k] || matrixVaries) step_[k] = std::make_unique<CoupledStep>(mesh, make(), how);
         else if (constantsVary) step_[k]->updateConstants();
         return *step_[k];
     }

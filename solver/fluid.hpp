@@ -24,6 +24,7 @@ struct Fluid {
     double rho = 0;          // density [kg/m^3]
     double bulkModulus = 0;  // K [Pa] of the barotropic law (Eq. 14); infinite: incompressible
     double viscosity = 0;    // dynamic viscosity eta [Pa s]
+    Convection convection = Convection::none;  // rho U.grad(U) in the momentum equation (Eq. 2)
     static constexpr double kShearRegulariser = 1e-8;
 
     double soundSpeed() const { return std::sqrt(bulkModulus / rho); }

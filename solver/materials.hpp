@@ -17,15 +17,20 @@ struct Materials {
     std::vector<int> ofCell;       // index into list, per cell
     std::vector<char> fluid;       // per material: a fluid region's (fluid.hpp)
     std::vector<double> viscosity; // per material: eta [Pa s] (0 for solids)
+    std::vector<Convection> convection;  // per material: a fluid's convective term (none for solids)
 
     Materials() = default;
-    Materials(const Elasticity& m, int nCells) : list{m}, ofCell(nCells, 0), fluid{0}, viscosity{0.0} {}
-    void add(const Elasticity& e) { list.push_back(e), fluid.push_back(0), viscosity.push_back(0.0); }
+    Materials(const Elasticity& m, int nCells)
+        : list{m}, ofCell(nCells, 0), fluid{0}, viscosity{0.0}, convection{Convection::none} {}
+    void add(const Elasticity& e) {
+        list.push_back(e), fluid.push_back(0), viscosity.push_back(0.0), convection.push_back(Convection::none);
+    }
     // A fluid with the regularising shear modulus of its own bulk modulus and
     // the solids' smallest shear modulus, minSolidMu (fluid.hpp).
     void add(const Fluid& f, double minSolidMu) {
         const double mu = Fluid::kShearRegulariser * std::min(f.bulkModulus, minSolidMu);
         list.push_back(f.elastic(mu)), fluid.push_back(1), viscosity.push_back(f.viscosity);
+        convection.push_back(f.convection);
     }
 
     bool isFluid(int cell) const { return fluid[ofCell[cell]]; }
@@ -75,6 +80,12 @@ struct Materials {
     bool anyViscous() const {
         for (size_t k = 0; k < viscosity.size(); ++k)
             if (viscosity[k] > 0 && std::count(ofCell.begin(), ofCell.end(), int(k))) return true;
+        return false;
+    }
+    Convection convectionOf(int cell) const { return convection[ofCell[cell]]; }
+    bool anyConvection() const {
+        for (size_t i = 0; i < ofCell.size(); ++i)
+            if (convectionOf(int(i)) != Convection::none) return true;
         return false;
     }
     double maxE() const {

@@ -165,6 +165,7 @@ void Sp(const Mesh& m, const std::vector<double>& coeff, FvMatrix<T>& M, Assembl
     for (int i = 0; i < m.nCells(); ++i) M.diag[i] = coeff[i] * m.V[i] * ones<T>();
 }
 template void Sp(const Mesh&, const std::vector<double>&, FvMatrix<double>&, Assemble);
+template void Sp(const Mesh&, const std::vector<double>&, FvMatrix<Vec2>&, Assemble);
 template FvMatrix<double> Sp(const Mesh&, double);
 template FvMatrix<Vec2> Sp(const Mesh&, double);
 template void Sp(const Mesh&, double, FvMatrix<double>&, Assemble);
@@ -279,27 +280,38 @@ template void d2dt2(const Mesh&, const std::vector<double>&, const TimeScheme&, 
                     const History<Vec2>&, FvMatrix<Vec2>&, Assemble);
 
 template <class T>
-FvMatrix<T> div(const Mesh& m, const std::vector<double>& F, const Field<T>& phi) {
-    FvMatrix<T> M(m);
-    M.makeNonSymmetric();
+void div(const Mesh& m, const std::vector<double>& F, const Field<T>& phi, Convection scheme, FvMatrix<T>& M,
+         Assemble what) {
+    M.clear(what);
+    if (what == Assemble::whole) M.makeNonSymmetric();
     const T one = ones<T>();
-    for (int f = 0; f < m.nInternalFaces(); ++f) {
-        const int P = m.owner[f], N = m.neighbour[f];
-        if (F[f] >= 0) {  // from P to N: phi_f = phi_P
-            M.diag[P] += F[f] * one;
-            M.lower[f] -= F[f];
-        } else {  // from N to P: phi_f = phi_N
-            M.off[f] += F[f];
-            M.diag[N] -= F[f] * one;
+    const bool upwind = scheme == Convection::upwind;
+    if (what == Assemble::whole)
+        for (int f = 0; f < m.nInternalFaces(); ++f) {
+            const int P = m.owner[f], N = m.neighbour[f];
+            // phi_f = wP phi_P + (1 - wP) phi_N: upwind wP = 1 (F >= 0) or 0, linear the interpolation weight
+            const double wP = upwind ? (F[f] >= 0 ? 1.0 : 0.0) : m.w[f];
+            M.diag[P] += F[f] * wP * one;
+            M.off[f] += F[f] * (1.0 - wP);
+            M.lower[f] -= F[f] * wP;
+            M.diag[N] -= F[f] * (1.0 - wP) * one;
         }
-    }
     for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) {
         const int P = m.owner[f];
-        if (F[f] >= 0) M.diag[P] += F[f] * one;                          // outflow
-        else M.source[P] -= F[f] * phi.boundary[f - m.nInternalFaces()];  // inflow: the boundary value
+        if (upwind && F[f] >= 0) {  // outflow: the cell's value
+            if (what == Assemble::whole) M.diag[P] += F[f] * one;
+        } else {  // inflow, or a linear face value: the boundary value
+            M.source[P] -= F[f] * phi.boundary[f - m.nInternalFaces()];
+        }
     }
+}
+template <class T>
+FvMatrix<T> div(const Mesh& m, const std::vector<double>& F, const Field<T>& phi) {
+    FvMatrix<T> M(m);
+    div(m, F, phi, Convection::upwind, M, Assemble::whole);
     return M;
 }
+template void div(const Mesh&, const std::vector<double>&, const VectorField&, Convection, FvMatrix<Vec2>&, Assemble);
 template FvMatrix<double> div(const Mesh&, const std::vector<double>&, const ScalarField&);
 template FvMatrix<Vec2> div(const Mesh&, const std::vector<double>&, const VectorField&);
 

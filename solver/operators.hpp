@@ -8,7 +8,7 @@
 //   fvm::laplacian    div(Gamma grad phi): compact two-point normal gradient,
 //                     over-relaxed, with the non-orthogonal part deferred
 //   fvm::ddt/d2dt2    the time derivatives of time_scheme.hpp
-//   fvm::div          convection by given face fluxes, upwind (not symmetric)
+//   fvm::div          convection by given face fluxes, upwind or linear (not symmetric)
 #pragma once
 #include "fvmatrix.hpp"
 #include "time_scheme.hpp"
@@ -73,6 +73,11 @@ FvMatrix<T> laplacian(const Mesh& m, const std::vector<double>& GammaFace,
 // (FvMatrix::lower).
 template <class T>
 FvMatrix<T> div(const Mesh& m, const std::vector<double>& F, const Field<T>& phi);
+// The same with the face value `scheme` gives (linear: the interpolate, and
+// the boundary value on every boundary face; second order), into storage.
+template <class T>
+void div(const Mesh& m, const std::vector<double>& F, const Field<T>& phi, Convection scheme, FvMatrix<T>& out,
+         Assemble what = Assemble::whole);
 
 // An implicit source coeff * phi (per unit volume).
 template <class T>

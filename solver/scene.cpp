@@ -312,6 +312,18 @@ Fluid readFluid(Reader& m, const Scene& s) {
     }
     f.viscosity = m.number("viscosity", 0.0);
     if (!(f.viscosity >= 0 && f.viscosity <= 1e12)) m.fail("viscosity", "must be in [0, 1e12] Pa s (got " + show(f.viscosity) + ")");
+    // The convective term rho U.grad(U) (Eq. 2), only where asked: its face
+    // value linear (second order, the default) or upwind (first order, bounded).
+    if (m.boolean("convection", false)) {
+        f.convection = m.choice("convection_scheme", {"linear", "upwind"}, "linear") == "upwind" ? Convection::upwind
+                                                                                               : Convection::linear;
+        // The face velocities of its inflow faces come from the viscous
+        // operator's conditions, and a linear face value needs diffusion to stay
+        // bounded: an inviscid flow is not modelled (solver/README.md).
+        if (f.viscosity <= 0) m.fail("convection", "needs a viscous fluid (viscosity > 0): the inviscid convective flow is not modelled");
+    } else if (m.has("convection_scheme")) {
+        m.fail("convection_scheme", "is the convective term's scheme: it needs \"convection\": true");
+    }
     m.finish();
     return f;
 }
@@ -733,6 +745,33 @@ void chooseStrategy(Reader& top, Scene& s, const Limits& limits) {
              "\"pressure\" key (or put the side's cells in a fluid region)");
 }
 
+// Convective fluids: one face scheme for the grid (fvm::div takes one), and a
+// warning where the regularising shear modulus mu (fluid.hpp) would matter: it
+// acts on the displacement, which a mean flow makes grow as the integral of U,
+// so that by the end of the run its stress is about mu t_end / eta of the
+// viscous stress.
+void checkConvection(Scene& s, const Materials& media) {
+    Convection first = Convection::none;
+    for (size_t r = 0; r < s.regions.size(); ++r) {
+        const RegionSpec& reg = s.regions[r];
+        if (!reg.isFluid || reg.fluid.convection == Convection::none) continue;
+        if (first != Convection::none && reg.fluid.convection != first)
+            throw InputError("regions[" + std::to_string(r) + "].fluid.convection_scheme: all convective fluids of a "
+                             "scene take one scheme (another region asks for the other)");
+        first = reg.fluid.convection;
+        if (s.time.steady) continue;
+        const double mu = media.list[r + 1].mu(), ratio = mu * s.time.end / reg.fluid.viscosity;
+        const std::string what = "a mean flow makes the fluid's displacement grow, and its regularising shear modulus " +
+                                 show(mu) + " Pa (solver/README.md, \"Convection\") then adds a stress of about " +
+                                 show(ratio) + " times the viscous one by t = " + show(s.time.end) + " s";
+        // Above 1% the flow it gives is wrong (measured: 23 times, the suction profile 68% off)
+        if (ratio > 1e-2)
+            throw InputError("regions[" + std::to_string(r) + "].fluid.convection: " + what +
+                             ": the answer would be wrong; give the scene's solids a smaller modulus or shorten the run");
+        if (ratio > 1e-3) s.warnings.push_back("regions[" + std::to_string(r) + "].fluid: " + what);
+    }
+}
+
 // Fluid regions: no cell claimed by a fluid and another region (which medium
 // it holds would hang on the order of the list), and each side's condition one
 // that the media it touches take: a fluid boundary is a wall ("fixed", no
@@ -765,6 +804,7 @@ void checkFluids(Reader& top, Scene& s, const Mesh& mesh) {
                           "boundary is \"fixed\" (a no-slip wall), \"symmetry\" (a slip wall) or \"pressure\"");
         if (!fluid && type == "pressure") refusePressureOnSolid(top, side);
     }
+    checkConvection(s, media);
     if (s.formulation != FormulationKind::velocityPressure || s.interfacePressureBC == PressureBC::cellPressure) return;
     for (int f = 0; f < mesh.nInternalFaces(); ++f) {
         const int P = mesh.owner[f], N = mesh.neighbour[f];

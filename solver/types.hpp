@@ -20,6 +20,10 @@ struct Field {
 using ScalarField = Field<double>;
 using VectorField = Field<Vec2>;
 
+// A convective term and its face value: linear (second order) or upwind
+// (first order, bounded); none: no convection (a fluid's regions[].fluid.convection).
+enum class Convection { none, linear, upwind };
+
 inline Tensor2 symm(const Tensor2& G) { return 0.5 * (G + G.transpose()); }
 inline Tensor2 dev(const Tensor2& T) {
     // In-plane deviator of a 2D tensor: the out-of-plane component is handled

@@ -15,6 +15,7 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
     : mesh_(mesh), mat_(mat), rho_(mat.perCell([](const Elasticity& e) { return e.rho; })), bcs_(std::move(bcs)),
       scheme_(scheme), controls_(controls), bodyForce_(std::move(bodyForce)),
       devSigma_(mesh, mat.laws(true), mat.ofCell, bcs_),
+      convection_(mesh, mat), convEqn_(mesh),
       psi_(mat.perCell([](const Elasticity& e) { return e.compressibility(); })),
       divDevEqn_(mesh), ddtU_(mesh), UEqn_(mesh), UEqnP_(mesh), pEqn_(mesh), lapP_(mesh) {
     const int n = mesh.nCells(), nb = mesh.nBoundaryFaces(), nf = mesh.nFaces();
@@ -287,6 +288,14 @@ void VelocityPressureSolver::momentumEquation(bool inertia, Assemble what, FvMat
         fvm::ddt(mesh_, rho_, scheme_, Uhist_, ddtU_, what);
         UEqn.add(ddtU_, 1.0, what);
     }
+    if (inertia && convection_.active()) {  // + rho U.grad(U), implicit in U (Eq. 2)
+        convection_.assemble(U_, convEqn_, what);
+        UEqn.add(convEqn_, 1.0, what);
+        if (normalMomentumAnywhere()) {  // it belongs with rho dU/dt
+            convEqn_.value(U_.cells, convValue_);
+            for (size_t i = 0; i < convValue_.size(); ++i) divDev_[i] -= convValue_[i];
+        }
+    }
 }
 
 // The pressure equation for the current U and p (Eqs. 13-16), with the
@@ -491,7 +500,8 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     x.resize(coupledUnknowns(inertia));
     packHistory(inertia);
     // The probes disturb the fields; all of them are set from x and y below.
-    coupled_.at(k, mesh_, [&] { return affineStep(inertia); }, controls_.factorisation, bodyForce_ || loadsVary())
+    coupled_.at(k, mesh_, [&] { return affineStep(inertia); }, controls_.factorisation, bodyForce_ || loadsVary(),
+                inertia && convection_.active())
         .advance(y, x);
     unpackUnknowns(x);
     if (inertia) {
@@ -582,7 +592,8 @@ void VelocityPressureSolver::unpackHistory() {
 // Steps whose fields nobody reads, at once with the coupled step's power
 // (constant step only: after the start, without a time-dependent load).
 void VelocityPressureSolver::advanceMany(long steps) {
-    if (!coupled_.canPropagate(controls_.strategy, bodyForce_ || loadsVary(), time_)) return Formulation::advanceMany(steps);
+    if (!coupled_.canPropagate(controls_.strategy, bodyForce_ || loadsVary() || convection_.active(), time_))
+        return Formulation::advanceMany(steps);
     packHistory(true);
     coupled_[2].advanceMany(coupledY_, steps);
     unpackHistory();
@@ -682,6 +693,10 @@ StepInfo VelocityPressureSolver::advance() {
     // D* = D^n + h U^n
     for (int i = 0; i < mesh_.nCells(); ++i) Dstar_.cells[i] = D_.cells[i] + half_ * U_.cells[i];
     for (int b = 0; b < mesh_.nBoundaryFaces(); ++b) PhiStarB_[b] = PhiB_[b] + half_ * phiB_[b];
+    if (convection_.active()) {  // the step's fluxes, from U^n (and U^{n-1}): new coefficients
+        convection_.startStep(U_, scheme_.start);
+        assembledFor_ = AssemblyKey();
+    }
     if (controls_.strategy == Strategy::coupled) return solveCoupled(true);  // the history is its output
     updateDisplacementFluxStar();
     StepInfo info = iterate(true, controls_.piso.tolerance, controls_.piso.outer);

@@ -21,6 +21,7 @@
 //   phi_f = (H/a)_f . S - (V/a)_f snGrad(p) |S|.
 #pragma once
 #include "formulation.hpp"
+#include "convection.hpp"
 #include "coupled_step.hpp"
 #include "hooke_operator.hpp"
 #include "materials.hpp"
@@ -87,6 +88,12 @@ private:
     std::unique_ptr<FvMatrix<Vec2>> viscEqn_;
     std::vector<Vec2> divVisc_;
     void setRateActive(bool on);
+    // A fluid's convective term rho U.grad(U) (Eq. 2), where a scene asks for
+    // it; transient steps only.  Its fluxes change every step: the coupled
+    // step is then probed and factorised anew each step.
+    ConvectionTerm convection_;
+    FvMatrix<Vec2> convEqn_;
+    std::vector<Vec2> convValue_;
     std::vector<double> psi_; // 1/K per cell (0: incompressible)
     double half_ = 0.0;       // dt/2 of Eq. 8 (1 in the static solve: D = D* + U)
     VectorField D_, U_;       // D and U at t^{n+1} (current iterate)

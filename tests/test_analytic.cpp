@@ -6,6 +6,7 @@
 #include "lame.hpp"
 #include "plane_wave.hpp"
 #include "oscillating_shear.hpp"
+#include "suction_couette.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <gsl/gsl_errno.h>
@@ -228,4 +229,31 @@ TEST_CASE("oscillating shear: Stokes' second problem, the ODEs and the interface
     CHECK(os.shearStress(os.Hs + 1e-12, 0.013) == Approx(os.shearStress(os.Hs, 0.013)).epsilon(1e-6));
     CHECK(std::abs(os.amplitude(0.0)) < 1e-15);
     CHECK(os.velocity(os.Hs + os.Hf, 0.0123) == Approx(0.1 * std::sin(os.omega * 0.0123)).epsilon(1e-12));
+}
+
+TEST_CASE("Couette flow with suction: the asymptotic suction profile, the linear limit and the ODE", "[analytic][fsi]") {
+    // A thin layer (Re = 200): near the moving wall the asymptotic suction
+    // profile u/U0 = exp(-V s/nu), s the distance from the wall, whose
+    // displacement thickness is nu/V (Schlichting & Gersten, Boundary-Layer Theory).
+    const SuctionCouette thin{1.0, 0.2, 1e-3, 1.0};
+    CHECK(thin.reynolds() == Approx(200));
+    for (double s : {0.002, 0.005, 0.02})
+        CHECK(thin.velocity(thin.h - s) == Approx(std::exp(-thin.V * s / thin.nu)).epsilon(1e-12));
+    CHECK(thin.displacementThickness() == Approx(thin.nu / thin.V).epsilon(1e-12));
+    // The displacement thickness by quadrature (Simpson, 2000 intervals) for a thick layer
+    const SuctionCouette c{2.0, 0.1, 0.01, 1.0};
+    const int n = 2000;
+    double integral = 0;
+    for (int i = 0; i <= n; ++i) integral += (i == 0 || i == n ? 1 : i % 2 ? 4 : 2) * c.velocity(c.h * i / n) / c.U0;
+    CHECK(integral * c.h / (3 * n) == Approx(c.displacementThickness()).epsilon(1e-9));
+    // Re -> 0: the linear Couette profile
+    const SuctionCouette slow{1.0, 1e-9, 1.0, 1.0};
+    CHECK(slow.velocity(0.3) == Approx(0.3).epsilon(1e-8));
+    // V u' = nu u'' by central differences, and the walls' values
+    const double d = 1e-4, y = 0.8;
+    const double u1 = (c.velocity(y + d) - c.velocity(y - d)) / (2 * d);
+    const double u2 = (c.velocity(y + d) - 2 * c.velocity(y) + c.velocity(y - d)) / (d * d);
+    CHECK(c.V * u1 == Approx(c.nu * u2).epsilon(1e-6));
+    CHECK(c.velocity(0.0) == 0.0);
+    CHECK(c.velocity(c.h) == Approx(c.U0).epsilon(1e-14));
 }

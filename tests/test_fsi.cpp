@@ -8,10 +8,12 @@
 //    transmitted amplitudes against the impedances and the pressure jump;
 //  - the Lame cylinder with a gas annulus inside (the paper's Eqs. 17-20);
 //  - oscillating shear through a viscous fluid layer into a gel layer;
+//  - the convective term on Couette flow with uniform suction;
 //  - bad fluid scenes refused with a message naming the key.
 #include "lame.hpp"
 #include "oscillating_shear.hpp"
 #include "plane_wave.hpp"
+#include "suction_couette.hpp"
 #include "run.hpp"
 #include "scene.hpp"
 #include <catch2/catch.hpp>
@@ -412,4 +414,90 @@ TEST_CASE("the interface's normal momentum or traction balance under the segrega
     j.erase("interface_pressure_bc");
     j["solver"]["strategy"] = "coupled";
     CHECK_FALSE(warnedOf(j, w));
+}
+
+// The convective term (Eq. 2) on Couette flow with uniform suction, Re = 10
+// (studies/scenes/fsi_suction.json, 300 steps to the steady state): measured
+// max |u - u_exact|/U0 = 0.0441 on 16 cells and 0.0116 on 32 (order 1.93; 64:
+// 0.00302, 256: 1.9e-4, reports/fsi), both strategies to 1e-10 (the same
+// equations: the flux of the extrapolated velocity is fixed in a step).
+// Bounds: 0.015 on 32 cells and a fall by at least 3.3 from 16 (order >= 1.7;
+// upwind, first order, gives 1.8).  Without the term the computed profile is
+// the linear Couette one, exact on the mesh (to 1e-9, after 300 s).
+TEST_CASE("convection: Couette flow with suction against the exact profile, both strategies", "[fsi][convection][order]") {
+    const json base = loadJson_("../studies/scenes/fsi_suction.json");
+    const an::SuctionCouette ex{1.0, 0.1, 0.01, 1.0};
+    auto profile = [&](json j, int ny, const std::string& strategy) {
+        j["mesh"]["ny"] = ny;
+        j["solver"]["strategy"] = strategy;
+        Scene s = parseScene(j);
+        const Mesh mesh = buildMesh(s.mesh);
+        auto f = makeFormulation(s, mesh);
+        for (long n = 0; n < s.time.steps; ++n) f->advance();
+        std::vector<double> u;
+        for (int i = 0; i < mesh.nCells(); ++i) u.push_back(f->velocity()->cells[i].x());
+        for (int i = 0; i < mesh.nCells(); ++i) CHECK(f->velocity()->cells[i].y() == Approx(0.1).epsilon(1e-3));
+        return std::make_pair(mesh.C, u);
+    };
+    auto maxError = [&](const std::pair<std::vector<Vec2>, std::vector<double>>& r) {
+        double e = 0;
+        for (size_t i = 0; i < r.second.size(); ++i) e = std::max(e, std::abs(r.second[i] - ex.velocity(r.first[i].y())));
+        return e;
+    };
+    const auto c16 = profile(base, 16, "coupled"), c32 = profile(base, 32, "coupled");
+    const double e16 = maxError(c16), e32 = maxError(c32);
+    CAPTURE(e16, e32);
+    CHECK(e32 < 0.015);
+    CHECK(e16 / e32 > 3.3);
+    const auto s32 = profile(base, 32, "segregated");
+    for (size_t i = 0; i < s32.second.size(); ++i) CHECK(s32.second[i] == Approx(c32.second[i]).margin(1e-8));
+    json off = base;
+    off["regions"][0]["fluid"].erase("convection");
+    off["time"]["dt"] = 1.0, off["time"]["end"] = 300.0;  // its slowest mode decays as exp(-nu pi^2 t / h^2): slower
+    const auto o = profile(off, 16, "coupled");
+    for (size_t i = 0; i < o.second.size(); ++i) CHECK(o.second[i] == Approx(o.first[i].y()).margin(1e-9));
+}
+
+TEST_CASE("convection: needs a viscous fluid, one scheme, and a regulariser that stays small", "[fsi][convection][input]") {
+    const json base = loadJson_("../studies/scenes/fsi_suction.json");
+    auto message = [](const json& j) {
+        try {
+            parseScene(j);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    REQUIRE(message(base) == "accepted");
+    json j = base;
+    j["regions"][0]["fluid"]["viscosity"] = 0;
+    CHECK_THAT(message(j), Catch::Contains("regions[0].fluid.convection") && Catch::Contains("viscous"));
+    j = base;
+    j["regions"][0]["fluid"]["convection"] = "yes";
+    CHECK_THAT(message(j), Catch::Contains("convection") && Catch::Contains("true or false"));
+    j = base;
+    j["regions"][0]["fluid"]["convection_scheme"] = "quick";
+    CHECK_THAT(message(j), Catch::Contains("convection_scheme"));
+    j["regions"][0]["fluid"]["convection"] = false;
+    j["regions"][0]["fluid"]["convection_scheme"] = "upwind";
+    CHECK_THAT(message(j), Catch::Contains("convection_scheme") && Catch::Contains("needs"));
+    // Two convective fluids, two schemes
+    j = base;
+    j["regions"][0]["cells"] = {{"box", {{0, 0}, {0.05, 0.5}}}};
+    j["regions"].push_back(j["regions"][0]);
+    j["regions"][1]["name"] = "upper";
+    j["regions"][1]["cells"] = {{"box", {{0, 0.5}, {0.05, 1}}}};
+    j["regions"][1]["fluid"]["convection_scheme"] = "upwind";
+    CHECK_THAT(message(j), Catch::Contains("regions[1].fluid.convection_scheme") && Catch::Contains("one scheme"));
+    // A stiff solid makes the regulariser 1e-8 of it: 0.0038 Pa here, 23 times
+    // the viscous stress by t = 60 s (measured: the profile 68% off): refused.
+    j = base;
+    j["material"]["E"] = 1e6;
+    CHECK_THAT(message(j), Catch::Contains("regions[0].fluid.convection") && Catch::Contains("regularising"));
+    j["time"]["end"] = 0.2;  // 0.077 of it at 0.2 s: still refused; 2e-3 at 6 ms (warned)
+    CHECK_THAT(message(j), Catch::Contains("regularising"));
+    j["time"]["end"] = 0.006;
+    j["time"]["dt"] = 0.002;
+    REQUIRE(message(j) == "accepted");
+    CHECK(parseScene(j).warnings.size() == 1);
 }
