@@ -1,4 +1,4 @@
-# The fluid-solid interface figures.  Variables (gnuplot -e): what (wave|cylinder),
+# The fluid-solid interface figures.  Variables (gnuplot -e): what (wave|profile|suction|shear|cylinder),
 # data, out, term (png|svg|pdf).
 if (term eq "png") { set terminal pngcairo size 1000,600 font ",11" } else { if (term eq "svg") { set terminal svg size 1000,600 } else { set terminal pdfcairo size 6in,3.6in } }
 set output out
@@ -23,6 +23,15 @@ if (what eq "wave") {
     set arrow from 0.5, graph 0 to 0.5, graph 1 nohead dt 3
     plot data using 1:($2/1e3) skip 1 with lines lw 2 lc 1 title "p (water: the fluid's; steel: -tr(s)/3)", \
          data using 1:(-$3/1e3) skip 1 with lines lw 2 dt 2 lc 2 title "-s_xx"
+} else { if (what eq "suction") {
+    set title "Couette flow with suction (Re = 10): steady u across the gap, finest mesh" noenhanced
+    set xlabel "velocity u [m/s]"
+    set ylabel "y [m]"
+    set key inside right bottom
+    plot data using 2:1 skip 1 with lines lw 2 lc 1 title "exact", \
+         data using 3:1 skip 1 every 8 with points pt 6 ps 0.8 lc 2 title "convection, linear", \
+         data using 4:1 skip 1 with lines dt 2 lc 3 title "convection, upwind", \
+         data using 5:1 skip 1 with lines lw 2 dt 3 lc 4 title "no convection (linear Couette)"
 } else { if (what eq "shear") {
     set title "Oscillating shear: gel (y < 10 mm) and fluid, four phases of the last period" noenhanced
     set xlabel "velocity u [mm/s]"
@@ -38,6 +47,7 @@ if (what eq "wave") {
     set arrow from 1, graph 0 to 1, graph 1 nohead dt 3
     plot data using 1:3 skip 1 with lines lw 2 lc 1 title "exact (gas: p_in; wall: Lame)", \
          data using 1:2 skip 1 with points pt 7 ps 0.6 lc 2 title "computed"
+}
 }
 }
 }

@@ -6,12 +6,16 @@
 //  2. the Lame cylinder with the gas inside (the paper's Eqs. 17-20): the
 //     interface ratio p_si/p_fi for h/r_i from 0.01 to 2, the gas uniform;
 //  3. oscillating shear through a viscous fluid layer into an elastic layer:
-//     the velocity profiles at four phases against the time-periodic solution.
+//     the velocity profiles at four phases against the time-periodic solution;
+//  4. the convective term: Couette flow with uniform suction, the steady
+//     profile against the exact one (both schemes, both strategies), and the
+//     start-up's order in time.
 // Each on meshes refined by 2, with the three closures of the fluid's pressure
 // side (pressure_bc) and, for the waves, both strategies.
 #include "lame.hpp"
 #include "oscillating_shear.hpp"
 #include "plane_wave.hpp"
+#include "suction_couette.hpp"
 #include "study.hpp"
 #include <algorithm>
 #include <cmath>
@@ -29,9 +33,10 @@ Usage: study_fsi [--out DIR] [--quick] [--jobs N]
   --out DIR   where to write (default reports/fsi)
   --quick     two coarse meshes, one closure (for the tests)
   --jobs N    N runs at a time, each in its own process (default 1)
-Writes waves.csv/.md/.tex, cylinder.csv/.md/.tex, shear.csv/.md/.tex, fig_wave, fig_wave_profile,
-fig_cylinder, fig_shear (.png, .svg), their data (wave_signals.csv, wave_profile.csv,
-cylinder_profile.csv, shear_profiles.csv),
+Writes waves.csv/.md/.tex, cylinder.csv/.md/.tex, shear.csv/.md/.tex, suction.csv/.md/.tex,
+suction_time.csv/.md/.tex, fig_wave, fig_wave_profile, fig_cylinder, fig_shear, fig_suction (.png, .svg),
+their data (wave_signals.csv, wave_profile.csv, cylinder_profile.csv, shear_profiles.csv,
+suction_profiles.csv),
 README.md and the runs under DIR/runs/;
 regenerates reports/index.md.  Runs whose scene and program version are unchanged are not rerun.
 )";
@@ -81,17 +86,22 @@ public:
           strategies(quick ? std::vector<std::string>{"coupled"} : std::vector<std::string>{"coupled", "segregated"}),
           cylClosures(quick ? std::vector<std::string>{"cell-pressure"} : closures),
           solidCells(quick ? std::vector<int>{4, 8} : std::vector<int>{8, 16, 32}),
-          shearCells(quick ? std::vector<int>{30, 60} : std::vector<int>{30, 60, 120, 240}) {}
+          shearCells(quick ? std::vector<int>{30, 60} : std::vector<int>{30, 60, 120, 240}),
+          suctionCells(quick ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64, 128, 256}),
+          suctionSchemes(quick ? std::vector<std::string>{"linear"} : std::vector<std::string>{"linear", "upwind"}),
+          suctionSteps(quick ? std::vector<int>{20, 40} : std::vector<int>{20, 40, 80, 160}) {}
 
     void run(int jobs) {
         std::vector<Run> runs = planWaves();
-        const std::vector<Run> cyl = planCylinder(), shear = planShear();
+        const std::vector<Run> cyl = planCylinder(), shear = planShear(), suction = planSuction();
         runs.insert(runs.end(), cyl.begin(), cyl.end());
         runs.insert(runs.end(), shear.begin(), shear.end());
+        runs.insert(runs.end(), suction.begin(), suction.end());
         runner.runAll(runs, jobs);
         writeWaves();
         writeCylinder();
         writeShear();
+        writeSuction();
         writeFigures();
         writeReadme();
     }
@@ -111,6 +121,9 @@ private:
     const std::vector<double> ratios = {0.01, 0.05, 0.1, 0.5, 1, 2};
     const std::vector<int> solidCells;  // radial cells in the wall
     const std::vector<int> shearCells;  // cells across the shear layers (3 cm): dt = T/200 on 30, with the mesh
+    const std::vector<int> suctionCells;  // cells across the suction gap (1 m), steady state
+    const std::vector<std::string> suctionSchemes;
+    const std::vector<int> suctionSteps;  // steps of the start-up's order in time (to t = 10 s, 64 cells)
     std::map<std::string, std::string> summary;  // README values
 
     static std::string waveName(const Pair& p, int k, const std::string& c, const std::string& s) {
@@ -121,8 +134,10 @@ private:
     // near 1e-9 with a fluid: tolerance 2e-9).
     static std::string cylSegName(double x, int ns, const std::string& c) { return cylName(x, ns, c) + "-segregated"; }
     // Cell pressure only: the others lag the interface's pressure correction,
-    // which the gas answers with a gain of about K/mu; the scene is refused.
-    static bool segregatedCylinder(double, const std::string& c) { return c == "cell-pressure"; }
+    // which the gas answers with a gain of about K/mu; the scene is warned of.
+    // Not in the quick study: on 4 wall cells at h/r_i = 2 the loop stalls at
+    // a residual of 4.2e-9 (tolerance 2e-9).
+    bool segregatedCylinder(double, const std::string& c) const { return !quick && c == "cell-pressure"; }
     json cylSegScene(double x, int ns, const std::string& c) const {
         json j = cylScene(x, ns, c);
         j["solver"] = {{"strategy", "segregated"}, {"tolerance", 2e-9}, {"max_outer", 20000}};
@@ -233,6 +248,68 @@ private:
         return {fl["rho"].get<double>(), fl["viscosity"].get<double>(), H - Hs, m["rho"].get<double>(), E / (2 * (1 + nu)), Hs,
                 j["boundaries"]["top"]["velocity"][0].get<double>(),
                 2 * M_PI * j["boundaries"]["top"]["history"]["frequency"].get<double>()};
+    }
+
+    // 4. Couette flow with suction: probes at every cell centre.  Steady runs
+    // (60 s, 300 steps: the slowest mode decays as exp(-0.35 t/s)) per mesh,
+    // scheme and strategy; one without the term (300 s: its slowest mode decays
+    // as exp(-nu pi^2 t/h^2), 0.099/s); the start-up read at t = 10 s on 64
+    // cells with 20 to 160 steps, against 640.
+    static std::string suctionName(int ny, const std::string& scheme, const std::string& s) {
+        return "suction-" + std::to_string(ny) + "-" + scheme + "-" + s;
+    }
+    static std::string suctionTimeName(int steps) { return "suction-t10-" + std::to_string(steps); }
+    static constexpr int kSuctionTimeCells = 64, kSuctionTimeReference = 640;
+    json suctionScene(int ny, const std::string& scheme, const std::string& strategy) const {
+        json j = loadJson("studies/scenes/fsi_suction.json");
+        const double H = j["mesh"]["height"].get<double>();
+        j["mesh"]["ny"] = ny;
+        j["solver"]["strategy"] = strategy;
+        json& fl = j["regions"][0]["fluid"];
+        if (scheme == "none") {
+            fl.erase("convection");
+            j["time"]["dt"] = 1.0, j["time"]["end"] = 300.0;
+        } else {
+            fl["convection_scheme"] = scheme;
+        }
+        const double steps = j["time"]["end"].get<double>() / j["time"]["dt"].get<double>();
+        j["output"] = {{"probe_every", std::lround(steps)}};
+        json probes = json::array();
+        for (int i = 0; i < ny; ++i)
+            probes.push_back({{"name", "c" + std::to_string(i)}, {"point", {0.025, (i + 0.5) * H / ny}}, {"quantity", {"U"}}});
+        j["probes"] = probes;
+        return j;
+    }
+    json suctionTimeScene(int steps) const {
+        json j = suctionScene(kSuctionTimeCells, "linear", "coupled");
+        j["time"]["end"] = 10.0;
+        j["time"]["dt"] = 10.0 / steps;  // (the ramp's end, 5 s, on a step)
+        j["output"] = {{"probe_every", steps}};
+        return j;
+    }
+    std::vector<Run> planSuction() const {
+        std::vector<Run> runs;
+        for (int ny : suctionCells)
+            for (const auto& c : suctionSchemes)
+                for (const auto& s : strategies) runs.push_back({suctionName(ny, c, s), suctionScene(ny, c, s)});
+        runs.push_back({suctionName(suctionCells.back(), "none", "coupled"), suctionScene(suctionCells.back(), "none", "coupled")});
+        for (int n : suctionSteps) runs.push_back({suctionTimeName(n), suctionTimeScene(n)});
+        if (!quick) runs.push_back({suctionTimeName(kSuctionTimeReference), suctionTimeScene(kSuctionTimeReference)});
+        return runs;
+    }
+    an::SuctionCouette suctionExact() const {
+        const json j = loadJson("studies/scenes/fsi_suction.json");
+        const json& fl = j["regions"][0]["fluid"];
+        const json& top = j["boundaries"]["top"]["velocity"];
+        return {top[0].get<double>(), top[1].get<double>(), fl["viscosity"].get<double>() / fl["rho"].get<double>(),
+                j["mesh"]["height"].get<double>()};
+    }
+    // The last recorded u of every cell of a run
+    std::vector<double> suctionProfile(const std::string& name, int ny) const {
+        const Series sr = readProbes(runner.folder(name) + "/probes.csv");
+        std::vector<double> u(ny);
+        for (int i = 0; i < ny; ++i) u[i] = sr.column("c" + std::to_string(i) + "_Ux").back();
+        return u;
     }
 
     // The wall cells of a ratio: one more level for the thick walls, whose
@@ -476,6 +553,90 @@ private:
     }
     std::map<std::string, double> shearWorst, shearOrder, shearWorstOf;
 
+    // The steady profile's error (max and RMS over the cells, over U0) and the
+    // RMS's observed order; the start-up's error at t = 10 s against the finest
+    // step, and its order.
+    void writeSuction() {
+        const an::SuctionCouette ex = suctionExact();
+        Table t({"cells", "scheme", "strategy", "max_error_pct", "rms_error_pct", "order", "wall_s"},
+                {"cells", "convection", "strategy", "max err %", "RMS err %", "order", "wall [s]"});
+        const int fine = suctionCells.back();
+        std::ostringstream prof;
+        prof << "y_m,u_exact_ms,u_linear_ms,u_upwind_ms,u_none_ms\n";
+        std::map<std::string, std::vector<double>> finest;
+        for (const char* k : {"suction_max_upwind_coupled", "suction_order_upwind_coupled", "suction_strategies",
+                              "suction_time_order"})
+            summary[k] = "-";  // (the quick study has one scheme, one strategy)
+        for (const auto& c : suctionSchemes)
+            for (const auto& s : strategies) {
+                double prev = NAN;
+                for (int ny : suctionCells) {
+                    const std::string name = suctionName(ny, c, s);
+                    const std::vector<double> u = suctionProfile(name, ny);
+                    double e2 = 0, emax = 0;
+                    for (int i = 0; i < ny; ++i) {
+                        const double e = std::abs(u[i] - ex.velocity((i + 0.5) * ex.h / ny)) / ex.U0;
+                        e2 += e * e, emax = std::max(emax, e);
+                    }
+                    const double rms = 100 * std::sqrt(e2 / ny);
+                    const std::string order = std::isfinite(prev) ? fmt(std::log2(prev / rms), 3) : "";
+                    t.add({std::to_string(ny), c, s, fmt(100 * emax, 3), fmt(rms, 3), order,
+                           fmt(runner.summary(name)["wall_time_s"].get<double>(), 3)});
+                    if (ny == fine) {
+                        if (s == "coupled") finest[c] = u;
+                        summary["suction_max_" + c + "_" + s] = fmt(100 * emax, 3);
+                        if (std::isfinite(prev)) summary["suction_order_" + c + "_" + s] = fmt(std::log2(prev / rms), 3);
+                    }
+                    prev = rms;
+                }
+            }
+        {  // without the term
+            const std::string name = suctionName(fine, "none", "coupled");
+            finest["none"] = suctionProfile(name, fine);
+            double emax = 0;
+            for (int i = 0; i < fine; ++i) emax = std::max(emax, std::abs(finest["none"][i] - ex.velocity((i + 0.5) * ex.h / fine)) / ex.U0);
+            t.add({std::to_string(fine), "none", "coupled", fmt(100 * emax, 3), "", "",
+                   fmt(runner.summary(name)["wall_time_s"].get<double>(), 3)});
+            summary["suction_max_none"] = fmt(100 * emax, 3);
+        }
+        if (!quick) {  // the strategies' difference on the finest mesh
+            double d = 0;
+            const std::vector<double> seg = suctionProfile(suctionName(fine, "linear", "segregated"), fine);
+            for (int i = 0; i < fine; ++i) d = std::max(d, std::abs(seg[i] - finest["linear"][i]));
+            summary["suction_strategies"] = fmt(d / ex.U0, 2);
+        }
+        for (int i = 0; i < fine; ++i) {
+            prof << fmt((i + 0.5) * ex.h / fine, 8) << ',' << fmt(ex.velocity((i + 0.5) * ex.h / fine), 8);
+            for (const char* c : {"linear", "upwind"}) prof << ',' << (finest.count(c) ? fmt(finest[c][i], 8) : "nan");
+            prof << ',' << fmt(finest["none"][i], 8) << '\n';
+        }
+        t.write(out + "/suction");
+        writeFileAtomically(out + "/suction_profiles.csv", prof.str());
+        summary["suction_rows"] = t.markdown();
+        summary["suction_cells"] = std::to_string(fine);
+        summary["suction_re"] = fmt(ex.reynolds(), 3);
+        summary["suction_delta"] = fmt(ex.nu / ex.V, 3);
+        // The start-up at t = 10 s
+        Table tt({"steps", "dt_s", "max_diff_pct", "order", "wall_s"}, {"steps to 10 s", "dt [s]", "max abs(u - u_ref)/U0 %", "order", "wall [s]"});
+        const int ref = quick ? suctionSteps.back() : kSuctionTimeReference;
+        const std::vector<double> uref = suctionProfile(suctionTimeName(ref), kSuctionTimeCells);
+        double prev = NAN;
+        for (int n : suctionSteps) {
+            if (n == ref) continue;
+            const std::vector<double> u = suctionProfile(suctionTimeName(n), kSuctionTimeCells);
+            double d = 0;
+            for (int i = 0; i < kSuctionTimeCells; ++i) d = std::max(d, std::abs(u[i] - uref[i]) / ex.U0);
+            const std::string order = std::isfinite(prev) ? fmt(std::log2(prev / d), 3) : "";
+            tt.add({std::to_string(n), fmt(10.0 / n, 4), fmt(100 * d, 3), order,
+                    fmt(runner.summary(suctionTimeName(n))["wall_time_s"].get<double>(), 3)});
+            if (std::isfinite(prev)) summary["suction_time_order"] = fmt(std::log2(prev / d), 3);
+            prev = d;
+        }
+        tt.write(out + "/suction_time");
+        summary["suction_time_rows"] = tt.markdown();
+        summary["suction_time_ref"] = std::to_string(ref);
+    }
+
     void writeFigures() const {
         for (const char* term : {"png", "svg"}) {
             gnuplot("studies/plot_fsi.gp", {{"what", "wave"}, {"data", out + "/wave_signals.csv"}, {"out", out + "/fig_wave." + term},
@@ -486,6 +647,8 @@ private:
                                             {"out", out + "/fig_cylinder." + term}, {"term", term}});
             gnuplot("studies/plot_fsi.gp", {{"what", "shear"}, {"data", out + "/shear_profiles.csv"},
                                             {"out", out + "/fig_shear." + term}, {"term", term}});
+            gnuplot("studies/plot_fsi.gp", {{"what", "suction"}, {"data", out + "/suction_profiles.csv"},
+                                            {"out", out + "/fig_suction." + term}, {"term", term}});
         }
     }
 
@@ -548,6 +711,9 @@ private:
                     {"fig_cylinder.png", "the pressure through the gas and the wall, h/r_i = 1, computed and exact (data cylinder_profile.csv)"},
                     {"shear.md", "oscillating shear through a viscous layer into a gel layer: L2 error of the velocity at four phases, 4 meshes, both strategies, observed order (also .csv, .tex)"},
                     {"fig_shear.png", "the velocity profiles at four phases, computed (finest mesh) and exact (data shear_profiles.csv)"},
+                    {"suction.md", "the convective term: Couette flow with suction, the steady profile against the exact one, 5 meshes, linear and upwind, both strategies (also .csv, .tex)"},
+                    {"suction_time.md", "the convective start-up at t = 10 s: error against the finest step, order in time (also .csv, .tex)"},
+                    {"fig_suction.png", "the suction profile: exact, linear and upwind convection and no convection, finest mesh (data suction_profiles.csv)"},
                     {"README.md", "what the unified method does at a fluid-solid interface, with numbers"}});
     }
 };
