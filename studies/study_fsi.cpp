@@ -265,6 +265,11 @@ private:
         const double H = j["mesh"]["height"].get<double>();
         j["mesh"]["ny"] = ny;
         j["solver"]["strategy"] = strategy;
+        // The paper's fixed 2x4 loops do not converge the start-up's steps on
+        // the fine meshes (viscous number nu dt/dy^2 up to 130; residual 0.2-0.7
+        // at step 1): loops to a tolerance, above the residual's floor near
+        // steady state (1.4e-6).
+        if (strategy == "segregated") j["piso"] = {{"outer", 100}, {"tolerance", 1e-5}};
         json& fl = j["regions"][0]["fluid"];
         if (scheme == "none") {
             fl.erase("convection");
