@@ -570,7 +570,8 @@ private:
         prof << "y_m,u_exact_ms,u_linear_ms,u_upwind_ms,u_none_ms\n";
         std::map<std::string, std::vector<double>> finest;
         for (const char* k : {"suction_max_upwind_coupled", "suction_order_upwind_coupled", "suction_strategies",
-                              "suction_time_order"})
+                              "suction_time_order", "suction_max_linear_segregated", "suction_order_linear_segregated",
+                              "suction_max_upwind_segregated", "suction_order_upwind_segregated"})
             summary[k] = "-";  // (the quick study has one scheme, one strategy)
         for (const auto& c : suctionSchemes)
             for (const auto& s : strategies) {
