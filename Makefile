@@ -42,7 +42,7 @@ EXERCISE_SRC   := $(wildcard studies/exercises/*/exercise.cpp)
 EXERCISE_NAMES := $(patsubst studies/exercises/%/exercise.cpp,%,$(EXERCISE_SRC))
 EXERCISE_BIN   := $(EXERCISE_NAMES:%=$(BUILD)/exercises/%)
 
-.PHONY: all exercises answers worksheets deps check-deps deps-pandoc deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-layered study-fsi study-stability study-tradeoff bench bench-output render-paraview deps-paraview deps-slurm test-slurm deps-ssh test-sshlogin FORCE
+.PHONY: all exercises answers worksheets deps check-deps deps-pandoc deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-layered study-fsi study-waves study-stability study-tradeoff bench bench-output render-paraview deps-paraview deps-slurm test-slurm deps-ssh test-sshlogin FORCE
 # Keep the object files of the study programs (make would delete them as intermediates).
 .SECONDARY:
 
@@ -56,6 +56,7 @@ help:
 	@echo "make study-cylinder  the Lame cylinder (Eq. 17) on a curvilinear grid into reports/cylinder/"
 	@echo "make study-layered   several materials on one grid (layered bar, compound cylinder, layered cantilever) into reports/layered/"
 	@echo "make study-fsi       fluid and solid on one grid: a plane pulse through an interface, the Lame cylinder with its gas, into reports/fsi/"
+	@echo "make study-waves     pressure waves in compliant conduits: the planar channel with elastic walls, into reports/waves/"
 	@echo "make study-stability  step-map spectra and time runs (the stability map) into reports/stability/"
 	@echo "make study-tradeoff  wall time against error per formulation, scheme, dt and mesh (Pareto) into reports/tradeoff/"
 	@echo "  (any study) ENGINE=parallel JOBS=N: a study's runs as a job list run by GNU parallel, then collected"
@@ -236,6 +237,9 @@ study-layered: all
 
 study-fsi: all
 	$(call study,study_fsi,--jobs 2)
+
+study-waves: all
+	$(call study,study_waves,--jobs 2)
 
 # Two runs at a time (its time runs' wall times are not part of its results).
 study-stability: all

@@ -7,6 +7,7 @@
 #include "plane_wave.hpp"
 #include "oscillating_shear.hpp"
 #include "suction_couette.hpp"
+#include "compliant_channel.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <gsl/gsl_errno.h>
@@ -256,4 +257,18 @@ TEST_CASE("Couette flow with suction: the asymptotic suction profile, the linear
     CHECK(c.V * u1 == Approx(c.nu * u2).epsilon(1e-6));
     CHECK(c.velocity(0.0) == 0.0);
     CHECK(c.velocity(c.h) == Approx(c.U0).epsilon(1e-14));
+}
+
+TEST_CASE("compliant channel: the long-wave speed, its rigid limit and the slowing it is built for", "[analytic][waves]") {
+    // Water (c = 1483.2 m/s: 2.2 GPa, 1000 kg/m^3) in a rigid channel, and with walls
+    const CompliantChannel rigid{1000, 2.2e9, 0.01, 0.005, 1e30};
+    CHECK(rigid.speed() == Approx(1483.2397).epsilon(1e-7));
+    // 1/c^2 = rho (1/K + e/(a M)) evaluated directly
+    const CompliantChannel soft{1000, 2.2e9, 0.01, 0.005, 1.375e8};
+    CHECK(soft.speed() == Approx(1.0 / std::sqrt(1000 * (1 / 2.2e9 + 0.005 / (0.01 * 1.375e8)))).epsilon(1e-12));
+    CHECK(soft.liquidSpeed() / soft.speed() == Approx(3.0).epsilon(1e-12));  // K e/(a M) = 8
+    CHECK(CompliantChannel::modulusFor(2.2e9, 0.01, 0.005, 3.0) == Approx(1.375e8).epsilon(1e-12));
+    // The same compliance from a thicker, stiffer wall gives the same speed
+    const CompliantChannel thick{1000, 2.2e9, 0.01, 0.02, 5.5e8};
+    CHECK(thick.speed() == Approx(soft.speed()).epsilon(1e-12));
 }

@@ -310,3 +310,23 @@ TEST_CASE("study_layered --quick: the bar exact, the cylinder and cantilever tab
     CHECK(exists("test-layered/README.md"));
     CHECK(exists("test-layered/fig_layered_cylinder.png"));
 }
+
+// The compliant channel on the quick study's coarse mesh (10 mm x 2.5 mm cells,
+// water Courant number 1): the pulse's peak speed against the long-wave formula
+// 1/c^2 = rho_f (1/K_f + e/(a M)).  Measured: +0.29% nearly rigid, -0.66% at
+// K_f e/(a M) = 3 (half the water's speed), -0.85% at 8 (a third); bound 2%, the
+// issue's, and the slowest at least 2.9 times slower than the water.
+TEST_CASE("study_waves --quick: the compliant channel's wave speed within 2% of the long-wave formula", "[study][waves]") {
+    runQuick("study_waves", "test-waves");
+    const Csv t = readCsv("test-waves/channel.csv");
+    CHECK(t.header == "case,what,compliance,pulse_ms,rho_s,e_over_a,c_exact_ms,c_ms,error_pct,slowing,wall_s");
+    REQUIRE(t.rows.size() == 3);
+    for (const auto& r : t.rows) {
+        REQUIRE(r.size() == 11);
+        INFO(r[0] << ": " << r[8] << "%");
+        CHECK(std::abs(std::stod(r[8])) < 2.0);
+    }
+    CHECK(std::stod(t.rows[2][9]) > 2.9);
+    CHECK(exists("test-waves/README.md"));
+    CHECK(exists("test-waves/fig_channel_speed.png"));
+}

@@ -1,0 +1,26 @@
+# The compliant conduit figures.  Variables (gnuplot -e): what (speed|signals), data, out, term (png|svg|pdf).
+if (term eq "png") { set terminal pngcairo size 1000,600 font ",11" } else { if (term eq "svg") { set terminal svg size 1000,600 } else { set terminal pdfcairo size 6in,3.6in } }
+set output out
+set termoption noenhanced
+set datafile separator ","
+set grid
+if (what eq "speed") {
+    set title "Pulse in water between elastic walls: speed against the wall's compliance" noenhanced
+    set xlabel "wall compliance K_f e / (a M)"
+    set ylabel "c / c_water"
+    set logscale x
+    set xrange [5e-4:20]
+    set yrange [0:1.1]
+    set key inside left bottom
+    plot 1/sqrt(1+x) with lines lw 2 lc 1 title "long-wave formula 1/sqrt(1 + K_f e/(a M))", \
+         data using 1:2 skip 1 with points pt 7 ps 1.2 lc 2 title "computed (peak speed between x = 0.4 and 1.0 m)"
+} else {
+    set title "Pressure on the centreline: walls three times slower (K_f e/(a M) = 8) and nearly rigid" noenhanced
+    set xlabel "time t [ms]"
+    set ylabel "pressure p [kPa]"
+    set key outside right
+    plot data using 1:2 skip 1 with lines lw 2 lc 1 title "x = 0.4 m, compliant", \
+         data using 1:3 skip 1 with lines lw 2 lc 2 title "x = 1.0 m, compliant", \
+         data using 1:4 skip 1 with lines dt 2 lc 3 title "x = 0.4 m, near rigid", \
+         data using 1:5 skip 1 with lines dt 2 lc 4 title "x = 1.0 m, near rigid"
+}

@@ -1,0 +1,204 @@
+// study_waves: pressure waves in compliant conduits (issue 21).  So far the
+// planar channel with elastic walls: the speed of a long pressure pulse in
+// water between walls whose outer faces are held, against the long-wave
+// formula 1/c^2 = rho_f (1/K_f + e/(a M)) (analytic/compliant_channel.hpp),
+// across a sweep of wall compliance that slows the wave from 1x to 3x, and
+// where the formula stops holding: a shorter pulse (the liquid's transverse
+// inertia: dispersion), a heavy wall and a thick wall (wall inertia).
+#include "compliant_channel.hpp"
+#include "study.hpp"
+#include <cmath>
+#include <map>
+
+using namespace unifsi;
+using namespace unifsi::study;
+namespace an = unifsi::analytic;
+
+namespace {
+
+const char* usage = R"(study_waves - pressure waves in compliant conduits against the long-wave formula (issue 21)
+
+Usage: study_waves [--out DIR] [--quick] [--jobs N]
+  --out DIR   where to write (default reports/waves)
+  --quick     three coarse runs (for the tests)
+  --jobs N    N runs at a time, each in its own process (default 1)
+Writes channel.csv/.md/.tex, fig_channel_speed and fig_channel_signals (.png, .svg), their data
+(channel_speed.csv, channel_signals.csv), README.md and the runs under DIR/runs/;
+regenerates reports/index.md.  Runs whose scene and program version are unchanged are not rerun.
+)";
+
+// One run of the channel: the wall's compliance K_f e/(a M), the pulse's
+// duration, the wall's density and thickness over the half-width, the mesh
+// refinement and the interface's pressure condition.
+struct Channel {
+    std::string id, what;
+    double compliance, pulse, rhoS, eOverA;
+    int refine;
+    std::string interfaceBC;
+};
+
+constexpr double kA = 0.01, kRhoF = 1000, kKf = 2.2e9, kNu = 0.3, kX1 = 0.4, kX2 = 1.0, kLength = 1.5, kInlet = 0.05;
+constexpr double kDt = 1.6875e-6;  // water Courant number 0.5 on 5 mm cells
+
+class WavesStudy {
+public:
+    WavesStudy(std::string out, bool quick) : out(std::move(out)), quick(quick), runner(this->out + "/runs") {
+        const std::string tb = "traction-balance";
+        if (quick) {
+            cases = {{"q-b0.001", "near rigid", 1e-3, 8e-4, 1000, 0.5, 0, tb}, {"q-b3", "sweep", 3, 8e-4, 1000, 0.5, 0, tb},
+                     {"q-b8", "sweep", 8, 8e-4, 1000, 0.5, 0, tb}};
+            return;
+        }
+        for (double b : {1e-3, 0.1, 1.0, 3.0, 8.0})
+            cases.push_back({"b" + fmt(b), b == 1e-3 ? "near rigid" : "sweep", b, 8e-4, 1000, 0.5, 1, tb});
+        cases.push_back({"b8-pulse0.4", "shorter pulse (dispersion)", 8, 4e-4, 1000, 0.5, 1, tb});
+        cases.push_back({"b8-pulse0.2", "shorter pulse (dispersion)", 8, 2e-4, 1000, 0.5, 1, tb});
+        cases.push_back({"b8-heavy", "heavy wall (rho_s 8000)", 8, 8e-4, 8000, 0.5, 1, tb});
+        cases.push_back({"b8-thick", "thick wall (e = 2a)", 8, 8e-4, 1000, 2.0, 1, tb});
+        cases.push_back({"b8-fine", "mesh and step halved", 8, 8e-4, 1000, 0.5, 2, tb});
+        cases.push_back({"b8-cell-pressure", "interface cell-pressure", 8, 8e-4, 1000, 0.5, 1, "cell-pressure"});
+    }
+
+    void run(int jobs) {
+        std::vector<Run> runs;
+        for (const Channel& c : cases) runs.push_back({"channel-" + c.id, scene(c)});
+        runner.runAll(runs, jobs);
+        writeChannel();
+        writeFigures();
+        writeReadme();
+    }
+
+private:
+    const std::string out;
+    const bool quick;
+    Runner runner;
+    std::vector<Channel> cases;
+    std::map<std::string, std::string> summary;
+
+    an::CompliantChannel exact(const Channel& c) const {
+        const double e = c.eOverA * kA;
+        return {kRhoF, kKf, kA, e, kKf * e / (kA * c.compliance)};
+    }
+    // Mesh: 5 mm along (quick: 10 mm), the water's half-width in 8 rows (quick: 4), the wall in rows of the same height.
+    int rowsWater(const Channel& c) const { return (quick ? 4 : 8) * std::max(c.refine, 1); }
+    double dy(const Channel& c) const { return kA / rowsWater(c); }
+    double dt(const Channel& c) const { return quick ? 2 * kDt : kDt / std::max(c.refine, 1); }
+    // To the pulse's end passing x2 at the formula's speed (within the window before the far end's reflection returns)
+    long steps(const Channel& c) const { return std::lround(std::ceil((c.pulse + kX2 / exact(c).speed()) / dt(c))); }
+
+    json scene(const Channel& c) const {
+        json j = loadJson("studies/scenes/waves_channel.json");
+        const an::CompliantChannel ex = exact(c);
+        const double e = ex.e, E = ex.M * (1 + kNu) * (1 - 2 * kNu) / (1 - kNu);
+        const int rowsWall = static_cast<int>(std::lround(e / dy(c)));
+        j["mesh"]["height"] = kA + e;
+        j["mesh"]["ny"] = rowsWater(c) + rowsWall;
+        j["mesh"]["nx"] = static_cast<int>(std::lround(kLength / (quick ? 0.01 : 0.005 / std::max(c.refine, 1))));
+        j["material"]["E"] = E;
+        j["material"]["rho"] = c.rhoS;
+        j["regions"][0]["cells"]["box"] = {{0, 0}, {kLength, kA}};
+        j["regions"][1]["cells"]["box"] = {{0, kA}, {kInlet, kA + e}};
+        j["boundaries"]["left"]["history"]["duration"] = c.pulse;
+        j["interface_pressure_bc"] = c.interfaceBC;
+        j["time"]["dt"] = dt(c);
+        j["time"]["end"] = steps(c) * dt(c);
+        j["probes"][0]["point"] = {kX1, 0.5 * dy(c)};
+        j["probes"][1]["point"] = {kX2, 0.5 * dy(c)};
+        return j;
+    }
+
+    // The time of a probe's largest pressure before t_max, refined by the
+    // parabola through the three samples around it.
+    static double peakTime(const Series& s, const std::string& probe, double tMax) {
+        const std::vector<double>& p = s.column(probe + "_p");
+        size_t k = 1;
+        for (size_t i = 1; i + 1 < p.size() && s.t[i] <= tMax; ++i)
+            if (p[i] > p[k]) k = i;
+        const double a = p[k - 1], b = p[k], c = p[k + 1];
+        return s.t[k] + 0.5 * (a - c) / (a - 2 * b + c) * (s.t[k + 1] - s.t[k]);
+    }
+
+    void writeChannel() {
+        Table t({"case", "what", "compliance", "pulse_ms", "rho_s", "e_over_a", "c_exact_ms", "c_ms", "error_pct", "slowing", "wall_s"},
+                {"case", "what", "K_f e/(a M)", "pulse [ms]", "rho_s [kg/m3]", "e/a", "c formula [m/s]", "c computed [m/s]",
+                 "error %", "c_water/c", "wall [s]"});
+        std::ostringstream speeds, signals;
+        speeds << "compliance,c_over_cwater,c_exact_over_cwater\n";
+        double worstSweep = 0, slowest = 0;
+        for (const Channel& c : cases) {
+            const std::string name = "channel-" + c.id;
+            const an::CompliantChannel ex = exact(c);
+            const Series s = runner.probes(name);
+            // Peaks before the far end's reflection could return to the probe
+            const double t1 = peakTime(s, "x1", (2 * kLength - kX1) / ex.speed());
+            const double t2 = peakTime(s, "x2", (2 * kLength - kX2) / ex.speed());
+            const double speed = (kX2 - kX1) / (t2 - t1), err = 100 * (speed / ex.speed() - 1);
+            t.add({c.id, c.what, fmt(c.compliance, 3), fmt(1e3 * c.pulse, 3), fmt(c.rhoS), fmt(c.eOverA), fmt(ex.speed(), 5),
+                   fmt(speed, 5), fmt(err, 3), fmt(ex.liquidSpeed() / speed, 4),
+                   fmt(runner.summary(name)["wall_time_s"].get<double>(), 3)});
+            if (c.what == "sweep" || c.what == "near rigid") {
+                worstSweep = std::max(worstSweep, std::abs(err));
+                slowest = std::max(slowest, ex.liquidSpeed() / speed);
+                speeds << fmt(c.compliance, 6) << ',' << fmt(speed / ex.liquidSpeed(), 8) << ',' << fmt(ex.speed() / ex.liquidSpeed(), 8) << '\n';
+            }
+            summary[key(c.id)] = fmt(err, 3);
+        }
+        // The signals of the slowest sweep case and of the near-rigid one
+        const std::string slow = quick ? "channel-q-b8" : "channel-b8", rigid = quick ? "channel-q-b0.001" : "channel-b0.001";
+        const Series a = runner.probes(slow), b = runner.probes(rigid);
+        signals << "t_ms,p_x1_kpa,p_x2_kpa,p_rigid_x1_kpa,p_rigid_x2_kpa\n";
+        for (size_t i = 0; i < a.t.size(); ++i) {
+            const size_t k = std::min(i, b.t.size() - 1);
+            const bool rigidOn = i < b.t.size();
+            signals << fmt(1e3 * a.t[i], 6) << ',' << fmt(a.column("x1_p")[i] / 1e3, 6) << ',' << fmt(a.column("x2_p")[i] / 1e3, 6) << ','
+                    << (rigidOn ? fmt(b.column("x1_p")[k] / 1e3, 6) : "nan") << ','
+                    << (rigidOn ? fmt(b.column("x2_p")[k] / 1e3, 6) : "nan") << '\n';
+        }
+        t.write(out + "/channel");
+        writeFileAtomically(out + "/channel_speed.csv", speeds.str());
+        writeFileAtomically(out + "/channel_signals.csv", signals.str());
+        summary["channel_rows"] = t.markdown();
+        summary["worst_sweep"] = fmt(worstSweep, 3);
+        summary["slowest"] = fmt(slowest, 3);
+    }
+
+    // A case's README value: err_ and its id with '-' and '.' as '_'
+    static std::string key(std::string id) {
+        for (char& ch : id)
+            if (ch == '-' || ch == '.') ch = '_';
+        return "err_" + id;
+    }
+
+    void writeFigures() const {
+        for (const char* term : {"png", "svg"}) {
+            gnuplot("studies/plot_waves.gp", {{"what", "speed"}, {"data", out + "/channel_speed.csv"},
+                                              {"out", out + "/fig_channel_speed." + term}, {"term", term}});
+            gnuplot("studies/plot_waves.gp", {{"what", "signals"}, {"data", out + "/channel_signals.csv"},
+                                              {"out", out + "/fig_channel_signals." + term}, {"term", term}});
+        }
+    }
+
+    void writeReadme() {
+        std::map<std::string, std::string> v = summary;
+        v["version"] = unifsiVersion();
+        // The sweep's rows are in the table; the README names the other cases' errors
+        if (quick) {
+            for (const char* k : {"b8-pulse0.4", "b8-pulse0.2", "b8-heavy", "b8-thick", "b8-fine", "b8-cell-pressure"}) v[key(k)] = "-";
+            v[key("b8")] = v[key("q-b8")];
+            for (const char* k : {"q-b8", "q-b3", "q-b0.001"}) v.erase(key(k));
+        } else {
+            for (const char* k : {"b0.001", "b0.1", "b1", "b3"}) v.erase(key(k));
+        }
+        writeFileAtomically(out + "/README.md", fillTemplate("studies/templates/waves.md", v));
+        if (quick) return;
+        writeIndex("reports", "waves", "make study-waves",
+                   {{"channel.md", "a pressure pulse in water between elastic walls: the computed speed against the long-wave formula across the wall's compliance, and where the formula stops holding (also .csv, .tex)"},
+                    {"fig_channel_speed.png", "c/c_water against the wall's compliance K_f e/(a M): computed and the formula (data channel_speed.csv)"},
+                    {"fig_channel_signals.png", "the pulse on the centreline at x = 0.4 and 1.0 m, walls three times slower and nearly rigid (data channel_signals.csv)"},
+                    {"README.md", "what the compliant channel shows, with numbers"}});
+    }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) { return studyMain<WavesStudy>(argc, argv, "study_waves", usage, "reports/waves"); }
