@@ -45,6 +45,17 @@ struct PisoControls {
     double residualLimit = 0.1;
 };
 
+// The partitioned coupling (solver.strategy "partitioned"; partitioned_step.hpp):
+// the coupled step's system solved by the Dirichlet-Neumann iteration between
+// the fluid's and the solid's unknowns, relaxed on the interface data.
+struct PartitionedControls {
+    bool on = false;
+    double relaxation = 0.5;   // the fixed factor, or Aitken's first
+    bool aitken = true;        // Aitken's dynamic relaxation
+    double tolerance = 1e-10;  // on the step's equilibrated residual, max |R (J x - b)| / max |R b|
+    int maxIterations = 100;
+};
+
 struct SolverControls {
     // The outer loop: the displacement formulation's (normalised initial
     // residual), and the velocity-pressure static solve's (relative change of
@@ -57,6 +68,7 @@ struct SolverControls {
     PisoControls piso;                                       // velocity-pressure, transient
     PressureBC pressureBC = PressureBC::normalMomentum;      // velocity-pressure
     PressureBC interfacePressureBC = PressureBC::cellPressure;  // at material interfaces
+    PartitionedControls partitioned;                         // coupled, velocity-pressure with a fluid
 };
 
 }  // namespace unifsi

@@ -40,6 +40,8 @@ struct AffineStep {
     // residual stays small relative to the response).
     std::vector<int> xCell, yCell;
     std::vector<double> xScale, yScale;
+    // Whether each unknown is the solid's (for the partitioned coupling; empty: no fluid).
+    std::vector<char> xSolid;
     // r = R(x; y), yNew = the new history; both sized by the callee.
     std::function<void(const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
                        Eigen::VectorXd& yNew)>
@@ -81,6 +83,15 @@ public:
     int reach() const { return reach_; }
     const Eigen::SparseMatrix<double>& jacobian() const { return J_; }
     const std::vector<int>& unknownCells() const { return step_.xCell; }
+    // The rest of R = J x + K y + c and y' = L x + M y + d, and the
+    // equilibration (unknowns' scales X, rows' R), for a solve done elsewhere
+    // (partitioned_step.hpp).
+    const Eigen::SparseMatrix<double>& historyJacobian() const { return K_; }
+    const Eigen::VectorXd& constants() const { return c_; }
+    Eigen::VectorXd newHistory(const Eigen::VectorXd& x, const Eigen::VectorXd& y) const { return L_ * x + M_ * y + d_; }
+    const std::vector<double>& unknownScales() const { return step_.xScale; }
+    const std::vector<char>& unknownSides() const { return step_.xSolid; }
+    const Eigen::VectorXd& rowScales() const { return rowScale_; }
 
 private:
     AffineStep step_;

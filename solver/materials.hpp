@@ -18,6 +18,7 @@ struct Materials {
     std::vector<char> fluid;       // per material: a fluid region's (fluid.hpp)
     std::vector<double> viscosity; // per material: eta [Pa s] (0 for solids)
     std::vector<Convection> convection;  // per material: a fluid's convective term (none for solids)
+    std::vector<int> ofRegion;     // the material of each of the scene's regions (one medium, one material)
 
     Materials() = default;
     Materials(const Elasticity& m, int nCells)

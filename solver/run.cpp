@@ -137,6 +137,7 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
     c.piso = s.piso;
     c.pressureBC = s.pressureBC;
     c.interfacePressureBC = s.interfacePressureBC;
+    c.partitioned = s.partitioned;
     if (s.formulation == FormulationKind::velocityPressure)
         return std::make_unique<VelocityPressureSolver>(mesh, materials, displacementBCs(s), ts, c, body);
     return std::make_unique<DisplacementSolver>(mesh, materials, displacementBCs(s), ts, c, body);
@@ -331,7 +332,7 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
         if (!r.propagated) j["heap_allocations_per_later_step"] = double(r.laterStepAllocations) / (r.steps - 2);
     }
     j["strategy"] = {{"requested", s.strategyChoice},
-                     {"used", s.strategy == Strategy::coupled ? "coupled" : "segregated"},
+                     {"used", s.partitioned.on ? "partitioned" : s.strategy == Strategy::coupled ? "coupled" : "segregated"},
                      {"estimated_memory_mb", s.memoryEstimateBytes / 1048576.0},
                      {"memory_limit_mb", s.maxMemoryBytes / 1048576.0}};
     if (!s.strategyReason.empty()) j["strategy"]["reason"] = s.strategyReason;

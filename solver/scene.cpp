@@ -580,8 +580,29 @@ void readSolver(Reader& top, Scene& s) {
     }
     std::string ls = c.choice("linear_solver", {"direct", "cg"}, "direct");
     s.linearSolver = ls == "direct" ? LinearMethod::direct : LinearMethod::cg;
-    s.strategyChoice = c.choice("strategy", {"auto", "segregated", "coupled"}, "auto");
+    s.strategyChoice = c.choice("strategy", {"auto", "segregated", "coupled", "partitioned"}, "auto");
     s.strategy = s.strategyChoice == "segregated" ? Strategy::segregated : Strategy::coupled;
+    // The conventional partitioned coupling on the coupled step's equations
+    // (partitioned_step.hpp): its keys only with it.
+    const char* pkeys[] = {"relaxation", "aitken", "partitioned_tolerance", "partitioned_max_iterations"};
+    if (s.strategyChoice == "partitioned") {
+        PartitionedControls& pc = s.partitioned;
+        pc.on = true;
+        pc.relaxation = c.number("relaxation", 0.5);
+        if (!(pc.relaxation > 0 && pc.relaxation <= 1)) c.fail("relaxation", "must be in (0, 1], got " + show(pc.relaxation));
+        pc.aitken = c.boolean("aitken", true);
+        pc.tolerance = c.number("partitioned_tolerance", 1e-10);
+        if (!(pc.tolerance > 0 && pc.tolerance < 1)) c.fail("partitioned_tolerance", "must be in (0, 1), got " + show(pc.tolerance));
+        pc.maxIterations = static_cast<int>(c.integer("partitioned_max_iterations", 1, 100000, 100));
+        if (s.formulation != FormulationKind::velocityPressure)
+            c.fail("strategy", "\"partitioned\" couples a fluid and a solid: it needs the velocity-pressure formulation");
+        if (s.time.steady) c.fail("strategy", "\"partitioned\" iterates within a time step: a static scene has none");
+    } else {
+        for (const char* k : pkeys) {
+            if (c.has(k)) c.fail(k, "needs solver.strategy = \"partitioned\"");
+            c.markUsed(k);
+        }
+    }
     if (s.strategyChoice == "auto") {
         const double mb = c.number("coupled_memory_mb", 2048.0);
         if (!(mb >= 1 && mb <= 1e7)) c.fail("coupled_memory_mb", "must be in [1, 1e7] MB, got " + show(mb));
@@ -601,6 +622,7 @@ void readSolver(Reader& top, Scene& s) {
         s.factorisation = fa == "band" ? Factorisation::band : fa == "sparse" ? Factorisation::sparse : Factorisation::automatic;
         s.propagate = c.boolean("propagate", false);
         if (s.propagate && s.time.steady) c.fail("propagate", "has no meaning for a static solve");
+        if (s.propagate && s.partitioned.on) c.fail("propagate", "takes steps with the coupled step's direct solve, not the partitioned iteration");
     }
     s.allowUnconverged = c.boolean("allow_unconverged", false);
     c.finish();
@@ -760,7 +782,7 @@ void checkConvection(Scene& s, const Materials& media) {
                              "scene take one scheme (another region asks for the other)");
         first = reg.fluid.convection;
         if (s.time.steady) continue;
-        const double mu = media.list[r + 1].mu(), ratio = mu * s.time.end / reg.fluid.viscosity;
+        const double mu = media.list[media.ofRegion[r]].mu(), ratio = mu * s.time.end / reg.fluid.viscosity;
         const std::string what = "a mean flow makes the fluid's displacement grow, and its regularising shear modulus " +
                                  show(mu) + " Pa (solver/README.md, \"Convection\") then adds a stress of about " +
                                  show(ratio) + " times the viscous one by t = " + show(s.time.end) + " s";
@@ -780,6 +802,8 @@ void checkConvection(Scene& s, const Materials& media) {
 void checkFluids(Reader& top, Scene& s, const Mesh& mesh) {
     bool anyFluid = false;
     for (const auto& r : s.regions) anyFluid = anyFluid || r.isFluid;
+    if (!anyFluid && s.partitioned.on)
+        top.fail("solver.strategy", "\"partitioned\" couples a fluid and a solid: the scene has no fluid region");
     if (!anyFluid) return;
     for (int i = 0; i < mesh.nCells(); ++i) {
         int first = -1;
@@ -816,6 +840,17 @@ void checkFluids(Reader& top, Scene& s, const Mesh& mesh) {
             top.fail(top.has("interface_pressure_bc") ? "interface_pressure_bc" : "pressure_bc",
                      "\"traction-balance\" at an interface between two incompressible media leaves "
                                     "its face pressures undetermined (use \"cell-pressure\")");
+        // Two fluids meeting with traction balance: the channel of reports/waves
+        // with its inlet as a second water region grew without bound where that
+        // interface met the wall's (to 2e12 Pa by t = 1.4 ms); cell-pressure
+        // and normal-momentum held.
+        if (s.interfacePressureBC == PressureBC::tractionBalance && media.isFluid(P) && media.isFluid(N) &&
+            !s.time.steady) {
+            s.warnings.push_back("interface pressure condition \"traction-balance\" between two fluid regions: measured "
+                                 "growing without bound where such an interface meets a solid (solver/README.md); use "
+                                 "interface_pressure_bc \"cell-pressure\" or one region for one fluid");
+            return;
+        }
         // The static loop lags the interface's pressure correction; a fluid cell,
         // held there by its regularising shear modulus alone, can answer it with
         // a gain of about K/mu (solver/README.md): measured on the Lame cylinder
@@ -836,6 +871,8 @@ void checkRegions(Reader& top, Scene& s) {
         for (int side = 0; side < 4; ++side)
             if (s.boundaries[side].type == "pressure")
                 refusePressureOnSolid(top, side);
+        if (s.partitioned.on)
+            top.fail("solver.strategy", "\"partitioned\" couples a fluid and a solid: the scene has no fluid region");
         return;
     }
     const Mesh mesh = buildMesh(s.mesh);
@@ -983,10 +1020,28 @@ Materials buildMaterials(const Scene& s, const Mesh& mesh) {
     double minSolidMu = s.material.mu();
     for (const auto& r : s.regions)
         if (!r.isFluid) minSolidMu = std::min(minSolidMu, r.material.mu());
+    // Regions of one medium share its material: no interface between them
+    // (two regions of the same water met at a face closed as an interface,
+    // and the channel of reports/waves grew without bound at the corner where
+    // that face met the wall's).
+    auto same = [](const Elasticity& a, const Elasticity& b) {
+        return a.E == b.E && a.nu == b.nu && a.rho == b.rho && a.plane == b.plane;
+    };
     for (const auto& r : s.regions) {
-        if (r.isFluid) m.add(r.fluid, minSolidMu);
-        else m.add(r.material);
-        const int k = static_cast<int>(m.list.size()) - 1;
+        Materials one(s.material, 0);
+        if (r.isFluid) one.add(r.fluid, minSolidMu);
+        else one.add(r.material);
+        int k = -1;
+        for (size_t j = 0; j < m.list.size() && k < 0; ++j)
+            if (same(m.list[j], one.list[1]) && m.fluid[j] == one.fluid[1] && m.viscosity[j] == one.viscosity[1] &&
+                m.convection[j] == one.convection[1])
+                k = static_cast<int>(j);
+        if (k < 0) {
+            if (r.isFluid) m.add(r.fluid, minSolidMu);
+            else m.add(r.material);
+            k = static_cast<int>(m.list.size()) - 1;
+        }
+        m.ofRegion.push_back(k);
         for (int i = 0; i < mesh.nCells(); ++i)
             if (r.contains(mesh, i)) m.ofCell[i] = k;
     }

@@ -89,7 +89,7 @@ struct Scene {
     int maxOuter;
     LinearMethod linearSolver;
     Strategy strategy = Strategy::segregated;  // as run: "auto" resolved (below)
-    std::string strategyChoice;  // solver.strategy as given: "auto", "segregated" or "coupled"
+    std::string strategyChoice;  // solver.strategy as given: "auto", "segregated", "coupled" or "partitioned"
     std::string strategyReason;  // why "auto" chose what it chose (empty otherwise)
     double coupledMemoryLimitBytes = 0;  // solver.coupled_memory_mb: auto's threshold
     double memoryEstimateBytes = 0;      // of the run as it will be run
@@ -99,6 +99,7 @@ struct Scene {
     std::vector<std::string> warnings;
     Factorisation factorisation = Factorisation::automatic;  // coupled: band or sparse LU
     bool propagate = false;  // coupled: the steps between recorded ones at once
+    PartitionedControls partitioned;  // solver.strategy "partitioned" (run as the coupled step's system)
     // velocity-pressure formulation only
     PisoControls piso;
     PressureBC pressureBC = PressureBC::normalMomentum;

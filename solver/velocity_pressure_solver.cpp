@@ -65,6 +65,12 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
         bc.evaluate(FaceGeometry::of(mesh, f), Vec2::Zero(), Tensor2::Zero(), devSigma_.law(P), 0.0, D0, G);
         compliance_[b] = (D1 - D0).dot(mesh.Sf[f]);
     }
+    // (Over the media on the grid; an incompressible one has no modulus to scale its pressure: no limit.)
+    for (size_t k = 0; k < mat.list.size(); ++k) {
+        if (std::find(mat.ofCell.begin(), mat.ofCell.end(), static_cast<int>(k)) == mat.ofCell.end()) continue;
+        const Elasticity& e = mat.list[k];
+        pressureLimit_ = std::max({pressureLimit_, 1e3 * e.E, 1e3 * e.pressureModulus()});
+    }
     f_.assign(n, Vec2::Zero());
     pTraction_.assign(nb, 0.0);
     pSnGrad_.assign(nb, 0.0);
@@ -419,6 +425,13 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
         for (int f : devSigma_.interfaces()) s.xCell.insert(s.xCell.end(), {mesh_.owner[f], mesh_.neighbour[f]});
     s.xScale.assign(s.xCell.size(), 1.0);
     std::fill(s.xScale.begin() + 2 * n, s.xScale.begin() + 3 * n + nb, pScale);
+    // Each unknown on its cell's side; the interfaces' D_f the solid's (the
+    // partitioned coupling gives the fluid the solid's interface motion).
+    if (mat_.anyFluid()) {
+        s.xSolid.resize(s.xCell.size());
+        for (size_t i = 0; i < s.xCell.size(); ++i) s.xSolid[i] = !mat_.isFluid(s.xCell[i]);
+        std::fill(s.xSolid.begin() + 3 * n + 3 * nb, s.xSolid.begin() + 3 * n + 3 * nb + 2 * nI, 1);
+    }
     std::fill(s.xScale.begin() + nmStart, s.xScale.end(), pScale);
     if (inertia) {
         for (int k = 0; k < 3; ++k)
@@ -500,9 +513,18 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     x.resize(coupledUnknowns(inertia));
     packHistory(inertia);
     // The probes disturb the fields; all of them are set from x and y below.
-    coupled_.at(k, mesh_, [&] { return affineStep(inertia); }, controls_.factorisation, bodyForce_ || loadsVary(),
-                inertia && convection_.active())
-        .advance(y, x);
+    CoupledStep& step = coupled_.at(k, mesh_, [&] { return affineStep(inertia); }, controls_.factorisation,
+                                    bodyForce_ || loadsVary(), inertia && convection_.active());
+    PartitionedStep::Result part;
+    if (controls_.partitioned.on && inertia) {
+        if (partitionedFor_ != &step || !partitioned_ || convection_.active()) {  // a new system: the BDF2 start's, convection's
+            partitioned_ = std::make_unique<PartitionedStep>(step, step.unknownSides(), controls_.partitioned);
+            partitionedFor_ = &step;
+        }
+        part = partitioned_->advance(y, x);
+    } else {
+        step.advance(y, x);
+    }
     unpackUnknowns(x);
     if (inertia) {
         unpackHistory();
@@ -513,9 +535,15 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     if (!std::isfinite(x.sum()) || !std::isfinite(y.sum()))
         throw DivergenceError("velocity-pressure formulation (coupled): the solution is not finite at t = " +
                               std::to_string(time_) + " s");
+    checkBounded(controls_.partitioned.on ? "partitioned" : "coupled");
     StepInfo info;
     info.outer = 1;
     info.converged = true;  // a direct solve of the step's equations (verified when probed)
+    if (controls_.partitioned.on && inertia) {  // the Dirichlet-Neumann iterations
+        info.outer = part.iterations;
+        info.converged = part.converged;
+        info.residual = part.residual;
+    }
     return info;
 }
 
@@ -622,6 +650,18 @@ void VelocityPressureSolver::finishStep() {
         if (!std::isfinite(d.x()) || !std::isfinite(d.y()))
             throw DivergenceError("velocity-pressure formulation: the displacement is not finite at t = " +
                                   std::to_string(time_) + " s");
+    checkBounded("segregated");
+}
+
+void VelocityPressureSolver::checkBounded(const char* strategy) const {
+    int worst = 0;
+    for (int i = 0; i < mesh_.nCells(); ++i)
+        if (std::abs(p_.cells[i]) > std::abs(p_.cells[worst])) worst = i;
+    if (!(std::abs(p_.cells[worst]) > pressureLimit_)) return;
+    throw DivergenceError(std::string("velocity-pressure formulation (") + strategy + "): the pressure reached " +
+                          std::to_string(p_.cells[worst]) + " Pa at (" + std::to_string(mesh_.C[worst].x()) + ", " +
+                          std::to_string(mesh_.C[worst].y()) + ") m at t = " + std::to_string(time_) +
+                          " s, 1000 times the stiffest modulus: the run diverged");
 }
 
 // Least-squares gradient of a cell field at cell P from its cell neighbours

@@ -23,6 +23,7 @@
 #include "formulation.hpp"
 #include "convection.hpp"
 #include "coupled_step.hpp"
+#include "partitioned_step.hpp"
 #include "hooke_operator.hpp"
 #include "materials.hpp"
 #include <Eigen/Cholesky>
@@ -147,6 +148,8 @@ private:
     std::vector<Vec2> gradp_;
     std::vector<double> divFlux_;
     CoupledSteps coupled_;
+    std::unique_ptr<PartitionedStep> partitioned_;  // solver.strategy "partitioned": on coupled_'s step system
+    const CoupledStep* partitionedFor_ = nullptr;
     Eigen::VectorXd coupledX_, coupledY_;
     bool stale_ = false;  // gradients and boundary values not yet refreshed (coupled)
 
@@ -162,6 +165,10 @@ private:
     void finishSteady();
     double outerLoop(bool inertia);
     void finishStep();
+    // A small-strain linear model whose pressure reaches 1000 times its stiffest
+    // modulus has diverged, even while every value is still finite.
+    double pressureLimit_ = 0;
+    void checkBounded(const char* strategy) const;
     void updateDisplacementFluxStar();
     Tensor2 cellGradient(const std::vector<Vec2>& phi, int P) const;
     void pressureGradient(std::vector<Vec2>& gradp) const;

@@ -14,6 +14,17 @@ if (what eq "speed") {
     set key inside left bottom
     plot 1/sqrt(1+x) with lines lw 2 lc 1 title "long-wave formula 1/sqrt(1 + K_f e/(a M))", \
          data using 1:2 skip 1 with points pt 7 ps 1.2 lc 2 title "computed (peak speed between x = 0.4 and 1.0 m)"
+} else { if (what eq "added") {
+    set title "Added-mass test: partitioned (Dirichlet-Neumann) iterations per step; missing points: no convergence or divergence" noenhanced
+    set xlabel "density ratio rho_f / rho_s"
+    set ylabel "iterations per step"
+    set logscale xy
+    set key outside right
+    sel(l, h, v) = (strcol(1) eq l && abs(column(3)/h - 1) < 1e-6) ? v : NaN
+    step(i) = 10.0**(i - 7)  # the time steps 1e-6, 1e-5, 1e-4 s
+    plot for [i=1:3] data using 2:(sel("incompressible", step(i), column(4))) skip 1 with linespoints lw 2 lc i title sprintf("fixed 0.5, incompressible, dt %g s", step(i)), \
+         for [i=1:3] data using 2:(sel("incompressible", step(i), column(5))) skip 1 with linespoints dt 2 lc i title sprintf("Aitken, incompressible, dt %g s", step(i)), \
+         for [i=1:3] data using 2:(sel("water", step(i), column(5))) skip 1 with points pt 6 ps 1.5 lc i title sprintf("Aitken, water, dt %g s", step(i))
 } else {
     set title "Pressure on the centreline: walls three times slower (K_f e/(a M) = 8) and nearly rigid" noenhanced
     set xlabel "time t [ms]"
@@ -23,4 +34,5 @@ if (what eq "speed") {
          data using 1:3 skip 1 with lines lw 2 lc 2 title "x = 1.0 m, compliant", \
          data using 1:4 skip 1 with lines dt 2 lc 3 title "x = 0.4 m, near rigid", \
          data using 1:5 skip 1 with lines dt 2 lc 4 title "x = 1.0 m, near rigid"
+}
 }

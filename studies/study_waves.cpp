@@ -5,6 +5,11 @@
 // across a sweep of wall compliance that slows the wave from 1x to 3x, and
 // where the formula stops holding: a shorter pulse (the liquid's transverse
 // inertia: dispersion), a heavy wall and a thick wall (wall inertia).
+// And the added-mass test of the paper's robustness claim: on a short channel,
+// the conventional partitioned (Dirichlet-Neumann) coupling on the same
+// discrete equations, with fixed and Aitken relaxation, against the unified
+// strategies, over the density ratio, the time step and the liquid's
+// compressibility.
 #include "compliant_channel.hpp"
 #include "study.hpp"
 #include <cmath>
@@ -22,8 +27,9 @@ Usage: study_waves [--out DIR] [--quick] [--jobs N]
   --out DIR   where to write (default reports/waves)
   --quick     three coarse runs (for the tests)
   --jobs N    N runs at a time, each in its own process (default 1)
-Writes channel.csv/.md/.tex, fig_channel_speed and fig_channel_signals (.png, .svg), their data
-(channel_speed.csv, channel_signals.csv), README.md and the runs under DIR/runs/;
+Writes channel.csv/.md/.tex, added_mass.csv/.md/.tex, fig_channel_speed, fig_channel_signals and
+fig_added_mass (.png, .svg), their data (channel_speed.csv, channel_signals.csv, added_mass_cost.csv),
+README.md and the runs under DIR/runs/;
 regenerates reports/index.md.  Runs whose scene and program version are unchanged are not rerun.
 )";
 
@@ -62,8 +68,13 @@ public:
     void run(int jobs) {
         std::vector<Run> runs;
         for (const Channel& c : cases) runs.push_back({"channel-" + c.id, scene(c)});
+        for (const auto& liquid : liquids())
+            for (double ratio : ratios())
+                for (double h : steps())
+                    for (const auto& st : addedStrategies) runs.push_back({addedName(liquid, ratio, h, st), addedScene(liquid, ratio, h, st)});
         runner.runAll(runs, jobs);
         writeChannel();
+        writeAddedMass();
         writeFigures();
         writeReadme();
     }
@@ -162,6 +173,87 @@ private:
         summary["slowest"] = fmt(slowest, 3);
     }
 
+    // The added-mass test: a channel 0.2 m long (40 x 6 cells), water 10 mm,
+    // walls 5 mm (M as K_f e/(a M) = 8), 20 steps of the pulse; the wall's
+    // density sets rho_f/rho_s.
+    const std::vector<std::string> addedStrategies = {"partitioned-fixed", "partitioned-aitken", "segregated", "coupled"};
+    std::vector<std::string> liquids() const { return quick ? std::vector<std::string>{"incompressible"} : std::vector<std::string>{"incompressible", "water"}; }
+    std::vector<double> ratios() const { return quick ? std::vector<double>{0.01, 10} : std::vector<double>{0.01, 0.1, 1, 10, 100}; }
+    std::vector<double> steps() const { return quick ? std::vector<double>{1e-5} : std::vector<double>{1e-6, 1e-5, 1e-4}; }
+    static std::string addedName(const std::string& liquid, double ratio, double h, const std::string& st) {
+        return "added-" + liquid + "-r" + fmt(ratio) + "-dt" + fmt(h) + "-" + st;
+    }
+    json addedScene(const std::string& liquid, double ratio, double h, const std::string& st) const {
+        // (cell-pressure at the interface: with traction balance the segregated
+        // PISO diverged in the first step with the incompressible liquid)
+        Channel c{"", "", 8, 8e-4, kRhoF / ratio, 0.5, 1, "cell-pressure"};
+        json j = scene(c);
+        j["mesh"]["length"] = 0.2, j["mesh"]["nx"] = 40, j["mesh"]["ny"] = 6;
+        j["regions"][0]["cells"]["box"] = {{0, 0}, {0.2, kA}};
+        if (liquid == "incompressible")
+            for (int r = 0; r < 2; ++r) j["regions"][r]["fluid"]["bulk_modulus"] = "incompressible";
+        j["time"]["dt"] = h;
+        j["time"]["end"] = 20 * h;
+        j["probes"] = json::array({{{"name", "x1"}, {"point", {0.1, 0.001}}, {"quantity", {"p"}}}});
+        j["solver"] = {{"strategy", st.rfind("partitioned", 0) == 0 ? "partitioned" : st}, {"allow_unconverged", true}};
+        if (st == "partitioned-fixed") j["solver"]["aitken"] = false;
+        if (st.rfind("partitioned", 0) == 0) j["solver"]["partitioned_max_iterations"] = 200;
+        if (st == "segregated") j["piso"] = {{"outer", 200}, {"tolerance", 1e-8}};
+        return j;
+    }
+    // A run's verdict: its mean iterations per step, "no convergence" or "diverged"
+    std::string addedVerdict(const std::string& name, double& mean, bool& ok) const {
+        const json sm = runner.summary(name);
+        mean = NAN, ok = false;
+        if (sm.value("verdict", "") == "failed" || !sm.contains("outer_iterations")) return "diverged";
+        const json& o = sm["outer_iterations"];
+        mean = o["mean"].get<double>();
+        ok = o["unconverged"].get<long>() == 0;
+        return ok ? fmt(mean, 3) : "no convergence (" + std::to_string(o["unconverged"].get<long>()) + "/20 steps)";
+    }
+    void writeAddedMass() {
+        Table t({"liquid", "rho_f_over_rho_s", "dt_s", "fixed_iterations", "aitken_iterations", "segregated_loops", "coupled_ms",
+                 "fixed_ms", "aitken_ms", "segregated_ms"},
+                {"liquid", "rho_f/rho_s", "dt [s]", "partitioned, fixed 0.5: iterations/step", "partitioned, Aitken: iterations/step",
+                 "segregated PISO: loops/step", "coupled [ms/step]", "fixed [ms/step]", "Aitken [ms/step]", "segregated [ms/step]"});
+        std::ostringstream cost;
+        cost << "liquid,ratio,dt_s,fixed,aitken\n";
+        int fixedFail = 0, aitkenFail = 0, segFail = 0, total = 0;
+        double fixedFirstFail = NAN;
+        for (const auto& liquid : liquids())
+            for (double h : steps())
+                for (double ratio : ratios()) {
+                    std::vector<std::string> row{liquid, fmt(ratio), fmt(h)};
+                    std::vector<std::string> ms;
+                    double means[4];
+                    for (size_t k = 0; k < addedStrategies.size(); ++k) {
+                        const std::string name = addedName(liquid, ratio, h, addedStrategies[k]);
+                        bool ok;
+                        const std::string v = addedVerdict(name, means[k], ok);
+                        if (k < 3) row.push_back(v);
+                        if (!ok) (k == 0 ? fixedFail : k == 1 ? aitkenFail : segFail) += 1;
+                        if (k == 0 && !ok && liquid == "incompressible" && !(ratio >= fixedFirstFail)) fixedFirstFail = ratio;
+                        ms.push_back(ok ? fmt(1e3 * runner.summary(name)["wall_time_s"].get<double>() / 20, 3) : "-");
+                    }
+                    ++total;
+                    row.push_back(ms[3]);
+                    row.push_back(ms[0]);
+                    row.push_back(ms[1]);
+                    row.push_back(ms[2]);
+                    t.add(row);
+                    cost << liquid << ',' << fmt(ratio) << ',' << fmt(h) << ',' << (std::isfinite(means[0]) ? fmt(means[0], 4) : "nan") << ','
+                         << (std::isfinite(means[1]) ? fmt(means[1], 4) : "nan") << '\n';
+                }
+        t.write(out + "/added_mass");
+        writeFileAtomically(out + "/added_mass_cost.csv", cost.str());
+        summary["added_rows"] = t.markdown();
+        summary["added_settings"] = std::to_string(total);
+        summary["added_fixed_fail"] = std::to_string(fixedFail);
+        summary["added_aitken_fail"] = std::to_string(aitkenFail);
+        summary["added_segregated_fail"] = std::to_string(segFail);
+        summary["added_fixed_first_fail"] = std::isfinite(fixedFirstFail) ? fmt(fixedFirstFail) : "none";
+    }
+
     // A case's README value: err_ and its id with '-' and '.' as '_'
     static std::string key(std::string id) {
         for (char& ch : id)
@@ -175,6 +267,8 @@ private:
                                               {"out", out + "/fig_channel_speed." + term}, {"term", term}});
             gnuplot("studies/plot_waves.gp", {{"what", "signals"}, {"data", out + "/channel_signals.csv"},
                                               {"out", out + "/fig_channel_signals." + term}, {"term", term}});
+            gnuplot("studies/plot_waves.gp", {{"what", "added"}, {"data", out + "/added_mass_cost.csv"},
+                                              {"out", out + "/fig_added_mass." + term}, {"term", term}});
         }
     }
 
@@ -195,7 +289,9 @@ private:
                    {{"channel.md", "a pressure pulse in water between elastic walls: the computed speed against the long-wave formula across the wall's compliance, and where the formula stops holding (also .csv, .tex)"},
                     {"fig_channel_speed.png", "c/c_water against the wall's compliance K_f e/(a M): computed and the formula (data channel_speed.csv)"},
                     {"fig_channel_signals.png", "the pulse on the centreline at x = 0.4 and 1.0 m, walls three times slower and nearly rigid (data channel_signals.csv)"},
-                    {"README.md", "what the compliant channel shows, with numbers"}});
+                    {"added_mass.md", "the added-mass test: the partitioned coupling (fixed and Aitken relaxation) against the unified strategies over density ratio, time step and compressibility (also .csv, .tex)"},
+                    {"fig_added_mass.png", "the partitioned coupling's iterations per step against the density ratio (data added_mass_cost.csv)"},
+                    {"README.md", "what the compliant channel and the added-mass test show, with numbers"}});
     }
 };
 
