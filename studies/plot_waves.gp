@@ -15,7 +15,7 @@ if (what eq "speed") {
     plot 1/sqrt(1+x) with lines lw 2 lc 1 title "long-wave formula 1/sqrt(1 + K_f e/(a M))", \
          data using 1:2 skip 1 with points pt 7 ps 1.2 lc 2 title "computed (peak speed between x = 0.4 and 1.0 m)"
 } else { if (what eq "added") {
-    set title "Added-mass test: partitioned (Dirichlet-Neumann) iterations per step; missing points: no convergence or divergence" noenhanced
+    set title "Added-mass test: the partitioned iteration per step (missing: not converged)" noenhanced
     set xlabel "density ratio rho_f / rho_s"
     set ylabel "iterations per step"
     set logscale xy

@@ -61,6 +61,7 @@ public:
         cases.push_back({"b8-pulse0.2", "shorter pulse (dispersion)", 8, 2e-4, 1000, 0.5, 1, tb});
         cases.push_back({"b8-heavy", "heavy wall (rho_s 8000)", 8, 8e-4, 8000, 0.5, 1, tb});
         cases.push_back({"b8-thick", "thick wall (e = 2a)", 8, 8e-4, 1000, 2.0, 1, tb});
+        cases.push_back({"b8-thick-cell-pressure", "thick wall, interface cell-pressure", 8, 8e-4, 1000, 2.0, 1, "cell-pressure"});
         cases.push_back({"b8-fine", "mesh and step halved", 8, 8e-4, 1000, 0.5, 2, tb});
         cases.push_back({"b8-cell-pressure", "interface cell-pressure", 8, 8e-4, 1000, 0.5, 1, "cell-pressure"});
     }
@@ -139,6 +140,14 @@ private:
         for (const Channel& c : cases) {
             const std::string name = "channel-" + c.id;
             const an::CompliantChannel ex = exact(c);
+            const json sm = runner.summary(name);
+            if (sm.value("verdict", "") == "failed") {  // it diverged: no speed to read
+                t.add({c.id, c.what, fmt(c.compliance, 3), fmt(1e3 * c.pulse, 3), fmt(c.rhoS), fmt(c.eOverA), fmt(ex.speed(), 5),
+                       "diverged", "", "", fmt(sm["wall_time_s"].get<double>(), 3)});
+                summary[key(c.id)] = "diverged";
+                if (c.what == "sweep" || c.what == "near rigid") summary["sweep_diverged"] += c.id + " ";
+                continue;
+            }
             const Series s = runner.probes(name);
             // Peaks before the far end's reflection could return to the probe
             const double t1 = peakTime(s, "x1", (2 * kLength - kX1) / ex.speed());
@@ -170,6 +179,7 @@ private:
         writeFileAtomically(out + "/channel_signals.csv", signals.str());
         summary["channel_rows"] = t.markdown();
         summary["worst_sweep"] = fmt(worstSweep, 3);
+        if (summary["sweep_diverged"].empty()) summary["sweep_diverged"] = "none";
         summary["slowest"] = fmt(slowest, 3);
     }
 
@@ -277,7 +287,8 @@ private:
         v["version"] = unifsiVersion();
         // The sweep's rows are in the table; the README names the other cases' errors
         if (quick) {
-            for (const char* k : {"b8-pulse0.4", "b8-pulse0.2", "b8-heavy", "b8-thick", "b8-fine", "b8-cell-pressure"}) v[key(k)] = "-";
+            for (const char* k : {"b8-pulse0.4", "b8-pulse0.2", "b8-heavy", "b8-thick", "b8-thick-cell-pressure", "b8-fine", "b8-cell-pressure"})
+                v[key(k)] = "-";
             v[key("b8")] = v[key("q-b8")];
             for (const char* k : {"q-b8", "q-b3", "q-b0.001"}) v.erase(key(k));
         } else {

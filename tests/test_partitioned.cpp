@@ -1,0 +1,95 @@
+// The partitioned coupling (solver.strategy "partitioned", partitioned_step.hpp):
+// the Dirichlet-Neumann iteration on the coupled step's own equations must
+// reach the coupled solve's answer, to its tolerance, with either relaxation;
+// and its scene keys are checked in one place.
+#include "run.hpp"
+#include "scene.hpp"
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+
+using namespace unifsi;
+
+namespace {
+json channel() {
+    std::ifstream in("../studies/scenes/waves_channel.json");
+    REQUIRE(in);
+    json j = json::parse(in);
+    // 0.3 m of channel, 60 x 6 cells, 120 steps of 3.375 us: the pulse's front
+    j["mesh"]["length"] = 0.3, j["mesh"]["nx"] = 60, j["mesh"]["ny"] = 6;
+    j["regions"][0]["cells"]["box"] = {{0, 0}, {0.3, 0.01}};
+    j["time"]["dt"] = 3.375e-6, j["time"]["end"] = 120 * 3.375e-6;
+    j["probes"] = json::array({{{"name", "a"}, {"point", {0.1, 0.001}}, {"quantity", {"p"}}}});
+    return j;
+}
+// The pressure of every cell after the run, and the steps' iterations
+std::vector<double> pressures(const json& j, double* meanIterations = nullptr) {
+    Scene s = parseScene(j);
+    const Mesh mesh = buildMesh(s.mesh);
+    auto f = makeFormulation(s, mesh);
+    double iterations = 0;
+    for (long n = 0; n < s.time.steps; ++n) {
+        const StepInfo info = f->advance();
+        REQUIRE(info.converged);
+        iterations += info.outer;
+    }
+    if (meanIterations) *meanIterations = iterations / s.time.steps;
+    return f->pressure();
+}
+}  // namespace
+
+// Measured: the largest difference from the coupled answer 2e-10 (Aitken) and
+// 4e-10 (fixed 0.5) of the largest pressure, 17 and 45 iterations a step on a
+// longer run of the same channel; bound 1e-8 (the iteration's tolerance is
+// 1e-10 on the scaled residual).
+TEST_CASE("partitioned coupling: the Dirichlet-Neumann iteration reaches the coupled answer", "[partitioned][fsi]") {
+    const json base = channel();
+    const std::vector<double> coupled = pressures(base);
+    double scale = 0;
+    for (double p : coupled) scale = std::max(scale, std::abs(p));
+    REQUIRE(scale > 1e3);  // the pulse has entered
+    for (bool aitken : {true, false}) {
+        CAPTURE(aitken);
+        json j = base;
+        j["solver"] = {{"strategy", "partitioned"}, {"aitken", aitken}};
+        double iterations = 0;
+        const std::vector<double> part = pressures(j, &iterations);
+        CAPTURE(iterations);
+        double d = 0;
+        for (size_t i = 0; i < part.size(); ++i) d = std::max(d, std::abs(part[i] - coupled[i]));
+        CHECK(d / scale < 1e-8);
+        CHECK(iterations > 1);  // it iterates: the fluid and the solid are apart
+    }
+}
+
+TEST_CASE("partitioned coupling: its keys only with it, a fluid and a solid, a transient run", "[partitioned][input]") {
+    auto message = [](const json& j) {
+        try {
+            parseScene(j);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    json j = channel();
+    j["solver"] = {{"strategy", "partitioned"}};
+    REQUIRE(message(j) == "accepted");
+    j["solver"]["relaxation"] = 1.5;
+    CHECK_THAT(message(j), Catch::Contains("solver.relaxation") && Catch::Contains("(0, 1]"));
+    j["solver"] = {{"strategy", "coupled"}, {"aitken", false}};
+    CHECK_THAT(message(j), Catch::Contains("solver.aitken") && Catch::Contains("needs solver.strategy = \"partitioned\""));
+    j["solver"] = {{"strategy", "partitioned"}, {"propagate", true}};
+    j["output"] = {{"probe_every", 2}};
+    CHECK_THAT(message(j), Catch::Contains("solver.propagate"));
+    j = channel();
+    j["solver"] = {{"strategy", "partitioned"}};
+    j.erase("regions");
+    j["boundaries"]["left"] = {{"type", "traction"}, {"pressure", 1e5}};
+    j.erase("interface_pressure_bc");
+    CHECK_THAT(message(j), Catch::Contains("solver.strategy") && Catch::Contains("no fluid region"));
+    j = channel();
+    j["solver"] = {{"strategy", "partitioned"}};
+    j["time"] = {{"scheme", "static"}};
+    j["boundaries"]["left"].erase("history");
+    CHECK_THAT(message(j), Catch::Contains("solver.strategy") && Catch::Contains("static"));
+}
