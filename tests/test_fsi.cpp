@@ -16,6 +16,7 @@
 #include "suction_couette.hpp"
 #include "run.hpp"
 #include "scene.hpp"
+#include "scene_message.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
@@ -460,14 +461,7 @@ TEST_CASE("convection: Couette flow with suction against the exact profile, both
 
 TEST_CASE("convection: needs a viscous fluid, one scheme, and a regulariser that stays small", "[fsi][convection][input]") {
     const json base = loadJson_("../studies/scenes/fsi_suction.json");
-    auto message = [](const json& j) {
-        try {
-            parseScene(j);
-        } catch (const InputError& e) {
-            return std::string(e.what());
-        }
-        return std::string("accepted");
-    };
+    const auto message = sceneMessage;
     REQUIRE(message(base) == "accepted");
     json j = base;
     j["regions"][0]["fluid"]["viscosity"] = 0;

@@ -4,6 +4,7 @@
 // and its scene keys are checked in one place.
 #include "run.hpp"
 #include "scene.hpp"
+#include "scene_message.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
@@ -63,14 +64,7 @@ TEST_CASE("partitioned coupling: the Dirichlet-Neumann iteration reaches the cou
 }
 
 TEST_CASE("partitioned coupling: its keys only with it, a fluid and a solid, a transient run", "[partitioned][input]") {
-    auto message = [](const json& j) {
-        try {
-            parseScene(j);
-        } catch (const InputError& e) {
-            return std::string(e.what());
-        }
-        return std::string("accepted");
-    };
+    const auto message = sceneMessage;
     json j = channel();
     j["solver"] = {{"strategy", "partitioned"}};
     REQUIRE(message(j) == "accepted");
