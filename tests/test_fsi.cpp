@@ -495,3 +495,32 @@ TEST_CASE("convection: needs a viscous fluid, one scheme, and a regulariser that
     REQUIRE(message(j) == "accepted");
     CHECK(parseScene(j).warnings.size() == 1);
 }
+
+// A run that grows without bound stops as diverged while its values are still
+// finite: the channel of reports/waves (K_f e/(a M) = 3) with its inlet as a
+// second water region (density 1000.001, so that it stays apart) and traction
+// balance at the interfaces grows at the corner where that interface meets the
+// wall; measured: stopped at t = 1.397 ms (step 828), the pressure past 1000 times the
+// stiffest modulus (2.2e12 Pa).  Before the check it reached 4e18 Pa by 2.1 ms
+// and the run said ok.  The scene is warned of.
+TEST_CASE("a pressure past 1000 times the stiffest modulus stops the run as diverged", "[fsi][divergence]") {
+    json j = loadJson_("../studies/scenes/waves_channel.json");
+    const double M = 2.2e9 * 0.005 / (0.01 * 3);  // K_f e/(a M) = 3
+    j["material"]["E"] = M * (1 + 0.3) * (1 - 0.6) / (1 - 0.3);
+    j["regions"][1]["fluid"]["rho"] = 1000.001;
+    j["time"]["end"] = 900 * 1.6875e-6;
+    Scene s = parseScene(j);
+    REQUIRE(s.warnings.size() == 1);
+    CHECK_THAT(s.warnings[0], Catch::Contains("between two fluid regions"));
+    const Mesh mesh = buildMesh(s.mesh);
+    auto f = makeFormulation(s, mesh);
+    long n = 0;
+    try {
+        for (; n < s.time.steps; ++n) f->advance();
+        FAIL("no divergence in " << n << " steps");
+    } catch (const DivergenceError& e) {
+        CAPTURE(e.what());
+        CHECK_THAT(e.what(), Catch::Contains("1000 times the stiffest modulus"));
+        CHECK(n > 700);  // not at once: a growth
+    }
+}
