@@ -87,3 +87,46 @@ TEST_CASE("partitioned coupling: its keys only with it, a fluid and a solid, a t
     j["boundaries"]["left"].erase("history");
     CHECK_THAT(message(j), Catch::Contains("solver.strategy") && Catch::Contains("static"));
 }
+
+// One row of reports/waves' added-mass test (a channel 0.2 m long, 40 x 6
+// cells, incompressible liquid, rho_f/rho_s = 10, dt = 1e-5 s, 20 steps):
+// measured, the segregated PISO (loops to 1e-8, at most 200) diverges in the
+// first step; the partitioned iteration converges with Aitken in 15.1
+// iterations a step (fixed 0.5: 35.4) to the coupled answer.  The verdicts,
+// and the partitioned cost within 10 to 25 iterations a step.
+TEST_CASE("added mass: at rho_f/rho_s = 10 the segregated PISO diverges, the partitioned and coupled solves do not",
+          "[partitioned][fsi][waves]") {
+    json j = channel();
+    j["mesh"]["length"] = 0.2, j["mesh"]["nx"] = 40;
+    j["regions"][0]["cells"]["box"] = {{0, 0}, {0.2, 0.01}};
+    for (int r = 0; r < 2; ++r) j["regions"][r]["fluid"]["bulk_modulus"] = "incompressible";
+    j["material"]["rho"] = 100.0;  // rho_f/rho_s = 10
+    j["interface_pressure_bc"] = "cell-pressure";
+    j["time"]["dt"] = 1e-5, j["time"]["end"] = 20 * 1e-5;
+    json seg = j;
+    seg["solver"] = {{"strategy", "segregated"}};
+    seg["piso"] = {{"outer", 200}, {"tolerance", 1e-8}};
+    {
+        Scene s = parseScene(seg);
+        const Mesh mesh = buildMesh(s.mesh);
+        auto f = makeFormulation(s, mesh);
+        bool failed = false;
+        try {
+            const StepInfo info = f->advance();
+            failed = !info.converged;
+        } catch (const DivergenceError&) {
+            failed = true;
+        }
+        CHECK(failed);
+    }
+    const std::vector<double> coupled = pressures(j);
+    json part = j;
+    part["solver"] = {{"strategy", "partitioned"}};
+    double iterations = 0;
+    const std::vector<double> p = pressures(part, &iterations);
+    CHECK(iterations > 10);
+    CHECK(iterations < 25);
+    double scale = 0, d = 0;
+    for (size_t i = 0; i < p.size(); ++i) scale = std::max(scale, std::abs(coupled[i])), d = std::max(d, std::abs(p[i] - coupled[i]));
+    CHECK(d < 1e-8 * scale);
+}
