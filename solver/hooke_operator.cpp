@@ -36,6 +36,11 @@ HookeOperator::HookeOperator(const Mesh& mesh, std::vector<Hooke> laws, std::vec
     computeCompliance();
 }
 
+void HookeOperator::setDirichletNeumann(std::vector<signed char> fluidSide) {
+    fluidSide_ = std::move(fluidSide);
+    DfSolid_.assign(interfaces_.size(), Vec2::Zero());
+}
+
 void HookeOperator::setInterfacePressure(InterfacePressure mode, const FaceValues<double>* given) {
     pressureMode_ = mode;
     givenP_ = given;
@@ -129,19 +134,20 @@ void HookeOperator::closeInterfaces(const VectorField& D, const std::vector<doub
         Tensor2 M = AP / dP + AN / dN;
         Vec2 rhs = AP * footP / dP + AN * footN / dN + bN - bP - (pNeighbour_[k] - pOwner_[k]) * n;
         // The rate part: A_v (U_f - U_X')/d_X + b_v on each side, U_f = (D_f - D*_f)/h
-        Tensor2 AvP = Tensor2::Zero();
-        Vec2 footUP = Vec2::Zero(), bvP = Vec2::Zero();
+        Tensor2 AvP = Tensor2::Zero(), AvN = Tensor2::Zero();
+        Vec2 footUP = Vec2::Zero(), bvP = Vec2::Zero(), footUN = Vec2::Zero(), bvN = Vec2::Zero();
         if (rate_.op) {
             const Hooke &va = rate_.op->law(P), &vc = rate_.op->law(N);
             const std::vector<Tensor2>& GU = rate_.op->grad();
             const std::vector<Vec2>& U = *rate_.U;
             const Vec2& Ds = (*rate_.Dstar)[k];
             AvP = normalStiffness(va, nn);
-            const Tensor2 AvN = normalStiffness(vc, nn), GtUP = GU[P] * T, GtUN = GU[N] * T;
+            AvN = normalStiffness(vc, nn);
+            const Tensor2 GtUP = GU[P] * T, GtUN = GU[N] * T;
             bvP = va.mu * GtUP.transpose() * n + va.lambda * GtUP.trace() * n;
-            const Vec2 bvN = vc.mu * GtUN.transpose() * n + vc.lambda * GtUN.trace() * n;
+            bvN = vc.mu * GtUN.transpose() * n + vc.lambda * GtUN.trace() * n;
             footUP = U[P] + GU[P] * (mesh_.Cf[f] - mesh_.C[P] - dP * n);
-            const Vec2 footUN = U[N] + GU[N] * (mesh_.Cf[f] - mesh_.C[N] + dN * n);
+            footUN = U[N] + GU[N] * (mesh_.Cf[f] - mesh_.C[N] + dN * n);
             const double h = rate_.h;
             M += AvP / (h * dP) + AvN / (h * dN);
             rhs += AvP * (footUP + Ds / h) / dP + AvN * (footUN + Ds / h) / dN + bvN - bvP;
@@ -167,8 +173,28 @@ void HookeOperator::closeInterfaces(const VectorField& D, const std::vector<doub
             pConstitutive_.owner[k] = S * x[2];
             pConstitutive_.neighbour[k] = S * x[3];
         }
+        if (!fluidSide_.empty() && fluidSide_[k] != 0) {
+            // Dirichlet-Neumann: D_f given; the fluid side's own traction (its
+            // elastic and rate parts), and the solid side's D_f under it.
+            const Vec2 Dg = Df_.owner[k];
+            const bool ownerFluid = fluidSide_[k] > 0;
+            Vec2 tF = ownerFluid ? Vec2(AP * (Dg - footP) / dP + bP - pOwner_[k] * n)
+                                 : Vec2(AN * (footN - Dg) / dN + bN - pNeighbour_[k] * n);
+            Vec2 vF = Vec2::Zero();
+            if (rate_.op) {
+                Uf_[k] = (Dg - (*rate_.Dstar)[k]) / rate_.h;
+                vF = ownerFluid ? Vec2(AvP * (Uf_[k] - footUP) / dP + bvP) : Vec2(AvN * (footUN - Uf_[k]) / dN + bvN);
+                vP_[k] = vF;
+            }
+            tF += vF;
+            DfSolid_[k] = ownerFluid ? Vec2(footN - dN * AN.inverse() * (tF - bN + pNeighbour_[k] * n))
+                                     : Vec2(footP + dP * AP.inverse() * (tF - bP + pOwner_[k] * n));
+            tf_[k] = tF;
+            continue;
+        }
         const Vec2 Df = M.inverse() * rhs;
         Df_.owner[k] = Df;
+        if (!DfSolid_.empty()) DfSolid_[k] = Df;  // (no fluid side: the shared closure's)
         tf_[k] = AP * (Df - footP) / dP + bP - pOwner_[k] * n;
         if (rate_.op) {
             Uf_[k] = (Df - (*rate_.Dstar)[k]) / rate_.h;

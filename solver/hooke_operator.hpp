@@ -108,6 +108,16 @@ public:
     // given (the closure of the operator on D), not closed here.
     void setInterfaceValues(const std::vector<Vec2>& values, const std::vector<Vec2>& ownerTraction);
     bool zeroLaw(int cell) const { return law(cell).mu == 0 && law(cell).lambda == 0; }
+    // The Dirichlet-Neumann form of the interfaces (the classical partitioned
+    // split; partitioned_step.hpp): per interface the fluid's side (+1 owner,
+    // -1 neighbour, 0 none: the shared closure).  The face displacement is then
+    // given (the step's unknown, not re-closed): the fluid's side computes its
+    // traction from it alone, the solid takes that traction, and the closure
+    // returns the face displacement the solid's side gives under it
+    // (interfaceDFromSolid).  At the solution it is the shared closure's.
+    void setDirichletNeumann(std::vector<signed char> fluidSide);
+    const std::vector<Vec2>& interfaceDFromSolid() const { return DfSolid_; }
+    bool dirichletNeumann() const { return !fluidSide_.empty(); }
 
 private:
     const Mesh& mesh_;
@@ -129,6 +139,8 @@ private:
     RatePart rate_;                            // rate.op null: none
     std::vector<Vec2> Uf_, vP_;                // with a rate part: U_f and the owner's rate traction
     bool givenInterfaces_ = false;             // setInterfaceValues: no closure here
+    std::vector<signed char> fluidSide_;       // setDirichletNeumann (empty: the shared closure)
+    std::vector<Vec2> DfSolid_;
     void closeInterfaces(const VectorField& D, const std::vector<double>* pc);
     void computeCompliance();
     // Work storage of divSigma, kept so that a time loop does not allocate

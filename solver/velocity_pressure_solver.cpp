@@ -103,6 +103,17 @@ VelocityPressureSolver::VelocityPressureSolver(const Mesh& mesh, const Materials
         ifCorrN_.assign(nI, 0.0);
         devSigma_.setInterfacePressure(InterfacePressure::given, &pIf_);
     }
+    // The partitioned coupling: the interfaces in their Dirichlet-Neumann form
+    // (the fluid's equations see the solid through D_f alone; HookeOperator).
+    if (nI && controls.partitioned.on) {
+        std::vector<signed char> side(nI, 0);
+        for (size_t k = 0; k < nI; ++k) {
+            const int f = devSigma_.interfaces()[k];
+            const bool fP = mat.isFluid(mesh.owner[f]), fN = mat.isFluid(mesh.neighbour[f]);
+            side[k] = fP == fN ? 0 : fP ? 1 : -1;
+        }
+        devSigma_.setDirichletNeumann(side);
+    }
     if (mat.anyViscous()) {
         for (int k = 0; k < 4; ++k) rateBcs_[k] = bcs_[k]->rateCondition();
         viscous_ = std::make_unique<HookeOperator>(mesh, mat.viscousLaws(), mat.ofCell, rateBcs_);
@@ -478,7 +489,10 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
             r[3 * n + b] = pb[b] - p_.boundary[b];
             r.segment<2>(3 * n + nb + 2 * b) = Db[b] - D_.boundary[b];
         }
-        for (int k = 0; k < nI; ++k) r.segment<2>(3 * n + 3 * nb + 2 * k) = Df[k] - devSigma_.interfaceD()[k];
+        // (In the Dirichlet-Neumann form the closure leaves D_f as given and
+        // returns the solid side's answer apart.)
+        const std::vector<Vec2>& DfNew = devSigma_.dirichletNeumann() ? devSigma_.interfaceDFromSolid() : devSigma_.interfaceD();
+        for (int k = 0; k < nI; ++k) r.segment<2>(3 * n + 3 * nb + 2 * k) = Df[k] - DfNew[k];
         if (rate)
             for (int b = 0; b < nb; ++b) r.segment<2>(3 * n + 3 * nb + 2 * nI + 2 * b) = Ub[b] - U_.boundary[b];
         if (nm)
