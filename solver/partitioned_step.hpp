@@ -8,10 +8,10 @@
 //   solid:  J_SS x_S = b_S - J_SF x_F      (its load, the fluid's traction, given by the fluid)
 // relaxed on the interface data x_I (the solid unknowns the fluid's equations
 // see) with a fixed factor or Aitken's dynamic one (Irons & Tuck 1969; Kuettler
-// & Wall 2008), until the step's equations hold to a tolerance.  Not the
-// classical split: the fluid's rows see the interface through the closure's
-// compliance, which holds the solid's local stiffness (a Robin-type condition;
-// solver/README.md, "The partitioned coupling").
+// & Wall 2008), until the step's equations hold to a tolerance.  The step's
+// equations are written with the interfaces in their Dirichlet-Neumann form
+// (HookeOperator::setDirichletNeumann): the fluid's rows see the solid through
+// D_f alone (solver/README.md, "The partitioned coupling").
 #pragma once
 #include "controls.hpp"
 #include "coupled_step.hpp"
