@@ -27,8 +27,9 @@ Usage: study_waves [--out DIR] [--quick] [--jobs N]
   --out DIR   where to write (default reports/waves)
   --quick     three coarse runs (for the tests)
   --jobs N    N runs at a time, each in its own process (default 1)
-Writes channel.csv/.md/.tex, added_mass.csv/.md/.tex, fig_channel_speed, fig_channel_signals and
-fig_added_mass (.png, .svg), their data (channel_speed.csv, channel_signals.csv, added_mass_cost.csv),
+Writes channel.csv/.md/.tex, added_mass.csv/.md/.tex, fig_channel_speed, fig_channel_signals, fig_channel_xt
+and fig_added_mass (.png, .svg), their data (channel_speed.csv, channel_signals.csv, channel_xt.csv,
+added_mass_cost.csv),
 README.md and the runs under DIR/runs/;
 regenerates reports/index.md.  Runs whose scene and program version are unchanged are not rerun.
 )";
@@ -69,12 +70,14 @@ public:
     void run(int jobs) {
         std::vector<Run> runs;
         for (const Channel& c : cases) runs.push_back({"channel-" + c.id, scene(c)});
+        runs.push_back({"channel-xt", xtScene()});
         for (const auto& liquid : liquids())
             for (double ratio : ratios())
                 for (double h : steps())
                     for (const auto& st : addedStrategies) runs.push_back({addedName(liquid, ratio, h, st), addedScene(liquid, ratio, h, st)});
         runner.runAll(runs, jobs);
         writeChannel();
+        writeXt();
         writeAddedMass();
         writeFigures();
         writeReadme();
@@ -183,6 +186,42 @@ private:
         summary["slowest"] = fmt(slowest, 3);
     }
 
+    // The x-t diagram: the three-times-slower channel with the pressure probed
+    // on the centreline every 5 cm (quick: every 10 cm), every 4th step.
+    Channel xtCase() const { return quick ? cases.back() : cases[4]; }  // K_f e/(a M) = 8
+    std::vector<double> xtPoints() const {
+        std::vector<double> x;
+        const double dx = quick ? 0.1 : 0.05;
+        for (int i = 1; i * dx < kLength - 1e-9; ++i) x.push_back(i * dx);
+        return x;
+    }
+    json xtScene() const {
+        const Channel c = xtCase();
+        json j = scene(c);
+        json probes = json::array();
+        for (double x : xtPoints()) probes.push_back({{"name", "x" + fmt(x)}, {"point", {x, 0.5 * dy(c)}}, {"quantity", {"p"}}});
+        j["probes"] = probes;
+        j["output"] = {{"probe_every", 4}};
+        return j;
+    }
+    // channel_xt.csv: p(x, t) on the grid of probes, one block per time (gnuplot's image), and the peak's path at the
+    // formula's speed: through the rigid inlet at the water's speed, then at c.
+    void writeXt() {
+        const Channel c = xtCase();
+        const an::CompliantChannel ex = exact(c);
+        const Series s = runner.probes("channel-xt");
+        std::ostringstream o;
+        o << "t_ms,x_m,p_kpa\n";
+        for (size_t i = 0; i < s.t.size(); ++i) {
+            for (double x : xtPoints()) o << fmt(1e3 * s.t[i], 6) << ',' << fmt(x) << ',' << fmt(s.column("x" + fmt(x) + "_p")[i] / 1e3, 5) << '\n';
+            o << '\n';
+        }
+        writeFileAtomically(out + "/channel_xt.csv", o.str());
+        summary["xt_speed"] = fmt(ex.speed(), 4);
+        xtPath_ = {1e3 * (0.5 * c.pulse + kInlet / ex.liquidSpeed()), kInlet, 1e3 / ex.speed()};
+    }
+    std::vector<double> xtPath_;  // t0 [ms] at x0 [m], dt/dx [ms/m] of the peak at the formula's speed
+
     // The added-mass test: a channel 0.2 m long (40 x 6 cells), water 10 mm,
     // walls 5 mm (M as K_f e/(a M) = 8), 20 steps of the pulse; the wall's
     // density sets rho_f/rho_s.
@@ -275,6 +314,9 @@ private:
         for (const char* term : {"png", "svg"}) {
             gnuplot("studies/plot_waves.gp", {{"what", "speed"}, {"data", out + "/channel_speed.csv"},
                                               {"out", out + "/fig_channel_speed." + term}, {"term", term}});
+            gnuplot("studies/plot_waves.gp", {{"what", "xt"}, {"data", out + "/channel_xt.csv"}, {"out", out + "/fig_channel_xt." + term},
+                                              {"term", term}, {"t0", fmt(xtPath_[0], 8)}, {"x0", fmt(xtPath_[1], 8)},
+                                              {"slope", fmt(xtPath_[2], 8)}});
             gnuplot("studies/plot_waves.gp", {{"what", "signals"}, {"data", out + "/channel_signals.csv"},
                                               {"out", out + "/fig_channel_signals." + term}, {"term", term}});
             gnuplot("studies/plot_waves.gp", {{"what", "added"}, {"data", out + "/added_mass_cost.csv"},
@@ -300,6 +342,7 @@ private:
                    {{"channel.md", "a pressure pulse in water between elastic walls: the computed speed against the long-wave formula across the wall's compliance, and where the formula stops holding (also .csv, .tex)"},
                     {"fig_channel_speed.png", "c/c_water against the wall's compliance K_f e/(a M): computed and the formula (data channel_speed.csv)"},
                     {"fig_channel_signals.png", "the pulse on the centreline at x = 0.4 and 1.0 m, walls three times slower and nearly rigid (data channel_signals.csv)"},
+                    {"fig_channel_xt.png", "x-t diagram of the centreline pressure in the three-times-slower channel, the long-wave path drawn on it (data channel_xt.csv)"},
                     {"added_mass.md", "the added-mass test: the partitioned coupling (fixed and Aitken relaxation) against the unified strategies over density ratio, time step and compressibility (also .csv, .tex)"},
                     {"fig_added_mass.png", "the partitioned coupling's iterations per step against the density ratio (data added_mass_cost.csv)"},
                     {"README.md", "what the compliant channel and the added-mass test show, with numbers"}});
