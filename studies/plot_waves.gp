@@ -21,6 +21,7 @@ if (what eq "speed") {
     set ylabel "time t [ms]"
     set cblabel "p [kPa]"
     set palette defined (-20 "blue", 0 "white", 50 "orange", 100 "red")
+    set cbrange [-20:100]  # (the palette's own: zero white)
     set key inside right bottom opaque
     set xrange [0:1.5]
     set yrange [0:*]
