@@ -27,7 +27,7 @@ Usage: study_waves [--out DIR] [--quick] [--jobs N]
   --out DIR   where to write (default reports/waves)
   --quick     three coarse runs (for the tests)
   --jobs N    N runs at a time, each in its own process (default 1)
-Writes channel.csv/.md/.tex, added_mass.csv/.md/.tex, fig_channel_speed, fig_channel_signals, fig_channel_xt
+Writes channel.csv/.md/.tex, added_mass.csv/.md/.tex, added_mass_slenderness.csv/.md/.tex, fig_channel_speed, fig_channel_signals, fig_channel_xt
 and fig_added_mass (.png, .svg), their data (channel_speed.csv, channel_signals.csv, channel_xt.csv,
 added_mass_cost.csv),
 README.md and the runs under DIR/runs/;
@@ -75,6 +75,10 @@ public:
             for (double ratio : ratios())
                 for (double h : steps())
                     for (const auto& st : addedStrategies) runs.push_back({addedName(liquid, ratio, h, st), addedScene(liquid, ratio, h, st)});
+        for (double e : slendernesses())
+            for (double ratio : slenderRatios)
+                for (const auto& st : addedStrategies)
+                    runs.push_back({addedName("incompressible", ratio, 1e-5, st, e), addedScene("incompressible", ratio, 1e-5, st, e)});
         runner.runAll(runs, jobs);
         writeChannel();
         writeXt();
@@ -229,15 +233,20 @@ private:
     std::vector<std::string> liquids() const { return quick ? std::vector<std::string>{"incompressible"} : std::vector<std::string>{"incompressible", "water"}; }
     std::vector<double> ratios() const { return quick ? std::vector<double>{0.01, 10} : std::vector<double>{0.01, 0.1, 1, 10, 100}; }
     std::vector<double> steps() const { return quick ? std::vector<double>{1e-5} : std::vector<double>{1e-6, 1e-5, 1e-4}; }
-    static std::string addedName(const std::string& liquid, double ratio, double h, const std::string& st) {
-        return "added-" + liquid + "-r" + fmt(ratio) + "-dt" + fmt(h) + "-" + st;
+    // The wall's slenderness: e/a other than 0.5 at the same compliance (M
+    // scaled with e), incompressible liquid, dt = 1e-5 s.
+    std::vector<double> slendernesses() const { return quick ? std::vector<double>{} : std::vector<double>{0.25, 1, 2}; }
+    const std::vector<double> slenderRatios = {0.01, 1, 100};
+    static std::string addedName(const std::string& liquid, double ratio, double h, const std::string& st, double eOverA = 0.5) {
+        return "added-" + liquid + "-r" + fmt(ratio) + "-dt" + fmt(h) + "-" + st + (eOverA == 0.5 ? "" : "-e" + fmt(eOverA));
     }
-    json addedScene(const std::string& liquid, double ratio, double h, const std::string& st) const {
+    json addedScene(const std::string& liquid, double ratio, double h, const std::string& st, double eOverA = 0.5) const {
         // (cell-pressure at the interface: with traction balance the segregated
         // PISO diverged in the first step with the incompressible liquid)
-        Channel c{"", "", 8, 8e-4, kRhoF / ratio, 0.5, 1, "cell-pressure"};
+        Channel c{"", "", 8, 8e-4, kRhoF / ratio, eOverA, 1, "cell-pressure"};
         json j = scene(c);
-        j["mesh"]["length"] = 0.2, j["mesh"]["nx"] = 40, j["mesh"]["ny"] = 6;
+        // 2.5 mm rows: 4 across the water, e / 2.5 mm across the wall
+        j["mesh"]["length"] = 0.2, j["mesh"]["nx"] = 40, j["mesh"]["ny"] = 4 + std::lround(eOverA * kA / 0.0025);
         j["regions"][0]["cells"]["box"] = {{0, 0}, {0.2, kA}};
         if (liquid == "incompressible")
             for (int r = 0; r < 2; ++r) j["regions"][r]["fluid"]["bulk_modulus"] = "incompressible";
@@ -294,6 +303,25 @@ private:
                          << (std::isfinite(means[1]) ? fmt(means[1], 4) : "nan") << '\n';
                 }
         t.write(out + "/added_mass");
+        // The slenderness rows (e/a = 0.5 from the table above)
+        Table sl({"e_over_a", "rho_f_over_rho_s", "fixed_iterations", "aitken_iterations", "segregated_loops", "coupled_ms"},
+                 {"e/a", "rho_f/rho_s", "partitioned, fixed 0.5", "partitioned, Aitken", "segregated PISO", "coupled [ms/step]"});
+        std::vector<double> es = slendernesses();
+        if (!es.empty()) es.insert(es.begin() + 1, 0.5);
+        for (double e : es)
+            for (double ratio : slenderRatios) {
+                std::vector<std::string> row{fmt(e), fmt(ratio)};
+                for (const auto& st : addedStrategies) {
+                    const std::string name = addedName("incompressible", ratio, 1e-5, st, e);
+                    double mean;
+                    bool ok;
+                    const std::string v = addedVerdict(name, mean, ok);
+                    row.push_back(st == "coupled" ? fmt(1e3 * runner.summary(name)["wall_time_s"].get<double>() / 20, 3) : v);
+                }
+                sl.add(row);
+            }
+        if (!es.empty()) sl.write(out + "/added_mass_slenderness");
+        summary["slender_rows"] = es.empty() ? std::string("(not in the quick study)") : sl.markdown();
         writeFileAtomically(out + "/added_mass_cost.csv", cost.str());
         summary["added_rows"] = t.markdown();
         summary["added_settings"] = std::to_string(total);
@@ -344,6 +372,7 @@ private:
                     {"fig_channel_signals.png", "the pulse on the centreline at x = 0.4 and 1.0 m, walls three times slower and nearly rigid (data channel_signals.csv)"},
                     {"fig_channel_xt.png", "x-t diagram of the centreline pressure in the three-times-slower channel, the long-wave path drawn on it (data channel_xt.csv)"},
                     {"added_mass.md", "the added-mass test: the partitioned coupling (fixed and Aitken relaxation) against the unified strategies over density ratio, time step and compressibility (also .csv, .tex)"},
+                    {"added_mass_slenderness.md", "the added-mass test over the wall's slenderness e/a at one compliance (also .csv, .tex)"},
                     {"fig_added_mass.png", "the partitioned coupling's iterations per step against the density ratio (data added_mass_cost.csv)"},
                     {"README.md", "what the compliant channel and the added-mass test show, with numbers"}});
     }
