@@ -25,6 +25,22 @@ struct LameCylinder {
     double solidPressure(double r) const;  // -(srr + stt + szz)/3
 };
 
+// The thick-walled sphere under internal pressure p (inner radius a, outer
+// b = a + h, free outside; Timoshenko & Goodier, Theory of Elasticity, the
+// spherical vessel): with k = p a^3/(b^3 - a^3), at the radius R,
+//   sigma_RR = k (1 - b^3/R^3),  sigma_tt = sigma_pp = k (1 + b^3/(2 R^3)),
+//   u_R = (k/E) ((1 - 2nu) R + (1 + nu) b^3/(2 R^2)),
+// so sigma_tt(a) = p (b^3 + 2a^3)/(2(b^3 - a^3)) at the inner face.
+struct LameSphere {
+    double a, b, p, E, nu;
+    LameSphere(double innerRadius, double thickness, double pressure, double E, double nu);
+    double k() const;
+    double sigmaRR(double R) const;
+    double sigmaTT(double R) const;  // both tangential stresses (meridional and hoop)
+    double radialDisplacement(double R) const;
+    double pressure(double R) const;  // -(sigma_RR + 2 sigma_tt)/3 = -k: uniform
+};
+
 // The interface ratios as functions of h/a and nu alone.
 double interfacePressureRatio(double hOverA, double nu);  // p_s(a) / p_fi
 double interfaceHoopRatio(double hOverA);                 // sigma_tt(a) / p_fi

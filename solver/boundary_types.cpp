@@ -6,7 +6,7 @@ namespace unifsi {
 const std::vector<BoundaryType>& boundaryTypes() {
     static const std::vector<BoundaryType> types = {fixedBoundary(), tractionBoundary(), symmetryBoundary(),
                                                     springBoundary(), pressureBoundary(),
-                                                    velocityBoundary(), zeroGradientBoundary()};
+                                                    velocityBoundary(), zeroGradientBoundary(), axisBoundary()};
     return types;
 }
 

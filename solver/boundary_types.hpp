@@ -1,6 +1,6 @@
 // The boundary conditions a scene can name (boundaries.<side>.type).  Each is
 // one file (fixed_bc.cpp, traction_bc.cpp, symmetry_bc.cpp, spring_bc.cpp, pressure_bc.cpp,
-// velocity_bc.cpp, zero_gradient_bc.cpp):
+// velocity_bc.cpp, zero_gradient_bc.cpp, axis_bc.cpp):
 // its DisplacementBC, its scene keys and how it constrains the side, gathered
 // in one BoundaryType; boundary_types.cpp lists them.  A new condition is its
 // file, its line in that list and its lines in README.md's scene keys.
@@ -60,5 +60,6 @@ const BoundaryType& springBoundary();
 const BoundaryType& pressureBoundary();
 const BoundaryType& velocityBoundary();
 const BoundaryType& zeroGradientBoundary();
+const BoundaryType& axisBoundary();
 
 }  // namespace unifsi

@@ -56,6 +56,7 @@ FaceGeometry FaceGeometry::of(const Mesh& m, int f) {
     g.n = m.Sf[f] / m.magSf[f];
     g.d = m.d[f];
     g.dn = g.d.dot(g.n);
+    if (m.axisymmetric()) g.r = Mesh::radius(g.x);
     return g;
 }
 

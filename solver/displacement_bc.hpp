@@ -23,6 +23,9 @@ struct FaceGeometry {
     Vec2 n;    // outward unit normal
     Vec2 d;    // face centre - owner centre
     double dn; // d . n
+    double r = 0;  // axisymmetric: the face's radius (0 in a planar mesh, and on the axis)
+    // The hoop strain D_r / r a displacement D has at the face (0 when planar)
+    double hoop(const Vec2& D) const { return r > 0 ? D.x() / r : 0.0; }
     static FaceGeometry of(const Mesh& m, int f);
 };
 

@@ -264,15 +264,21 @@ Vec2 DisplacementSolver::displacementAt(int cell, const Vec2& x) const {
 
 std::vector<Tensor2> DisplacementSolver::stress() const {
     std::vector<Tensor2> s(mesh_.nCells());
-    for (int i = 0; i < mesh_.nCells(); ++i) s[i] = mat_.cell(i).stress(gradD()[i]);
+    const std::vector<double> hoop = fvc::hoopStrain(mesh_, D_);
+    for (int i = 0; i < mesh_.nCells(); ++i) s[i] = mat_.cell(i).hooke().stress(gradD()[i], hoop[i]);
     return s;
 }
 
 std::vector<double> DisplacementSolver::pressure() const {
-    // p = -(sxx + syy + szz)/3 with szz of Hooke's law in the plane
+    // p = -(sxx + syy + szz)/3 with szz of Hooke's law in the plane (axisymmetric: the hoop stress)
     std::vector<double> p(mesh_.nCells());
     std::vector<Tensor2> s = stress();
-    for (int i = 0; i < mesh_.nCells(); ++i) p[i] = -(s[i].trace() + mat_.cell(i).outOfPlaneStress(s[i])) / 3.0;
+    const std::vector<double> hoop = fvc::hoopStrain(mesh_, D_);
+    for (int i = 0; i < mesh_.nCells(); ++i) {
+        const double szz = mesh_.axisymmetric() ? mat_.cell(i).hooke().hoopStress(gradD()[i], hoop[i])
+                                                : mat_.cell(i).outOfPlaneStress(s[i]);
+        p[i] = -(s[i].trace() + szz) / 3.0;
+    }
     return p;
 }
 

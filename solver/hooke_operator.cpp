@@ -123,8 +123,13 @@ void HookeOperator::closeInterfaces(const VectorField& D, const std::vector<doub
         const Hooke &a = law(P), &c = law(N);
         const Tensor2 AP = a.mu * I + (a.mu + a.lambda) * nn, AN = c.mu * I + (c.mu + c.lambda) * nn;
         const Tensor2 GtP = grad_[P] * T, GtN = grad_[N] * T;
-        const Vec2 bP = a.mu * GtP.transpose() * n + a.lambda * GtP.trace() * n;
-        const Vec2 bN = c.mu * GtN.transpose() * n + c.lambda * GtN.trace() * n;
+        // Axisymmetric: the hoop strain D_r/r (continuous, as D_f) joins both
+        // sides' traces, from the last closure's D_f (lagged; the fixed point
+        // of the coupled step has it exact).
+        const double rf = mesh_.axisymmetric() ? Mesh::radius(mesh_.Cf[f]) : 0.0;
+        const double hoop = rf > 0 ? Df_.owner[k].x() / rf : 0.0;
+        const Vec2 bP = a.mu * GtP.transpose() * n + a.lambda * (GtP.trace() + hoop) * n;
+        const Vec2 bN = c.mu * GtN.transpose() * n + c.lambda * (GtN.trace() + hoop) * n;
         const Vec2 footP = D.cells[P] + grad_[P] * (mesh_.Cf[f] - mesh_.C[P] - dP * n);
         const Vec2 footN = D.cells[N] + grad_[N] * (mesh_.Cf[f] - mesh_.C[N] + dN * n);
         cellJump_[k] = pc ? (*pc)[N] - (*pc)[P] : 0.0;
@@ -144,8 +149,9 @@ void HookeOperator::closeInterfaces(const VectorField& D, const std::vector<doub
             AvP = normalStiffness(va, nn);
             AvN = normalStiffness(vc, nn);
             const Tensor2 GtUP = GU[P] * T, GtUN = GU[N] * T;
-            bvP = va.mu * GtUP.transpose() * n + va.lambda * GtUP.trace() * n;
-            bvN = vc.mu * GtUN.transpose() * n + vc.lambda * GtUN.trace() * n;
+            const double hoopU = rf > 0 ? Uf_[k].x() / rf : 0.0;
+            bvP = va.mu * GtUP.transpose() * n + va.lambda * (GtUP.trace() + hoopU) * n;
+            bvN = vc.mu * GtUN.transpose() * n + vc.lambda * (GtUN.trace() + hoopU) * n;
             footUP = U[P] + GU[P] * (mesh_.Cf[f] - mesh_.C[P] - dP * n);
             footUN = U[N] + GU[N] * (mesh_.Cf[f] - mesh_.C[N] + dN * n);
             const double h = rate_.h;
@@ -167,8 +173,8 @@ void HookeOperator::closeInterfaces(const VectorField& D, const std::vector<doub
             A(2, 2) = S * S * psiP;
             A.block<1, 2>(3, 0) = -S * n.transpose() / dN;
             A(3, 3) = S * S * psiN;
-            r << rhs + (pNeighbour_[k] - pOwner_[k]) * n, S * (n.dot(footP) / dP - GtP.trace()),
-                -S * (n.dot(footN) / dN + GtN.trace());
+            r << rhs + (pNeighbour_[k] - pOwner_[k]) * n, S * (n.dot(footP) / dP - GtP.trace() - hoop),
+                -S * (n.dot(footN) / dN + GtN.trace() + hoop);
             const Eigen::Vector4d x = A.partialPivLu().solve(r);
             pConstitutive_.owner[k] = S * x[2];
             pConstitutive_.neighbour[k] = S * x[3];
@@ -204,6 +210,17 @@ void HookeOperator::closeInterfaces(const VectorField& D, const std::vector<doub
     }
 }
 
+// The hoop strain D_r/r on face f: of the linear interpolate inside, of the
+// boundary value on the boundary (0 on the axis).
+double HookeOperator::hoopAtFace(const VectorField& D, int f) const {
+    const Mesh& m = mesh_;
+    const double r = Mesh::radius(m.Cf[f]);
+    if (!(r > 0)) return 0.0;
+    const double Dr = f < m.nInternalFaces() ? m.w[f] * D.cells[m.owner[f]].x() + (1.0 - m.w[f]) * D.cells[m.neighbour[f]].x()
+                                             : D.boundary[f - m.nInternalFaces()].x();
+    return Dr / r;
+}
+
 FvMatrix<Vec2> HookeOperator::divSigma(const VectorField& D) const {
     FvMatrix<Vec2> M(mesh_);
     divSigma(D, M);
@@ -225,12 +242,16 @@ void HookeOperator::divSigma(const VectorField& D, FvMatrix<Vec2>& M, Assemble w
     }
     fvm::laplacian(m, stiffness_, grad_, bc_, M, what);
     // The explicit flux [mu G^T + lambda tr(G) I - (mu+lambda) G] S, with the
-    // law both cells share (the owner's on boundary faces)
+    // law both cells share (the owner's on boundary faces); axisymmetric, the
+    // face's hoop strain D_r/r in the trace.
     fvc::interpolate<Vec2>(m, grad_, gradb_, Gf_);
     flux_.resize(m.nFaces());
+    const bool axisymmetric = m.axisymmetric();
     auto explicitFlux = [&](int f, double mu, double lambda) {
         const Tensor2& G = Gf_[f];
-        const Tensor2 M = mu * G.transpose() + lambda * G.trace() * Tensor2::Identity() - (mu + lambda) * G;
+        double trace = G.trace();
+        if (axisymmetric) trace += hoopAtFace(D, f);
+        const Tensor2 M = mu * G.transpose() + lambda * trace * Tensor2::Identity() - (mu + lambda) * G;
         flux_[f] = M * m.Sf[f];
     };
     if (laws_.size() == 1) {  // one material: its constants hoisted (the common case, and the faster loop)
@@ -258,6 +279,16 @@ void HookeOperator::divSigma(const VectorField& D, FvMatrix<Vec2>& M, Assemble w
         const int f = interfaces_[k], N = m.neighbour[f];
         explicit_[N] -= (pNeighbour_[k] - pOwner_[k]) * m.Sf[f] / m.V[N];
     }
+    // Axisymmetric: the hoop stress's share of the radial balance,
+    // -sigma_theta/r, sigma_theta = (2mu + lambda) D_r/r + lambda tr(G): its
+    // part in D_r implicit (it adds to the diagonal's weight), the rest explicit.
+    if (axisymmetric)
+        for (int i = 0; i < m.nCells(); ++i) {
+            const Hooke& a = law(i);
+            const double r = Mesh::radius(m.C[i]);
+            if (what == Assemble::whole) M.diag[i].x() -= a.implicitStiffness() * m.V[i] / (r * r);
+            explicit_[i].x() -= a.lambda * grad_[i].trace() / r;
+        }
     M += explicit_;
 }
 

@@ -142,6 +142,7 @@ private:
     std::vector<signed char> fluidSide_;       // setDirichletNeumann (empty: the shared closure)
     std::vector<Vec2> DfSolid_;
     void closeInterfaces(const VectorField& D, const std::vector<double>* pc);
+    double hoopAtFace(const VectorField& D, int f) const;
     void computeCompliance();
     // Work storage of divSigma, kept so that a time loop does not allocate
     mutable BoundaryCoeffs<Vec2> bc_;

@@ -10,7 +10,7 @@ namespace {
 // The boundary face of `cell` on side s that holds x, or -1.
 int boundaryFaceAt(const Mesh& m, int cell, const Vec2& x) {
     const int i = cell % m.nx(), j = cell / m.nx();
-    const double tol = 1e-9 * std::sqrt(m.V[cell] / m.depth());
+    const double tol = 1e-9 * std::sqrt(m.A[cell]);
     for (const Patch& p : m.patches()) {
         const bool along = p.side == Side::left || p.side == Side::right;
         const bool here = p.side == Side::left ? i == 0 : p.side == Side::right ? i == m.nx() - 1

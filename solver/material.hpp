@@ -20,6 +20,10 @@ struct Hooke {
     Tensor2 stress(const Tensor2& G) const {
         return mu * (G + G.transpose()) + lambda * G.trace() * Tensor2::Identity();
     }
+    // Axisymmetric, with the hoop strain h = D_r/r: the in-plane stress (h in
+    // the trace) and the hoop stress sigma_theta.
+    Tensor2 stress(const Tensor2& G, double hoop) const { return stress(G) + lambda * hoop * Tensor2::Identity(); }
+    double hoopStress(const Tensor2& G, double hoop) const { return 2.0 * mu * hoop + lambda * (G.trace() + hoop); }
     // The part of div(sigma) taken implicitly per component: (2mu + lambda) laplacian(D)
     double implicitStiffness() const { return 2.0 * mu + lambda; }
 };

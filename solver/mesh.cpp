@@ -14,16 +14,32 @@ namespace {
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 }  // namespace
 
-Mesh::Mesh(int nx, int ny, std::vector<Vec2> nodes, double depth)
-    : nx_(nx), ny_(ny), nInternal_(0), depth_(depth), nodes_(std::move(nodes)) {
+const char* geometryName(Geometry g) { return g == Geometry::planar ? "planar" : "axisymmetric"; }
+
+Mesh::Mesh(int nx, int ny, std::vector<Vec2> nodes, double depth) : Mesh(nx, ny, std::move(nodes), Geometry::planar, depth) {}
+
+Mesh::Mesh(int nx, int ny, std::vector<Vec2> nodes, Geometry geometry, double depth)
+    : nx_(nx), ny_(ny), nInternal_(0), depth_(geometry == Geometry::planar ? depth : 1.0), geometry_(geometry),
+      nodes_(std::move(nodes)) {
     if (nx < 1 || ny < 1) throw InputError("mesh: nx and ny must be at least 1");
     if (static_cast<int>(nodes_.size()) != (nx + 1) * (ny + 1))
         throw InputError("mesh: expected (nx+1)*(ny+1) nodes");
-    if (!(depth > 0)) throw InputError("mesh: depth must be > 0");
+    if (!(depth_ > 0)) throw InputError("mesh: depth must be > 0");
+    if (axisymmetric()) {
+        double extent = 0;
+        for (const Vec2& x : nodes_) extent = std::max(extent, x.cwiseAbs().maxCoeff());
+        // (a node on the axis computed through cos(pi/2) sits at ~1e-17 r: round-off, on the axis)
+        axisTolerance_ = 1e-12 * extent;
+        for (const Vec2& x : nodes_)
+            if (x.x() < -axisTolerance_)
+                throw InputError("mesh: an axisymmetric mesh must lie at r = x >= 0 (the axis is x = 0), but a node is at x = " +
+                                 std::to_string(x.x()));
+    }
 
     // Cells: centroid and area of the quad as two triangles.
     C.resize(nCells());
     V.resize(nCells());
+    A.resize(nCells());
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
             const Vec2 &a = node(i, j), &b = node(i + 1, j), &c = node(i + 1, j + 1),
@@ -32,8 +48,11 @@ Mesh::Mesh(int nx, int ny, std::vector<Vec2> nodes, double depth)
             if (!(A1 > 0 && A2 > 0))
                 throw InputError("mesh: cell (" + std::to_string(i) + "," + std::to_string(j) +
                                  ") is inverted or degenerate");
-            C[cell(i, j)] = (A1 * (a + b + c) + A2 * (a + c + e)) / (3.0 * (A1 + A2));
-            V[cell(i, j)] = (A1 + A2) * depth;
+            const int k = cell(i, j);
+            C[k] = (A1 * (a + b + c) + A2 * (a + c + e)) / (3.0 * (A1 + A2));
+            A[k] = A1 + A2;
+            // the integral of 2 pi r over the cell is 2 pi r_centroid A (Pappus)
+            V[k] = A[k] * (axisymmetric() ? 2 * M_PI * radius(C[k]) : depth_);
         }
 
     // Internal faces: i-faces (between (i-1,j) and (i,j)), then j-faces.
@@ -65,11 +84,14 @@ Mesh::Mesh(int nx, int ny, std::vector<Vec2> nodes, double depth)
 }
 
 // A face from node a to node b; its area vector is the edge turned clockwise
-// (so it points to the right of a->b), times the depth.
+// (so it points to the right of a->b), times the depth or 2 pi r_f.  A face
+// on the axis (r_f = 0) keeps a vanishing area, 2 pi r_f with r_f at the axis
+// tolerance: its normal stays defined and its fluxes are round-off.
 void Mesh::addFace(const Vec2& a, const Vec2& b, int P, int N) {
     Vec2 e = b - a;
-    Vec2 S(e.y() * depth_, -e.x() * depth_);
     Vec2 cf = 0.5 * (a + b);
+    const double weight = axisymmetric() ? 2 * M_PI * std::max(radius(cf), axisTolerance_) : depth_;
+    Vec2 S(e.y() * weight, -e.x() * weight);
     Cf.push_back(cf);
     Sf.push_back(S);
     magSf.push_back(S.norm());
@@ -95,6 +117,22 @@ void Mesh::addFace(const Vec2& a, const Vec2& b, int P, int N) {
     }
 }
 
+bool Mesh::onAxis(Side s) const {
+    if (!axisymmetric()) return false;
+    const Patch& p = patch(s);
+    for (int f = p.start; f < p.start + p.size; ++f)
+        if (radius(Cf[f]) > axisTolerance_) return false;
+    return true;
+}
+
+bool Mesh::partlyOnAxis(Side s) const {
+    if (!axisymmetric() || onAxis(s)) return false;
+    const Patch& p = patch(s);
+    for (int f = p.start; f < p.start + p.size; ++f)
+        if (radius(Cf[f]) <= axisTolerance_) return true;
+    return false;
+}
+
 Side Mesh::sideOfFace(int f) const {
     for (const auto& p : patches_)
         if (f >= p.start && f < p.start + p.size) return p.side;
@@ -114,7 +152,7 @@ bool inside(const Vec2* const q[4], const Vec2& x, double tol) {
 
 // The first cell (in index order) that holds x.
 int Mesh::findCell(const Vec2& x) const {
-    const double tol = 1e-9 * std::sqrt(V[0] / depth_);
+    const double tol = 1e-9 * std::sqrt(A[0]);
     for (int j = 0; j < ny_; ++j)
         for (int i = 0; i < nx_; ++i) {
             const Vec2* q[4] = {&node(i, j), &node(i + 1, j), &node(i + 1, j + 1), &node(i, j + 1)};
@@ -129,7 +167,7 @@ std::vector<int> Mesh::findCells(const std::vector<Vec2>& points) const {
         for (size_t p = 0; p < points.size(); ++p) found[p] = findCell(points[p]);
         return found;
     }
-    const double tol = 1e-9 * std::sqrt(V[0] / depth_);
+    const double tol = 1e-9 * std::sqrt(A[0]);
     Vec2 lo = nodes_[0], hi = nodes_[0];
     for (const Vec2& n : nodes_) lo = lo.cwiseMin(n), hi = hi.cwiseMax(n);
     const Vec2 pad = Vec2::Constant(1e-6 * (hi - lo).maxCoeff());
@@ -180,7 +218,7 @@ std::vector<int> Mesh::findCells(const std::vector<Vec2>& points) const {
 }
 
 Mesh rectangleMesh(double x0, double y0, double lx, double ly, int nx, int ny, double depth,
-                   double skew) {
+                   double skew, Geometry geometry) {
     if (nx < 1 || ny < 1) throw InputError("mesh: nx and ny must be at least 1");
     std::vector<Vec2> nodes;
     nodes.reserve((nx + 1) * (ny + 1));
@@ -193,10 +231,10 @@ Mesh rectangleMesh(double x0, double y0, double lx, double ly, int nx, int ny, d
             double dy = skew * ly * std::sin(2 * pi * s) * std::sin(pi * t);
             nodes.emplace_back(x0 + s * lx + dx, y0 + t * ly + dy);
         }
-    return Mesh(nx, ny, std::move(nodes), depth);
+    return Mesh(nx, ny, std::move(nodes), geometry, depth);
 }
 
-Mesh annulusMesh(double ri, double h, int nr, int ntheta, double depth, double grading, double skew) {
+Mesh annulusMesh(double ri, double h, int nr, int ntheta, double depth, double grading, double skew, Geometry geometry) {
     if (nr < 1 || ntheta < 1) throw InputError("mesh: nx and ny must be at least 1");
     if (!(ri > 0 && h > 0)) throw InputError("mesh: inner_radius and thickness must be > 0");
     const double pi = M_PI;
@@ -216,9 +254,10 @@ Mesh annulusMesh(double ri, double h, int nr, int ntheta, double depth, double g
             const double s = xi[i], t = double(j) / ntheta;
             const double r = ri + h * (s + skew * std::sin(pi * s) * std::sin(2 * pi * t));
             const double theta = 0.5 * pi * (t + skew * std::sin(2 * pi * s) * std::sin(pi * t));
-            nodes.emplace_back(r * std::cos(theta), r * std::sin(theta));
+            // (theta = 90 degrees exactly on the y axis: the axis of an axisymmetric sphere)
+            nodes.emplace_back(geometry == Geometry::axisymmetric && j == ntheta ? 0.0 : r * std::cos(theta), r * std::sin(theta));
         }
-    return Mesh(nr, ntheta, std::move(nodes), depth);
+    return Mesh(nr, ntheta, std::move(nodes), geometry, depth);
 }
 
 }  // namespace unifsi

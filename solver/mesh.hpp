@@ -9,6 +9,15 @@
 namespace unifsi {
 
 enum class Side { left = 0, right = 1, bottom = 2, top = 3 };
+
+// Planar: a slab of the mesh's depth.  Axisymmetric: the x-coordinate is the
+// radius r >= 0 and y the axis z; the mesh is revolved a full turn about the
+// axis, so a face's area and a cell's volume carry the weight 2 pi r (the
+// face's midpoint radius, the cell centroid's: exact for straight edges),
+// and the operators then hold per unit of that volume (solver/README.md,
+// "Axisymmetric geometry").
+enum class Geometry { planar, axisymmetric };
+const char* geometryName(Geometry g);
 const char* sideName(Side s);
 
 struct Patch {
@@ -23,6 +32,9 @@ public:
     // running along the "left-right" direction and j along "bottom-top", and
     // the block counter-clockwise (positive cell areas).
     Mesh(int nx, int ny, std::vector<Vec2> nodes, double depth);
+    // The same nodes revolved about the y axis (Geometry::axisymmetric); the
+    // depth is then ignored.  Refused if a node lies at x < 0.
+    Mesh(int nx, int ny, std::vector<Vec2> nodes, Geometry geometry, double depth);
 
     int nx() const { return nx_; }
     int ny() const { return ny_; }
@@ -31,6 +43,14 @@ public:
     int nInternalFaces() const { return nInternal_; }
     int nBoundaryFaces() const { return nFaces() - nInternal_; }
     double depth() const { return depth_; }
+    Geometry geometry() const { return geometry_; }
+    bool axisymmetric() const { return geometry_ == Geometry::axisymmetric; }
+    // The radius of a point (axisymmetric; the x-coordinate)
+    static double radius(const Vec2& x) { return x.x(); }
+    // Whether every face of side s lies on the axis r = 0 (axisymmetric only).
+    bool onAxis(Side s) const;
+    // Whether some but not all of its faces do, or the side touches r = 0 along an edge.
+    bool partlyOnAxis(Side s) const;
     int cell(int i, int j) const { return i + nx_ * j; }
     const Vec2& node(int i, int j) const { return nodes_[i + (nx_ + 1) * j]; }
     const std::array<Patch, 4>& patches() const { return patches_; }
@@ -45,7 +65,8 @@ public:
 
     // Cell data
     std::vector<Vec2> C;    // centroids
-    std::vector<double> V;  // volumes (area x depth)
+    std::vector<double> V;  // volumes: area x depth, or area x 2 pi r (axisymmetric)
+    std::vector<double> A;  // the cells' areas in the plane
     // Face data
     std::vector<Vec2> Cf;      // face centres
     std::vector<Vec2> Sf;      // area vectors, owner -> neighbour (outward on boundary)
@@ -71,6 +92,8 @@ private:
     int nx_, ny_, nInternal_;
     bool skewed_ = false, nonOrthogonal_ = false;
     double depth_;
+    Geometry geometry_ = Geometry::planar;
+    double axisTolerance_ = 0;  // a face whose radius is below it lies on the axis
     std::vector<Vec2> nodes_;
     std::array<Patch, 4> patches_;
     void addFace(const Vec2& a, const Vec2& b, int P, int N);
@@ -81,7 +104,7 @@ private:
 // at every resolution, so that the cells stay non-orthogonal (and the grid
 // smooth) as it is refined: the case that tests non-orthogonal corrections.
 Mesh rectangleMesh(double x0, double y0, double lx, double ly, int nx, int ny,
-                   double depth, double skew = 0.0);
+                   double depth, double skew = 0.0, Geometry geometry = Geometry::planar);
 
 // A quarter annulus ri <= r <= ri + h, 0 <= theta <= 90 degrees: i along the
 // radius (left side = the inner arc, right = the outer arc), j along the angle
@@ -89,6 +112,7 @@ Mesh rectangleMesh(double x0, double y0, double lx, double ly, int nx, int ny,
 // ratio of the outermost to the innermost radial cell (geometric).  `skew` > 0
 // perturbs the mapping smoothly inside (the boundaries stay on their arcs and
 // axes), as the rectangle's, to test the non-orthogonal corrections.
-Mesh annulusMesh(double ri, double h, int nr, int ntheta, double depth, double grading = 1.0, double skew = 0.0);
+Mesh annulusMesh(double ri, double h, int nr, int ntheta, double depth, double grading = 1.0, double skew = 0.0,
+                 Geometry geometry = Geometry::planar);
 
 }  // namespace unifsi

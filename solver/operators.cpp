@@ -50,8 +50,13 @@ std::vector<GradType<T>> interpolate(const Mesh& m, const std::vector<GradType<T
 }
 
 namespace {
+// Axisymmetric: the faces' sum is that of the volume of revolution, whose
+// wedge sides (normals -e_r, area A per radian) are not faces of the mesh:
+// int grad(phi) dV = sum_f phi_f S_f - e_r int phi 2 pi dA, the last term
+// phi_P e_r V/r_P (exact for linear fields).
 template <class T>
-void gaussGrad(const Mesh& m, const std::vector<T>& phiF, std::vector<GradType<T>>& g, const FaceValues<T>* given) {
+void gaussGrad(const Mesh& m, const std::vector<T>& cells, const std::vector<T>& phiF, std::vector<GradType<T>>& g,
+               const FaceValues<T>* given) {
     g.assign(m.nCells(), GradType<T>::Zero());
     for (int f = 0; f < m.nInternalFaces(); ++f) {
         GradType<T> flux = outer(phiF[f], m.Sf[f]);
@@ -66,6 +71,8 @@ void gaussGrad(const Mesh& m, const std::vector<T>& phiF, std::vector<GradType<T
         }
     for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) g[m.owner[f]] += outer(phiF[f], m.Sf[f]);
     for (int i = 0; i < m.nCells(); ++i) g[i] /= m.V[i];
+    if (m.axisymmetric())
+        for (int i = 0; i < m.nCells(); ++i) g[i] -= outer(cells[i], Vec2(1.0 / Mesh::radius(m.C[i]), 0.0));
 }
 
 // Gauss gradient with a skewness correction: the linear interpolate lies on
@@ -78,7 +85,7 @@ void gradWith(const Mesh& m, const Field<T>& phi, std::vector<GradType<T>>& g, c
     interpolate(m, phi, phiF);
     if (given && !given->empty())  // the given values replace the interpolate (and take no skew correction)
         for (size_t k = 0; k < given->faces->size(); ++k) phiF[(*given->faces)[k]] = given->owner[k];
-    gaussGrad(m, phiF, g, given);
+    gaussGrad(m, phi.cells, phiF, g, given);
     if (!m.skewed()) return;
     static thread_local std::vector<char> fixed;
     fixed.assign(m.nInternalFaces(), 0);
@@ -90,7 +97,7 @@ void gradWith(const Mesh& m, const Field<T>& phi, std::vector<GradType<T>>& g, c
         if constexpr (std::is_same<T, double>::value) phiF[f] += gf.dot(m.skew[f]);
         else phiF[f] += gf * m.skew[f];
     }
-    gaussGrad(m, phiF, g, given);
+    gaussGrad(m, phi.cells, phiF, g, given);
 }
 }  // namespace
 
@@ -124,6 +131,13 @@ std::vector<T> div(const Mesh& m, const std::vector<T>& F) {
     std::vector<T> d;
     div(m, F, d);
     return d;
+}
+
+std::vector<double> hoopStrain(const Mesh& m, const Field<Vec2>& D) {
+    std::vector<double> h(m.nCells(), 0.0);
+    if (m.axisymmetric())
+        for (int i = 0; i < m.nCells(); ++i) h[i] = D.cells[i].x() / Mesh::radius(m.C[i]);
+    return h;
 }
 
 std::vector<double> laplacianFlux(const Mesh& m, const std::vector<double>& Gamma, const std::vector<double>& phi,

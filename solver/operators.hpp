@@ -4,6 +4,7 @@
 //
 //   fvc::interpolate  linear face interpolation (boundary faces: boundary value)
 //   fvc::grad         Gauss gradient, (1/V) sum_f phi_f S_f, using boundary values
+//                     (axisymmetric: less phi_P e_r / r_P, mesh.hpp)
 //   fvc::div          (1/V) sum_f F_f of a face flux F (the divergence theorem)
 //   fvm::laplacian    div(Gamma grad phi): compact two-point normal gradient,
 //                     over-relaxed, with the non-orthogonal part deferred
@@ -52,6 +53,8 @@ template <class T> void grad(const Mesh& m, const Field<T>& phi, std::vector<Gra
 template <class T>
 void grad(const Mesh& m, const Field<T>& phi, std::vector<GradType<T>>& out, const FaceValues<T>& given);
 template <class T> void div(const Mesh& m, const std::vector<T>& faceFlux, std::vector<T>& out);
+// The hoop strain D_r/r in each cell (axisymmetric; zeros in a planar mesh).
+std::vector<double> hoopStrain(const Mesh& m, const Field<Vec2>& D);
 // The face fluxes Gamma grad(phi).S of fvm::laplacian below, evaluated for phi.
 std::vector<double> laplacianFlux(const Mesh& m, const std::vector<double>& GammaFace, const std::vector<double>& phi,
                                   const std::vector<Vec2>& gradPhi, const BoundaryCoeffs<double>& bc);

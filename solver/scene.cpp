@@ -239,8 +239,18 @@ void readMesh(Reader& top, Scene& s) {
             m.fail("grading", "the ratio of the outermost to the innermost radial cell must be in [0.05, 20], got " +
                                   show(s.mesh.grading));
     }
-    s.mesh.depth = m.number("depth", 1.0);
-    length(m, "depth", s.mesh.depth);
+    const std::string geometry = m.choice("geometry", {"planar", "axisymmetric"}, "planar");
+    s.mesh.geometry = geometry == "planar" ? Geometry::planar : Geometry::axisymmetric;
+    if (s.mesh.geometry == Geometry::axisymmetric) {
+        if (m.has("depth"))
+            m.fail("depth", "has no meaning in axisymmetric geometry (the mesh is revolved a full turn about the axis x = 0): remove it");
+        if (s.mesh.type == "rectangle" && s.mesh.origin.x() < 0)
+            m.fail("origin", "an axisymmetric mesh lies in the (r, z) plane with x = r >= 0, but origin x = " +
+                                 show(s.mesh.origin.x()) + " crosses the axis into r < 0");
+    } else {
+        s.mesh.depth = m.number("depth", 1.0);
+        length(m, "depth", s.mesh.depth);
+    }
     s.mesh.nx = static_cast<int>(m.integer("nx", 1, 100000));
     s.mesh.ny = static_cast<int>(m.integer("ny", 1, 100000));
     if (double(s.mesh.nx) * s.mesh.ny > 2e7)
@@ -283,7 +293,11 @@ Elasticity readElasticity(Reader& m, Plane plane, FormulationKind formulation) {
 }
 
 void readMaterial(Reader& top, Scene& s) {
-    const std::string plane = top.choice("plane", {"strain", "stress"});
+    // Axisymmetric: a body of revolution is three-dimensional, its constants
+    // those plane strain uses (lambda, the 3D bulk modulus): no plane to choose.
+    if (s.mesh.geometry == Geometry::axisymmetric && top.has("plane"))
+        top.fail("plane", "has no meaning with mesh.geometry \"axisymmetric\" (the body of revolution is 3D): remove it");
+    const std::string plane = s.mesh.geometry == Geometry::axisymmetric ? "strain" : top.choice("plane", {"strain", "stress"});
     Reader m = top.object("material");
     s.material = readElasticity(m, plane == "strain" ? Plane::strain : Plane::stress, s.formulation);
 }
@@ -484,6 +498,17 @@ void readBoundaries(Reader& top, Scene& s) {
         keys.maxLoad = 1e3 * s.material.E;
         keys.maxDisplacement = 1e3 * s.mesh.extent();
         boundaryType(bs.type).read(keys, bs);
+        // The axis condition belongs to the axis, and the axis takes no other
+        // (its faces have no area: a load or a wall there means nothing).
+        const bool onAxis = s.mesh.axisSide() == static_cast<Side>(side);
+        if (bs.type == "axis" && !onAxis)
+            p.fail("type", s.mesh.geometry == Geometry::planar
+                               ? "\"axis\" needs mesh.geometry \"axisymmetric\""
+                               : "\"axis\" is the condition of the axis r = 0, and this side does not lie on it" +
+                                     std::string(s.mesh.type == "rectangle" ? " (the axis is the left side when origin x = 0)"
+                                                                             : " (the annulus meets the axis at its top side)"));
+        if (onAxis && bs.type != "axis")
+            p.fail("type", "this side lies on the axis r = 0: its condition must be \"axis\", got " + show(json(bs.type)));
         p.finish();
     }
     b.finish();
@@ -698,8 +723,13 @@ void checkConstrained(Reader& top, const Scene& s) {
     bool anyFixed = false;
     auto sym = [&](Side side) { return boundaryType(s.boundaries[static_cast<int>(side)].type).constraint == Constraint::symmetry; };
     for (const auto& b : s.boundaries) anyFixed = anyFixed || boundaryType(b.type).holdsBody;
-    const bool planes = s.mesh.type == "annulus" ? sym(Side::bottom) && sym(Side::top)
-                                                  : (sym(Side::left) || sym(Side::right)) && (sym(Side::bottom) || sym(Side::top));
+    bool planes = s.mesh.type == "annulus" ? sym(Side::bottom) && sym(Side::top)
+                                            : (sym(Side::left) || sym(Side::right)) && (sym(Side::bottom) || sym(Side::top));
+    // Axisymmetric: the hoop strain holds the radial motion; only the axial
+    // translation is free, held by a symmetry plane z = const (the
+    // rectangle's bottom or top, the annulus's bottom).
+    if (s.mesh.geometry == Geometry::axisymmetric)
+        planes = s.mesh.type == "annulus" ? sym(Side::bottom) : sym(Side::bottom) || sym(Side::top);
     if (!anyFixed && !planes)
         top.fail("boundaries", "a static solve needs a \"fixed\" boundary, or symmetry on two sides that are not parallel, or a \"spring\" support "
                                "(rigid-body motion is otherwise free)");
@@ -1048,9 +1078,17 @@ Materials buildMaterials(const Scene& s, const Mesh& mesh) {
     return m;
 }
 
+std::optional<Side> MeshSpec::axisSide() const {
+    if (geometry != Geometry::axisymmetric) return std::nullopt;
+    if (type == "annulus") return Side::top;
+    if (origin.x() == 0) return Side::left;
+    return std::nullopt;
+}
+
 Mesh buildMesh(const MeshSpec& m) {
-    if (m.type == "annulus") return annulusMesh(m.innerRadius, m.thickness, m.nx, m.ny, m.depth, m.grading, m.skew);
-    return rectangleMesh(m.origin.x(), m.origin.y(), m.length, m.height, m.nx, m.ny, m.depth, m.skew);
+    if (m.type == "annulus")
+        return annulusMesh(m.innerRadius, m.thickness, m.nx, m.ny, m.depth, m.grading, m.skew, m.geometry);
+    return rectangleMesh(m.origin.x(), m.origin.y(), m.length, m.height, m.nx, m.ny, m.depth, m.skew, m.geometry);
 }
 
 }  // namespace unifsi

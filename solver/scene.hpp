@@ -24,6 +24,10 @@ struct MeshSpec {
     double innerRadius = 0, thickness = 0, grading = 1;  // annulus
     int nx = 0, ny = 0;
     double skew = 0;
+    Geometry geometry = Geometry::planar;  // "geometry": planar | axisymmetric (x = r, y = z)
+    // Axisymmetric: the side that lies on the axis r = 0, if one does (the
+    // rectangle's left side at origin x = 0; the annulus's top, its y axis).
+    std::optional<Side> axisSide() const;
     // The domain's size (for the divergence check).
     double extent() const { return type == "annulus" ? innerRadius + thickness : std::max(length, height); }
 };

@@ -29,8 +29,10 @@ public:
         const Tensor2 I = Tensor2::Identity(), nn = g.n * g.n.transpose();
         const Tensor2 Gt = GP * (I - nn);
         const Vec2 foot = DP + Gt * g.d;  // = DP + GP (d - dn n)
-        const Vec2 b = law.mu * Gt.transpose() * g.n + law.lambda * Gt.trace() * g.n;
-        const Tensor2 M = law.mu * I + (law.mu + law.lambda) * nn + k_ * g.dn * I;
+        // (axisymmetric: the face's hoop strain (D_P',r + dn g_r)/r in the trace, with g, as traction_bc.cpp)
+        const Vec2 b = law.mu * Gt.transpose() * g.n + law.lambda * (Gt.trace() + g.hoop(foot)) * g.n;
+        Tensor2 M = law.mu * I + (law.mu + law.lambda) * nn + k_ * g.dn * I;
+        if (g.r > 0) M += (law.lambda * g.dn / g.r) * g.n * Vec2(1, 0).transpose();
         const Vec2 gn = M.inverse() * (-k_ * (foot - rest_) - b + pb * g.n);
         Gb = Gt + gn * g.n.transpose();
         Db = foot + gn * g.dn;

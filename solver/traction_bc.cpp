@@ -9,6 +9,7 @@
 // so [mu I + (mu+lambda) n n^T] g = t - mu G_t^T n - lambda tr(G_t) n, whose
 // inverse is (I - n n^T)/mu + n n^T/(2mu+lambda).  The face force is then t|S|.
 #include "boundary_types.hpp"
+#include <Eigen/LU>
 
 namespace unifsi {
 namespace {
@@ -27,7 +28,18 @@ public:
         const Tensor2 Gt = GP * (Tensor2::Identity() - nn);
         const double mu = law.mu, lambda = law.lambda;
         Vec2 rhs = traction(g) + pb * g.n - mu * Gt.transpose() * g.n - lambda * Gt.trace() * g.n;
-        Vec2 gn = (Tensor2::Identity() - nn) * rhs / mu + nn * rhs / (2.0 * mu + lambda);
+        Vec2 gn;
+        if (g.r > 0) {
+            // Axisymmetric: the hoop strain D_b,r/r of the face joins the trace,
+            // with D_b = D_P' + g dn (D_P' = D_P + G_t d): lambda (D_P',r + dn g_r)/r
+            // taken with g (lagged instead, the segregated loop of the sphere
+            // diverged from nu = 0.3 on).
+            const Vec2 foot = DP + Gt * g.d;
+            const Tensor2 M = mu * Tensor2::Identity() + (mu + lambda) * nn + (lambda * g.dn / g.r) * g.n * Vec2(1, 0).transpose();
+            gn = M.inverse() * (rhs - lambda * foot.x() / g.r * g.n);
+        } else {
+            gn = (Tensor2::Identity() - nn) * rhs / mu + nn * rhs / (2.0 * mu + lambda);
+        }
         Gb = Gt + gn * g.n.transpose();
         Db = DP + Gb * g.d;
     }

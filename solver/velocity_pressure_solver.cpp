@@ -274,9 +274,11 @@ void VelocityPressureSolver::pressureBoundaryConditions(const std::vector<Vec2>&
         } else {
             // p = n.dev(sigma).n - t.n with the gradient that satisfies sigma n = t:
             // its normal strain follows from the tangential one, tr(G_t), and
-            // p = -K tr(G) = -(lambda + a)/(lambda + 2mu) (t.n + 2 mu tr(G_t)).
+            // p = -K tr(G) = -(lambda + a)/(lambda + 2mu) (t.n + 2 mu tr(G_t))
+            // (axisymmetric: the hoop strain D_r/r joins tr(G_t)).
             const Tensor2 Gt = devSigma_.grad()[P] * (Tensor2::Identity() - g.n * g.n.transpose());
-            pTraction_[b] = -ratio * (cond.traction(g, D_.boundary[b]).dot(g.n) + 2 * mu * Gt.trace());
+            const double hoop = g.hoop(D_.boundary[b]);
+            pTraction_[b] = -ratio * (cond.traction(g, D_.boundary[b]).dot(g.n) + 2 * mu * (Gt.trace() + hoop));
             bc.internal[b] = -1.0 / g.dn;
             bc.boundary[b] = pTraction_[b] / g.dn;
         }
@@ -778,7 +780,7 @@ StepInfo VelocityPressureSolver::solveSteady() {
     // The loop's state: U and p in the cells, p and D on the boundary (lagged),
     // scaled to strains so that the least squares weigh them alike.
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
-    const double Uscale = 1.0 / std::sqrt(mesh_.V[0] / mesh_.depth()), pscale = 1.0 / mat_.maxE();
+    const double Uscale = 1.0 / std::sqrt(mesh_.A[0]), pscale = 1.0 / mat_.maxE();
     std::vector<Vec2>& Df = devSigma_.interfaceD();
     const int nI = static_cast<int>(Df.size());
     const bool nm = interfaceGivenPressure();
@@ -852,15 +854,20 @@ Vec2 VelocityPressureSolver::displacementAt(int cell, const Vec2& x) const {
 
 std::vector<Tensor2> VelocityPressureSolver::stress() const {
     std::vector<Tensor2> s(mesh_.nCells());
-    for (int i = 0; i < mesh_.nCells(); ++i) s[i] = devSigma_.law(i).stress(gradD()[i]) - p_.cells[i] * Tensor2::Identity();
-    if (rateActive_)  // + the viscous stress
-        for (int i = 0; i < mesh_.nCells(); ++i) s[i] += viscous_->law(i).stress(viscous_->grad()[i]);
+    const std::vector<double> hoop = fvc::hoopStrain(mesh_, D_);
+    for (int i = 0; i < mesh_.nCells(); ++i)
+        s[i] = devSigma_.law(i).stress(gradD()[i], hoop[i]) - p_.cells[i] * Tensor2::Identity();
+    if (rateActive_) {  // + the viscous stress
+        const std::vector<double> hoopRate = fvc::hoopStrain(mesh_, U_);
+        for (int i = 0; i < mesh_.nCells(); ++i) s[i] += viscous_->law(i).stress(viscous_->grad()[i], hoopRate[i]);
+    }
     return s;
 }
 
 std::vector<double> VelocityPressureSolver::constitutivePressure() const {
     std::vector<double> p(mesh_.nCells());
-    for (int i = 0; i < mesh_.nCells(); ++i) p[i] = -mat_.cell(i).pressureModulus() * gradD()[i].trace();
+    const std::vector<double> hoop = fvc::hoopStrain(mesh_, D_);
+    for (int i = 0; i < mesh_.nCells(); ++i) p[i] = -mat_.cell(i).pressureModulus() * (gradD()[i].trace() + hoop[i]);
     return p;
 }
 

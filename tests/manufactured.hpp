@@ -49,3 +49,42 @@ struct Manufactured {
 };
 
 }  // namespace unifsi::test
+
+namespace unifsi::test {
+
+// A manufactured field of a body of revolution (x = r, y = z), regular on the
+// axis (u_r odd in r, u_z even):
+//   u_r = s r cos(r^2 + 2z),  u_z = s sin(r^2 - z),
+// with its stress (the hoop strain u_r/r in the trace) and the body force
+// f = -div(sigma) in cylindrical coordinates, derived with sympy:
+//   div(sigma)_r = (1/r) d(r s_rr)/dr + ds_rz/dz - s_tt/r,
+//   div(sigma)_z = (1/r) d(r s_rz)/dr + ds_zz/dz.
+struct ManufacturedAxisymmetric {
+    Elasticity mat;
+    double s = 1e-3;
+
+    Vec2 D(const Vec2& p) const {
+        const double r = p.x(), z = p.y();
+        return s * Vec2(r * std::cos(r * r + 2 * z), std::sin(r * r - z));
+    }
+    Tensor2 gradD(const Vec2& p) const {
+        const double r = p.x(), z = p.y(), a = r * r + 2 * z, b = r * r - z;
+        Tensor2 G;
+        G << std::cos(a) - 2 * r * r * std::sin(a), -2 * r * std::sin(a), 2 * r * std::cos(b), -std::cos(b);
+        return s * G;
+    }
+    double hoop(const Vec2& p) const { return s * std::cos(p.x() * p.x() + 2 * p.y()); }  // u_r / r
+    Tensor2 sigma(const Vec2& p) const { return mat.hooke().stress(gradD(p), hoop(p)); }
+    Vec2 bodyForce(const Vec2& p) const {
+        const double r = p.x(), z = p.y(), mu = mat.mu(), l = mat.lambda();
+        const double ca = std::cos(r * r + 2 * z), sa = std::sin(r * r + 2 * z), sb = std::sin(r * r - z),
+                     cb = std::cos(r * r - z), r2 = r * r;
+        const double fr = 2 * r * s *
+                          (2 * l * r2 * ca - l * sb + 4 * l * sa + 4 * mu * r2 * ca - mu * sb + 8 * mu * sa + 2 * mu * ca);
+        const double fz = s * (4 * l * r2 * ca + l * sb + 4 * l * sa + 4 * mu * r2 * sb + 4 * mu * r2 * ca + 2 * mu * sb +
+                               4 * mu * sa - 4 * mu * cb);
+        return Vec2(fr, fz);
+    }
+};
+
+}  // namespace unifsi::test

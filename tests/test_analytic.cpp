@@ -272,3 +272,24 @@ TEST_CASE("compliant channel: the long-wave speed, its rigid limit and the slowi
     const CompliantChannel thick{1000, 2.2e9, 0.01, 0.02, 5.5e8};
     CHECK(thick.speed() == Approx(soft.speed()).epsilon(1e-12));
 }
+
+TEST_CASE("Lame sphere: the boundary tractions, equilibrium, Hooke's law and the published inner hoop stress",
+          "[analytic][axisymmetric]") {
+    const double E = 4e9, nu = 0.3, p = 1e6;
+    const LameSphere s(1.0, 1.0, p, E, nu);
+    CHECK(s.sigmaRR(1.0) == Approx(-p).epsilon(1e-12));
+    CHECK(std::abs(s.sigmaRR(2.0)) < 1e-9 * p);
+    // Timoshenko & Goodier: sigma_tt(a) = p (b^3 + 2a^3)/(2(b^3 - a^3)) = 10/14 p for b = 2a
+    CHECK(s.sigmaTT(1.0) == Approx(p * 10.0 / 14.0).epsilon(1e-12));
+    for (double R : {1.1, 1.5, 1.9}) {
+        // d(sigma_RR)/dR + 2 (sigma_RR - sigma_tt)/R = 0 (central difference, error ~ h^2)
+        const double h = 1e-5, dS = (s.sigmaRR(R + h) - s.sigmaRR(R - h)) / (2 * h);
+        CHECK(std::abs(dS + 2 * (s.sigmaRR(R) - s.sigmaTT(R)) / R) < 1e-6 * p);
+        // the hoop strain u/R is Hooke's (sigma_tt - nu (sigma_RR + sigma_tt))/E
+        CHECK(s.radialDisplacement(R) / R == Approx((s.sigmaTT(R) - nu * (s.sigmaRR(R) + s.sigmaTT(R))) / E).epsilon(1e-12));
+        // and the radial strain du/dR is (sigma_RR - 2 nu sigma_tt)/E
+        const double du = (s.radialDisplacement(R + h) - s.radialDisplacement(R - h)) / (2 * h);
+        CHECK(du == Approx((s.sigmaRR(R) - 2 * nu * s.sigmaTT(R)) / E).epsilon(1e-6));
+        CHECK(s.pressure(R) == Approx(-(s.sigmaRR(R) + 2 * s.sigmaTT(R)) / 3).epsilon(1e-12));
+    }
+}
