@@ -793,7 +793,7 @@ void chooseStrategy(Reader& top, Scene& s, const Limits& limits) {
 
 [[noreturn]] void refusePressureOnSolid(Reader& top, int side) {
     top.fail(std::string("boundaries.") + sideName(static_cast<Side>(side)) + ".type",
-             "\"pressure\" is a fluid's condition, and this side touches a solid: give the solid's \"traction\" with its "
+             "\"pressure\" is a fluid's condition, and this side touches no fluid: give the solid's \"traction\" with its "
              "\"pressure\" key (or put the side's cells in a fluid region)");
 }
 
@@ -848,16 +848,22 @@ void checkFluids(Reader& top, Scene& s, const Mesh& mesh) {
         }
     }
     const Materials media = buildMaterials(s, mesh);
+    std::array<bool, 4> touchesFluid{};
     for (int f = mesh.nInternalFaces(); f < mesh.nFaces(); ++f) {
         const int side = static_cast<int>(mesh.sideOfFace(f));
         const std::string& type = s.boundaries[side].type;
         const bool fluid = media.isFluid(mesh.owner[f]);
+        touchesFluid[side] = touchesFluid[side] || fluid;
         const std::string key = std::string("boundaries.") + sideName(static_cast<Side>(side)) + ".type";
         if (fluid && (type == "traction" || type == "spring"))
             top.fail(key, "\"" + type + "\" is a solid's condition, and this side touches a fluid region: a fluid "
                           "boundary is \"fixed\" (a no-slip wall), \"symmetry\" (a slip wall) or \"pressure\"");
-        if (!fluid && type == "pressure") refusePressureOnSolid(top, side);
     }
+    // A "pressure" side is a fluid's (an inlet, an outlet); where it also
+    // crosses a solid (a conduit's end), the solid's faces take the same
+    // traction -p n (the reservoir's pressure on the wall's end too).
+    for (int side = 0; side < 4; ++side)
+        if (s.boundaries[side].type == "pressure" && !touchesFluid[side]) refusePressureOnSolid(top, side);
     checkConvection(s, media);
     if (s.formulation != FormulationKind::velocityPressure || s.interfacePressureBC == PressureBC::cellPressure) return;
     for (int f = 0; f < mesh.nInternalFaces(); ++f) {

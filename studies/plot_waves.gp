@@ -1,5 +1,5 @@
-# The compliant conduit figures.  Variables (gnuplot -e): what (speed|xt|added|signals), data, out, term (png|svg|pdf);
-# for xt also t0 [ms], x0 [m] and slope [ms/m] of the long-wave path.
+# The compliant conduit figures.  Variables (gnuplot -e): what (speed|xt|pipespeed|pipext|added|signals), data, out,
+# term (png|svg|pdf); for xt and pipext also t0 [ms], x0 [m] and slope [ms/m] of the long-wave path.
 if (term eq "png") { set terminal pngcairo size 1000,600 font ",11" } else { if (term eq "svg") { set terminal svg size 1000,600 } else { set terminal pdfcairo size 6in,3.6in } }
 set output out
 set termoption noenhanced
@@ -15,6 +15,29 @@ if (what eq "speed") {
     set key inside left bottom
     plot 1/sqrt(1+x) with lines lw 2 lc 1 title "long-wave formula 1/sqrt(1 + K_f e/(a M))", \
          data using 1:2 skip 1 with points pt 7 ps 1.2 lc 2 title "computed (peak speed between x = 0.4 and 1.0 m)"
+} else { if (what eq "pipespeed") {
+    set title "Water hammer in a thin elastic pipe (D/e = 40): speed against the wall's compliance" noenhanced
+    set xlabel "K_f D / (E e)"
+    set ylabel "c / c_rigid"
+    set logscale x
+    set xrange [5e-4:20]
+    set yrange [0:1.1]
+    set key inside left bottom
+    plot 1/sqrt(1+x) with lines lw 2 lc 1 title "Korteweg 1/sqrt(1 + K_f D/(E e))", \
+         data using 1:2 skip 1 with points pt 7 ps 1.2 lc 2 title "computed (peak speed on the axis between z = 0.4 and 1.0 m)"
+} else { if (what eq "pipext") {
+    set title "Pressure on the pipe's axis p(z, t), the surge three times slower" noenhanced
+    set xlabel "z [m]"
+    set ylabel "time t [ms]"
+    set cblabel "p [kPa]"
+    set palette defined (-20 "blue", 0 "white", 50 "orange", 100 "red")
+    set cbrange [-20:100]
+    set key inside right bottom opaque
+    set xrange [0:1.5]
+    set yrange [0:*]
+    path(x) = x < x0 ? NaN : t0 + slope * (x - x0)
+    plot data using 2:1:3 skip 1 with image notitle, \
+         path(x) with lines lw 2 lc rgb "black" title "Korteweg's slope through the peak's start"
 } else { if (what eq "xt") {
     set title "Centreline pressure p(x, t), walls three times slower" noenhanced
     set xlabel "x [m]"
@@ -48,6 +71,8 @@ if (what eq "speed") {
          data using 1:3 skip 1 with lines lw 2 lc 2 title "x = 1.0 m, compliant", \
          data using 1:4 skip 1 with lines dt 2 lc 3 title "x = 0.4 m, near rigid", \
          data using 1:5 skip 1 with lines dt 2 lc 4 title "x = 1.0 m, near rigid"
+}
+}
 }
 }
 }

@@ -5,12 +5,17 @@
 // across a sweep of wall compliance that slows the wave from 1x to 3x, and
 // where the formula stops holding: a shorter pulse (the liquid's transverse
 // inertia: dispersion), a heavy wall and a thick wall (wall inertia).
+// The axisymmetric pipe (water hammer): the speed of the pulse in water in an
+// elastic pipe against Korteweg's formula and the thick-wall form
+// (analytic/compliant_pipe.hpp), Joukowsky's pressure-velocity relation, the
+// wall's hoop strain, and the paper's plastic-pipe and artery claims.
 // And the added-mass test of the paper's robustness claim: on a short channel,
 // the conventional partitioned (Dirichlet-Neumann) coupling on the same
 // discrete equations, with fixed and Aitken relaxation, against the unified
 // strategies, over the density ratio, the time step and the liquid's
 // compressibility.
 #include "compliant_channel.hpp"
+#include "compliant_pipe.hpp"
 #include "study.hpp"
 #include <cmath>
 #include <map>
@@ -27,9 +32,9 @@ Usage: study_waves [--out DIR] [--quick] [--jobs N]
   --out DIR   where to write (default reports/waves)
   --quick     three coarse runs (for the tests)
   --jobs N    N runs at a time, each in its own process (default 1)
-Writes channel.csv/.md/.tex, added_mass.csv/.md/.tex, added_mass_slenderness.csv/.md/.tex, fig_channel_speed, fig_channel_signals, fig_channel_xt
-and fig_added_mass (.png, .svg), their data (channel_speed.csv, channel_signals.csv, channel_xt.csv,
-added_mass_cost.csv),
+Writes channel.csv/.md/.tex, pipe.csv/.md/.tex, added_mass.csv/.md/.tex, added_mass_slenderness.csv/.md/.tex, fig_channel_speed, fig_channel_signals, fig_channel_xt
+fig_pipe_speed, fig_pipe_xt and fig_added_mass (.png, .svg), their data (channel_speed.csv, channel_signals.csv,
+channel_xt.csv, pipe_speed.csv, pipe_xt.csv, added_mass_cost.csv),
 README.md and the runs under DIR/runs/;
 regenerates reports/index.md.  Runs whose scene and program version are unchanged are not rerun.
 )";
@@ -44,6 +49,18 @@ struct Channel {
     std::string interfaceBC;
 };
 
+// One run of the pipe: the liquid in r < a, the wall a < r < a + e, free
+// outside; a pulse at z = 0 (on the liquid and the wall's end), the far end
+// closed and held; the speed between two probes on the axis.
+struct Pipe {
+    std::string id, what;
+    double a, e, E, nu, rhoS, rhoF;
+    double pulse, length, z1, z2;
+    double dr, dz, dt;  // cells [m] and step [s]
+    an::CompliantPipe exact(double Kf) const { return {rhoF, Kf, a, e, E, nu}; }
+    an::CompliantPipe anchored(double Kf) const { return {rhoF, Kf, a, e, E, nu, an::AxialRestraint::anchored}; }
+};
+
 constexpr double kA = 0.01, kRhoF = 1000, kKf = 2.2e9, kNu = 0.3, kX1 = 0.4, kX2 = 1.0, kLength = 1.5, kInlet = 0.05;
 constexpr double kDt = 1.6875e-6;  // water Courant number 0.5 on 5 mm cells
 
@@ -54,8 +71,26 @@ public:
         if (quick) {
             cases = {{"q-b0.001", "near rigid", 1e-3, 8e-4, 1000, 0.5, 0, tb}, {"q-b3", "sweep", 3, 8e-4, 1000, 0.5, 0, tb},
                      {"q-b8", "sweep", 8, 8e-4, 1000, 0.5, 0, tb}};
+            // D/e = 40 on 0.5 mm x 10 mm cells (the wall one cell), twice the step
+            pipes = {{"q-b8", "sweep", kA, 5e-4, pipeModulus(8, 5e-4), 0.0, 1400, kRhoF, 8e-4, kLength, 0.4, 1.0, 5e-4, 0.01, 2 * kDt}};
             return;
         }
+        // The thin wall, D/e = 40 (e = 0.5 mm, one cell of 0.5 mm; 5 mm along), nu = 0: psi = 1
+        for (double b : {1e-3, 0.3, 1.0, 3.0, 8.0})
+            pipes.push_back({"b" + fmt(b), b == 1e-3 ? "near rigid" : "sweep", kA, 5e-4, pipeModulus(b, 5e-4), 0.0, 1400, kRhoF, 8e-4,
+                             kLength, 0.4, 1.0, 5e-4, 0.005, kDt});
+        pipes.push_back({"b8-fine", "mesh and step halved", kA, 5e-4, pipeModulus(8, 5e-4), 0.0, 1400, kRhoF, 8e-4, kLength, 0.4, 1.0,
+                         2.5e-4, 0.0025, kDt / 2});
+        pipes.push_back({"b8-nu0.3", "nu = 0.3 (Poisson coupling)", kA, 5e-4, pipeModulus(8, 5e-4), 0.3, 1400, kRhoF, 8e-4, kLength,
+                         0.4, 1.0, 5e-4, 0.005, kDt});
+        // Thicker walls at the same E as the thin one's K_f D/(E e) = 8 would need
+        for (double e : {1e-3, 2.5e-3})
+            pipes.push_back({"e" + fmt(1e3 * e) + "mm", "thicker wall, D/e = " + fmt(2 * kA / e), kA, e, pipeModulus(8, e), 0.0, 1400,
+                             kRhoF, 8e-4, kLength, 0.4, 1.0, 5e-4, 0.005, kDt});
+        // The paper's two claims (parameters: README.md of the report)
+        pipes.push_back({"pvc", "water in a PVC pipe", kA, 2e-3, 3e9, 0.4, 1400, kRhoF, 8e-4, kLength, 0.4, 1.0, 5e-4, 0.005, kDt});
+        pipes.push_back({"artery", "blood in an artery-like tube", 0.004, 8e-4, 5e5, 0.45, 1100, 1060, 0.02, 0.5, 0.15, 0.3, 4e-4, 0.0025,
+                         5e-5});
         for (double b : {1e-3, 0.1, 1.0, 3.0, 8.0})
             cases.push_back({"b" + fmt(b), b == 1e-3 ? "near rigid" : "sweep", b, 8e-4, 1000, 0.5, 1, tb});
         cases.push_back({"b8-pulse0.4", "shorter pulse (dispersion)", 8, 4e-4, 1000, 0.5, 1, tb});
@@ -71,6 +106,8 @@ public:
         std::vector<Run> runs;
         for (const Channel& c : cases) runs.push_back({"channel-" + c.id, scene(c)});
         runs.push_back({"channel-xt", xtScene()});
+        for (const Pipe& p : pipes) runs.push_back({"pipe-" + p.id, pipeScene(p)});
+        runs.push_back({"pipe-xt", pipeXtScene()});
         for (const auto& liquid : liquids())
             for (double ratio : ratios())
                 for (double h : steps())
@@ -82,6 +119,8 @@ public:
         runner.runAll(runs, jobs);
         writeChannel();
         writeXt();
+        writePipe();
+        writePipeXt();
         writeAddedMass();
         writeFigures();
         writeReadme();
@@ -92,7 +131,32 @@ private:
     const bool quick;
     Runner runner;
     std::vector<Channel> cases;
+    std::vector<Pipe> pipes;
     std::map<std::string, std::string> summary;
+
+    // The wall's E for which Korteweg's formula gives K_f D/(E e) = beta (psi = 1)
+    static double pipeModulus(double beta, double e) { return kKf * 2 * kA / (e * beta); }
+    long pipeSteps(const Pipe& p) const {
+        return std::lround(std::ceil((p.pulse + p.z2 / p.exact(kKf).thickSpeed()) * 1.05 / p.dt));
+    }
+    json pipeScene(const Pipe& p) const {
+        json j = loadJson("studies/scenes/waves_pipe.json");
+        const int nWater = static_cast<int>(std::lround(p.a / p.dr)), nWall = static_cast<int>(std::lround(p.e / p.dr));
+        j["mesh"]["length"] = p.a + p.e;
+        j["mesh"]["nx"] = nWater + nWall;
+        j["mesh"]["height"] = p.length;
+        j["mesh"]["ny"] = static_cast<int>(std::lround(p.length / p.dz));
+        j["material"] = {{"E", p.E}, {"nu", p.nu}, {"rho", p.rhoS}};
+        j["regions"][0]["fluid"]["rho"] = p.rhoF;
+        j["regions"][0]["cells"]["box"] = {{0, 0}, {p.a, p.length}};
+        j["boundaries"]["bottom"]["history"]["duration"] = p.pulse;
+        j["time"]["dt"] = p.dt;
+        j["time"]["end"] = pipeSteps(p) * p.dt;
+        j["probes"][0]["point"] = {0.5 * p.dr, p.z1};
+        j["probes"][1]["point"] = {0.5 * p.dr, p.z2};
+        j["probes"][2]["point"] = {p.a + 0.5 * p.dr, p.z2};  // the wall's first cell centre
+        return j;
+    }
 
     an::CompliantChannel exact(const Channel& c) const {
         const double e = c.eOverA * kA;
@@ -226,6 +290,103 @@ private:
     }
     std::vector<double> xtPath_;  // t0 [ms] at x0 [m], dt/dx [ms/m] of the peak at the formula's speed
 
+    // The pipe's table: the speed against Korteweg's formula and the thick-wall
+    // form (free axially; anchored too where nu > 0), Joukowsky's p = rho c v
+    // at z2 (the peaks of p and of the axial velocity on the axis), and the
+    // wall's hoop strain there at the pressure's peak against D dp/(2 E e) and
+    // Lame's thick tube at that radius.
+    void writePipe() {
+        Table t({"case", "what", "D_over_e", "E_pa", "nu", "c_korteweg_ms", "c_thick_ms", "c_ms", "error_korteweg_pct", "error_thick_pct",
+                 "error_anchored_pct", "slowing", "joukowsky_pct", "hoop_thin_pct", "hoop_lame_pct", "wall_s"},
+                {"case", "what", "D/e", "E [Pa]", "nu", "Korteweg [m/s]", "thick wall [m/s]", "computed [m/s]", "vs Korteweg %",
+                 "vs thick %", "vs anchored %", "c_rigid/c", "p/(rho c v) - 1 %", "hoop vs D dp/(2Ee) %", "hoop vs Lame %", "wall [s]"});
+        std::ostringstream speeds;
+        speeds << "beta,c_over_crigid,korteweg_over_crigid\n";
+        double worst = 0, worstJ = 0, slowest = 0;
+        for (const Pipe& p : pipes) {
+            const std::string name = "pipe-" + p.id;
+            const an::CompliantPipe ex = p.exact(kKf), anch = p.anchored(kKf);
+            const json sm = runner.summary(name);
+            if (sm.value("verdict", "") == "failed") {
+                t.add({p.id, p.what, fmt(2 * p.a / p.e, 3), fmt(p.E, 3), fmt(p.nu), fmt(ex.kortewegSpeed(), 5), fmt(ex.thickSpeed(), 5), "diverged",
+                       "", "", "", "", "", "", "", fmt(sm["wall_time_s"].get<double>(), 3)});
+                pipeResults_[p.id] = {"diverged", "-", "-", "-", "-", "-", "-", "-", "-", "-", "-"};
+                continue;
+            }
+            const Series s = runner.probes(name);
+            const double c0 = ex.thickSpeed();
+            const double t1 = peakTime(s, "z1", (2 * p.length - p.z1) / c0), t2 = peakTime(s, "z2", (2 * p.length - p.z2) / c0);
+            const double c = (p.z2 - p.z1) / (t2 - t1);
+            // The peaks of p, of the axial velocity, and the wall's hoop strain at z2 at the pressure's peak sample
+            const std::vector<double>& pz = s.column("z2_p");
+            const std::vector<double>& vz = s.column("z2_Uy");
+            const std::vector<double>& ur = s.column("wall_x");
+            size_t k = 0;
+            for (size_t i = 0; i < pz.size() && s.t[i] <= (2 * p.length - p.z2) / c0; ++i)
+                if (pz[i] > pz[k]) k = i;
+            double vmax = 0;
+            for (size_t i = 0; i < vz.size() && s.t[i] <= (2 * p.length - p.z2) / c0; ++i) vmax = std::max(vmax, vz[i]);
+            const double rWall = p.a + 0.5 * p.dr, hoop = ur[k] / rWall;
+            const double errK = 100 * (c / ex.kortewegSpeed() - 1), errT = 100 * (c / c0 - 1);
+            const double errA = 100 * (c / anch.thickSpeed() - 1);
+            const double joukowsky = 100 * (pz[k] / ex.joukowsky(c, vmax) - 1);
+            const double hoopThin = 100 * (hoop / ex.thinHoopStrain(pz[k]) - 1), hoopLame = 100 * (hoop / ex.hoopStrain(pz[k], rWall) - 1);
+            t.add({p.id, p.what, fmt(2 * p.a / p.e, 3), fmt(p.E, 3), fmt(p.nu), fmt(ex.kortewegSpeed(), 5), fmt(c0, 5), fmt(c, 5), fmt(errK, 3),
+                   fmt(errT, 3), p.nu > 0 ? fmt(errA, 3) : "(= thick)", fmt(ex.rigidSpeed() / c, 4), fmt(joukowsky, 3), fmt(hoopThin, 3),
+                   fmt(hoopLame, 3), fmt(sm["wall_time_s"].get<double>(), 3)});
+            pipeResults_[p.id] = {fmt(errT, 3), fmt(errK, 3), fmt(errA, 3), fmt(c, 4), fmt(ex.rigidSpeed() / c, 4),
+                                  fmt(ex.rigidSpeed() / c0, 4), fmt(joukowsky, 3), fmt(hoopThin, 3), fmt(hoopLame, 3),
+                                  // the hoop strain of a surge that stops a flow of 1 m/s: rho c (1 m/s) times the strain per pascal
+                                  fmt(100 * hoop / pz[k] * ex.joukowsky(c, 1.0), 3), fmt(ex.joukowsky(c, 1.0) / 1e6, 3)};
+            if (p.what == "sweep" || p.what == "near rigid") {
+                worst = std::max(worst, std::abs(errK));
+                worstJ = std::max(worstJ, std::abs(joukowsky));
+                slowest = std::max(slowest, ex.rigidSpeed() / c);
+                const double beta = kKf * ex.D() / (p.E * p.e);
+                speeds << fmt(beta, 6) << ',' << fmt(c / ex.rigidSpeed(), 8) << ',' << fmt(ex.kortewegSpeed() / ex.rigidSpeed(), 8) << '\n';
+            }
+        }
+        t.write(out + "/pipe");
+        writeFileAtomically(out + "/pipe_speed.csv", speeds.str());
+        summary["pipe_rows"] = t.markdown();
+        summary["pipe_worst"] = fmt(worst, 3);
+        summary["pipe_worst_joukowsky"] = fmt(worstJ, 3);
+        summary["pipe_slowest"] = fmt(slowest, 3);
+    }
+
+    // The pipe's x-t diagram: the three-times-slower thin pipe, the pressure on the axis every 5 cm (quick: 10 cm).
+    const Pipe& pipeXtCase() const { return quick ? pipes.front() : pipes[4]; }  // K_f D/(E e) = 8
+    json pipeXtScene() const {
+        const Pipe& p = pipeXtCase();
+        json j = pipeScene(p);
+        json probes = json::array();
+        for (double z : xtPoints()) probes.push_back({{"name", "z" + fmt(z)}, {"point", {0.5 * p.dr, z}}, {"quantity", {"p"}}});
+        j["probes"] = probes;
+        j["output"] = {{"probe_every", 4}};
+        return j;
+    }
+    void writePipeXt() {
+        const Pipe& p = pipeXtCase();
+        const an::CompliantPipe ex = p.exact(kKf);
+        const Series s = runner.probes("pipe-xt");
+        std::ostringstream o;
+        o << "t_ms,z_m,p_kpa\n";
+        for (size_t i = 0; i < s.t.size(); ++i) {
+            for (double z : xtPoints()) o << fmt(1e3 * s.t[i], 6) << ',' << fmt(z) << ',' << fmt(s.column("z" + fmt(z) + "_p")[i] / 1e3, 5) << '\n';
+            o << '\n';
+        }
+        writeFileAtomically(out + "/pipe_xt.csv", o.str());
+        summary["pipe_xt_speed"] = fmt(ex.kortewegSpeed(), 4);
+        // The peak leaves z = 0 at half the pulse and runs at Korteweg's speed
+        pipeXtPath_ = {1e3 * 0.5 * p.pulse, 0.0, 1e3 / ex.kortewegSpeed()};
+    }
+    std::vector<double> pipeXtPath_;
+    // Per pipe case, for the README: the error against the thick form, Korteweg's and the anchored thick form [%],
+    // the speed, c_rigid/c computed and by the formula, Joukowsky's and the hoop strain's errors [%], and the strain [%]
+    // and pressure [MPa] of a surge stopping 1 m/s.
+    struct PipeResult { std::string thick, korteweg, anchored, c, slowing, slowingFormula, joukowsky, hoopThin, hoopLame, strain1, surge1; };
+    std::map<std::string, PipeResult> pipeResults_;
+
     // The added-mass test: a channel 0.2 m long (40 x 6 cells), water 10 mm,
     // walls 5 mm (M as K_f e/(a M) = 8), 20 steps of the pulse; the wall's
     // density sets rho_f/rho_s.
@@ -345,6 +506,11 @@ private:
             gnuplot("studies/plot_waves.gp", {{"what", "xt"}, {"data", out + "/channel_xt.csv"}, {"out", out + "/fig_channel_xt." + term},
                                               {"term", term}, {"t0", fmt(xtPath_[0], 8)}, {"x0", fmt(xtPath_[1], 8)},
                                               {"slope", fmt(xtPath_[2], 8)}});
+            gnuplot("studies/plot_waves.gp", {{"what", "pipespeed"}, {"data", out + "/pipe_speed.csv"},
+                                              {"out", out + "/fig_pipe_speed." + term}, {"term", term}});
+            gnuplot("studies/plot_waves.gp", {{"what", "pipext"}, {"data", out + "/pipe_xt.csv"}, {"out", out + "/fig_pipe_xt." + term},
+                                              {"term", term}, {"t0", fmt(pipeXtPath_[0], 8)}, {"x0", fmt(pipeXtPath_[1], 8)},
+                                              {"slope", fmt(pipeXtPath_[2], 8)}});
             gnuplot("studies/plot_waves.gp", {{"what", "signals"}, {"data", out + "/channel_signals.csv"},
                                               {"out", out + "/fig_channel_signals." + term}, {"term", term}});
             gnuplot("studies/plot_waves.gp", {{"what", "added"}, {"data", out + "/added_mass_cost.csv"},
@@ -364,6 +530,23 @@ private:
         } else {
             for (const char* k : {"b0.001", "b0.1", "b1", "b3"}) v.erase(key(k));
         }
+        // The pipe cases the README names (quick: none of them ran)
+        auto pipe = [&](const char* id) {
+            const auto it = pipeResults_.find(id);
+            return it == pipeResults_.end() ? PipeResult{"-", "-", "-", "-", "-", "-", "-", "-", "-", "-", "-"} : it->second;
+        };
+        v["pipe_b8_fine"] = pipe("b8-fine").thick, v["pipe_k_b8_fine"] = pipe("b8-fine").korteweg;
+        v["pipe_k_b8_nu0_3"] = pipe("b8-nu0.3").korteweg, v["pipe_a_b8_nu0_3"] = pipe("b8-nu0.3").anchored;
+        v["pipe_e1mm"] = pipe("e1mm").thick, v["pipe_k_e1mm"] = pipe("e1mm").korteweg;
+        v["pipe_e2_5mm"] = pipe("e2.5mm").thick, v["pipe_k_e2_5mm"] = pipe("e2.5mm").korteweg;
+        for (const char* id : {"pvc", "artery"}) {
+            const PipeResult r = pipe(id);
+            const std::string k = id;
+            v["pipe_" + k] = r.thick, v["pipe_a_" + k] = r.anchored, v["pipe_c_" + k] = r.c, v["pipe_s_" + k] = r.slowing,
+            v["pipe_sf_" + k] = r.slowingFormula;
+        }
+        v["pipe_k_artery"] = pipe("artery").korteweg;
+        v["pipe_strain1_pvc"] = pipe("pvc").strain1, v["pipe_surge1_pvc"] = pipe("pvc").surge1;
         writeFileAtomically(out + "/README.md", fillTemplate("studies/templates/waves.md", v));
         if (quick) return;
         writeIndex("reports", "waves", "make study-waves",
@@ -371,6 +554,9 @@ private:
                     {"fig_channel_speed.png", "c/c_water against the wall's compliance K_f e/(a M): computed and the formula (data channel_speed.csv)"},
                     {"fig_channel_signals.png", "the pulse on the centreline at x = 0.4 and 1.0 m, walls three times slower and nearly rigid (data channel_signals.csv)"},
                     {"fig_channel_xt.png", "x-t diagram of the centreline pressure in the three-times-slower channel, the long-wave path drawn on it (data channel_xt.csv)"},
+                    {"pipe.md", "water hammer in an elastic pipe (axisymmetric): the speed against Korteweg's formula and the thick-wall form, Joukowsky's relation, the hoop strain, and the paper's PVC-pipe and artery claims (also .csv, .tex)"},
+                    {"fig_pipe_speed.png", "c/c_rigid against K_f D/(E e) in the thin-walled pipe: computed and Korteweg's formula (data pipe_speed.csv)"},
+                    {"fig_pipe_xt.png", "z-t diagram of the pressure on the pipe's axis, the surge three times slower, with Korteweg's slope drawn on it (data pipe_xt.csv)"},
                     {"added_mass.md", "the added-mass test: the partitioned coupling (fixed and Aitken relaxation) against the unified strategies over density ratio, time step and compressibility (also .csv, .tex)"},
                     {"added_mass_slenderness.md", "the added-mass test over the wall's slenderness e/a at one compliance (also .csv, .tex)"},
                     {"fig_added_mass.png", "the partitioned coupling's iterations per step against the density ratio (data added_mass_cost.csv)"},

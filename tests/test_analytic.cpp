@@ -4,6 +4,7 @@
 #include "layered_beam.hpp"
 #include "layered_cylinder.hpp"
 #include "lame.hpp"
+#include "compliant_pipe.hpp"
 #include "plane_wave.hpp"
 #include "oscillating_shear.hpp"
 #include "suction_couette.hpp"
@@ -292,4 +293,38 @@ TEST_CASE("Lame sphere: the boundary tractions, equilibrium, Hooke's law and the
         CHECK(du == Approx((s.sigmaRR(R) - 2 * nu * s.sigmaTT(R)) / E).epsilon(1e-6));
         CHECK(s.pressure(R) == Approx(-(s.sigmaRR(R) + 2 * s.sigmaTT(R)) / 3).epsilon(1e-12));
     }
+}
+
+TEST_CASE("compliant pipe: the thick-wall forms against Lame's tube and their thin-wall limit, Korteweg's formula",
+          "[analytic][waves]") {
+    using unifsi::analytic::AxialRestraint;
+    using unifsi::analytic::CompliantPipe;
+    const double p = 1e5;
+    // With nu = 0 plane strain is the free tube too: u(a) of Lame's cylinder gives (1/A) dA/dp = 2 u(a)/(a p)
+    const CompliantPipe pipe{1000, 2.2e9, 0.01, 0.002, 2e10, 0.0};
+    const LameCylinder lame(0.01, 0.002, p, 2e10, 0.0);
+    CHECK(pipe.distensibility() == Approx(2 * lame.radialDisplacement(0.01) / (0.01 * p)).epsilon(1e-12));
+    CHECK(pipe.hoopStrain(p, 0.011) == Approx(lame.radialDisplacement(0.011) / 0.011).epsilon(1e-12));
+    // Anchored (eps_z = 0) is Lame's plane strain for any nu
+    const CompliantPipe anchored{1000, 2.2e9, 0.01, 0.002, 2e10, 0.3, AxialRestraint::anchored};
+    const LameCylinder lame3(0.01, 0.002, p, 2e10, 0.3);
+    CHECK(anchored.distensibility() == Approx(2 * lame3.radialDisplacement(0.01) / (0.01 * p)).epsilon(1e-12));
+    // Thin walls: the thick forms tend to Korteweg's with psi = 1 and 1 - nu^2 (relative difference ~ e/D)
+    for (AxialRestraint r : {AxialRestraint::free, AxialRestraint::anchored}) {
+        double last = 1;
+        for (double e : {1e-3, 1e-4, 1e-5}) {
+            const CompliantPipe thin{1000, 2.2e9, 0.01, e, 2e10 * 1e-3 / e, 0.3, r};
+            const double gap = std::abs(thin.thickSpeed() / thin.kortewegSpeed() - 1);
+            CHECK(gap < last);
+            last = gap;
+        }
+        CHECK(last < 1e-5 / 0.02);  // below e/D
+    }
+    // Water in a rigid pipe: sqrt(K/rho) = 1483 m/s; Joukowsky: 1000 * 1483 * 1 m/s = 1.483 MPa
+    CHECK(pipe.rigidSpeed() == Approx(1483.24).epsilon(1e-5));
+    CHECK(pipe.joukowsky(pipe.rigidSpeed(), 1.0) == Approx(1.48324e6).epsilon(1e-5));
+    // The wall's modulus that slows the thin-wall wave three times
+    const double E3 = CompliantPipe::modulusFor(2.2e9, 0.01, 5e-4, 1.0, 3.0);
+    const CompliantPipe slow{1000, 2.2e9, 0.01, 5e-4, E3, 0.0};
+    CHECK(slow.rigidSpeed() / slow.kortewegSpeed() == Approx(3.0).epsilon(1e-12));
 }

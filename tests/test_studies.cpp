@@ -329,4 +329,16 @@ TEST_CASE("study_waves --quick: the compliant channel's wave speed within 2% of 
     CHECK(std::stod(t.rows[2][9]) > 2.9);
     CHECK(exists("test-waves/README.md"));
     CHECK(exists("test-waves/fig_channel_speed.png"));
+    // The axisymmetric pipe (D/e = 40, K_f D/(E e) = 8, 0.5 mm x 10 mm cells): the speed against the thick-wall form
+    // and Korteweg's within 2%, Joukowsky's p = rho c v within 2%, the surge about 3 times slower than in a rigid pipe
+    const Csv p = readCsv("test-waves/pipe.csv");
+    REQUIRE(p.rows.size() == 1);
+    REQUIRE(p.rows[0].size() == 16);
+    const auto& r = p.rows[0];
+    INFO("pipe: c " << r[7] << " m/s, vs Korteweg " << r[8] << "%, vs thick " << r[9] << "%, Joukowsky " << r[12] << "%");
+    CHECK(std::abs(std::stod(r[8])) < 2.0);
+    CHECK(std::abs(std::stod(r[9])) < 2.0);
+    CHECK(std::abs(std::stod(r[12])) < 2.0);
+    CHECK(std::stod(r[11]) > 2.9);
+    CHECK(exists("test-waves/fig_pipe_xt.png"));
 }
