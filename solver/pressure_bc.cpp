@@ -1,8 +1,9 @@
 // "pressure": a fluid boundary where the pressure is given (an outlet, a
 // loaded free surface, a pressure pulse): the traction -p n on the face.  On
 // the velocity-pressure unknowns this is the traction condition with that
-// target, so the scene's pressure_bc closes it as any traction face; a side of
-// this type must touch fluid cells only (scene.cpp, checkFluids).
+// target, so the scene's pressure_bc closes it as any traction face.  A side of
+// this type must touch a fluid; the solid faces it also crosses (a pipe's end
+// ring beside the liquid's inlet) take the same traction (scene.cpp, checkFluids).
 #include "boundary_types.hpp"
 #include <cmath>
 
