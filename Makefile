@@ -56,7 +56,7 @@ help:
 	@echo "make study-cylinder  the Lame cylinder (Eq. 17) on a curvilinear grid into reports/cylinder/"
 	@echo "make study-layered   several materials on one grid (layered bar, compound cylinder, layered cantilever) into reports/layered/"
 	@echo "make study-fsi       fluid and solid on one grid: a plane pulse through an interface, the Lame cylinder with its gas, into reports/fsi/"
-	@echo "make study-waves     pressure waves in compliant conduits: the planar channel with elastic walls, into reports/waves/"
+	@echo "make study-waves     pressure waves in compliant conduits: the planar channel, water hammer in an elastic pipe, the added-mass test, into reports/waves/"
 	@echo "make study-stability  step-map spectra and time runs (the stability map) into reports/stability/"
 	@echo "make study-tradeoff  wall time against error per formulation, scheme, dt and mesh (Pareto) into reports/tradeoff/"
 	@echo "  (any study) ENGINE=parallel JOBS=N: a study's runs as a job list run by GNU parallel, then collected"

@@ -1,4 +1,4 @@
-# The compliant conduit figures.  Variables (gnuplot -e): what (speed|xt|pipespeed|pipext|added|signals), data, out,
+# The compliant conduit figures.  Variables (gnuplot -e): what (speed|xt|pipespeed|pipext|added|region|signals), data, out,
 # term (png|svg|pdf); for xt and pipext also t0 [ms], x0 [m] and slope [ms/m] of the long-wave path.
 if (term eq "png") { set terminal pngcairo size 1000,600 font ",11" } else { if (term eq "svg") { set terminal svg size 1000,600 } else { set terminal pdfcairo size 6in,3.6in } }
 set output out
@@ -51,6 +51,33 @@ if (what eq "speed") {
     path(x) = x < x0 ? NaN : t0 + slope * (x - x0)
     plot data using 2:1:3 skip 1 with image notitle, \
          path(x) with lines lw 2 lc rgb "black" title "the peak at the long-wave speed"
+} else { if (what eq "region") {
+    # Each strategy's marks side by side around its setting (x scaled by 1.5^(k - 2.5)); filled: converged in
+    # every step, open: not; the label the cost per step [ms] of the converged ones.
+    if (term eq "png") { set terminal pngcairo size 1200,900 font ",11" } else { if (term eq "svg") { set terminal svg size 1200,900 } else { set terminal pdfcairo size 7in,5.2in } }
+    set output out
+    set multiplot layout 2,2 title "Added-mass test: where each strategy converges (filled) or fails (open), and its cost per step" noenhanced
+    set logscale xy
+    set xrange [0.004:250]
+    set yrange [3e-7:3e-4]
+    set xlabel "density ratio rho_f / rho_s"
+    set ylabel "time step [s]"
+    set key outside bottom center horizontal
+    xs(k) = column(2) * 1.6**(k - 2.5)
+    is(l, k, ok) = (strcol(1) eq l && column(4) == k && column(5) == ok) ? 1 : NaN
+    names = "partitioned-fixed partitioned-Aitken segregated-PISO coupled"
+    do for [l in "incompressible water"] {
+        set title l noenhanced
+        plot for [k=1:4] data using (xs(k)):(column(3) * is(l, k, 1)) skip 1 with points pt (4 + 2*(k-1) + 1) ps 1.6 lc k title word(names, k), \
+             for [k=1:4] data using (xs(k)):(column(3) * is(l, k, 0)) skip 1 with points pt (4 + 2*(k-1)) ps 1.6 lc k notitle
+    }
+    set yrange [*:*]
+    set ylabel "wall time per step [ms] (converged runs)"
+    do for [l in "incompressible water"] {
+        set title l . ": cost per step" noenhanced
+        plot for [k=1:4] data using (xs(k)):(column(6) * is(l, k, 1)) skip 1 with points pt (4 + 2*(k-1) + 1) ps 1.4 lc k title word(names, k)
+    }
+    unset multiplot
 } else { if (what eq "added") {
     set title "Added-mass test: the partitioned iteration per step (missing: not converged)" noenhanced
     set xlabel "density ratio rho_f / rho_s"
@@ -71,6 +98,7 @@ if (what eq "speed") {
          data using 1:3 skip 1 with lines lw 2 lc 2 title "x = 1.0 m, compliant", \
          data using 1:4 skip 1 with lines dt 2 lc 3 title "x = 0.4 m, near rigid", \
          data using 1:5 skip 1 with lines dt 2 lc 4 title "x = 1.0 m, near rigid"
+}
 }
 }
 }

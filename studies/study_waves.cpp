@@ -33,8 +33,8 @@ Usage: study_waves [--out DIR] [--quick] [--jobs N]
   --quick     three coarse runs (for the tests)
   --jobs N    N runs at a time, each in its own process (default 1)
 Writes channel.csv/.md/.tex, pipe.csv/.md/.tex, added_mass.csv/.md/.tex, added_mass_slenderness.csv/.md/.tex, fig_channel_speed, fig_channel_signals, fig_channel_xt
-fig_pipe_speed, fig_pipe_xt and fig_added_mass (.png, .svg), their data (channel_speed.csv, channel_signals.csv,
-channel_xt.csv, pipe_speed.csv, pipe_xt.csv, added_mass_cost.csv),
+fig_pipe_speed, fig_pipe_xt, fig_added_mass and fig_added_mass_region (.png, .svg), their data (channel_speed.csv,
+channel_signals.csv, channel_xt.csv, pipe_speed.csv, pipe_xt.csv, added_mass_cost.csv, added_mass_region.csv),
 README.md and the runs under DIR/runs/;
 regenerates reports/index.md.  Runs whose scene and program version are unchanged are not rerun.
 )";
@@ -435,8 +435,11 @@ private:
                  "fixed_ms", "aitken_ms", "segregated_ms"},
                 {"liquid", "rho_f/rho_s", "dt [s]", "partitioned, fixed 0.5: iterations/step", "partitioned, Aitken: iterations/step",
                  "segregated PISO: loops/step", "coupled [ms/step]", "fixed [ms/step]", "Aitken [ms/step]", "segregated [ms/step]"});
-        std::ostringstream cost;
+        std::ostringstream cost, region;
         cost << "liquid,ratio,dt_s,fixed,aitken\n";
+        // The stability region: per setting and strategy (1 fixed, 2 Aitken, 3 segregated, 4 coupled) whether
+        // every step converged, and its cost per step
+        region << "liquid,ratio,dt_s,strategy,converged,ms_per_step\n";
         int fixedFail = 0, aitkenFail = 0, segFail = 0, total = 0;
         double fixedFirstFail = NAN;
         for (const auto& liquid : liquids())
@@ -453,6 +456,8 @@ private:
                         if (!ok) (k == 0 ? fixedFail : k == 1 ? aitkenFail : segFail) += 1;
                         if (k == 0 && !ok && liquid == "incompressible" && !(ratio >= fixedFirstFail)) fixedFirstFail = ratio;
                         ms.push_back(ok ? fmt(1e3 * runner.summary(name)["wall_time_s"].get<double>() / 20, 3) : "-");
+                        region << liquid << ',' << fmt(ratio) << ',' << fmt(h) << ',' << k + 1 << ',' << (ok ? 1 : 0) << ','
+                               << fmt(1e3 * runner.summary(name)["wall_time_s"].get<double>() / 20, 4) << '\n';
                     }
                     ++total;
                     row.push_back(ms[3]);
@@ -484,6 +489,7 @@ private:
         if (!es.empty()) sl.write(out + "/added_mass_slenderness");
         summary["slender_rows"] = es.empty() ? std::string("(not in the quick study)") : sl.markdown();
         writeFileAtomically(out + "/added_mass_cost.csv", cost.str());
+        writeFileAtomically(out + "/added_mass_region.csv", region.str());
         summary["added_rows"] = t.markdown();
         summary["added_settings"] = std::to_string(total);
         summary["added_fixed_fail"] = std::to_string(fixedFail);
@@ -515,6 +521,8 @@ private:
                                               {"out", out + "/fig_channel_signals." + term}, {"term", term}});
             gnuplot("studies/plot_waves.gp", {{"what", "added"}, {"data", out + "/added_mass_cost.csv"},
                                               {"out", out + "/fig_added_mass." + term}, {"term", term}});
+            gnuplot("studies/plot_waves.gp", {{"what", "region"}, {"data", out + "/added_mass_region.csv"},
+                                              {"out", out + "/fig_added_mass_region." + term}, {"term", term}});
         }
     }
 
@@ -559,6 +567,7 @@ private:
                     {"fig_pipe_xt.png", "z-t diagram of the pressure on the pipe's axis, the surge three times slower, with Korteweg's slope drawn on it (data pipe_xt.csv)"},
                     {"added_mass.md", "the added-mass test: the partitioned coupling (fixed and Aitken relaxation) against the unified strategies over density ratio, time step and compressibility (also .csv, .tex)"},
                     {"added_mass_slenderness.md", "the added-mass test over the wall's slenderness e/a at one compliance (also .csv, .tex)"},
+                    {"fig_added_mass_region.png", "the stability region of each strategy over density ratio x time step (filled: every step converged; open: not), incompressible liquid and water, and the cost per step (data added_mass_region.csv)"},
                     {"fig_added_mass.png", "the partitioned coupling's iterations per step against the density ratio (data added_mass_cost.csv)"},
                     {"README.md", "what the compliant channel and the added-mass test show, with numbers"}});
     }

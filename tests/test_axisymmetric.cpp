@@ -4,6 +4,7 @@
 // in plane strain as an r-z strip (Lame), and the thick-walled sphere under
 // internal pressure on the annulus mesh read in the r-z plane.
 #include "displacement_solver.hpp"
+#include "velocity_pressure_solver.hpp"
 #include "lame.hpp"
 #include "manufactured.hpp"
 #include "run.hpp"
@@ -215,4 +216,53 @@ TEST_CASE("axisymmetric scenes: a mesh crossing r < 0, an axis condition off the
     CHECK_THAT(sceneMessage(j), Catch::Contains("rigid-body"));
     // The Mesh itself refuses a node at r < 0
     CHECK_THROWS_AS(rectangleMesh(-0.1, 0, 1, 1, 2, 2, 1.0, 0.0, Geometry::axisymmetric), InputError);
+}
+
+namespace {
+// The velocity-pressure formulation on the same manufactured field (the static
+// problem div(dev sigma) - grad p + f = 0 with p = -K (tr grad D + u_r/r) is the
+// same equilibrium): L2 errors of D and p on [0, 1]^2 with the axis.
+std::pair<double, double> axisymmetricVpError(int n, double skew, PressureBC closure) {
+    test::ManufacturedAxisymmetric mms{Elasticity{1.0, 0.3, 1.0, Plane::strain}};
+    Mesh mesh = rectangleMesh(0, 0, 1, 1, n, n, 1.0, skew, Geometry::axisymmetric);
+    auto exact = [mms](const Vec2& x) { return mms.D(x); };
+    auto traction = [mms](const Vec2& x, const Vec2& nrm) { return Vec2(mms.sigma(x) * nrm); };
+    DisplacementBCs bcs;
+    bcs[0] = symmetryBC();
+    bcs[1] = tractionBC(traction);
+    bcs[2] = fixedBC(exact);
+    bcs[3] = tractionBC(traction);
+    SolverControls controls;
+    controls.pressureBC = closure;
+    controls.strategy = Strategy::coupled;
+    VelocityPressureSolver solver(mesh, mms.mat, std::move(bcs), TimeScheme{Scheme::euler, 1.0}, controls,
+                                  atCellCentres(mesh, [mms](const Vec2& x, double) { return mms.bodyForce(x); }));
+    REQUIRE(solver.solveSteady().converged);
+    const double K = mms.mat.pressureModulus();
+    double eD = 0, ep = 0, vol = 0;
+    for (int i = 0; i < mesh.nCells(); ++i) {
+        const Vec2& x = mesh.C[i];
+        eD += (solver.D().cells[i] - exact(x)).squaredNorm() * mesh.V[i];
+        ep += std::pow(solver.p().cells[i] + K * (mms.gradD(x).trace() + mms.hoop(x)), 2) * mesh.V[i];
+        vol += mesh.V[i];
+    }
+    return {std::sqrt(eD / vol), std::sqrt(ep / vol)};
+}
+}  // namespace
+
+TEST_CASE("axisymmetric MMS, velocity-pressure: second order in D with the axis, orthogonal and skewed",
+          "[axisymmetric][vp][order]") {
+    for (double skew : {0.0, 0.06})
+        for (PressureBC closure : {PressureBC::cellPressure, PressureBC::tractionBalance}) {
+            const int n0 = skew > 0 ? 12 : 8;
+            const auto a = axisymmetricVpError(n0, skew, closure), b = axisymmetricVpError(2 * n0, skew, closure),
+                       c = axisymmetricVpError(4 * n0, skew, closure);
+            const double o1 = std::log2(a.first / b.first), o2 = std::log2(b.first / c.first);
+            INFO(pressureBCName(closure) << ", skew " << skew << ": D errors " << a.first << " " << b.first << " " << c.first
+                                         << " orders " << o1 << " " << o2 << "; p errors " << a.second << " " << b.second << " "
+                                         << c.second << " order " << std::log2(b.second / c.second));
+            CHECK(o1 >= 1.8);
+            CHECK(o2 >= 1.8);
+            CHECK(std::log2(b.second / c.second) >= 1.4);  // first order in the boundary cells, as planar (test_vp_mms)
+        }
 }
