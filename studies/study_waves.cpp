@@ -296,10 +296,12 @@ private:
     // wall's hoop strain there at the pressure's peak against D dp/(2 E e) and
     // Lame's thick tube at that radius.
     void writePipe() {
-        Table t({"case", "what", "D_over_e", "E_pa", "nu", "c_korteweg_ms", "c_thick_ms", "c_ms", "error_korteweg_pct", "error_thick_pct",
-                 "error_anchored_pct", "slowing", "joukowsky_pct", "hoop_thin_pct", "hoop_lame_pct", "wall_s"},
+        Table t({"case", "what", "D_over_e", "E_pa", "nu", "c_korteweg_ms", "c_thick_ms", "c_ms", "error_korteweg_pct",
+                 "error_korteweg_mean_pct", "error_thick_pct", "error_anchored_pct", "slowing", "joukowsky_pct", "hoop_thin_pct",
+                 "hoop_lame_pct", "wall_s"},
                 {"case", "what", "D/e", "E [Pa]", "nu", "Korteweg [m/s]", "thick wall [m/s]", "computed [m/s]", "vs Korteweg %",
-                 "vs thick %", "vs anchored %", "c_rigid/c", "p/(rho c v) - 1 %", "hoop vs D dp/(2Ee) %", "hoop vs Lame %", "wall [s]"});
+                 "vs Korteweg, mean D %", "vs thick %", "vs anchored %", "c_rigid/c", "p/(rho c v) - 1 %", "hoop vs D dp/(2Ee) %",
+                 "hoop vs Lame %", "wall [s]"});
         std::ostringstream speeds;
         speeds << "beta,c_over_crigid,korteweg_over_crigid\n";
         double worst = 0, worstJ = 0, slowest = 0;
@@ -309,7 +311,7 @@ private:
             const json sm = runner.summary(name);
             if (sm.value("verdict", "") == "failed") {
                 t.add({p.id, p.what, fmt(2 * p.a / p.e, 3), fmt(p.E, 3), fmt(p.nu), fmt(ex.kortewegSpeed(), 5), fmt(ex.thickSpeed(), 5), "diverged",
-                       "", "", "", "", "", "", "", fmt(sm["wall_time_s"].get<double>(), 3)});
+                       "", "", "", "", "", "", "", "", fmt(sm["wall_time_s"].get<double>(), 3)});
                 pipeResults_[p.id] = {"diverged", "-", "-", "-", "-", "-", "-", "-", "-", "-", "-"};
                 continue;
             }
@@ -329,15 +331,20 @@ private:
             const double rWall = p.a + 0.5 * p.dr, hoop = ur[k] / rWall;
             const double errK = 100 * (c / ex.kortewegSpeed() - 1), errT = 100 * (c / c0 - 1);
             const double errA = 100 * (c / anch.thickSpeed() - 1);
+            // Korteweg's formula read with the wall's mean diameter D + e (the other convention of the thin-wall theory)
+            an::CompliantPipe mean = ex;
+            mean.a = p.a + 0.5 * p.e;
+            const double errM = 100 * (c / mean.kortewegSpeed() - 1);
             const double joukowsky = 100 * (pz[k] / ex.joukowsky(c, vmax) - 1);
             const double hoopThin = 100 * (hoop / ex.thinHoopStrain(pz[k]) - 1), hoopLame = 100 * (hoop / ex.hoopStrain(pz[k], rWall) - 1);
             t.add({p.id, p.what, fmt(2 * p.a / p.e, 3), fmt(p.E, 3), fmt(p.nu), fmt(ex.kortewegSpeed(), 5), fmt(c0, 5), fmt(c, 5), fmt(errK, 3),
-                   fmt(errT, 3), p.nu > 0 ? fmt(errA, 3) : "(= thick)", fmt(ex.rigidSpeed() / c, 4), fmt(joukowsky, 3), fmt(hoopThin, 3),
+                   fmt(errM, 3), fmt(errT, 3), p.nu > 0 ? fmt(errA, 3) : "(= thick)", fmt(ex.rigidSpeed() / c, 4), fmt(joukowsky, 3), fmt(hoopThin, 3),
                    fmt(hoopLame, 3), fmt(sm["wall_time_s"].get<double>(), 3)});
             pipeResults_[p.id] = {fmt(errT, 3), fmt(errK, 3), fmt(errA, 3), fmt(c, 4), fmt(ex.rigidSpeed() / c, 4),
                                   fmt(ex.rigidSpeed() / c0, 4), fmt(joukowsky, 3), fmt(hoopThin, 3), fmt(hoopLame, 3),
                                   // the hoop strain of a surge that stops a flow of 1 m/s: rho c (1 m/s) times the strain per pascal
                                   fmt(100 * hoop / pz[k] * ex.joukowsky(c, 1.0), 3), fmt(ex.joukowsky(c, 1.0) / 1e6, 3)};
+            if (p.id == "e1mm") summary["pipe_m_e1mm"] = fmt(errM, 3);
             if (p.what == "sweep" || p.what == "near rigid") {
                 worst = std::max(worst, std::abs(errK));
                 worstJ = std::max(worstJ, std::abs(joukowsky));
@@ -543,6 +550,7 @@ private:
             const auto it = pipeResults_.find(id);
             return it == pipeResults_.end() ? PipeResult{"-", "-", "-", "-", "-", "-", "-", "-", "-", "-", "-"} : it->second;
         };
+        if (!v.count("pipe_m_e1mm")) v["pipe_m_e1mm"] = "-";
         v["pipe_b8_fine"] = pipe("b8-fine").thick, v["pipe_k_b8_fine"] = pipe("b8-fine").korteweg;
         v["pipe_k_b8_nu0_3"] = pipe("b8-nu0.3").korteweg, v["pipe_a_b8_nu0_3"] = pipe("b8-nu0.3").anchored;
         v["pipe_e1mm"] = pipe("e1mm").thick, v["pipe_k_e1mm"] = pipe("e1mm").korteweg;
