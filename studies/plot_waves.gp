@@ -60,6 +60,7 @@ if (what eq "speed") {
     set logscale xy
     set xrange [0.004:250]
     set yrange [3e-7:3e-4]
+    set format y "%.0e"
     set xlabel "density ratio rho_f / rho_s"
     set ylabel "time step [s]"
     set key outside bottom center horizontal
@@ -67,14 +68,15 @@ if (what eq "speed") {
     is(l, k, ok) = (strcol(1) eq l && column(4) == k && column(5) == ok) ? 1 : NaN
     names = "partitioned-fixed partitioned-Aitken segregated-PISO coupled"
     do for [l in "incompressible water"] {
-        set title l noenhanced
+        set title sprintf("%s: converged (filled) or not (open)", l) noenhanced
         plot for [k=1:4] data using (xs(k)):(column(3) * is(l, k, 1)) skip 1 with points pt (4 + 2*(k-1) + 1) ps 1.6 lc k title word(names, k), \
              for [k=1:4] data using (xs(k)):(column(3) * is(l, k, 0)) skip 1 with points pt (4 + 2*(k-1)) ps 1.6 lc k notitle
     }
     set yrange [*:*]
+    set format y "%g"
     set ylabel "wall time per step [ms] (converged runs)"
     do for [l in "incompressible water"] {
-        set title l . ": cost per step" noenhanced
+        set title sprintf("%s: cost per step", l) noenhanced
         plot for [k=1:4] data using (xs(k)):(column(6) * is(l, k, 1)) skip 1 with points pt (4 + 2*(k-1) + 1) ps 1.4 lc k title word(names, k)
     }
     unset multiplot
