@@ -272,19 +272,24 @@ private:
         j["output"] = {{"probe_every", 4}};
         return j;
     }
+    // An x-t (z-t) diagram's data: the pressure of a run's probes <axis><x> at xtPoints(), one block per time
+    // (gnuplot's image), into file under out.
+    void writeXtCsv(const std::string& run, const std::string& axis, const std::string& file) const {
+        const Series s = runner.probes(run);
+        std::ostringstream o;
+        o << "t_ms," << axis << "_m,p_kpa\n";
+        for (size_t i = 0; i < s.t.size(); ++i) {
+            for (double x : xtPoints()) o << fmt(1e3 * s.t[i], 6) << ',' << fmt(x) << ',' << fmt(s.column(axis + fmt(x) + "_p")[i] / 1e3, 5) << '\n';
+            o << '\n';
+        }
+        writeFileAtomically(out + "/" + file, o.str());
+    }
     // channel_xt.csv: p(x, t) on the grid of probes, one block per time (gnuplot's image), and the peak's path at the
     // formula's speed: through the rigid inlet at the water's speed, then at c.
     void writeXt() {
         const Channel c = xtCase();
         const an::CompliantChannel ex = exact(c);
-        const Series s = runner.probes("channel-xt");
-        std::ostringstream o;
-        o << "t_ms,x_m,p_kpa\n";
-        for (size_t i = 0; i < s.t.size(); ++i) {
-            for (double x : xtPoints()) o << fmt(1e3 * s.t[i], 6) << ',' << fmt(x) << ',' << fmt(s.column("x" + fmt(x) + "_p")[i] / 1e3, 5) << '\n';
-            o << '\n';
-        }
-        writeFileAtomically(out + "/channel_xt.csv", o.str());
+        writeXtCsv("channel-xt", "x", "channel_xt.csv");
         summary["xt_speed"] = fmt(ex.speed(), 4);
         xtPath_ = {1e3 * (0.5 * c.pulse + kInlet / ex.liquidSpeed()), kInlet, 1e3 / ex.speed()};
     }
@@ -375,14 +380,7 @@ private:
     void writePipeXt() {
         const Pipe& p = pipeXtCase();
         const an::CompliantPipe ex = p.exact(kKf);
-        const Series s = runner.probes("pipe-xt");
-        std::ostringstream o;
-        o << "t_ms,z_m,p_kpa\n";
-        for (size_t i = 0; i < s.t.size(); ++i) {
-            for (double z : xtPoints()) o << fmt(1e3 * s.t[i], 6) << ',' << fmt(z) << ',' << fmt(s.column("z" + fmt(z) + "_p")[i] / 1e3, 5) << '\n';
-            o << '\n';
-        }
-        writeFileAtomically(out + "/pipe_xt.csv", o.str());
+        writeXtCsv("pipe-xt", "z", "pipe_xt.csv");
         summary["pipe_xt_speed"] = fmt(ex.kortewegSpeed(), 4);
         // The peak leaves z = 0 at half the pulse and runs at Korteweg's speed
         pipeXtPath_ = {1e3 * 0.5 * p.pulse, 0.0, 1e3 / ex.kortewegSpeed()};
