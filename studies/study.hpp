@@ -595,12 +595,32 @@ inline void drawPicture(PlotOptions o, const std::string& outStem) {
 }
 
 // Run gnuplot on a script with variables set; a missing gnuplot is reported, not fatal.
-inline bool gnuplot(const std::string& script, const std::vector<std::pair<std::string, std::string>>& vars) {
+// A figure is written whole or not at all: a script's "out" goes to a
+// temporary file beside it, renamed when gnuplot succeeds and removed when it
+// fails (a failed plot used to leave an empty figure behind).
+inline bool gnuplot(const std::string& script, std::vector<std::pair<std::string, std::string>> vars) {
+    std::string out, tmp;
+    for (auto& [k, v] : vars)
+        if (k == "out") {
+            out = v;
+            const auto slash = v.find_last_of('/');
+            tmp = v.substr(0, slash == std::string::npos ? 0 : slash + 1) + ".tmp-" + v.substr(slash == std::string::npos ? 0 : slash + 1);
+            v = tmp;
+        }
     std::string cmd = "gnuplot";
     for (const auto& [k, v] : vars) cmd += " -e \"" + k + "='" + v + "'\"";
     cmd += " " + script;
     int rc = std::system(cmd.c_str());
-    if (rc != 0) std::fprintf(stderr, "warning: gnuplot failed (%d) on %s\n", rc, script.c_str());
+    if (rc != 0) std::fprintf(stderr, "warning: gnuplot failed (%d) on %s%s\n", rc, script.c_str(), out.empty() ? "" : (" for " + out).c_str());
+    if (!out.empty()) {
+        std::error_code ec;
+        if (rc == 0) std::filesystem::rename(tmp, out, ec);
+        else std::filesystem::remove(tmp, ec);
+        if (rc == 0 && ec) {
+            std::fprintf(stderr, "warning: could not move %s to %s: %s\n", tmp.c_str(), out.c_str(), ec.message().c_str());
+            return false;
+        }
+    }
     return rc == 0;
 }
 

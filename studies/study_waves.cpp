@@ -524,6 +524,8 @@ private:
                                               {"slope", fmt(pipeXtPath_[2], 8)}});
             gnuplot("studies/plot_waves.gp", {{"what", "signals"}, {"data", out + "/channel_signals.csv"},
                                               {"out", out + "/fig_channel_signals." + term}, {"term", term}});
+            // (the quick study has one time step and one liquid: too few for these two figures' curves and panels)
+            if (quick) continue;
             gnuplot("studies/plot_waves.gp", {{"what", "added"}, {"data", out + "/added_mass_cost.csv"},
                                               {"out", out + "/fig_added_mass." + term}, {"term", term}});
             gnuplot("studies/plot_waves.gp", {{"what", "region"}, {"data", out + "/added_mass_region.csv"},
