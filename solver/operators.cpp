@@ -53,7 +53,8 @@ namespace {
 // Axisymmetric: the faces' sum is that of the volume of revolution, whose
 // wedge sides (normals -e_r, area A per radian) are not faces of the mesh:
 // int grad(phi) dV = sum_f phi_f S_f - e_r int phi 2 pi dA, the last term
-// phi_P e_r V/r_P (exact for linear fields).
+// phi_P e_r V/r_P (exact for linear fields on parallelogram cells; on others
+// the midpoint face values miss dphi dr L/12 per edge: second order).
 template <class T>
 void gaussGrad(const Mesh& m, const std::vector<T>& cells, const std::vector<T>& phiF, std::vector<GradType<T>>& g,
                const FaceValues<T>* given) {

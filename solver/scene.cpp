@@ -483,6 +483,26 @@ private:
     Reader& r_;
 };
 
+// Axisymmetric: a rectangle's left side off the axis is a bore, where a load's
+// hoop strain u_r/r varies as 1/r.  Cells wide against the bore's radius do not
+// resolve it (measured, a thick cylinder with a bore of r = 0.01 m, 1 m of wall,
+// pressure inside: u_r of the wrong sign on 16 cells across, 37% off on 64, 6.9% on
+// 160, 1.8% on 320): refused below half a cell, warned below four.
+void checkBore(Reader& b, Scene& s) {
+    if (s.mesh.geometry != Geometry::axisymmetric || s.mesh.type != "rectangle" || s.mesh.origin.x() <= 0) return;
+    const std::string& type = s.boundaries[static_cast<int>(Side::left)].type;
+    if (type != "traction" && type != "spring" && type != "pressure") return;
+    const double r = s.mesh.origin.x(), cell = s.mesh.length / s.mesh.nx;
+    const std::string what = "the bore at r = " + show(r) + " m is loaded (boundaries.left \"" + type + "\") and the cells beside it are " +
+                             show(cell) + " m wide: its hoop strain u_r/r (varying as 1/r) is not resolved";
+    if (r < 0.5 * cell) b.fail("left", what + " (a bore of r = 0.01 m on 16 cells of 0.0625 m gave u_r of the wrong sign): "
+                                       "give mesh.nx at least " + std::to_string(static_cast<long>(std::ceil(8 * s.mesh.length / r))) +
+                                       " (cells of r/8)");
+    if (r < 4 * cell)
+        s.warnings.push_back("boundaries.left: " + what + " well (measured: 37% off with cells 1.6 r wide, 1.8% with r/3): "
+                             "refine mesh.nx to cells of r/8 or smaller");
+}
+
 void readBoundaries(Reader& top, Scene& s) {
     Reader b = top.object("boundaries");
     std::vector<std::string> names;
@@ -512,6 +532,7 @@ void readBoundaries(Reader& top, Scene& s) {
         p.finish();
     }
     b.finish();
+    checkBore(b, s);
 }
 
 void readTime(Reader& top, Scene& s) {

@@ -29,15 +29,20 @@ public:
         const double mu = law.mu, lambda = law.lambda;
         Vec2 rhs = traction(g) + pb * g.n - mu * Gt.transpose() * g.n - lambda * Gt.trace() * g.n;
         Vec2 gn;
-        if (g.r > 0) {
-            // Axisymmetric: the hoop strain D_b,r/r of the face joins the trace,
-            // with D_b = D_P' + g dn (D_P' = D_P + G_t d): lambda (D_P',r + dn g_r)/r
-            // taken with g (lagged instead, the segregated loop of the sphere
-            // diverged from nu = 0.3 on).
+        // Axisymmetric: the hoop strain D_b,r/r of the face joins the trace,
+        // with D_b = D_P' + g dn (D_P' = D_P + G_t d): lambda (D_P',r + dn g_r)/r
+        // taken with g (lagged instead, the segregated loop of the sphere did
+        // not converge from nu = 0.3 on).  That system's determinant is A's
+        // times 1 + lambda dn n_r / (r (2mu + lambda)), which vanishes on a
+        // bore narrower than about a cell's depth (n_r < 0, r ~ dn): there the
+        // hoop strain is taken at D_P' (lagged).
+        const double coupling = g.r > 0 ? lambda * g.dn * g.n.x() / (g.r * (2.0 * mu + lambda)) : 0.0;
+        if (g.r > 0 && 1.0 + coupling > 0.5) {
             const Vec2 foot = DP + Gt * g.d;
             const Tensor2 M = mu * Tensor2::Identity() + (mu + lambda) * nn + (lambda * g.dn / g.r) * g.n * Vec2(1, 0).transpose();
             gn = M.inverse() * (rhs - lambda * foot.x() / g.r * g.n);
         } else {
+            if (g.r > 0) rhs -= lambda * g.hoop(DP + Gt * g.d) * g.n;
             gn = (Tensor2::Identity() - nn) * rhs / mu + nn * rhs / (2.0 * mu + lambda);
         }
         Gb = Gt + gn * g.n.transpose();

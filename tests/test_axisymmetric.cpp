@@ -214,6 +214,16 @@ TEST_CASE("axisymmetric scenes: a mesh crossing r < 0, an axis condition off the
     j = rect;
     j["boundaries"]["bottom"] = json{{"type", "traction"}};
     CHECK_THAT(sceneMessage(j), Catch::Contains("rigid-body"));
+    // A loaded bore narrower than half a cell is refused, one narrower than four cells warned of
+    j = rect;
+    j["mesh"]["origin"] = json::array({0.01, 0});
+    j["mesh"]["nx"] = 16;
+    j["boundaries"]["left"] = json{{"type", "traction"}, {"pressure", 1e5}};
+    CHECK_THAT(sceneMessage(j), Catch::Contains("boundaries.left") && Catch::Contains("bore") && Catch::Contains("mesh.nx at least"));
+    j["mesh"]["nx"] = 64;
+    const Scene warned = parseScene(j);
+    REQUIRE(warned.warnings.size() == 1);
+    CHECK_THAT(warned.warnings[0], Catch::Contains("bore") && Catch::Contains("not resolved well"));
     // The Mesh itself refuses a node at r < 0
     CHECK_THROWS_AS(rectangleMesh(-0.1, 0, 1, 1, 2, 2, 1.0, 0.0, Geometry::axisymmetric), InputError);
 }
