@@ -31,7 +31,6 @@ public:
     // rho U.grad(U) as an implicit term in U (its boundary values: inflow and,
     // linear, every boundary face).
     void assemble(const VectorField& U, FvMatrix<Vec2>& out, Assemble what) const;
-    const std::vector<double>& flux() const { return F_; }
 
 private:
     const Mesh& mesh_;

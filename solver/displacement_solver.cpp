@@ -272,12 +272,12 @@ std::vector<Tensor2> DisplacementSolver::stress() const {
 std::vector<double> DisplacementSolver::pressure() const {
     // p = -(sxx + syy + szz)/3 with szz of Hooke's law in the plane (axisymmetric: the hoop stress)
     std::vector<double> p(mesh_.nCells());
-    std::vector<Tensor2> s = stress();
     const std::vector<double> hoop = fvc::hoopStrain(mesh_, D_);
     for (int i = 0; i < mesh_.nCells(); ++i) {
-        const double szz = mesh_.axisymmetric() ? mat_.cell(i).hooke().hoopStress(gradD()[i], hoop[i])
-                                                : mat_.cell(i).outOfPlaneStress(s[i]);
-        p[i] = -(s[i].trace() + szz) / 3.0;
+        const Hooke law = mat_.cell(i).hooke();
+        const Tensor2 s = law.stress(gradD()[i], hoop[i]);
+        const double szz = mesh_.axisymmetric() ? law.hoopStress(gradD()[i], hoop[i]) : mat_.cell(i).outOfPlaneStress(s);
+        p[i] = -(s.trace() + szz) / 3.0;
     }
     return p;
 }

@@ -31,7 +31,6 @@ public:
     // One step from the history y (replaced by the new one); x: the last
     // step's unknowns on entry (the first guess of x_S), this step's on exit.
     Result advance(Eigen::VectorXd& y, Eigen::VectorXd& x);
-    int interfaceSize() const { return static_cast<int>(iface_.size()); }
 
 private:
     const CoupledStep& step_;

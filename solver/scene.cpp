@@ -853,8 +853,6 @@ void checkConvection(Scene& s, const Materials& media) {
 void checkFluids(Reader& top, Scene& s, const Mesh& mesh) {
     bool anyFluid = false;
     for (const auto& r : s.regions) anyFluid = anyFluid || r.isFluid;
-    if (!anyFluid && s.partitioned.on)
-        top.fail("solver.strategy", "\"partitioned\" couples a fluid and a solid: the scene has no fluid region");
     if (!anyFluid) return;
     for (int i = 0; i < mesh.nCells(); ++i) {
         int first = -1;
@@ -924,12 +922,14 @@ void checkFluids(Reader& top, Scene& s, const Mesh& mesh) {
 
 // Each region must select a cell (a box or a radius range that misses the mesh is a mistake).
 void checkRegions(Reader& top, Scene& s) {
+    bool anyFluid = false;
+    for (const auto& r : s.regions) anyFluid = anyFluid || r.isFluid;
+    if (!anyFluid && s.partitioned.on)
+        top.fail("solver.strategy", "\"partitioned\" couples a fluid and a solid: the scene has no fluid region");
     if (s.regions.empty()) {  // all solid: "pressure" is a fluid's condition
         for (int side = 0; side < 4; ++side)
             if (s.boundaries[side].type == "pressure")
                 refusePressureOnSolid(top, side);
-        if (s.partitioned.on)
-            top.fail("solver.strategy", "\"partitioned\" couples a fluid and a solid: the scene has no fluid region");
         return;
     }
     const Mesh mesh = buildMesh(s.mesh);
