@@ -15,10 +15,21 @@ enum class LinearMethod { direct, cg };
 //    (coupled_step.hpp) -- the answer the segregated loops converge to.
 enum class Strategy { segregated, coupled };
 
-// How the coupled strategy factorises its step matrix (solver.factorisation):
-// automatic (a band LU on small meshes, a sparse LU otherwise: coupled_step.cpp),
-// or one of them always.
-enum class Factorisation { automatic, band, sparse };
+// How the coupled strategy solves its step matrix (solver.factorisation):
+// automatic (a band LU on small meshes, a sparse LU on larger ones, BiCGSTAB
+// with a multigrid above kKrylovCells cells: coupled_step.cpp), or one of them always.
+enum class Factorisation { automatic, band, sparse, krylov };
+
+// Above this many cells "auto" solves the coupled system iteratively: the
+// sparse LU of 640x160 (102 400 cells) holds 119 million entries (1.4 GB,
+// displacement), its velocity-pressure system about twice that.
+constexpr int kKrylovCells = 50000;
+
+struct CoupledSolve {
+    Factorisation how = Factorisation::automatic;
+    double krylovTolerance = 1e-10;  // ||b - J x|| / ||b|| of the equilibrated system
+    int krylovMaxIterations = 2000;
+};
 
 // The pressure condition on traction boundaries (velocity-pressure).
 enum class PressureBC {
@@ -64,7 +75,7 @@ struct SolverControls {
     int maxOuter = 100;
     LinearMethod linear = LinearMethod::direct;
     Strategy strategy = Strategy::segregated;
-    Factorisation factorisation = Factorisation::automatic;  // coupled only
+    CoupledSolve coupledSolve;  // coupled only
     PisoControls piso;                                       // velocity-pressure, transient
     PressureBC pressureBC = PressureBC::normalMomentum;      // velocity-pressure
     PressureBC interfacePressureBC = PressureBC::cellPressure;  // at material interfaces

@@ -43,14 +43,19 @@ std::vector<std::vector<int>> cellsWithin(const Mesh& mesh, int depth) {
 }
 
 // A probing plan for one set of unknowns: groups of unknowns perturbed
-// together, and for each (cell, group) the unknown of that group near the cell.
+// together, and for each (cell, group) the unknown of that group near the
+// cell.  A cell's k-th unknown is its slot k; each slot is coloured apart
+// (distance 2*reach among the cells that have that slot), so that the slots
+// only boundary cells have (their faces' values) share few probes: on
+// 640x160 this cut the displacement step's probes from about 600 to 250.
 struct ProbePlan {
     std::vector<std::vector<int>> groups;  // unknown indices
-    std::vector<int> slotOf, colourOf;     // per unknown; per cell
+    std::vector<int> slotOf;               // per unknown
+    std::vector<std::vector<int>> colour;  // per slot, per cell (-1: the cell has no such slot)
     std::vector<std::vector<int>> unknownsOfCell;
 
-    ProbePlan(const std::vector<int>& cellOf, const std::vector<int>& colour, int nColours, int nCells)
-        : slotOf(cellOf.size()), colourOf(colour), unknownsOfCell(nCells) {
+    ProbePlan(const std::vector<int>& cellOf, const std::vector<std::vector<int>>& conflict, int nCells)
+        : slotOf(cellOf.size()), unknownsOfCell(nCells) {
         int slots = 0;
         for (size_t j = 0; j < cellOf.size(); ++j) {
             auto& u = unknownsOfCell[cellOf[j]];
@@ -58,11 +63,27 @@ struct ProbePlan {
             u.push_back(static_cast<int>(j));
             slots = std::max(slots, slotOf[j] + 1);
         }
-        groups.assign(static_cast<size_t>(nColours) * slots, {});
+        // Greedy colouring per slot, in cell order.
+        colour.assign(slots, std::vector<int>(nCells, -1));
+        std::vector<int> firstGroup(slots + 1, 0);
+        for (int s = 0; s < slots; ++s) {
+            int nColours = 0;
+            std::vector<char> used;
+            for (int c = 0; c < nCells; ++c) {
+                if (static_cast<int>(unknownsOfCell[c].size()) <= s) continue;
+                used.assign(conflict[c].size() + 1, 0);
+                for (int o : conflict[c])
+                    if (colour[s][o] >= 0 && colour[s][o] < static_cast<int>(used.size())) used[colour[s][o]] = 1;
+                int k = 0;
+                while (used[k]) ++k;
+                colour[s][c] = k;
+                nColours = std::max(nColours, k + 1);
+            }
+            firstGroup[s + 1] = firstGroup[s] + nColours;
+        }
+        groups.assign(firstGroup[slots], {});
         for (size_t j = 0; j < cellOf.size(); ++j)
-            groups[static_cast<size_t>(colour[cellOf[j]]) * slots + slotOf[j]].push_back(static_cast<int>(j));
-        groups.erase(std::remove_if(groups.begin(), groups.end(), [](const auto& g) { return g.empty(); }),
-                     groups.end());
+            groups[firstGroup[slotOf[j]] + colour[slotOf[j]][cellOf[j]]].push_back(static_cast<int>(j));
     }
 };
 
@@ -77,7 +98,7 @@ struct ReachExceeded : std::runtime_error {
 // The stencil's reach is not known beforehand (it grows with the boundary
 // conditions' gradients, the Rhie-Chow interpolation, ...): start small, widen
 // when an equation turns out to see farther.
-CoupledStep::CoupledStep(const Mesh& mesh, AffineStep step, Factorisation how, int reach)
+CoupledStep::CoupledStep(const Mesh& mesh, AffineStep step, CoupledSolve how, int reach)
     : step_(std::move(step)), how_(how) {
     for (int r = reach;; ++r) {
         try {
@@ -94,20 +115,10 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
     reach_ = reach;
     const int nx = static_cast<int>(step_.xCell.size()), ny = static_cast<int>(step_.yCell.size());
     const int nc = mesh.nCells();
-    // Distance-2*reach colouring, greedy in cell order.
+    {  // The probing's lists and triplets are freed before the factorisation (the run's peak memory).
+    // Unknowns probed together lie more than 2*reach cells apart.
     const auto conflict = cellsWithin(mesh, 2 * reach);
     const auto nearRow = cellsWithin(mesh, reach);
-    std::vector<int> colour(nc, -1);
-    int nColours = 0;
-    for (int c = 0; c < nc; ++c) {
-        std::vector<char> used(conflict[c].size() + 1, 0);
-        for (int o : conflict[c])
-            if (colour[o] >= 0 && colour[o] < static_cast<int>(used.size())) used[colour[o]] = 1;
-        int k = 0;
-        while (used[k]) ++k;
-        colour[c] = k;
-        nColours = std::max(nColours, k + 1);
-    }
 
     Eigen::VectorXd x0 = Eigen::VectorXd::Zero(nx), y0 = Eigen::VectorXd::Zero(ny);
     Eigen::VectorXd r0, yn0;
@@ -121,10 +132,11 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
     // Which cell an equation belongs to: its unknown's (the residual is ordered as x, the new history as y).
     auto probe = [&](const std::vector<int>& cellOf, const std::vector<double>& scale, bool isX,
                      Triplets& tR, Triplets& tY) {
-        ProbePlan plan(cellOf, colour, nColours, nc);
+        const ProbePlan plan(cellOf, conflict, nc);
         Eigen::VectorXd x = x0, y = y0, r, yn;
         for (const auto& g : plan.groups) {
             const int slot = plan.slotOf[g.front()];
+            const std::vector<int>& colour = plan.colour[slot];
             const int col = colour[cellOf[g.front()]];
             for (int j : g) (isX ? x : y)[j] = scale[j];
             step_.evaluate(x, y, r, yn);
@@ -139,8 +151,7 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
                     int found = -1;
                     for (int cell : nearRow[rowCell[i]])
                         if (colour[cell] == col) {
-                            const auto& u = plan.unknownsOfCell[cell];
-                            if (slot < static_cast<int>(u.size())) found = u[slot];
+                            found = plan.unknownsOfCell[cell][slot];
                             break;
                         }
                     if (found < 0) {
@@ -156,17 +167,17 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
             attribute(yn, yn0, step_.yCell, tY);
         }
     };
-    Triplets tJ, tK, tL, tM;
-    probe(step_.xCell, step_.xScale, true, tJ, tL);
-    probe(step_.yCell, step_.yScale, false, tK, tM);
-    J_.resize(nx, nx);
-    J_.setFromTriplets(tJ.begin(), tJ.end());
-    K_.resize(nx, ny);
-    K_.setFromTriplets(tK.begin(), tK.end());
-    L_.resize(ny, nx);
-    L_.setFromTriplets(tL.begin(), tL.end());
-    M_.resize(ny, ny);
-    M_.setFromTriplets(tM.begin(), tM.end());
+    for (bool isX : {true, false}) {
+        Triplets tR, tY;
+        probe(isX ? step_.xCell : step_.yCell, isX ? step_.xScale : step_.yScale, isX, tR, tY);
+        Eigen::SparseMatrix<double>& R = isX ? J_ : K_;
+        Eigen::SparseMatrix<double>& Y = isX ? L_ : M_;
+        R.resize(nx, isX ? nx : ny);
+        R.setFromTriplets(tR.begin(), tR.end());
+        Y.resize(ny, isX ? nx : ny);
+        Y.setFromTriplets(tY.begin(), tY.end());
+    }
+    }
 
     // Verify the affine model at two random states against direct evaluation.
     std::mt19937 gen(12345);
@@ -197,7 +208,8 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
             throw std::runtime_error("coupled strategy: equation " + std::to_string(i) + " depends on no unknown");
         rowScale_[i] = 1.0 / rowScale_[i];
     }
-    Js = rowScale_.asDiagonal() * Js;
+    for (int k = 0; k < Js.outerSize(); ++k)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(Js, k); it; ++it) it.valueRef() *= rowScale_[it.row()];
     // An unknown no equation depends on: name it (the LU would name a permuted column).
     for (int k = 0; k < Js.outerSize(); ++k) {
         bool any = false;
@@ -222,6 +234,18 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
 // million entries against COLAMD's 20.4 -- measured, not kept.)
 void CoupledStep::factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>& Js) {
     const int n = static_cast<int>(Js.rows());
+    if (how_.how == Factorisation::krylov || (how_.how == Factorisation::automatic && mesh.nCells() > kKrylovCells)) {
+        hatOf_.resize(n);
+        for (int k = 0; k < n; ++k) hatOf_[k] = k;
+        std::vector<int> ci(n), cj(n);
+        for (int u = 0; u < n; ++u) {
+            ci[u] = step_.xCell[u] % mesh.nx();
+            cj[u] = step_.xCell[u] / mesh.nx();
+        }
+        krylov_ = std::make_unique<Bicgstab>(Multigrid::RowMatrix(Js), ci, cj, step_.xField, how_.krylovTolerance,
+                                             how_.krylovMaxIterations);
+        return;
+    }
     // Band ordering: cell columns across the short side, the long side outer;
     // a cell's unknowns keep their relative order.
     const bool alongX = mesh.nx() >= mesh.ny();
@@ -259,17 +283,17 @@ void CoupledStep::factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>&
         band_ = BandLU();
         return false;
     };
-    if (how_ == Factorisation::band) {
+    if (how_.how == Factorisation::band) {
         if (tryBand()) return;
         throw std::runtime_error("solver.factorisation = \"band\": the band LU (no pivoting) is unstable for this system "
                                  "(a small pivot or a large backward error); use \"auto\" or \"sparse\"");
     }
-    if (how_ == Factorisation::automatic && bandEntries <= kSmallBandEntries && tryBand()) return;
+    if (how_.how == Factorisation::automatic && bandEntries <= kSmallBandEntries && tryBand()) return;
     lu_ = std::make_unique<SparseLU>();
     lu_->compute(Js);
     if (lu_->info() != Eigen::Success)
         throw std::runtime_error("coupled strategy: the coupled matrix could not be factorised (" + lu_->lastErrorMessage() + ")");
-    if (how_ == Factorisation::automatic && bandEntries > kSmallBandEntries && bandEntries <= 1.5 * (lu_->nnzL() + lu_->nnzU()) &&
+    if (how_.how == Factorisation::automatic && bandEntries > kSmallBandEntries && bandEntries <= 1.5 * (lu_->nnzL() + lu_->nnzU()) &&
         tryBand()) {
         lu_.reset();
         return;
@@ -281,7 +305,11 @@ void CoupledStep::setHat() {
     const int n = static_cast<int>(J_.rows());
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(Eigen::Map<const Eigen::VectorXi>(hatOf_.data(), n));
     Eigen::VectorXd X = Eigen::Map<const Eigen::VectorXd>(step_.xScale.data(), n);
-    Eigen::SparseMatrix<double> RK = (-rowScale_).asDiagonal() * K_;
+    // -R K, scaled in place: Eigen's diagonal-times-sparse assignment took
+    // 82% of the setup on 640x160 (a copy per column).
+    Eigen::SparseMatrix<double> RK = K_;
+    for (int k = 0; k < RK.outerSize(); ++k)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(RK, k); it; ++it) it.valueRef() *= -rowScale_[it.row()];
     Khat_ = P * RK;
     chat_ = P * (-rowScale_.cwiseProduct(c_));
     Eigen::SparseMatrix<double> LX = L_ * X.asDiagonal();
@@ -298,8 +326,18 @@ void CoupledStep::setHat() {
     z_.resize(nx + ny);
 }
 
+// x = J^-1 b in place, from the guess (or zero).
+void CoupledStep::krylovSolve(Eigen::VectorXd& b, const Eigen::VectorXd* guess) const {
+    Eigen::VectorXd x = guess ? *guess : Eigen::VectorXd::Zero(b.size());
+    krylovIterations_ += krylov_->solve(b, x);
+    ++krylovSolves_;
+    b.swap(x);
+}
+
 void CoupledStep::solveHat(Eigen::VectorXd& b) const {
-    if (lu_) {
+    if (krylov_) {
+        krylovSolve(b, nullptr);
+    } else if (lu_) {
         const Eigen::VectorXd r = b;
         b = lu_->solve(r);
     } else {
@@ -308,6 +346,14 @@ void CoupledStep::solveHat(Eigen::VectorXd& b) const {
 }
 
 void CoupledStep::solveHat(Eigen::MatrixXd& B) const {
+    if (krylov_) {
+        for (long j = 0; j < B.cols(); ++j) {
+            Eigen::VectorXd b = B.col(j);
+            krylovSolve(b, nullptr);
+            B.col(j) = b;
+        }
+        return;
+    }
     if (lu_) {
         B = lu_->solve(B);
         return;
@@ -329,7 +375,17 @@ void CoupledStep::advance(Eigen::VectorXd& y, Eigen::VectorXd& x) {
     z_.tail(ny) = y;
     xh.noalias() = Khat_ * y;
     xh += chat_;
-    if (lu_) {
+    if (krylov_) {
+        // The guess: the last solution extrapolated linearly in time.
+        Eigen::VectorXd b = xh, guess;
+        if (lastCount_ >= 2) guess = 2.0 * last_ - beforeLast_;
+        else if (lastCount_ == 1) guess = last_;
+        krylovSolve(b, lastCount_ ? &guess : nullptr);
+        xh = b;
+        beforeLast_.swap(last_);
+        last_ = b;
+        lastCount_ = std::min(lastCount_ + 1, 2);
+    } else if (lu_) {
         const Eigen::VectorXd b = xh;
         xh = lu_->solve(b);
     } else {
@@ -396,10 +452,12 @@ void CoupledStep::solveJacobian(const Eigen::VectorXd& b, Eigen::VectorXd& x) co
 }
 
 long CoupledStep::factorNonZeros() const {
+    if (krylov_) return krylov_->storedEntries();
     return lu_ ? static_cast<long>(lu_->nnzL() + lu_->nnzU()) : band_.storage();
 }
 
 std::string CoupledStep::factorisation() const {
+    if (krylov_) return krylov_->describe();
     if (lu_) return "sparse LU (COLAMD)";
     return "band LU (lower " + std::to_string(band_.lower()) + ", upper " + std::to_string(band_.upper()) + ")";
 }

@@ -17,14 +17,18 @@
 // matrices against direct evaluations at random states.
 //
 // J is factorised once: a dense band LU on small meshes (band_lu.hpp, the
-// cells ordered column by column across the short side), a sparse LU
-// otherwise.  The row and column scalings and the band ordering are folded
+// cells ordered column by column across the short side), a sparse LU on
+// larger ones; above kKrylovCells cells (controls.hpp) it is solved by
+// BiCGSTAB with an aggregation multigrid (multigrid.hpp), warm-started from
+// the last two steps' solutions.  The row and column scalings and the band ordering are folded
 // into K and L, so that a step is one sparse product K y + c, the two
 // triangular sweeps in place, and L x + M y + d.
 #pragma once
 #include "band_lu.hpp"
+#include "controls.hpp"
 #include "formulation.hpp"
 #include "mesh.hpp"
+#include "multigrid.hpp"
 #include "time_scheme.hpp"
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
@@ -42,6 +46,10 @@ struct AffineStep {
     std::vector<double> xScale, yScale;
     // Whether each unknown is the solid's (for the partitioned coupling; empty: no fluid).
     std::vector<char> xSolid;
+    // The field component of each unknown, for the Krylov solve's multigrid:
+    // unknowns of one field in neighbouring cells are aggregated (-1: none);
+    // empty: the Krylov solve is preconditioned by the diagonal only.
+    std::vector<int> xField;
     // r = R(x; y), yNew = the new history; both sized by the callee.
     std::function<void(const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
                        Eigen::VectorXd& yNew)>
@@ -53,7 +61,7 @@ public:
     // Probes, verifies and factorises; throws std::runtime_error if the
     // equations reach farther than `reach` cells or the matrix is singular.
     // `how`: the factorisation (band: an error if the band LU is unstable).
-    CoupledStep(const Mesh& mesh, AffineStep step, Factorisation how = Factorisation::automatic, int reach = 3);
+    CoupledStep(const Mesh& mesh, AffineStep step, CoupledSolve how = {}, int reach = 3);
 
     // One step: solve R(x; y) = 0 and replace y by the new history.
     void advance(Eigen::VectorXd& y, Eigen::VectorXd& x);
@@ -76,9 +84,13 @@ public:
     void updateConstants();
 
     int unknowns() const { return static_cast<int>(J_.rows()); }
-    long factorNonZeros() const;  // entries of the factors (the band's, zeros included)
-    // Which factorisation a step uses: "band LU (lower 68, upper 68)" or "sparse LU (COLAMD)".
+    long factorNonZeros() const;  // entries of the factors (the band's, zeros included; the multigrid's)
+    // Which factorisation a step uses: "band LU (lower 68, upper 68)", "sparse LU (COLAMD)",
+    // "BiCGSTAB + aggregation multigrid (5 levels)".
     std::string factorisation() const;
+    bool iterative() const { return static_cast<bool>(krylov_); }
+    // The Krylov iterations per solve so far (0 for the direct solves).
+    double meanIterations() const { return krylovSolves_ ? double(krylovIterations_) / krylovSolves_ : 0.0; }
     int probes() const { return probes_; }
     int reach() const { return reach_; }
     const Eigen::SparseMatrix<double>& jacobian() const { return J_; }
@@ -109,7 +121,12 @@ private:
     BandLU band_;
     std::unique_ptr<SparseLU> lu_;  // when the band is not used
     Eigen::VectorXd z_;  // [x^; y] of the step being taken
-    Factorisation how_;
+    CoupledSolve how_;
+    std::unique_ptr<Bicgstab> krylov_;  // instead of a factor, above kKrylovCells
+    mutable long krylovIterations_ = 0, krylovSolves_ = 0;
+    Eigen::VectorXd last_, beforeLast_;  // the last steps' solutions (the Krylov guess)
+    int lastCount_ = 0;
+    void krylovSolve(Eigen::VectorXd& b, const Eigen::VectorXd* guess) const;
     void factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>& Js);
     void setHat();
     void solveHat(Eigen::VectorXd& b) const;
@@ -134,7 +151,7 @@ public:
     // time when its matrix changes from step to step: a fluid's convection);
     // otherwise its constant part is re-evaluated when the loads vary in time.
     template <class Make>
-    CoupledStep& at(int k, const Mesh& mesh, Make make, Factorisation how, bool constantsVary, bool matrixVaries = false) {
+    CoupledStep& at(int k, const Mesh& mesh, Make make, const CoupledSolve& how, bool constantsVary, bool matrixVaries = false) {
         if (!step_[k] || matrixVaries) step_[k] = std::make_unique<CoupledStep>(mesh, make(), how);
         else if (constantsVary) step_[k]->updateConstants();
         return *step_[k];

@@ -90,6 +90,11 @@ AffineStep DisplacementSolver::affineStep(bool transient) {
         for (int k = 0; k < 4; ++k)
             for (int i = 0; i < n; ++i) s.yCell.insert(s.yCell.end(), {i, i});
     s.xScale.assign(s.xCell.size(), 1.0);  // metres
+    // Every unknown is a displacement component (x, y alternating): the
+    // multigrid aggregates the boundary values with their cells' (measured
+    // on 320x80: static 55 BiCGSTAB iterations, 69 with them left out).
+    s.xField.resize(s.xCell.size());
+    for (size_t u = 0; u < s.xField.size(); ++u) s.xField[u] = static_cast<int>(u % 2);
     s.yScale.assign(s.yCell.size(), 1.0);  // metres, metres per second
     std::vector<std::vector<Vec2>*> hist = {&Dhist_.old, &Dhist_.oldOld, &Vhist_.old, &Vhist_.oldOld};
     s.evaluate = [this, transient, n, nb, ni, hist](const Eigen::VectorXd& x, const Eigen::VectorXd& y,
@@ -136,7 +141,7 @@ StepInfo DisplacementSolver::solveCoupled(bool transient) {
         historyInY_ = false;
     }
     if (!(transient && historyInY_)) packHistory(transient);
-    coupled_.at(k, mesh_, [&] { return affineStep(transient); }, controls_.factorisation, bodyForce_ || loadsVary())
+    coupled_.at(k, mesh_, [&] { return affineStep(transient); }, controls_.coupledSolve, bodyForce_ || loadsVary())
         .advance(y, x);
     unpackUnknowns(x);
     historyInY_ = transient;
@@ -190,7 +195,7 @@ void DisplacementSolver::advanceMany(long steps) {
 double DisplacementSolver::fundamentalFrequency() {
     const int n = mesh_.nCells();
     const VectorField D0 = D_;
-    CoupledStep& statics = coupled_.at(0, mesh_, [&] { return affineStep(false); }, controls_.factorisation, false);
+    CoupledStep& statics = coupled_.at(0, mesh_, [&] { return affineStep(false); }, controls_.coupledSolve, false);
     D_ = D0;  // the probes disturbed it
     // Start from a smooth transverse shape; the boundary unknowns carry no mass.
     const int nx = statics.unknowns();

@@ -133,7 +133,7 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
     c.maxOuter = s.maxOuter;
     c.linear = s.linearSolver;
     c.strategy = s.strategy;
-    c.factorisation = s.factorisation;
+    c.coupledSolve = {s.factorisation, s.krylovTolerance, s.krylovMaxIterations};
     c.piso = s.piso;
     c.pressureBC = s.pressureBC;
     c.interfacePressureBC = s.interfacePressureBC;
@@ -297,6 +297,10 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
         r.fundamentalFrequency = form->fundamentalFrequency();
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     r.meanOuter = double(outerSum) / std::max(1L, s.time.steady ? 1L : r.steps);
+    if (const CoupledStep* c = form->coupledStep()) {
+        r.coupledSolve = c->factorisation();
+        r.krylovIterations = c->meanIterations();
+    }
     form->prepareOutput();
     frames.write(*form, r.steps, true);  // the final fields (unless just written), and the whole collection
     r.frames = frames.count();
@@ -336,6 +340,10 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
                      {"estimated_memory_mb", s.memoryEstimateBytes / 1048576.0},
                      {"memory_limit_mb", s.maxMemoryBytes / 1048576.0}};
     if (!s.strategyReason.empty()) j["strategy"]["reason"] = s.strategyReason;
+    if (!r.coupledSolve.empty()) {
+        j["strategy"]["coupled_solve"] = r.coupledSolve;
+        if (r.krylovIterations > 0) j["strategy"]["krylov_iterations_per_solve"] = r.krylovIterations;
+    }
     j["outer_iterations"] = {{"mean", r.meanOuter}, {"max", r.maxOuter}, {"unconverged", r.unconvergedSteps},
                              {"worst_residual", r.worstResidual}};
     if (r.unconvergedSteps > 0) {

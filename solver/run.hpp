@@ -30,6 +30,8 @@ struct RunResult {
     bool propagated = false;       // steps taken at once by advanceMany (not counted above)
     double meanOuter = 0;
     int maxOuter = 0;
+    std::string coupledSolve;        // the coupled strategy's solve ("sparse LU (COLAMD)", ...); empty: none
+    double krylovIterations = 0;     // per solve, when that solve is iterative
     long unconvergedSteps = 0;
     double worstResidual = 0;
     long firstUnconvergedStep = -1;    // 0: the static solve

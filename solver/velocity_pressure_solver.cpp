@@ -438,6 +438,11 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
         for (int f : devSigma_.interfaces()) s.xCell.insert(s.xCell.end(), {mesh_.owner[f], mesh_.neighbour[f]});
     s.xScale.assign(s.xCell.size(), 1.0);
     std::fill(s.xScale.begin() + 2 * n, s.xScale.begin() + 3 * n + nb, pScale);
+    // The multigrid aggregates the cells' velocity only: with the pressure
+    // and the boundary values aggregated too its coarse correction diverged
+    // (measured on the 20x5 beam's 320x80 step system).
+    s.xField.assign(s.xCell.size(), -1);
+    for (int u = 0; u < 2 * n; ++u) s.xField[u] = u % 2;
     // Each unknown on its cell's side; the interfaces' D_f the solid's (the
     // partitioned coupling gives the fluid the solid's interface motion).
     if (mat_.anyFluid()) {
@@ -529,7 +534,7 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     x.resize(coupledUnknowns(inertia));
     packHistory(inertia);
     // The probes disturb the fields; all of them are set from x and y below.
-    CoupledStep& step = coupled_.at(k, mesh_, [&] { return affineStep(inertia); }, controls_.factorisation,
+    CoupledStep& step = coupled_.at(k, mesh_, [&] { return affineStep(inertia); }, controls_.coupledSolve,
                                     bodyForce_ || loadsVary(), inertia && convection_.active());
     PartitionedStep::Result part;
     if (controls_.partitioned.on && inertia) {
