@@ -305,15 +305,29 @@ void CoupledStep::setHat() {
     const int n = static_cast<int>(J_.rows());
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(Eigen::Map<const Eigen::VectorXi>(hatOf_.data(), n));
     Eigen::VectorXd X = Eigen::Map<const Eigen::VectorXd>(step_.xScale.data(), n);
-    // -R K, scaled in place: Eigen's diagonal-times-sparse assignment took
-    // 82% of the setup on 640x160 (a copy per column).
-    Eigen::SparseMatrix<double> RK = K_;
-    for (int k = 0; k < RK.outerSize(); ++k)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(RK, k); it; ++it) it.valueRef() *= -rowScale_[it.row()];
-    Khat_ = P * RK;
+    // -R K and L X scaled in place (Eigen's diagonal-times-sparse assignment
+    // took 82% of the setup on 640x160: a copy per column), and permuted only
+    // for the band (the sparse LU and the Krylov solve keep the order): the
+    // temporaries of a permutation are the setup's peak memory on large meshes.
+    bool identity = true;
+    for (int k = 0; k < n && identity; ++k) identity = hatOf_[k] == k;
+    if (identity) {
+        Khat_ = K_;
+        for (int k = 0; k < Khat_.outerSize(); ++k)
+            for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(Khat_, k); it; ++it) it.valueRef() *= -rowScale_[it.row()];
+        Lhat_ = L_;
+    } else {
+        Eigen::SparseMatrix<double> RK = K_;
+        for (int k = 0; k < RK.outerSize(); ++k)
+            for (Eigen::SparseMatrix<double>::InnerIterator it(RK, k); it; ++it) it.valueRef() *= -rowScale_[it.row()];
+        Khat_ = P * RK;
+        Eigen::SparseMatrix<double> LX = L_ * X.asDiagonal();
+        Lhat_ = LX * P.transpose();
+    }
+    if (identity)
+        for (int k = 0; k < Lhat_.outerSize(); ++k)
+            for (Eigen::SparseMatrix<double>::InnerIterator it(Lhat_, k); it; ++it) it.valueRef() *= X[it.col()];
     chat_ = P * (-rowScale_.cwiseProduct(c_));
-    Eigen::SparseMatrix<double> LX = L_ * X.asDiagonal();
-    Lhat_ = LX * P.transpose();
     const long nx = J_.rows(), ny = M_.rows();
     std::vector<Eigen::Triplet<double>> t;
     t.reserve(Lhat_.nonZeros() + M_.nonZeros());
@@ -326,17 +340,17 @@ void CoupledStep::setHat() {
     z_.resize(nx + ny);
 }
 
-// x = J^-1 b in place, from the guess (or zero).
-void CoupledStep::krylovSolve(Eigen::VectorXd& b, const Eigen::VectorXd* guess) const {
-    Eigen::VectorXd x = guess ? *guess : Eigen::VectorXd::Zero(b.size());
+// x = J^-1 b, from the guess in x.
+void CoupledStep::krylovSolve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
     krylovIterations_ += krylov_->solve(b, x);
     ++krylovSolves_;
-    b.swap(x);
 }
 
 void CoupledStep::solveHat(Eigen::VectorXd& b) const {
     if (krylov_) {
-        krylovSolve(b, nullptr);
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(b.size());
+        krylovSolve(b, x);
+        b.swap(x);
     } else if (lu_) {
         const Eigen::VectorXd r = b;
         b = lu_->solve(r);
@@ -348,9 +362,10 @@ void CoupledStep::solveHat(Eigen::VectorXd& b) const {
 void CoupledStep::solveHat(Eigen::MatrixXd& B) const {
     if (krylov_) {
         for (long j = 0; j < B.cols(); ++j) {
-            Eigen::VectorXd b = B.col(j);
-            krylovSolve(b, nullptr);
-            B.col(j) = b;
+            const Eigen::VectorXd b = B.col(j);
+            Eigen::VectorXd x = Eigen::VectorXd::Zero(b.size());
+            krylovSolve(b, x);
+            B.col(j) = x;
         }
         return;
     }
@@ -376,14 +391,15 @@ void CoupledStep::advance(Eigen::VectorXd& y, Eigen::VectorXd& x) {
     xh.noalias() = Khat_ * y;
     xh += chat_;
     if (krylov_) {
-        // The guess: the last solution extrapolated linearly in time.
-        Eigen::VectorXd b = xh, guess;
-        if (lastCount_ >= 2) guess = 2.0 * last_ - beforeLast_;
-        else if (lastCount_ == 1) guess = last_;
-        krylovSolve(b, lastCount_ ? &guess : nullptr);
-        xh = b;
-        beforeLast_.swap(last_);
-        last_ = b;
+        // The guess: the last solution extrapolated linearly in time (into
+        // the storage of the one before, which it replaces).
+        if (lastCount_ >= 2) beforeLast_ = 2.0 * last_ - beforeLast_;
+        else if (lastCount_ == 1) beforeLast_ = last_;
+        else beforeLast_.setZero(nx);
+        krylovRhs_ = xh;
+        krylovSolve(krylovRhs_, beforeLast_);
+        xh = beforeLast_;
+        last_.swap(beforeLast_);
         lastCount_ = std::min(lastCount_ + 1, 2);
     } else if (lu_) {
         const Eigen::VectorXd b = xh;

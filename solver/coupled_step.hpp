@@ -124,9 +124,9 @@ private:
     CoupledSolve how_;
     std::unique_ptr<Bicgstab> krylov_;  // instead of a factor, above kKrylovCells
     mutable long krylovIterations_ = 0, krylovSolves_ = 0;
-    Eigen::VectorXd last_, beforeLast_;  // the last steps' solutions (the Krylov guess)
+    Eigen::VectorXd last_, beforeLast_, krylovRhs_;  // the last steps' solutions (the Krylov guess)
     int lastCount_ = 0;
-    void krylovSolve(Eigen::VectorXd& b, const Eigen::VectorXd* guess) const;
+    void krylovSolve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
     void factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>& Js);
     void setHat();
     void solveHat(Eigen::VectorXd& b) const;

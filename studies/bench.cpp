@@ -1,5 +1,6 @@
 // make bench: the cost of a time step of the 20x5 beam, per formulation and
-// solution strategy, on meshes 40x10 to 320x80, one core.
+// solution strategy, on meshes 40x10 to 1280x320, one core; and the static
+// deflection of the 1280x320 beam against the Richardson value.
 //
 // Each configuration runs as its own `unifsi run` process (so that its peak
 // memory is its own), several times; the time per step excludes the first two
@@ -33,6 +34,7 @@ struct Config {
 
 struct Mesh2 {
     int nx, ny, steps;
+    int reps = 0;  // repetitions (0: the bench's)
 };
 
 double median(std::vector<double> v) {
@@ -79,8 +81,9 @@ double floorMicroseconds(const std::string& scenePath, const Config& c, const Me
     entries = step->factorNonZeros();
     Eigen::VectorXd b = Eigen::VectorXd::Ones(unknowns);
     std::vector<double> t;
-    const int reps = std::max(20, 400000 / unknowns);
-    for (int r = 0; r < 5; ++r) {
+    // An iterative solve (above kKrylovCells cells) takes a second or more: 3 of them.
+    const int reps = step->iterative() ? 1 : std::max(20, 400000 / unknowns);
+    for (int r = 0; r < (step->iterative() ? 3 : 5); ++r) {
         auto t0 = std::chrono::steady_clock::now();
         for (int k = 0; k < reps; ++k) {
             step->solveFactorised(b);
@@ -140,8 +143,10 @@ const char* usage =
     "usage: bench [--quick] [--reps N] [--out DIR]\n"
     "Times a step of the 20x5 beam (studies/scenes/beam20x5.json, Euler, dt = 1e-4 s) for the\n"
     "displacement and velocity-pressure formulations, segregated and coupled, on meshes\n"
-    "40x10, 80x20, 160x40, 320x80 (--quick: 40x10 and 80x20, 1 repetition), one process per\n"
-    "run; writes DIR/bench.csv and DIR/bench.md (default DIR reports/bench).\n";
+    "40x10, 80x20, 160x40, 320x80, 640x160 and 1280x320 (the last two once; --quick: 40x10\n"
+    "and 80x20, 1 repetition), one process per run, and the static 1280x320 beam against the\n"
+    "Richardson value of 160x40 to 1280x320; writes DIR/bench.csv and DIR/bench.md (default\n"
+    "DIR reports/bench).  About 45 minutes on one core.\n";
 
 std::string meshName(const Mesh2& m) { return std::to_string(m.nx) + "x" + std::to_string(m.ny); }
 
@@ -164,7 +169,7 @@ public:
         makeDirectories(out + "/runs");
         csv << "formulation,strategy,mesh,cells,steps,repetitions,us_per_step_median,us_per_step_min,us_per_step_max,"
                "us_per_cell_step,outer_per_step,setup_s,peak_memory_mb,floor_us,ratio_to_floor,coupled_unknowns,"
-               "factorisation,factor_entries,floor_sparse_lu_us,heap_allocations_per_step\n";
+               "factorisation,factor_entries,floor_sparse_lu_us,heap_allocations_per_step,krylov_iterations_per_step\n";
         const int total = static_cast<int>(meshes.size() * configs.size());
         int done = 0;
         const auto start = std::chrono::steady_clock::now();
@@ -176,8 +181,9 @@ public:
                              done > 1 ? (", about " + std::to_string(int(elapsed / (done - 1) * (total - done + 1))) + " s left").c_str() : "");
                 if (!timeStep(c, m)) return false;
             }
-        std::string thirty;
+        std::string thirty, statics;
         if (!quick && !thirtySecondRuns(thirty)) return false;
+        if (!quick && !staticRichardson(statics)) return false;
         writeFileAtomically(out + "/bench.csv", csv.str());
         writeFileAtomically(out + "/bench.md", fillTemplate("studies/templates/bench.md",
                                                             {{"reps", std::to_string(reps)},
@@ -187,10 +193,11 @@ public:
                                                              {"steps", rows.str()},
                                                              {"splitting", splittingRows()},
                                                              {"solves", solvesRows()},
-                                                             {"thirty_seconds", thirty}}));
+                                                             {"thirty_seconds", thirty},
+                                                             {"static", statics}}));
         if (!quick && out == "reports/bench")
             writeIndex("reports", "bench", "make bench",
-                       {{"bench.md", "cost of a time step per formulation, strategy and mesh (40x10 to 320x80): us/step, us/cell-step, outer loops, setup, peak memory, and the ratio to one factorised coupled solve (also .csv)"}});
+                       {{"bench.md", "cost of a time step per formulation, strategy and mesh (40x10 to 1280x320): us/step, us/cell-step, outer loops, setup, peak memory, and the ratio to one coupled solve (also .csv); the static 1280x320 beam against Richardson"}});
         return true;
     }
 
@@ -198,7 +205,17 @@ private:
     const std::string exe, out, scenePath = "studies/scenes/beam20x5.json";
     int reps;
     const bool quick;
-    std::vector<Mesh2> meshes = {{40, 10, 2000}, {80, 20, 400}, {160, 40, 60}, {320, 80, 14}};
+    std::vector<Mesh2> meshes = {{40, 10, 2000}, {80, 20, 400}, {160, 40, 60}, {320, 80, 14}, {640, 160, 8, 1}, {1280, 320, 6, 1}};
+    // The sparse LU's floor is measured up to this many cells (640x160: a 1.4 GB
+    // factor for the displacement formulation; 1280x320 would need several times that).
+    static constexpr int kSparseFloorCells = 110000;
+    struct Floor {
+        double us = 0, sparseUs = NAN;
+        int unknowns = 0;
+        std::string used;
+        long entries = 0;
+    };
+    std::map<std::string, Floor> floors;  // formulation + mesh: measured once for both strategies
     const std::vector<Config> configs = {
         {"displacement", "segregated", "displacement, segregated (tolerance 1e-6)", {}},
         {"displacement", "coupled", "displacement, coupled", {}},
@@ -212,16 +229,26 @@ private:
 
     // One configuration on one mesh, reps times: its row of the step table.
     bool timeStep(const Config& c, const Mesh2& m) {
-        int unknowns = 0;
-        std::string used, usedSparse;
-        long entries = 0, entriesSparse = 0;
-        const double floorUs = floorMicroseconds(scenePath, c, m, "auto", unknowns, used, entries);
-        const double floorSparseUs = used.rfind("sparse", 0) == 0
-                                         ? floorUs
-                                         : floorMicroseconds(scenePath, c, m, "sparse", unknowns, usedSparse, entriesSparse);
-        std::vector<double> us, mem;
-        double outer = 0, setup = 0, allocations = 0;
         const std::string mesh = meshName(m), key = c.formulation + " " + mesh;
+        if (!floors.count(key)) {
+            Floor f;
+            std::string usedSparse;
+            long entriesSparse = 0;
+            int unknownsSparse = 0;
+            f.us = floorMicroseconds(scenePath, c, m, "auto", f.unknowns, f.used, f.entries);
+            if (f.used.rfind("sparse", 0) == 0) f.sparseUs = f.us;
+            else if (m.nx * m.ny <= kSparseFloorCells)
+                f.sparseUs = floorMicroseconds(scenePath, c, m, "sparse", unknownsSparse, usedSparse, entriesSparse);
+            floors[key] = f;
+        }
+        const Floor& fl = floors.at(key);
+        const double floorUs = fl.us, floorSparseUs = fl.sparseUs;
+        const int unknowns = fl.unknowns;
+        const std::string& used = fl.used;
+        const long entries = fl.entries;
+        const int reps = m.reps > 0 ? m.reps : this->reps;
+        std::vector<double> us, mem;
+        double outer = 0, setup = 0, allocations = 0, krylov = 0;
         const std::string dir = out + "/runs/" + c.formulation + "-" + c.strategy + "-" + mesh;
         for (int r = 0; r < reps; ++r) {
             std::vector<std::string> args = {"run", scenePath, "--out", dir,
@@ -247,6 +274,7 @@ private:
             pairs[key].tip[c.strategy == "coupled"] = sum["probes"]["tip"]["y"]["final"].get<double>();
             setup = sum["wall_time_first_two_steps_s"].get<double>();
             allocations = sum["heap_allocations_per_later_step"].get<double>();
+            krylov = sum["strategy"].value("krylov_iterations_per_solve", 0.0);
         }
         const double med = median(us);
         Pair& pair = pairs[key];
@@ -258,12 +286,13 @@ private:
         csv << c.formulation << ',' << c.strategy << ',' << mesh << ',' << cells << ',' << m.steps << ',' << reps << ','
             << fmt(med, 6) << ',' << fmt(lo, 6) << ',' << fmt(hi, 6) << ',' << fmt(med / cells, 4) << ',' << fmt(outer, 4)
             << ',' << fmt(setup, 4) << ',' << fmt(peak, 4) << ',' << fmt(floorUs, 5) << ',' << fmt(med / floorUs, 4)
-            << ',' << unknowns << ",\"" << used << "\"," << entries << ',' << fmt(floorSparseUs, 5) << ','
-            << fmt(allocations, 4) << '\n';
+            << ',' << unknowns << ",\"" << used << "\"," << entries << ',' << (std::isnan(floorSparseUs) ? "" : fmt(floorSparseUs, 5)) << ','
+            << fmt(allocations, 4) << ',' << fmt(krylov, 4) << '\n';
         rows << "| " << c.formulation << " | " << c.strategy << " | " << mesh << " | " << fmt(med, 4) << " | "
              << fmt(lo, 4) << "–" << fmt(hi, 4) << " | " << fmt(med / cells, 3) << " | " << fmt(outer, 3) << " | "
              << fmt(setup, 3) << " | " << fmt(peak, 4) << " | " << fmt(floorUs, 4) << " | " << fmt(med / floorUs, 3) << " | "
-             << used << " (" << entries << ") | " << fmt(floorSparseUs, 4) << " | " << fmt(allocations, 4) << " |\n";
+             << used << " (" << entries << ") | " << (std::isnan(floorSparseUs) ? "not measured (memory)" : fmt(floorSparseUs, 4)) << " | "
+             << fmt(allocations, 4) << " | " << (c.strategy == "coupled" && krylov > 0 ? fmt(krylov, 3) : "") << " |\n";
         return true;
     }
 
@@ -298,6 +327,56 @@ private:
             }
         }
         return md.str();
+    }
+
+    // The static deflection of the beam (displacement formulation, coupled:
+    // the Krylov solve above kKrylovCells cells) on 160x40 to 1280x320, and
+    // the Richardson value of the last three meshes and of the three before:
+    // the target, 1280x320 within 0.01% of it.
+    bool staticRichardson(std::string& md) const {
+        const std::vector<Mesh2> ms = {{160, 40, 0}, {320, 80, 0}, {640, 160, 0}, {1280, 320, 0}};
+        std::vector<double> tip, wall, peak, its;
+        std::vector<std::string> used;
+        for (const auto& m : ms) {
+            const std::string dir = out + "/runs/static-" + meshName(m);
+            std::fprintf(stderr, "bench: the static beam, %s\n", meshName(m).c_str());
+            const double mb = runChild(exe, {"run", scenePath, "--out", dir, "--set", "time={\"scheme\":\"static\"}", "--set",
+                                             "solver.strategy=\"coupled\"", "--set", "mesh.nx=" + std::to_string(m.nx), "--set",
+                                             "mesh.ny=" + std::to_string(m.ny)});
+            if (mb < 0) {
+                std::fprintf(stderr, "bench: the run in %s failed\n", dir.c_str());
+                return false;
+            }
+            const json sum = loadJson(dir + "/summary.json");
+            tip.push_back(sum["probes"]["tip"]["y"]["final"].get<double>());
+            wall.push_back(sum["wall_time_s"].get<double>());
+            peak.push_back(mb);
+            its.push_back(sum["strategy"].value("krylov_iterations_per_solve", 0.0));
+            used.push_back(sum["strategy"].value("coupled_solve", std::string()));
+        }
+        // Richardson from three meshes refined by 2: order p and extrapolated value.
+        auto richardson = [](double a, double b, double c, double& p) {
+            p = std::log2((a - b) / (b - c));
+            return c + (c - b) / (std::pow(2.0, p) - 1.0);
+        };
+        double pFine = 0, pCoarse = 0;
+        const double fine = richardson(tip[1], tip[2], tip[3], pFine), coarse = richardson(tip[0], tip[1], tip[2], pCoarse);
+        std::ostringstream o;
+        o << "\n## The static beam on 160x40 to 1280x320 (displacement formulation, coupled)\n\n"
+          << "Tip deflection (20, 0), plane strain; the coupled solve as chosen (sparse LU up to 320x80, BiCGSTAB + multigrid above "
+          << kKrylovCells << " cells, relative residual 1e-10). Richardson values from 320x80-1280x320 (order "
+          << fmt(pFine, 3) << ") and from 160x40-640x160 (order " << fmt(pCoarse, 3) << ").\n\n"
+          << "| mesh | tip [m] | against Richardson (320-1280) | against Richardson (160-640) | wall s | peak MB | solve | iterations |\n"
+          << "|---|---|---|---|---|---|---|---|\n";
+        for (size_t k = 0; k < ms.size(); ++k)
+            o << "| " << meshName(ms[k]) << " | " << fmt(tip[k], 8) << " | " << fmt((tip[k] - fine) / fine, 3) << " | "
+              << fmt((tip[k] - coarse) / coarse, 3) << " | " << fmt(wall[k], 3) << " | " << fmt(peak[k], 4) << " | " << used[k]
+              << " | " << (its[k] > 0 ? fmt(its[k], 3) : "") << " |\n";
+        o << "\nRichardson value " << fmt(fine, 8) << " m (320-1280), " << fmt(coarse, 8)
+          << " m (160-640). Target: 1280x320 within 1e-4 of it: " << fmt(std::abs(tip[3] - fine) / fine, 3) << " (320-1280), "
+          << fmt(std::abs(tip[3] - coarse) / coarse, 3) << " (160-640).\n";
+        md = o.str();
+        return true;
     }
 
     // The wall-time target: a 30 s Euler run of the 40x10 beam (3e5 steps),
