@@ -209,7 +209,8 @@ int Bicgstab::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
     if (rnorm > goal)
         throw std::runtime_error(describe() + " did not converge: relative residual " + show(rnorm / bnorm) +
                                  " after " + std::to_string(it) + " iterations (tolerance " + show(tolerance_) +
-                                 ", solver.krylov_tolerance)");
+                                 ", solver.krylov_tolerance; at most " + std::to_string(maxIterations_) +
+                                 ", solver.krylov_max_iterations)");
     return it;
 }
 

@@ -531,7 +531,11 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     const int k = CoupledSteps::index(inertia, scheme_);
     Eigen::VectorXd& x = coupledX_;
     Eigen::VectorXd& y = coupledY_;
-    x.resize(coupledUnknowns(inertia));
+    // Zero when new: the partitioned iteration starts from x (its solid's
+    // interface values); left uninitialised, the first step's start was
+    // whatever the heap held (found by valgrind: a test that diverged or not
+    // with the tests run before it).
+    if (x.size() != coupledUnknowns(inertia)) x = Eigen::VectorXd::Zero(coupledUnknowns(inertia));
     packHistory(inertia);
     // The probes disturb the fields; all of them are set from x and y below.
     CoupledStep& step = coupled_.at(k, mesh_, [&] { return affineStep(inertia); }, controls_.coupledSolve,
