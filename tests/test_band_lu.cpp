@@ -86,23 +86,10 @@ TEST_CASE("band LU: a matrix that needs pivoting is refused", "[band]") {
 }
 
 namespace {
-// The tip history of a coupled run with the given factorisation, and what the run used.
-std::vector<Vec2> tipHistory(json scene, const std::string& how, std::string& used) {
-    scene["solver"] = {{"strategy", "coupled"}, {"factorisation", how}};
-    Scene s = parseScene(scene);
-    const Mesh mesh = buildMesh(s.mesh);
-    auto form = makeFormulation(s, mesh);
-    const int cell = mesh.findCell(Vec2(20, 0));
-    std::vector<Vec2> tip;
-    for (long k = 0; k < s.time.steps; ++k) {
-        form->advance();
-        form->prepareOutput();
-        tip.push_back(form->displacementAt(cell, Vec2(20, 0)));
-    }
-    const CoupledStep* c = nullptr;
-    c = form->coupledStep();
-    used = c->factorisation();
-    return tip;
+std::vector<Vec2> tipHistory(const json& scene, const std::string& how, std::string& used) {
+    auto r = unifsi::test::coupledTipHistory(scene, how);
+    used = r.used;
+    return r.tip;
 }
 }  // namespace
 

@@ -55,29 +55,6 @@ int poissonIterations(int m, bool multigrid, double& error) {
     return it;
 }
 
-// The tip (20, 0) after every step of the 80x20 beam, and the solve the run used.
-std::vector<Vec2> tipHistory(json scene, const std::string& how, std::string& used, double& iterations) {
-    scene["solver"] = {{"strategy", "coupled"}, {"factorisation", how}};
-    Scene s = parseScene(scene);
-    const Mesh mesh = buildMesh(s.mesh);
-    auto form = makeFormulation(s, mesh);
-    const int cell = mesh.findCell(Vec2(20, 0));
-    std::vector<Vec2> tip;
-    if (s.time.steady) {
-        form->solveSteady();
-        form->prepareOutput();
-        tip.push_back(form->displacementAt(cell, Vec2(20, 0)));
-    }
-    for (long k = 0; k < s.time.steps; ++k) {
-        form->advance();
-        form->prepareOutput();
-        tip.push_back(form->displacementAt(cell, Vec2(20, 0)));
-    }
-    used = form->coupledStep()->factorisation();
-    iterations = form->coupledStep()->meanIterations();
-    return tip;
-}
-
 double relativeDifference(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
     double diff = 0, scale = 0;
     for (size_t k = 0; k < a.size(); ++k) {
@@ -129,10 +106,10 @@ TEST_CASE("coupled step: the Krylov solve gives the sparse LU's run", "[krylov][
             scene["formulation"] = form;
             if (std::string(form) == "velocity-pressure") scene["pressure_bc"] = "normal-momentum";
             if (steady) scene["time"] = {{"scheme", "static"}};
-            std::string usedK, usedS;
-            double itK = 0, itS = 0;
-            const auto k = tipHistory(scene, "krylov", usedK, itK);
-            const auto s = tipHistory(scene, "sparse", usedS, itS);
+            const auto kr = unifsi::test::coupledTipHistory(scene, "krylov"), sp = unifsi::test::coupledTipHistory(scene, "sparse");
+            const auto &k = kr.tip, &s = sp.tip;
+            const std::string& usedK = kr.used;
+            const double itK = kr.iterations, itS = sp.iterations;
             INFO(form << (steady ? " static" : " Euler") << ": " << usedK << ", " << itK << " iterations per solve; relative difference "
                       << relativeDifference(k, s));
             CHECK(usedK.rfind("BiCGSTAB + aggregation multigrid", 0) == 0);
