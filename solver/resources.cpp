@@ -2,6 +2,9 @@
 #include "scene.hpp"
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <string>
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace unifsi {
@@ -55,5 +58,18 @@ double physicalMemoryBytes() {
 }
 
 double defaultMemoryLimitBytes() { return 0.5 * physicalMemoryBytes(); }
+
+double peakResidentBytes() {
+    std::ifstream in("/proc/self/status");
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("VmHWM:", 0) == 0) return 1024.0 * std::stod(line.substr(6));  // kB
+    struct rusage ru;
+    if (::getrusage(RUSAGE_SELF, &ru) != 0) return std::nan("");
+#ifdef __APPLE__
+    return double(ru.ru_maxrss);  // bytes on macOS
+#else
+    return 1024.0 * double(ru.ru_maxrss);
+#endif
+}
 
 }  // namespace unifsi

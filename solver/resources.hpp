@@ -16,5 +16,9 @@ double estimateMemoryBytes(const Scene& s, Strategy strategy, bool withRecords =
 // This machine's physical memory, and the default limit (half of it).
 double physicalMemoryBytes();
 double defaultMemoryLimitBytes();
+// This process's peak resident memory so far in bytes: Linux's VmHWM, which
+// starts afresh at exec (getrusage's maxrss does not: it keeps the forking
+// parent's image); elsewhere getrusage's.  NaN if neither is available.
+double peakResidentBytes();
 
 }  // namespace unifsi

@@ -4,6 +4,7 @@
 #include "velocity_pressure_solver.hpp"
 #include "fields.hpp"
 #include "output.hpp"
+#include "resources.hpp"
 #include "signal.hpp"
 #include <algorithm>
 #include <chrono>
@@ -329,6 +330,7 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
     j["cells"] = s.mesh.nx * s.mesh.ny;
     j["steps"] = r.steps;
     j["wall_time_s"] = r.wallSeconds;
+    if (const double peak = peakResidentBytes(); std::isfinite(peak)) j["peak_memory_mb"] = peak / 1048576.0;
     if (r.steps > 0) j["wall_time_per_step_us"] = 1e6 * r.wallSeconds / r.steps;
     if (r.steps > 2) {
         j["wall_time_first_two_steps_s"] = r.firstStepsSeconds;

@@ -268,7 +268,7 @@ private:
             }
             json sum = loadJson(dir + "/summary.json");
             us.push_back(sum["wall_time_per_later_step_us"].get<double>());
-            mem.push_back(mb);
+            mem.push_back(sum.value("peak_memory_mb", mb));  // the run's own (wait4's maxrss holds this process's image)
             outer = sum["outer_iterations"]["mean"].get<double>();
             if (!pairs.count(key)) pairOrder.push_back(key);
             pairs[key].tip[c.strategy == "coupled"] = sum["probes"]["tip"]["y"]["final"].get<double>();
@@ -350,7 +350,7 @@ private:
             const json sum = loadJson(dir + "/summary.json");
             tip.push_back(sum["probes"]["tip"]["y"]["final"].get<double>());
             wall.push_back(sum["wall_time_s"].get<double>());
-            peak.push_back(mb);
+            peak.push_back(sum.value("peak_memory_mb", mb));
             its.push_back(sum["strategy"].value("krylov_iterations_per_solve", 0.0));
             used.push_back(sum["strategy"].value("coupled_solve", std::string()));
         }
