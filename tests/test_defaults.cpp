@@ -184,7 +184,7 @@ TEST_CASE("auto falls back to the segregated loops above solver.coupled_memory_m
     CHECK(c.memoryEstimateBytes < 4 * 7.8 * 1048576);
 }
 
-TEST_CASE("the same scene run twice gives byte-identical results (wall times aside)", "[defaults][reproducible]") {
+TEST_CASE("the same scene run twice gives byte-identical results (wall times and peak memory aside)", "[defaults][reproducible]") {
     json j = json::parse(slurp("../studies/scenes/beam20x5.json"));
     j["mesh"]["nx"] = 20;
     j["mesh"]["ny"] = 5;
@@ -201,7 +201,8 @@ TEST_CASE("the same scene run twice gives byte-identical results (wall times asi
         }
         json a = json::parse(slurp("twice-a/summary.json")), b = json::parse(slurp("twice-b/summary.json"));
         for (json* s : {&a, &b})
-            for (const char* k : {"wall_time_s", "wall_time_per_step_us", "wall_time_first_two_steps_s", "wall_time_per_later_step_us"})
+            for (const char* k : {"wall_time_s", "wall_time_per_step_us", "wall_time_first_two_steps_s", "wall_time_per_later_step_us",
+                                  "peak_memory_mb"})
                 s->erase(k);
         CHECK(a == b);
     }
