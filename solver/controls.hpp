@@ -29,6 +29,10 @@ struct CoupledSolve {
     Factorisation how = Factorisation::automatic;
     double krylovTolerance = 1e-10;  // ||b - J x|| / ||b|| of the equilibrated system
     int krylovMaxIterations = 2000;
+    // Whether a mesh of this many cells is solved iteratively (no factor).
+    bool iterative(long cells) const {
+        return how == Factorisation::krylov || (how == Factorisation::automatic && cells > kKrylovCells);
+    }
 };
 
 // The pressure condition on traction boundaries (velocity-pressure).

@@ -208,8 +208,7 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
             throw std::runtime_error("coupled strategy: equation " + std::to_string(i) + " depends on no unknown");
         rowScale_[i] = 1.0 / rowScale_[i];
     }
-    for (int k = 0; k < Js.outerSize(); ++k)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(Js, k); it; ++it) it.valueRef() *= rowScale_[it.row()];
+    scaleRows(Js, rowScale_);
     // An unknown no equation depends on: name it (the LU would name a permuted column).
     for (int k = 0; k < Js.outerSize(); ++k) {
         bool any = false;
@@ -234,7 +233,7 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
 // million entries against COLAMD's 20.4 -- measured, not kept.)
 void CoupledStep::factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>& Js) {
     const int n = static_cast<int>(Js.rows());
-    if (how_.how == Factorisation::krylov || (how_.how == Factorisation::automatic && mesh.nCells() > kKrylovCells)) {
+    if (how_.iterative(mesh.nCells())) {
         hatOf_.resize(n);
         for (int k = 0; k < n; ++k) hatOf_[k] = k;
         std::vector<int> ci(n), cj(n);
@@ -305,28 +304,19 @@ void CoupledStep::setHat() {
     const int n = static_cast<int>(J_.rows());
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(Eigen::Map<const Eigen::VectorXi>(hatOf_.data(), n));
     Eigen::VectorXd X = Eigen::Map<const Eigen::VectorXd>(step_.xScale.data(), n);
-    // -R K and L X scaled in place (Eigen's diagonal-times-sparse assignment
-    // took 82% of the setup on 640x160: a copy per column), and permuted only
-    // for the band (the sparse LU and the Krylov solve keep the order): the
-    // temporaries of a permutation are the setup's peak memory on large meshes.
+    // -R K and L X scaled in place, and permuted only for the band (the sparse
+    // LU and the Krylov solve keep the order): a permutation's temporaries are
+    // the setup's peak memory on large meshes.
     bool identity = true;
     for (int k = 0; k < n && identity; ++k) identity = hatOf_[k] == k;
-    if (identity) {
-        Khat_ = K_;
-        for (int k = 0; k < Khat_.outerSize(); ++k)
-            for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(Khat_, k); it; ++it) it.valueRef() *= -rowScale_[it.row()];
-        Lhat_ = L_;
-    } else {
-        Eigen::SparseMatrix<double> RK = K_;
-        for (int k = 0; k < RK.outerSize(); ++k)
-            for (Eigen::SparseMatrix<double>::InnerIterator it(RK, k); it; ++it) it.valueRef() *= -rowScale_[it.row()];
-        Khat_ = P * RK;
-        Eigen::SparseMatrix<double> LX = L_ * X.asDiagonal();
-        Lhat_ = LX * P.transpose();
+    Khat_ = K_;
+    scaleRows(Khat_, -rowScale_);
+    Lhat_ = L_;
+    scaleColumns(Lhat_, X);
+    if (!identity) {
+        Khat_ = (P * Khat_).eval();
+        Lhat_ = (Lhat_ * P.transpose()).eval();
     }
-    if (identity)
-        for (int k = 0; k < Lhat_.outerSize(); ++k)
-            for (Eigen::SparseMatrix<double>::InnerIterator it(Lhat_, k); it; ++it) it.valueRef() *= X[it.col()];
     chat_ = P * (-rowScale_.cwiseProduct(c_));
     const long nx = J_.rows(), ny = M_.rows();
     std::vector<Eigen::Triplet<double>> t;
@@ -362,10 +352,9 @@ void CoupledStep::solveHat(Eigen::VectorXd& b) const {
 void CoupledStep::solveHat(Eigen::MatrixXd& B) const {
     if (krylov_) {
         for (long j = 0; j < B.cols(); ++j) {
-            const Eigen::VectorXd b = B.col(j);
-            Eigen::VectorXd x = Eigen::VectorXd::Zero(b.size());
-            krylovSolve(b, x);
-            B.col(j) = x;
+            Eigen::VectorXd b = B.col(j);
+            solveHat(b);
+            B.col(j) = b;
         }
         return;
     }

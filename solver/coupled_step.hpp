@@ -38,6 +38,20 @@
 
 namespace unifsi {
 
+// A *= diag(s) from the left (rows) or the right (columns), in place: Eigen's
+// diagonal-times-sparse assignment copies per column (82% of the coupled
+// setup on 640x160 when it was used).
+template <int Options>
+void scaleRows(Eigen::SparseMatrix<double, Options>& A, const Eigen::VectorXd& s) {
+    for (int k = 0; k < A.outerSize(); ++k)
+        for (typename Eigen::SparseMatrix<double, Options>::InnerIterator it(A, k); it; ++it) it.valueRef() *= s[it.row()];
+}
+template <int Options>
+void scaleColumns(Eigen::SparseMatrix<double, Options>& A, const Eigen::VectorXd& s) {
+    for (int k = 0; k < A.outerSize(); ++k)
+        for (typename Eigen::SparseMatrix<double, Options>::InnerIterator it(A, k); it; ++it) it.valueRef() *= s[it.col()];
+}
+
 struct AffineStep {
     // The cell each unknown (x), history value (y) belongs to, and a typical
     // magnitude of each (the probe amplitude, so that round-off in the

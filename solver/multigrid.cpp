@@ -172,24 +172,17 @@ int Bicgstab::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
         double rho = 1.0, alpha = 1.0, omega = 1.0;
         v_.setZero();
         p_.setZero();
-        bool restart = false;
         while (it < maxIterations_) {
             ++it;
             const double rhoNew = rhat_.dot(r_);
-            if (rhoNew == 0.0 || omega == 0.0) {
-                restart = true;
-                break;
-            }
+            if (rhoNew == 0.0 || omega == 0.0) break;  // breakdown: restart
             const double beta = (rhoNew / rho) * (alpha / omega);
             rho = rhoNew;
             p_ = r_ + beta * (p_ - omega * v_);
             precondition(p_, y_);
             v_.noalias() = A_ * y_;
             const double rv = rhat_.dot(v_);
-            if (rv == 0.0) {
-                restart = true;
-                break;
-            }
+            if (rv == 0.0) break;  // breakdown: restart
             alpha = rho / rv;
             x += alpha * y_;
             s_ = r_ - alpha * v_;
@@ -204,7 +197,6 @@ int Bicgstab::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
         }
         if (!std::isfinite(x.squaredNorm()))
             throw std::runtime_error(describe() + ": the iterate is not finite after " + std::to_string(it) + " iterations");
-        (void)restart;  // either way the true residual decides below
     }
     if (rnorm > goal)
         throw std::runtime_error(describe() + " did not converge: relative residual " + show(rnorm / bnorm) +

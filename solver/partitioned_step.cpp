@@ -28,10 +28,9 @@ PartitionedStep::PartitionedStep(const CoupledStep& step, std::vector<char> soli
     if (F_.empty() || S_.empty()) throw InputError("solver.strategy \"partitioned\": the scene needs a fluid and a solid");
     // Equilibrated as the coupled step's: columns by the unknowns' scales, rows by their largest entry
     const Eigen::VectorXd X = Eigen::Map<const Eigen::VectorXd>(step.unknownScales().data(), n);
-    Jhat_ = step.jacobian();  // scaled in place (Eigen's diagonal-times-sparse product copies per column)
-    for (int k = 0; k < Jhat_.outerSize(); ++k)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(Jhat_, k); it; ++it)
-            it.valueRef() = (step.rowScales()[it.row()] * it.value()) * X[it.col()];
+    Jhat_ = step.jacobian();
+    scaleRows(Jhat_, step.rowScales());
+    scaleColumns(Jhat_, X);
     luF_.compute(block(Jhat_, F_, F_));
     luS_.compute(block(Jhat_, S_, S_));
     if (luF_.info() != Eigen::Success || luS_.info() != Eigen::Success)

@@ -32,7 +32,7 @@ double estimateMemoryBytes(const Scene& s, Strategy strategy, bool withRecords) 
     double perCell;
     if (strategy == Strategy::segregated) {
         perCell = (vp ? 2.7 : 2.0) * kB;
-    } else if (s.factorisation == Factorisation::krylov || (s.factorisation == Factorisation::automatic && N > kKrylovCells)) {
+    } else if (s.coupledSolve.iterative(static_cast<long>(N))) {
         perCell = (vp ? (bdf2 ? 10.5 : 7) : (bdf2 ? 6 : 4)) * kB;
     } else {
         const double a = vp ? (bdf2 ? 53 : 36) : (bdf2 ? 19 : 13);

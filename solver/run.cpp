@@ -134,7 +134,7 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
     c.maxOuter = s.maxOuter;
     c.linear = s.linearSolver;
     c.strategy = s.strategy;
-    c.coupledSolve = {s.factorisation, s.krylovTolerance, s.krylovMaxIterations};
+    c.coupledSolve = s.coupledSolve;
     c.piso = s.piso;
     c.pressureBC = s.pressureBC;
     c.interfacePressureBC = s.interfacePressureBC;

@@ -665,12 +665,13 @@ void readSolver(Reader& top, Scene& s) {
         }
     } else {
         std::string fa = c.choice("factorisation", {"auto", "band", "sparse", "krylov"}, "auto");
-        s.factorisation = fa == "band" ? Factorisation::band : fa == "sparse" ? Factorisation::sparse
-                        : fa == "krylov" ? Factorisation::krylov : Factorisation::automatic;
-        s.krylovTolerance = c.number("krylov_tolerance", 1e-10);
-        if (!(s.krylovTolerance >= 1e-15 && s.krylovTolerance <= 1e-3))
-            c.fail("krylov_tolerance", "must be in [1e-15, 1e-3], got " + show(s.krylovTolerance));
-        s.krylovMaxIterations = static_cast<int>(c.integer("krylov_max_iterations", 1, 1000000, 2000));
+        CoupledSolve& cs = s.coupledSolve;
+        cs.how = fa == "band" ? Factorisation::band : fa == "sparse" ? Factorisation::sparse
+               : fa == "krylov" ? Factorisation::krylov : Factorisation::automatic;
+        cs.krylovTolerance = c.number("krylov_tolerance", 1e-10);
+        if (!(cs.krylovTolerance >= 1e-15 && cs.krylovTolerance <= 1e-3))
+            c.fail("krylov_tolerance", "must be in [1e-15, 1e-3], got " + show(cs.krylovTolerance));
+        cs.krylovMaxIterations = static_cast<int>(c.integer("krylov_max_iterations", 1, 1000000, 2000));
         s.propagate = c.boolean("propagate", false);
         if (s.propagate && s.time.steady) c.fail("propagate", "has no meaning for a static solve");
         if (s.propagate && s.partitioned.on) c.fail("propagate", "takes steps with the coupled step's direct solve, not the partitioned iteration");

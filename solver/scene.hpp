@@ -101,9 +101,7 @@ struct Scene {
     bool allowUnconverged = false;       // solver.allow_unconverged
     // Settings inside a region the stability map measured as growing (stability_map.hpp).
     std::vector<std::string> warnings;
-    Factorisation factorisation = Factorisation::automatic;  // coupled: band or sparse LU, or Krylov
-    double krylovTolerance = 1e-10;                          // coupled, Krylov
-    int krylovMaxIterations = 2000;
+    CoupledSolve coupledSolve;  // coupled: band or sparse LU, or Krylov, and the Krylov controls
     bool propagate = false;  // coupled: the steps between recorded ones at once
     PartitionedControls partitioned;  // solver.strategy "partitioned" (run as the coupled step's system)
     // velocity-pressure formulation only
