@@ -12,24 +12,40 @@ namespace {
 
 using Triplets = std::vector<Eigen::Triplet<double>>;
 
-// Cells within `depth` face-neighbour steps of each cell (itself included).
-std::vector<std::vector<int>> cellsWithin(const Mesh& mesh, int depth) {
+// Cells within `depth` face-neighbour steps of each cell (itself included),
+// as one flat list with offsets: per-cell vectors cost twice the memory on
+// large meshes (the probing's peak).
+struct CellLists {
+    std::vector<long> start;
+    std::vector<int> cells;
+    struct Span {
+        const int *b, *e;
+        const int* begin() const { return b; }
+        const int* end() const { return e; }
+        size_t size() const { return static_cast<size_t>(e - b); }
+    };
+    Span operator[](int c) const { return {cells.data() + start[c], cells.data() + start[c + 1]}; }
+};
+
+CellLists cellsWithin(const Mesh& mesh, int depth) {
     const int n = mesh.nCells();
     std::vector<std::vector<int>> adj(n);
     for (int f = 0; f < mesh.nInternalFaces(); ++f) {
         adj[mesh.owner[f]].push_back(mesh.neighbour[f]);
         adj[mesh.neighbour[f]].push_back(mesh.owner[f]);
     }
-    std::vector<std::vector<int>> near(n);
-    std::vector<int> dist(n, -1);
+    CellLists near;
+    near.start.assign(n + 1, 0);
+    std::vector<int> dist(n, -1), found;
     for (int s = 0; s < n; ++s) {
         std::queue<int> q;
         q.push(s);
         dist[s] = 0;
+        found.clear();
         while (!q.empty()) {
             int c = q.front();
             q.pop();
-            near[s].push_back(c);
+            found.push_back(c);
             if (dist[c] == depth) continue;
             for (int nb : adj[c])
                 if (dist[nb] < 0) {
@@ -37,8 +53,11 @@ std::vector<std::vector<int>> cellsWithin(const Mesh& mesh, int depth) {
                     q.push(nb);
                 }
         }
-        for (int c : near[s]) dist[c] = -1;
+        for (int c : found) dist[c] = -1;
+        near.cells.insert(near.cells.end(), found.begin(), found.end());
+        near.start[s + 1] = static_cast<long>(near.cells.size());
     }
+    near.cells.shrink_to_fit();
     return near;
 }
 
@@ -54,7 +73,7 @@ struct ProbePlan {
     std::vector<std::vector<int>> colour;  // per slot, per cell (-1: the cell has no such slot)
     std::vector<std::vector<int>> unknownsOfCell;
 
-    ProbePlan(const std::vector<int>& cellOf, const std::vector<std::vector<int>>& conflict, int nCells)
+    ProbePlan(const std::vector<int>& cellOf, const CellLists& conflict, int nCells)
         : slotOf(cellOf.size()), unknownsOfCell(nCells) {
         int slots = 0;
         for (size_t j = 0; j < cellOf.size(); ++j) {
@@ -89,6 +108,39 @@ struct ProbePlan {
 
 double maxAbs(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
 
+using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+// A rows x cols matrix by rows from the probes' entries (one list per probe,
+// no (row, column) twice), each list freed once copied: the lists and the
+// matrix are the probing's peak memory, where Eigen's setFromTriplets would
+// also hold a transposed copy.
+RowMatrix compress(std::vector<Triplets>& lists, int rows, int cols) {
+    std::vector<int> start(rows + 1, 0);
+    for (const auto& l : lists)
+        for (const auto& t : l) ++start[t.row() + 1];
+    for (int i = 0; i < rows; ++i) start[i + 1] += start[i];
+    RowMatrix A(rows, cols);
+    A.resizeNonZeros(start[rows]);
+    std::copy(start.begin(), start.end(), A.outerIndexPtr());
+    int* inner = A.innerIndexPtr();
+    double* value = A.valuePtr();
+    for (auto& l : lists) {
+        for (const auto& t : l) {
+            const int k = start[t.row()]++;
+            inner[k] = t.col();
+            value[k] = t.value();
+        }
+        Triplets().swap(l);
+    }
+    for (int i = 0; i < rows; ++i)  // columns in order within each row (insertion: a row holds a few dozen)
+        for (int k = A.outerIndexPtr()[i] + 1; k < A.outerIndexPtr()[i + 1]; ++k)
+            for (int m = k; m > A.outerIndexPtr()[i] && inner[m - 1] > inner[m]; --m) {
+                std::swap(inner[m - 1], inner[m]);
+                std::swap(value[m - 1], value[m]);
+            }
+    return A;
+}
+
 struct ReachExceeded : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
@@ -113,12 +165,16 @@ CoupledStep::CoupledStep(const Mesh& mesh, AffineStep step, CoupledSolve how, in
 
 void CoupledStep::build(const Mesh& mesh, int reach) {
     reach_ = reach;
-    const int nx = static_cast<int>(step_.xCell.size()), ny = static_cast<int>(step_.yCell.size());
+    nx_ = static_cast<int>(step_.xCell.size());
+    ny_ = static_cast<int>(step_.yCell.size());
+    const int nx = nx_, ny = ny_;
     const int nc = mesh.nCells();
-    {  // The probing's lists and triplets are freed before the factorisation (the run's peak memory).
+    matrixFree_ = how_.iterative(nc);
+    RowMatrix J, K, L, M;
+    {  // The probing's lists are freed before the factorisation (the run's peak memory).
     // Unknowns probed together lie more than 2*reach cells apart.
-    const auto conflict = cellsWithin(mesh, 2 * reach);
-    const auto nearRow = cellsWithin(mesh, reach);
+    CellLists conflict = cellsWithin(mesh, 2 * reach);
+    const CellLists nearRow = cellsWithin(mesh, reach);
 
     Eigen::VectorXd x0 = Eigen::VectorXd::Zero(nx), y0 = Eigen::VectorXd::Zero(ny);
     Eigen::VectorXd r0, yn0;
@@ -131,7 +187,7 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
                                  std::to_string(nx) + " unknowns");
     // Which cell an equation belongs to: its unknown's (the residual is ordered as x, the new history as y).
     auto probe = [&](const std::vector<int>& cellOf, const std::vector<double>& scale, bool isX,
-                     Triplets& tR, Triplets& tY) {
+                     std::vector<Triplets>& tR, std::vector<Triplets>& tY) {
         const ProbePlan plan(cellOf, conflict, nc);
         Eigen::VectorXd x = x0, y = y0, r, yn;
         for (const auto& g : plan.groups) {
@@ -143,7 +199,8 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
             ++probes_;
             for (int j : g) (isX ? x : y)[j] = 0.0;
             auto attribute = [&](const Eigen::VectorXd& v, const Eigen::VectorXd& v0, const std::vector<int>& rowCell,
-                                 Triplets& t) {
+                                 std::vector<Triplets>& lists) {
+                Triplets t;
                 for (int i = 0; i < v.size(); ++i) {
                     const double delta = v[i] - v0[i];
                     if (delta == 0.0) continue;
@@ -162,32 +219,42 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
                     }
                     if (std::abs(delta) > noise) t.emplace_back(i, found, delta / scale[found]);
                 }
+                t.shrink_to_fit();
+                lists.push_back(std::move(t));
             };
             attribute(r, r0, step_.xCell, tR);
             attribute(yn, yn0, step_.yCell, tY);
         }
     };
+    // The history's columns only when they are stored (not with the Krylov solve).
     for (bool isX : {true, false}) {
-        Triplets tR, tY;
+        if (!isX && matrixFree_) break;
+        std::vector<Triplets> tR, tY;
         probe(isX ? step_.xCell : step_.yCell, isX ? step_.xScale : step_.yScale, isX, tR, tY);
-        Eigen::SparseMatrix<double>& R = isX ? J_ : K_;
-        Eigen::SparseMatrix<double>& Y = isX ? L_ : M_;
-        R.resize(nx, isX ? nx : ny);
-        R.setFromTriplets(tR.begin(), tR.end());
-        Y.resize(ny, isX ? nx : ny);
-        Y.setFromTriplets(tY.begin(), tY.end());
+        if (!isX || matrixFree_) CellLists().cells.swap(conflict.cells);  // not needed past the last probe
+        RowMatrix R = compress(tR, nx, isX ? nx : ny), Y = compress(tY, ny, isX ? nx : ny);
+        (isX ? J : K).swap(R);  // Eigen 3.4's sparse matrices have no move assignment: swapped, not copied
+        (isX ? L : M).swap(Y);
     }
     }
 
-    // Verify the affine model at two random states against direct evaluation.
+    // Verify the affine model at two random states against direct evaluation
+    // (with the Krylov solve: the parts of J and L, from the residual at x = 0).
     std::mt19937 gen(12345);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (int trial = 0; trial < 2; ++trial) {
-        Eigen::VectorXd x(nx), y(ny), r, yn;
+        Eigen::VectorXd x(nx), y(ny), r, yn, rm, ym;
         for (int j = 0; j < nx; ++j) x[j] = step_.xScale[j] * u(gen);
         for (int j = 0; j < ny; ++j) y[j] = step_.yScale[j] * u(gen);
+        if (matrixFree_) {
+            step_.evaluate(Eigen::VectorXd::Zero(nx), y, rm, ym);
+        } else {
+            rm = K * y + c_;
+            ym = M * y + d_;
+        }
+        rm += J * x;
+        ym += L * x;
         step_.evaluate(x, y, r, yn);
-        Eigen::VectorXd rm = J_ * x + K_ * y + c_, ym = L_ * x + M_ * y + d_;
         const double er = maxAbs(rm - r) / std::max(maxAbs(r), 1e-300);
         const double ey = maxAbs(ym - yn) / std::max(maxAbs(yn), 1e-300);
         if (!(er < 1e-8 && ey < 1e-8))
@@ -196,28 +263,31 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
     }
 
     // Equilibrate: columns by the unknowns' scales, rows by their largest entry.
-    Eigen::SparseMatrix<double> Js = J_;
-    for (int k = 0; k < Js.outerSize(); ++k)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(Js, k); it; ++it) it.valueRef() *= step_.xScale[it.col()];
+    const Eigen::VectorXd X = Eigen::Map<const Eigen::VectorXd>(step_.xScale.data(), nx);
+    scaleColumns(J, X);
     rowScale_ = Eigen::VectorXd::Zero(nx);
-    for (int k = 0; k < Js.outerSize(); ++k)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(Js, k); it; ++it)
-            rowScale_[it.row()] = std::max(rowScale_[it.row()], std::abs(it.value()));
+    std::vector<char> seen(nx, 0);
+    for (int k = 0; k < J.outerSize(); ++k)
+        for (RowMatrix::InnerIterator it(J, k); it; ++it) {
+            rowScale_[k] = std::max(rowScale_[k], std::abs(it.value()));
+            if (it.value() != 0.0) seen[it.col()] = 1;
+        }
     for (int i = 0; i < nx; ++i) {
         if (rowScale_[i] == 0.0)
             throw std::runtime_error("coupled strategy: equation " + std::to_string(i) + " depends on no unknown");
         rowScale_[i] = 1.0 / rowScale_[i];
     }
-    scaleRows(Js, rowScale_);
+    scaleRows(J, rowScale_);
     // An unknown no equation depends on: name it (the LU would name a permuted column).
-    for (int k = 0; k < Js.outerSize(); ++k) {
-        bool any = false;
-        for (Eigen::SparseMatrix<double>::InnerIterator it(Js, k); it && !any; ++it) any = it.value() != 0.0;
-        if (!any)
+    for (int k = 0; k < nx; ++k)
+        if (!seen[k])
             throw std::runtime_error("coupled strategy: no equation depends on unknown " + std::to_string(k) + " (of cell " +
                                      std::to_string(step_.xCell[k]) + "): the system is singular");
-    }
-    factorise(mesh, Js);
+    Jhat_.swap(J);
+    Khat_.swap(K);
+    Lhat_.swap(L);
+    M_.swap(M);
+    factorise(mesh);
     setHat();
 }
 
@@ -231,9 +301,9 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
 // ordering does not change that: with the sparse LU it fills more than COLAMD,
 // and even without pivoting the 320x80 displacement system would hold 14.4
 // million entries against COLAMD's 20.4 -- measured, not kept.)
-void CoupledStep::factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>& Js) {
-    const int n = static_cast<int>(Js.rows());
-    if (how_.iterative(mesh.nCells())) {
+void CoupledStep::factorise(const Mesh& mesh) {
+    const int n = nx_;
+    if (matrixFree_) {
         hatOf_.resize(n);
         for (int k = 0; k < n; ++k) hatOf_[k] = k;
         std::vector<int> ci(n), cj(n);
@@ -241,10 +311,13 @@ void CoupledStep::factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>&
             ci[u] = step_.xCell[u] % mesh.nx();
             cj[u] = step_.xCell[u] / mesh.nx();
         }
-        krylov_ = std::make_unique<Bicgstab>(Multigrid::RowMatrix(Js), ci, cj, step_.xField, how_.krylovTolerance,
+        // The matrix handed over, not copied (marked as a temporary, Eigen's
+        // copy swaps it out; it is the Krylov solve's from now on).
+        krylov_ = std::make_unique<Bicgstab>(Jhat_.markAsRValue(), ci, cj, step_.xField, how_.krylovTolerance,
                                              how_.krylovMaxIterations);
         return;
     }
+    const Eigen::SparseMatrix<double> Js = Jhat_;
     // Band ordering: cell columns across the short side, the long side outer;
     // a cell's unknowns keep their relative order.
     const bool alongX = mesh.nx() >= mesh.ny();
@@ -301,7 +374,7 @@ void CoupledStep::factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>&
 }
 
 void CoupledStep::setHat() {
-    const int n = static_cast<int>(J_.rows());
+    const int n = nx_;
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(Eigen::Map<const Eigen::VectorXi>(hatOf_.data(), n));
     Eigen::VectorXd X = Eigen::Map<const Eigen::VectorXd>(step_.xScale.data(), n);
     // -R K and L X scaled in place, and permuted only for the band (the sparse
@@ -309,25 +382,26 @@ void CoupledStep::setHat() {
     // the setup's peak memory on large meshes.
     bool identity = true;
     for (int k = 0; k < n && identity; ++k) identity = hatOf_[k] == k;
-    Khat_ = K_;
-    scaleRows(Khat_, -rowScale_);
-    Lhat_ = L_;
     scaleColumns(Lhat_, X);
+    if (matrixFree_) {
+        zeroX_ = Eigen::VectorXd::Zero(n);
+        return;
+    }
+    scaleRows(Khat_, -rowScale_);
     if (!identity) {
         Khat_ = (P * Khat_).eval();
         Lhat_ = (Lhat_ * P.transpose()).eval();
     }
     chat_ = P * (-rowScale_.cwiseProduct(c_));
-    const long nx = J_.rows(), ny = M_.rows();
     std::vector<Eigen::Triplet<double>> t;
     t.reserve(Lhat_.nonZeros() + M_.nonZeros());
     for (int k = 0; k < Lhat_.outerSize(); ++k)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(Lhat_, k); it; ++it) t.emplace_back(it.row(), it.col(), it.value());
+        for (RowMatrix::InnerIterator it(Lhat_, k); it; ++it) t.emplace_back(it.row(), it.col(), it.value());
     for (int k = 0; k < M_.outerSize(); ++k)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(M_, k); it; ++it) t.emplace_back(it.row(), nx + it.col(), it.value());
-    N_.resize(ny, nx + ny);
+        for (RowMatrix::InnerIterator it(M_, k); it; ++it) t.emplace_back(it.row(), n + it.col(), it.value());
+    N_.resize(ny_, n + ny_);
     N_.setFromTriplets(t.begin(), t.end());
-    z_.resize(nx + ny);
+    z_.resize(n + ny_);
 }
 
 // x = J^-1 b, from the guess in x.
@@ -366,7 +440,8 @@ void CoupledStep::solveHat(Eigen::MatrixXd& B) const {
 }
 
 void CoupledStep::updateConstants() {
-    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(J_.cols()), y0 = Eigen::VectorXd::Zero(K_.cols());
+    if (matrixFree_) return;  // every step evaluates the residual with the loads of its time
+    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(nx_), y0 = Eigen::VectorXd::Zero(ny_);
     step_.evaluate(x0, y0, c_, d_);
     powerSteps_ = 0;  // the cached power holds the old constants
     chat_.resize(c_.size());
@@ -374,23 +449,30 @@ void CoupledStep::updateConstants() {
 }
 
 void CoupledStep::advance(Eigen::VectorXd& y, Eigen::VectorXd& x) {
-    const long nx = J_.rows(), ny = y.size();
-    auto xh = z_.head(nx);
-    z_.tail(ny) = y;
-    xh.noalias() = Khat_ * y;
-    xh += chat_;
-    if (krylov_) {
+    const long nx = nx_, ny = y.size();
+    if (matrixFree_) {
+        // K y + c and M y + d: the residual and the new history at x = 0.
+        step_.evaluate(zeroX_, y, r0_, y0_);
+        krylovRhs_ = -rowScale_.cwiseProduct(r0_);
         // The guess: the last solution extrapolated linearly in time (into
         // the storage of the one before, which it replaces).
         if (lastCount_ >= 2) beforeLast_ = 2.0 * last_ - beforeLast_;
         else if (lastCount_ == 1) beforeLast_ = last_;
         else beforeLast_.setZero(nx);
-        krylovRhs_ = xh;
         krylovSolve(krylovRhs_, beforeLast_);
-        xh = beforeLast_;
         last_.swap(beforeLast_);
         lastCount_ = std::min(lastCount_ + 1, 2);
-    } else if (lu_) {
+        y = y0_;
+        y.noalias() += Lhat_ * last_;
+        x.resize(nx);
+        for (long u = 0; u < nx; ++u) x[u] = step_.xScale[u] * last_[u];
+        return;
+    }
+    auto xh = z_.head(nx);
+    z_.tail(ny) = y;
+    xh.noalias() = Khat_ * y;
+    xh += chat_;
+    if (lu_) {
         const Eigen::VectorXd b = xh;
         xh = lu_->solve(b);
     } else {
@@ -402,7 +484,34 @@ void CoupledStep::advance(Eigen::VectorXd& y, Eigen::VectorXd& x) {
     for (long u = 0; u < nx; ++u) x[u] = step_.xScale[u] * xh[hatOf_[u]];
 }
 
+Eigen::VectorXd CoupledStep::rightSide(const Eigen::VectorXd& y) const {
+    Eigen::VectorXd b(nx_);
+    if (matrixFree_) {
+        Eigen::VectorXd r, yn;
+        step_.evaluate(Eigen::VectorXd::Zero(nx_), y, r, yn);
+        b = -rowScale_.cwiseProduct(r);
+    } else {
+        const Eigen::VectorXd t = Khat_ * y + chat_;
+        for (int u = 0; u < nx_; ++u) b[u] = t[hatOf_[u]];
+    }
+    return b;
+}
+
+Eigen::VectorXd CoupledStep::newHistory(const Eigen::VectorXd& x, const Eigen::VectorXd& y) const {
+    if (matrixFree_) {
+        Eigen::VectorXd r, yn;
+        step_.evaluate(x, y, r, yn);
+        return yn;
+    }
+    Eigen::VectorXd xh(nx_);
+    for (int u = 0; u < nx_; ++u) xh[hatOf_[u]] = x[u] / step_.xScale[u];
+    return Lhat_ * xh + M_ * y + d_;
+}
+
 Eigen::MatrixXd CoupledStep::stepMatrix() const {
+    if (matrixFree_)
+        throw std::runtime_error("coupled strategy: the step's matrix needs the history's matrices, which the Krylov solve "
+                                 "does not store; use solver.factorisation = \"auto\" or \"sparse\"");
     Eigen::MatrixXd X = Eigen::MatrixXd(Khat_);
     solveHat(X);
     Eigen::MatrixXd S = Lhat_ * X;
@@ -411,15 +520,16 @@ Eigen::MatrixXd CoupledStep::stepMatrix() const {
 }
 
 void CoupledStep::advanceMany(Eigen::VectorXd& y, long steps) {
-    const long ny = K_.cols();
+    const long ny = ny_;
     if (steps <= 0) return;
+    if (matrixFree_) throw std::logic_error("coupled strategy: steps at once with the Krylov solve (no stored history)");
     if (ny > 12000)
         throw std::runtime_error("coupled strategy: propagating " + std::to_string(steps) + " steps at once needs a dense " +
                                  std::to_string(ny) + "^2 matrix; refine less or step directly (solver.propagate = false)");
     if (powerSteps_ != steps) {
         // One step as an augmented matrix A = [S s; 0 1].
         Eigen::MatrixXd A = Eigen::MatrixXd::Zero(ny + 1, ny + 1);
-        Eigen::MatrixXd X(J_.rows(), ny + 1);
+        Eigen::MatrixXd X(nx_, ny + 1);
         X.leftCols(ny) = Eigen::MatrixXd(Khat_);
         X.col(ny) = chat_;
         solveHat(X);  // the step's unknowns for each column of [K c]

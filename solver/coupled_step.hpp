@@ -22,7 +22,10 @@
 // BiCGSTAB with an aggregation multigrid (multigrid.hpp), warm-started from
 // the last two steps' solutions.  The row and column scalings and the band ordering are folded
 // into K and L, so that a step is one sparse product K y + c, the two
-// triangular sweeps in place, and L x + M y + d.
+// triangular sweeps in place, and L x + M y + d.  With the Krylov solve the
+// history's parts are not stored: K y + c and M y + d are one evaluation of
+// the residual at x = 0 (K alone held more entries than J: 31 million on the
+// velocity-pressure 1280x320 beam), and only J and L are probed.
 #pragma once
 #include "band_lu.hpp"
 #include "controls.hpp"
@@ -97,7 +100,7 @@ public:
     // Re-evaluate the constant parts c, d (loads that change in time).
     void updateConstants();
 
-    int unknowns() const { return static_cast<int>(J_.rows()); }
+    int unknowns() const { return nx_; }
     long factorNonZeros() const;  // entries of the factors (the band's, zeros included; the multigrid's)
     // Which factorisation a step uses: "band LU (lower 68, upper 68)", "sparse LU (COLAMD)",
     // "BiCGSTAB + aggregation multigrid (5 levels)".
@@ -107,30 +110,34 @@ public:
     double meanIterations() const { return krylovSolves_ ? double(krylovIterations_) / krylovSolves_ : 0.0; }
     int probes() const { return probes_; }
     int reach() const { return reach_; }
-    const Eigen::SparseMatrix<double>& jacobian() const { return J_; }
+    using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
     const std::vector<int>& unknownCells() const { return step_.xCell; }
-    // The rest of R = J x + K y + c and y' = L x + M y + d, and the
-    // equilibration (unknowns' scales X, rows' R), for a solve done elsewhere
-    // (partitioned_step.hpp).
-    const Eigen::SparseMatrix<double>& historyJacobian() const { return K_; }
-    const Eigen::VectorXd& constants() const { return c_; }
-    Eigen::VectorXd newHistory(const Eigen::VectorXd& x, const Eigen::VectorXd& y) const { return L_ * x + M_ * y + d_; }
+    // For a solve done elsewhere (partitioned_step.hpp), in the unknowns'
+    // order and scaled as the coupled solve's, z = X^-1 x: the matrix R J X,
+    // the right side -R (K y + c), and the new history y' = L x + M y + d.
+    const RowMatrix& equilibratedJacobian() const { return krylov_ ? krylov_->matrix() : Jhat_; }
+    Eigen::VectorXd rightSide(const Eigen::VectorXd& y) const;
+    Eigen::VectorXd newHistory(const Eigen::VectorXd& x, const Eigen::VectorXd& y) const;
     const std::vector<double>& unknownScales() const { return step_.xScale; }
     const std::vector<char>& unknownSides() const { return step_.xSolid; }
-    const Eigen::VectorXd& rowScales() const { return rowScale_; }
 
 private:
     AffineStep step_;
+    int nx_ = 0, ny_ = 0;
     using SparseLU = Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>;
-    Eigen::SparseMatrix<double> J_, K_, L_, M_;
     Eigen::VectorXd c_, d_, rowScale_;
     // The system as solved ("hat"): J^ = P R J X P^T with R the row scaling,
     // X the unknowns' scales and P the band ordering (identity for the sparse
     // LU, which orders itself); K^ = -P R K, c^ = -P R c, L^ = L X P^T,
     // and N = [L^ M] (by rows: a step's products are row-wise dot products).
-    Eigen::SparseMatrix<double, Eigen::RowMajor> Khat_, N_;
-    Eigen::SparseMatrix<double> Lhat_;
+    // Jhat_ is R J X in the unknowns' order (moved into the Krylov solve when
+    // there is one); with the Krylov solve K^, c^, M and N are not formed.
+    RowMatrix Jhat_, Khat_, Lhat_, M_, N_;
     Eigen::VectorXd chat_;
+    // The history's parts by evaluation (the Krylov solve): the residual and
+    // new history at x = 0.
+    bool matrixFree_ = false;
+    Eigen::VectorXd zeroX_, r0_, y0_;
     std::vector<int> hatOf_;  // position of each unknown in the solved system
     BandLU band_;
     std::unique_ptr<SparseLU> lu_;  // when the band is not used
@@ -141,7 +148,7 @@ private:
     Eigen::VectorXd last_, beforeLast_, krylovRhs_;  // the last steps' solutions (the Krylov guess)
     int lastCount_ = 0;
     void krylovSolve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
-    void factorise(const Mesh& mesh, const Eigen::SparseMatrix<double>& Js);
+    void factorise(const Mesh& mesh);
     void setHat();
     void solveHat(Eigen::VectorXd& b) const;
     void solveHat(Eigen::MatrixXd& B) const;
@@ -173,9 +180,10 @@ public:
     bool has(int k) const { return static_cast<bool>(step_[k]); }
     // Whether steps can be taken at once by the power of the step's map: the
     // coupled strategy, a step system that exists and does not change (past
-    // the start, no force or load varying in time).
+    // the start, no force or load varying in time), solved directly (the
+    // Krylov solve's history is not stored as matrices).
     bool canPropagate(Strategy s, bool constantsVary, double time) const {
-        return s == Strategy::coupled && has(2) && !constantsVary && time != 0.0;
+        return s == Strategy::coupled && has(2) && !step_[2]->iterative() && !constantsVary && time != 0.0;
     }
     CoupledStep& operator[](int k) { return *step_[k]; }
     // The one a caller inspects (its matrix, factor, spectrum): the steps', else the static one's.

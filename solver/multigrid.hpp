@@ -62,6 +62,7 @@ public:
     int solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
     std::string describe() const;
     long storedEntries() const { return mg_ ? mg_->storedEntries() : 0; }
+    const Multigrid::RowMatrix& matrix() const { return A_; }
 
 private:
     Multigrid::RowMatrix A_;

@@ -27,10 +27,7 @@ PartitionedStep::PartitionedStep(const CoupledStep& step, std::vector<char> soli
     for (int i = 0; i < n; ++i) (solid[i] ? S_ : F_).push_back(i);
     if (F_.empty() || S_.empty()) throw InputError("solver.strategy \"partitioned\": the scene needs a fluid and a solid");
     // Equilibrated as the coupled step's: columns by the unknowns' scales, rows by their largest entry
-    const Eigen::VectorXd X = Eigen::Map<const Eigen::VectorXd>(step.unknownScales().data(), n);
-    Jhat_ = step.jacobian();
-    scaleRows(Jhat_, step.rowScales());
-    scaleColumns(Jhat_, X);
+    Jhat_ = step.equilibratedJacobian();
     luF_.compute(block(Jhat_, F_, F_));
     luS_.compute(block(Jhat_, S_, S_));
     if (luF_.info() != Eigen::Success || luS_.info() != Eigen::Success)
@@ -50,7 +47,7 @@ PartitionedStep::Result PartitionedStep::advance(Eigen::VectorXd& y, Eigen::Vect
     const int n = step_.unknowns();
     const std::vector<double>& scale = step_.unknownScales();
     // b^ = -R (K y + c), in the scaled unknowns z = X^{-1} x
-    const Eigen::VectorXd b = -step_.rowScales().cwiseProduct(step_.historyJacobian() * y + step_.constants());
+    const Eigen::VectorXd b = step_.rightSide(y);
     Eigen::VectorXd bF(F_.size()), bS(S_.size()), zS(S_.size()), zF(F_.size());
     for (size_t i = 0; i < F_.size(); ++i) bF[i] = b[F_[i]];
     for (size_t j = 0; j < S_.size(); ++j) {

@@ -20,11 +20,12 @@ namespace unifsi {
 //    start-up step), 22-61 and 34-109 (velocity-pressure), growing with the
 //    short side of the mesh m (the factor's fill): a * max(1, (m/20)^0.25).
 //    Above kKrylovCells cells (solver.factorisation "auto") or with "krylov",
-//    no factor: the probed matrices and the multigrid, measured (VmHWM,
-//    reports/bench) 3.5 kB per cell (displacement, Euler, 640x160 and
-//    1280x320; static 2.9) and 6.6 (velocity-pressure, both meshes); the model
-//    takes 4 and 7, BDF2's second system as for the LU.
-// Both times 1.2: the estimate is 1.04 to 3 times every measured peak.
+//    no factor and no history matrices: J, L and the multigrid, measured
+//    (VmHWM) 2.55-2.6 kB per cell (displacement, Euler, 640x160 and 1280x320;
+//    static 2.2, BDF2 3.8 on 640x160) and 3.4-3.5 (velocity-pressure, Euler;
+//    BDF2 5.2); the model takes 3 (BDF2 4.5) and 4 (BDF2 6).
+// Both times 1.2: the estimate is 1.04 to 3 times every measured peak (the
+// Krylov solve's 1.37 to 1.67 times).
 double estimateMemoryBytes(const Scene& s, Strategy strategy, bool withRecords) {
     const double kB = 1024.0, N = double(s.mesh.nx) * s.mesh.ny, m = std::min(s.mesh.nx, s.mesh.ny);
     const bool vp = s.formulation == FormulationKind::velocityPressure;
@@ -33,7 +34,7 @@ double estimateMemoryBytes(const Scene& s, Strategy strategy, bool withRecords) 
     if (strategy == Strategy::segregated) {
         perCell = (vp ? 2.7 : 2.0) * kB;
     } else if (s.coupledSolve.iterative(static_cast<long>(N))) {
-        perCell = (vp ? (bdf2 ? 10.5 : 7) : (bdf2 ? 6 : 4)) * kB;
+        perCell = (vp ? (bdf2 ? 6 : 4) : (bdf2 ? 4.5 : 3)) * kB;
     } else {
         const double a = vp ? (bdf2 ? 53 : 36) : (bdf2 ? 19 : 13);
         perCell = a * kB * std::max(1.0, std::pow(m / 20.0, 0.25));
