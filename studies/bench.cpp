@@ -62,9 +62,11 @@ double runChild(const std::string& exe, const std::vector<std::string>& args) {
 }
 
 // The floor: microseconds per solve with the already factorised coupled system
-// (`how`: solver.factorisation; `used` says which the step chose, `entries` its size).
+// (`how`: solver.factorisation; `used` says which the step chose, `entries` its size),
+// and in `productUs` one product with the (equilibrated) coupled matrix, median
+// of 5: the unit an iterative solve's cost is counted in.
 double floorMicroseconds(const std::string& scenePath, const Config& c, const Mesh2& m, const std::string& how,
-                         int& unknowns, std::string& used, long& entries) {
+                         int& unknowns, std::string& used, long& entries, double& productUs) {
     std::vector<std::string> sets = {"mesh.nx=" + std::to_string(m.nx), "mesh.ny=" + std::to_string(m.ny),
                                      "formulation=\"" + c.formulation + "\"", "solver.strategy=\"coupled\"",
                                      "solver.factorisation=\"" + how + "\""};
@@ -81,6 +83,22 @@ double floorMicroseconds(const std::string& scenePath, const Config& c, const Me
     entries = step->factorNonZeros();
     Eigen::VectorXd b = Eigen::VectorXd::Ones(unknowns);
     std::vector<double> t;
+    {
+        const auto& J = step->equilibratedJacobian();
+        Eigen::VectorXd w(unknowns);
+        const int preps = std::max(5, int(2e7 / double(J.nonZeros())));
+        for (int r = 0; r < 5; ++r) {
+            auto t0 = std::chrono::steady_clock::now();
+            for (int k = 0; k < preps; ++k) {
+                w.noalias() = J * b;
+                b[k % unknowns] += 1e-3 * w[k % unknowns];  // each product depends on the last
+            }
+            t.push_back(1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / preps);
+        }
+        productUs = median(t);
+        t.clear();
+        b.setOnes();
+    }
     // An iterative solve (above kKrylovCells cells) takes a second or more: 3 of them.
     const int reps = step->iterative() ? 1 : std::max(20, 400000 / unknowns);
     for (int r = 0; r < (step->iterative() ? 3 : 5); ++r) {
@@ -169,7 +187,8 @@ public:
         makeDirectories(out + "/runs");
         csv << "formulation,strategy,mesh,cells,steps,repetitions,us_per_step_median,us_per_step_min,us_per_step_max,"
                "us_per_cell_step,outer_per_step,setup_s,peak_memory_mb,floor_us,ratio_to_floor,coupled_unknowns,"
-               "factorisation,factor_entries,floor_sparse_lu_us,heap_allocations_per_step,krylov_iterations_per_step\n";
+               "factorisation,factor_entries,floor_sparse_lu_us,heap_allocations_per_step,krylov_iterations_per_step,"
+               "matrix_product_us\n";
         const int total = static_cast<int>(meshes.size() * configs.size());
         int done = 0;
         const auto start = std::chrono::steady_clock::now();
@@ -193,6 +212,7 @@ public:
                                                              {"steps", rows.str()},
                                                              {"splitting", splittingRows()},
                                                              {"solves", solvesRows()},
+                                                             {"target", targetRows()},
                                                              {"thirty_seconds", thirty},
                                                              {"static", statics}}));
         if (!quick && out == "reports/bench")
@@ -210,7 +230,7 @@ private:
     // factor for the displacement formulation; 1280x320 would need several times that).
     static constexpr int kSparseFloorCells = 110000;
     struct Floor {
-        double us = 0, sparseUs = NAN;
+        double us = 0, sparseUs = NAN, productUs = NAN;
         int unknowns = 0;
         std::string used;
         long entries = 0;
@@ -235,10 +255,11 @@ private:
             std::string usedSparse;
             long entriesSparse = 0;
             int unknownsSparse = 0;
-            f.us = floorMicroseconds(scenePath, c, m, "auto", f.unknowns, f.used, f.entries);
+            double productSparse = 0;
+            f.us = floorMicroseconds(scenePath, c, m, "auto", f.unknowns, f.used, f.entries, f.productUs);
             if (f.used.rfind("sparse", 0) == 0) f.sparseUs = f.us;
             else if (m.nx * m.ny <= kSparseFloorCells)
-                f.sparseUs = floorMicroseconds(scenePath, c, m, "sparse", unknownsSparse, usedSparse, entriesSparse);
+                f.sparseUs = floorMicroseconds(scenePath, c, m, "sparse", unknownsSparse, usedSparse, entriesSparse, productSparse);
             floors[key] = f;
         }
         const Floor& fl = floors.at(key);
@@ -287,12 +308,13 @@ private:
             << fmt(med, 6) << ',' << fmt(lo, 6) << ',' << fmt(hi, 6) << ',' << fmt(med / cells, 4) << ',' << fmt(outer, 4)
             << ',' << fmt(setup, 4) << ',' << fmt(peak, 4) << ',' << fmt(floorUs, 5) << ',' << fmt(med / floorUs, 4)
             << ',' << unknowns << ",\"" << used << "\"," << entries << ',' << (std::isnan(floorSparseUs) ? "" : fmt(floorSparseUs, 5)) << ','
-            << fmt(allocations, 4) << ',' << fmt(krylov, 4) << '\n';
+            << fmt(allocations, 4) << ',' << fmt(krylov, 4) << ',' << fmt(fl.productUs, 4) << '\n';
         rows << "| " << c.formulation << " | " << c.strategy << " | " << mesh << " | " << fmt(med, 4) << " | "
              << fmt(lo, 4) << "–" << fmt(hi, 4) << " | " << fmt(med / cells, 3) << " | " << fmt(outer, 3) << " | "
              << fmt(setup, 3) << " | " << fmt(peak, 4) << " | " << fmt(floorUs, 4) << " | " << fmt(med / floorUs, 3) << " | "
              << used << " (" << entries << ") | " << (std::isnan(floorSparseUs) ? "not measured (memory)" : fmt(floorSparseUs, 4)) << " | "
-             << fmt(allocations, 4) << " | " << (c.strategy == "coupled" && krylov > 0 ? fmt(krylov, 3) : "") << " |\n";
+             << fmt(allocations, 4) << " | " << (c.strategy == "coupled" && krylov > 0 ? fmt(krylov, 3) : "") << " | "
+             << fmt(fl.productUs, 3) << " |\n";
         return true;
     }
 
@@ -307,6 +329,25 @@ private:
                 if (meshName(m) == mesh) steps = m.steps;
             md << "| " << key.substr(0, key.find(' ')) << " | " << mesh << " | " << steps << " | " << fmt(p.tip[1], 6) << " | "
                << fmt((p.tip[0] - p.tip[1]) / p.tip[1], 3) << " | " << fmt(p.us[0] / p.us[1], 3) << " |\n";
+        }
+        return md.str();
+    }
+
+    // The cost target (3 times the 40x10 coupled step's cost per cell) counted
+    // in products with the coupled matrix, beside the coupled step measured.
+    std::string targetRows() const {
+        std::ostringstream md;
+        for (const auto& m : meshes) {
+            const std::string mesh = meshName(m);
+            for (const char* form : {"displacement", "velocity-pressure"}) {
+                const std::string key = std::string(form) + " " + mesh, small = std::string(form) + " 40x10";
+                if (!pairs.count(key) || !pairs.count(small) || !floors.count(key)) continue;
+                const double cells = double(m.nx) * m.ny, target = 3.0 * pairs.at(small).us[1] / 400.0 * cells;
+                const double product = floors.at(key).productUs, step = pairs.at(key).us[1];
+                md << "| " << form << " | " << mesh << " | " << fmt(target, 4) << " | " << fmt(product, 4) << " | "
+                   << fmt(target / product, 3) << " | " << fmt(step, 4) << " | " << fmt(step / product, 3) << " | "
+                   << fmt(step / target, 3) << " |\n";
+            }
         }
         return md.str();
     }
