@@ -675,6 +675,10 @@ void readSolver(Reader& top, Scene& s) {
         s.propagate = c.boolean("propagate", false);
         if (s.propagate && s.time.steady) c.fail("propagate", "has no meaning for a static solve");
         if (s.propagate && s.partitioned.on) c.fail("propagate", "takes steps with the coupled step's direct solve, not the partitioned iteration");
+        if (s.propagate && cs.iterative(static_cast<long>(s.mesh.nx) * s.mesh.ny))
+            c.fail("propagate", "takes steps at once with the step's stored matrices, which the Krylov solve (solver.factorisation "
+                                "\"krylov\", or \"auto\" above " + std::to_string(kKrylovCells) +
+                                " cells) does not keep; step directly (propagate false) or use \"sparse\"");
     }
     s.allowUnconverged = c.boolean("allow_unconverged", false);
     c.finish();

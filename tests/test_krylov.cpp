@@ -144,4 +144,8 @@ TEST_CASE("scene: the Krylov keys are checked", "[krylov][scene]") {
     CHECK_THAT(errorOf({"solver.strategy=\"segregated\"", "solver.krylov_tolerance=1e-8"}),
                Contains("solver.krylov_tolerance: needs solver.strategy"));
     CHECK(errorOf({"solver.strategy=\"coupled\"", "solver.factorisation=\"krylov\"", "solver.krylov_tolerance=1e-8"}).empty());
+    // The Krylov solve keeps no history matrices: no steps at once.
+    CHECK_THAT(errorOf({"solver.strategy=\"coupled\"", "solver.factorisation=\"krylov\"", "solver.propagate=true",
+                        "output.probe_every=10"}),
+               Contains("solver.propagate: takes steps at once") && Contains("Krylov"));
 }
