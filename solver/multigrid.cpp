@@ -45,6 +45,9 @@ void requireDiagonal(const RowMatrix& A, int level) {
 
 Multigrid::Multigrid(const RowMatrix& A0, std::vector<int> ci, std::vector<int> cj, std::vector<int> field, int coarsest)
     : fine_(&A0) {
+    // Levels are built in place: Eigen 3.4's sparse matrices have no move
+    // constructor, so moving a Level (or growing the vector) copies them.
+    level_.reserve(128);
     RowMatrix coarser;
     for (int l = 0;; ++l) {
         const RowMatrix& A = l ? coarser : A0;
@@ -60,14 +63,14 @@ Multigrid::Multigrid(const RowMatrix& A0, std::vector<int> ci, std::vector<int> 
         std::sort(keys.begin(), keys.end());
         keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
         const int nc = static_cast<int>(keys.size());
-        Level L;
-        if (l) L.A = std::move(coarser);
+        level_.emplace_back();
+        Level& L = level_.back();
+        if (l) L.A.swap(coarser);  // (A, which referred to it, is not used past here)
         const RowMatrix& Al = l ? L.A : A0;
         if (n <= coarsest || nc == 0 || nc > 0.9 * n) {
             coarse_.compute(Eigen::SparseMatrix<double>(Al));
             if (coarse_.info() != Eigen::Success)
                 throw std::runtime_error("multigrid: the coarsest system could not be factorised (" + coarse_.lastErrorMessage() + ")");
-            level_.push_back(std::move(L));
             break;
         }
         std::vector<int> ni(nc), nj(nc), nf(nc);
@@ -82,11 +85,12 @@ Multigrid::Multigrid(const RowMatrix& A0, std::vector<int> ci, std::vector<int> 
         }
         L.P.resize(n, nc);
         L.P.setFromTriplets(t.begin(), t.end());
-        L.R = RowMatrix(L.P.transpose());
-        const RowMatrix AP = Al * L.P;
-        RowMatrix Ac = L.R * AP;
-        level_.push_back(std::move(L));
-        coarser = std::move(Ac);
+        L.R = L.P.transpose();
+        {
+            const RowMatrix AP = Al * L.P;
+            RowMatrix Ac = L.R * AP;
+            coarser.swap(Ac);
+        }
         ci = std::move(ni);
         cj = std::move(nj);
         field = std::move(nf);
