@@ -49,10 +49,12 @@ TEST_CASE("partitioned coupling: the Dirichlet-Neumann iteration reaches the cou
     double scale = 0;
     for (double p : coupled) scale = std::max(scale, std::abs(p));
     REQUIRE(scale > 1e3);  // the pulse has entered
-    for (bool aitken : {true, false}) {
-        CAPTURE(aitken);
+    // The third on the Krylov solve's step, whose right side and new history
+    // are evaluations of the residual, not stored matrices (coupled_step.hpp).
+    for (const auto& [aitken, how] : {std::pair<bool, const char*>{true, "auto"}, {false, "auto"}, {true, "krylov"}}) {
+        CAPTURE(aitken, how);
         json j = base;
-        j["solver"] = {{"strategy", "partitioned"}, {"aitken", aitken}};
+        j["solver"] = {{"strategy", "partitioned"}, {"aitken", aitken}, {"factorisation", how}};
         double iterations = 0;
         const std::vector<double> part = pressures(j, &iterations);
         CAPTURE(iterations);
@@ -61,6 +63,16 @@ TEST_CASE("partitioned coupling: the Dirichlet-Neumann iteration reaches the cou
         CHECK(d / scale < 1e-7);
         CHECK(iterations > 1);  // it iterates: the fluid and the solid are apart
     }
+    // The coupled step itself by the Krylov solve on this fluid-solid system
+    // (the multigrid aggregates the cells' velocity of both media): measured
+    // 1.9e-9 of the largest pressure from the direct solve's (tolerance 1e-10).
+    json j = base;
+    j["solver"] = {{"strategy", "coupled"}, {"factorisation", "krylov"}};
+    const std::vector<double> krylov = pressures(j);
+    double d = 0;
+    for (size_t i = 0; i < krylov.size(); ++i) d = std::max(d, std::abs(krylov[i] - coupled[i]));
+    CAPTURE(d / scale);
+    CHECK(d / scale < 1e-7);
 }
 
 TEST_CASE("partitioned coupling: its keys only with it, a fluid and a solid, a transient run", "[partitioned][input]") {
