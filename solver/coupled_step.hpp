@@ -24,8 +24,8 @@
 // into K and L, so that a step is one sparse product K y + c, the two
 // triangular sweeps in place, and L x + M y + d.  With the Krylov solve the
 // history's parts are not stored: K y + c and M y + d are one evaluation of
-// the residual at x = 0 (K alone held more entries than J: 31 million on the
-// velocity-pressure 1280x320 beam), and only J and L are probed.
+// the residual at x = 0 (K alone held more entries than J: 7.8 against 4.9
+// million on the velocity-pressure 640x160 beam), and only J and L are probed.
 #pragma once
 #include "band_lu.hpp"
 #include "controls.hpp"
