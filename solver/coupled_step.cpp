@@ -311,9 +311,8 @@ void CoupledStep::factorise(const Mesh& mesh) {
             ci[u] = step_.xCell[u] % mesh.nx();
             cj[u] = step_.xCell[u] / mesh.nx();
         }
-        // The matrix handed over, not copied (marked as a temporary, Eigen's
-        // copy swaps it out; it is the Krylov solve's from now on).
-        krylov_ = std::make_unique<Bicgstab>(Jhat_.markAsRValue(), ci, cj, step_.xField, how_.krylovTolerance,
+        // The matrix handed over, not copied: it is the Krylov solve's from now on.
+        krylov_ = std::make_unique<Bicgstab>(std::move(Jhat_), ci, cj, step_.xField, how_.krylovTolerance,
                                              how_.krylovMaxIterations);
         return;
     }
@@ -385,6 +384,8 @@ void CoupledStep::setHat() {
     scaleColumns(Lhat_, X);
     if (matrixFree_) {
         zeroX_ = Eigen::VectorXd::Zero(n);
+        c_.resize(0);  // in every evaluation instead
+        d_.resize(0);
         return;
     }
     scaleRows(Khat_, -rowScale_);
@@ -488,7 +489,7 @@ Eigen::VectorXd CoupledStep::rightSide(const Eigen::VectorXd& y) const {
     Eigen::VectorXd b(nx_);
     if (matrixFree_) {
         Eigen::VectorXd r, yn;
-        step_.evaluate(Eigen::VectorXd::Zero(nx_), y, r, yn);
+        step_.evaluate(zeroX_, y, r, yn);
         b = -rowScale_.cwiseProduct(r);
     } else {
         const Eigen::VectorXd t = Khat_ * y + chat_;
@@ -511,7 +512,7 @@ Eigen::VectorXd CoupledStep::newHistory(const Eigen::VectorXd& x, const Eigen::V
 Eigen::MatrixXd CoupledStep::stepMatrix() const {
     if (matrixFree_)
         throw std::runtime_error("coupled strategy: the step's matrix needs the history's matrices, which the Krylov solve "
-                                 "does not store; use solver.factorisation = \"auto\" or \"sparse\"");
+                                 "does not store; use solver.factorisation = \"sparse\"");
     Eigen::MatrixXd X = Eigen::MatrixXd(Khat_);
     solveHat(X);
     Eigen::MatrixXd S = Lhat_ * X;

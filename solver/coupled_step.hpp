@@ -126,12 +126,13 @@ private:
     int nx_ = 0, ny_ = 0;
     using SparseLU = Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>;
     Eigen::VectorXd c_, d_, rowScale_;
-    // The system as solved ("hat"): J^ = P R J X P^T with R the row scaling,
-    // X the unknowns' scales and P the band ordering (identity for the sparse
-    // LU, which orders itself); K^ = -P R K, c^ = -P R c, L^ = L X P^T,
-    // and N = [L^ M] (by rows: a step's products are row-wise dot products).
-    // Jhat_ is R J X in the unknowns' order (moved into the Krylov solve when
-    // there is one); with the Krylov solve K^, c^, M and N are not formed.
+    // The system as solved ("hat"), with R the row scaling, X the unknowns'
+    // scales and P the band ordering (identity for the sparse LU, which
+    // orders itself, and for the Krylov solve): the factorised matrix is
+    // P R J X P^T, and Jhat_ holds R J X in the unknowns' order (handed to
+    // the Krylov solve when there is one); K^ = -P R K, c^ = -P R c,
+    // L^ = L X P^T, and N = [L^ M] (by rows: a step's products are row-wise
+    // dot products).  With the Krylov solve K^, c^, M and N are not formed.
     RowMatrix Jhat_, Khat_, Lhat_, M_, N_;
     Eigen::VectorXd chat_;
     // The history's parts by evaluation (the Krylov solve): the residual and

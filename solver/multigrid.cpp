@@ -132,10 +132,10 @@ long Multigrid::storedEntries() const {
     return n;
 }
 
-Bicgstab::Bicgstab(RowMatrix A, const std::vector<int>& i, const std::vector<int>& j, const std::vector<int>& field,
+Bicgstab::Bicgstab(RowMatrix&& A, const std::vector<int>& i, const std::vector<int>& j, const std::vector<int>& field,
                    double tolerance, int maxIterations)
     : tolerance_(tolerance), maxIterations_(maxIterations) {
-    A_.swap(A);  // Eigen 3.4's sparse matrices have no move constructor
+    A_.swap(A);
     if (!field.empty()) mg_ = std::make_unique<Multigrid>(A_, i, j, field);
     const long n = A_.rows();
     invDiag_.resize(n);

@@ -32,6 +32,8 @@ public:
     // component (-1: none).  Coarsens until at most `coarsest` unknowns
     // remain or aggregation stops reducing them.
     Multigrid(const RowMatrix& A, std::vector<int> i, std::vector<int> j, std::vector<int> field, int coarsest = 1500);
+    Multigrid(const Multigrid&) = delete;  // it points at its fine matrix
+    Multigrid& operator=(const Multigrid&) = delete;
     // x = one V-cycle applied to b (x's input is ignored).
     void apply(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
     int levels() const { return static_cast<int>(level_.size()); }
@@ -57,8 +59,12 @@ private:
 class Bicgstab {
 public:
     // The multigrid's cells and fields as Multigrid's; field empty: Jacobi.
-    Bicgstab(Multigrid::RowMatrix A, const std::vector<int>& i, const std::vector<int>& j, const std::vector<int>& field,
+    // A is taken over (swapped out of the caller's matrix: Eigen 3.4's sparse
+    // matrices have no move constructor, and the system is the largest object).
+    Bicgstab(Multigrid::RowMatrix&& A, const std::vector<int>& i, const std::vector<int>& j, const std::vector<int>& field,
              double tolerance, int maxIterations);
+    Bicgstab(const Bicgstab&) = delete;  // its multigrid points at A_
+    Bicgstab& operator=(const Bicgstab&) = delete;
     int solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
     std::string describe() const;
     long storedEntries() const { return mg_ ? mg_->storedEntries() : 0; }

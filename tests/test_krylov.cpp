@@ -48,7 +48,7 @@ int poissonIterations(int m, bool multigrid, double& error) {
     Eigen::VectorXd exact(m * m);
     for (int u = 0; u < m * m; ++u) exact[u] = std::sin(M_PI * (ci[u] + 0.5) / m) * std::sin(2 * M_PI * (cj[u] + 0.5) / m);
     const Eigen::VectorXd b = A * exact;
-    Bicgstab solver(A, ci, cj, field, 1e-10, 100000);
+    Bicgstab solver(Multigrid::RowMatrix(A), ci, cj, field, 1e-10, 100000);
     Eigen::VectorXd x = Eigen::VectorXd::Zero(m * m);
     const int it = solver.solve(b, x);
     error = (x - exact).cwiseAbs().maxCoeff();
@@ -88,7 +88,7 @@ TEST_CASE("multigrid: Poisson iterations grow far slower than Jacobi's", "[krylo
 TEST_CASE("multigrid: a solve that does not converge says so", "[krylov]") {
     const Multigrid::RowMatrix A = poisson(32);
     std::vector<int> ci(1024), cj(1024), field;
-    Bicgstab solver(A, ci, cj, field, 1e-12, 3);
+    Bicgstab solver(Multigrid::RowMatrix(A), ci, cj, field, 1e-12, 3);
     Eigen::VectorXd b = Eigen::VectorXd::Ones(1024), x = Eigen::VectorXd::Zero(1024);
     CHECK_THROWS_WITH(solver.solve(b, x), Contains("did not converge") && Contains("after 3 iterations") &&
                                               Contains("solver.krylov_tolerance"));
