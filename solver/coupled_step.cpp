@@ -424,15 +424,8 @@ void CoupledStep::solveHat(Eigen::VectorXd& b) const {
     }
 }
 
+// (For the step map only: never with the Krylov solve, which stores no K.)
 void CoupledStep::solveHat(Eigen::MatrixXd& B) const {
-    if (krylov_) {
-        for (long j = 0; j < B.cols(); ++j) {
-            Eigen::VectorXd b = B.col(j);
-            solveHat(b);
-            B.col(j) = b;
-        }
-        return;
-    }
     if (lu_) {
         B = lu_->solve(B);
         return;

@@ -181,10 +181,10 @@ public:
     bool has(int k) const { return static_cast<bool>(step_[k]); }
     // Whether steps can be taken at once by the power of the step's map: the
     // coupled strategy, a step system that exists and does not change (past
-    // the start, no force or load varying in time), solved directly (the
-    // Krylov solve's history is not stored as matrices).
+    // the start, no force or load varying in time).  (The scene refuses
+    // solver.propagate with the Krylov solve, which stores no step map.)
     bool canPropagate(Strategy s, bool constantsVary, double time) const {
-        return s == Strategy::coupled && has(2) && !step_[2]->iterative() && !constantsVary && time != 0.0;
+        return s == Strategy::coupled && has(2) && !constantsVary && time != 0.0;
     }
     CoupledStep& operator[](int k) { return *step_[k]; }
     // The one a caller inspects (its matrix, factor, spectrum): the steps', else the static one's.
