@@ -164,7 +164,7 @@ const char* usage =
     "40x10, 80x20, 160x40, 320x80, 640x160 and 1280x320 (the last two once; --quick: 40x10\n"
     "and 80x20, 1 repetition), one process per run, and the static 1280x320 beam against the\n"
     "Richardson value of 160x40 to 1280x320; writes DIR/bench.csv and DIR/bench.md (default\n"
-    "DIR reports/bench).  About 45 minutes on one core.\n";
+    "DIR reports/bench).  About 20 minutes on one core (measured 18).\n";
 
 std::string meshName(const Mesh2& m) { return std::to_string(m.nx) + "x" + std::to_string(m.ny); }
 
