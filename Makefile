@@ -11,7 +11,12 @@ BREW      := $(shell brew --prefix 2>/dev/null)
 EIGEN_INC := $(firstword $(wildcard /usr/include/eigen3 /usr/local/include/eigen3 $(BREW)/include/eigen3) /usr/include/eigen3)
 # `override`: a CXXFLAGS given on the command line (make CXXFLAGS=-O3, make asan, make fuzz) keeps these.
 override CXXFLAGS += -std=c++17 -Wall -Wextra -MMD -MP -isystem $(EIGEN_INC) $(if $(BREW),-isystem $(BREW)/include) -Isolver -Ianalytic
-LDLIBS   := $(if $(BREW),-L$(BREW)/lib) -lgsl -lgslcblas -lm
+# The coupled strategy's sparse direct solve: UMFPACK and CHOLMOD's symbolic
+# analysis (SuiteSparse), on OpenBLAS; MUMPS only with MUMPS=1 (Debian's
+# sequential MUMPS depends on its MPI build: OpenMPI and ScaLAPACK).
+MUMPS    ?=
+LDLIBS   := $(if $(BREW),-L$(BREW)/lib) $(if $(MUMPS),-ldmumps_seq -lmumps_common_seq -lmpiseq_seq -lpord_seq) -lumfpack -lcholmod -lamd -lsuitesparseconfig -lgsl -lgslcblas -lm
+override CXXFLAGS += $(if $(MUMPS),-DUNIFSI_MUMPS)
 
 # Builds use every core unless a -j is given (GNU make 4.3 and later honour this).
 ifeq (,$(filter -j%,$(MAKEFLAGS)))
@@ -19,7 +24,7 @@ MAKEFLAGS += -j$(shell nproc 2>/dev/null || sysctl -n hw.ncpu 2>/dev/null || ech
 endif
 
 BUILD    := build
-PACKAGES := g++ make libeigen3-dev libgsl-dev nlohmann-json3-dev catch2 gnuplot-nox
+PACKAGES := g++ make libeigen3-dev libgsl-dev nlohmann-json3-dev catch2 gnuplot-nox libsuitesparse-dev libopenblas0-pthread $(if $(MUMPS),libmumps-seq-dev)
 FUZZ_PACKAGES := clang libfuzzer-14-dev
 PARAVIEW_PACKAGES := paraview python3-paraview xvfb xauth
 PANDOC_PACKAGES := pandoc
@@ -42,7 +47,7 @@ EXERCISE_SRC   := $(wildcard studies/exercises/*/exercise.cpp)
 EXERCISE_NAMES := $(patsubst studies/exercises/%/exercise.cpp,%,$(EXERCISE_SRC))
 EXERCISE_BIN   := $(EXERCISE_NAMES:%=$(BUILD)/exercises/%)
 
-.PHONY: all exercises answers worksheets deps check-deps deps-pandoc deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-layered study-fsi study-waves study-stability study-tradeoff bench bench-output render-paraview deps-paraview deps-slurm test-slurm deps-ssh test-sshlogin FORCE
+.PHONY: all exercises answers worksheets deps check-deps deps-pandoc deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-layered study-fsi study-waves study-stability study-tradeoff bench bench-factor bench-output reports-status render-paraview deps-paraview deps-slurm test-slurm deps-ssh test-sshlogin FORCE
 # Keep the object files of the study programs (make would delete them as intermediates).
 .SECONDARY:
 
@@ -61,6 +66,7 @@ help:
 	@echo "make study-tradeoff  wall time against error per formulation, scheme, dt and mesh (Pareto) into reports/tradeoff/"
 	@echo "  (any study) ENGINE=parallel JOBS=N: a study's runs as a job list run by GNU parallel, then collected"
 	@echo "make bench        time a step per formulation, strategy and mesh into reports/bench/"
+	@echo "make bench-factor the sparse direct libraries (UMFPACK, MUMPS, Eigen) on the coupled matrices into reports/bench/factor.md"
 	@echo "make bench-output the cost of the VTK frames (output.fields_every) into reports/output/output_cost.md"
 	@echo "make render-paraview  ParaView (offscreen, installed if missing) renders a run's frames: reports/beam/paraview_beam20x5.png"
 	@echo "make exercise-NN  run classroom exercise NN (studies/exercises/NN-*/worksheet.md) into reports/exercises/"
@@ -73,6 +79,8 @@ help:
 	@echo "make fuzz         fuzz the scene reader with libFuzzer (FUZZ_SECONDS=600); corpus in tests/fuzz/corpus"
 	@echo "make faults       kill -9 runs and a study at random moments (FAULT_TRIALS=20 each) and check the results"
 	@echo "make deps         install missing Debian packages ($(PACKAGES); make test also $(TEST_PACKAGES))"
+	@echo "make reports-status  whether each committed report is current (regenerates the beam report and the keys; CHECK=1 fails on a difference)"
+	@echo "  (any study) QUICK=1: its quick form, into build/quick/NAME"
 	@echo "make clean        remove build/;  make clean-reports  remove generated reports"
 
 # Install only what dpkg says is missing; `apt-get update` once, first, because
@@ -220,8 +228,12 @@ ifeq ($(filter self parallel,$(ENGINE)),)
 $(error ENGINE=$(ENGINE): use self or parallel)
 endif
 # $(call study,NAME,ARGS)
-study = $(if $(filter parallel,$(ENGINE)),$(BUILD)/$(1) $(2) --emit-jobs $(BUILD)/jobs/$(1).txt && \
-	  parallel --jobs $(JOBS) < $(BUILD)/jobs/$(1).txt; $(BUILD)/$(1) $(2) --collect,$(BUILD)/$(1) $(2))
+# QUICK=1: the driver's quick form (coarse meshes, short runs), into
+# build/quick/NAME instead of reports/ (CI runs every study so).
+QUICK ?=
+quick = $(if $(QUICK),--quick --out $(BUILD)/quick/$(1))
+study = $(if $(filter parallel,$(ENGINE)),$(BUILD)/$(1) $(2) $(call quick,$(1:study_%=%)) --emit-jobs $(BUILD)/jobs/$(1).txt && \
+	  parallel --jobs $(JOBS) < $(BUILD)/jobs/$(1).txt; $(BUILD)/$(1) $(2) $(call quick,$(1:study_%=%)) --collect,$(BUILD)/$(1) $(2) $(call quick,$(1:study_%=%)))
 
 study-beam: all
 	$(call study,study_beam)
@@ -250,7 +262,7 @@ study-tradeoff: all
 	$(call study,study_tradeoff,--jobs 2)
 
 bench: all
-	$(BUILD)/bench
+	$(BUILD)/bench $(call quick,bench)
 
 # ParaView itself on a run's VTK frames, without a display (Xvfb): the 20x5
 # beam of study-beam's pictures at its first maximum (reports/beam/paraview_beam20x5.png).
@@ -259,9 +271,24 @@ render-paraview: deps-paraview
 	@test -f reports/beam/runs/picture-20x5-displacement/fields.pvd || $(MAKE) study-beam
 	xvfb-run -a pvbatch studies/render_paraview.py reports/beam/runs/picture-20x5-displacement sxx reports/beam/paraview_beam20x5.png 2 0.1495
 
+# The sparse direct libraries on the coupled matrices (reports/bench/factor.md),
+# MUMPS among them: built apart, in build-mumps/, with MUMPS=1.
+# QUICK=1: 40x10 to 160x40 with the default build (no MUMPS rows).
+bench-factor: $(if $(QUICK),all,deps)
+	$(if $(QUICK),$(BUILD)/bench_factor $(call quick,bench),$(MAKE) BUILD=build-mumps MUMPS=1 build-mumps/bench_factor && build-mumps/bench_factor)
+
+# Whether each committed report is current: the beam report and the exercise
+# keys regenerated and compared number by number with the committed ones (wall
+# times aside), the long studies by their STAMP (studies/reports_status.cpp).
+# CHECK=1: fail when the regenerated ones differ (CI).
+reports-status: all
+	$(MAKE) --no-print-directory study-beam
+	$(MAKE) --no-print-directory answers
+	$(BUILD)/reports_status $(if $(CHECK),--check)
+
 # The cost of the VTK frames (reports/output/output_cost.md).
 bench-output: all
-	$(BUILD)/bench_output
+	$(BUILD)/bench_output $(if $(QUICK),--out $(BUILD)/quick/output)
 
 # AddressSanitizer and UndefinedBehaviorSanitizer over the whole test suite,
 # in a build of its own; any report stops the run (exit status non-zero).
@@ -291,7 +318,7 @@ faults: all
 	bash tests/faults.sh $(FAULT_TRIALS)
 
 clean:
-	rm -rf $(BUILD) build-asan build-fuzz
+	rm -rf $(BUILD) build-asan build-fuzz build-mumps
 
 clean-reports:
 	rm -rf reports/beam reports/dissipation reports/cylinder reports/stability reports/tradeoff reports/index.md

@@ -16,23 +16,24 @@ enum class LinearMethod { direct, cg };
 enum class Strategy { segregated, coupled };
 
 // How the coupled strategy solves its step matrix (solver.factorisation):
-// automatic (a band LU on small meshes, a sparse LU on larger ones, BiCGSTAB
-// with a multigrid above kKrylovCells cells: coupled_step.cpp), or one of them always.
-enum class Factorisation { automatic, band, sparse, krylov };
-
-// Above this many cells "auto" solves the coupled system iteratively: the
-// sparse LU of 640x160 (102 400 cells) holds 119 million entries (1.4 GB,
-// displacement), its velocity-pressure system about twice that.
-constexpr int kKrylovCells = 50000;
+// automatic (a band LU on small meshes, a sparse direct factor on larger ones,
+// BiCGSTAB with a multigrid only when no factor fits in memory:
+// coupled_step.cpp), or one of them always: "sparse" is the default sparse
+// direct library (UMFPACK), "umfpack", "eigen" (Eigen's SparseLU) and "mumps"
+// (a build with make MUMPS=1) name one.
+enum class Factorisation { automatic, band, sparse, mumps, umfpack, eigen, krylov };
 
 struct CoupledSolve {
     Factorisation how = Factorisation::automatic;
     double krylovTolerance = 1e-10;  // ||b - J x|| / ||b|| of the equilibrated system
     int krylovMaxIterations = 2000;
-    // Whether a mesh of this many cells is solved iteratively (no factor).
-    bool iterative(long cells) const {
-        return how == Factorisation::krylov || (how == Factorisation::automatic && cells > kKrylovCells);
-    }
+    // The memory the run may hold (--max-memory; 0: no limit): a sparse
+    // factor whose analysed size would pass it is refused ("auto": the
+    // Krylov solve instead).
+    double memoryLimitBytes = 0;
+    // Whether the coupled system is solved iteratively whatever its size
+    // (with "auto" that is decided from the factor's analysed size).
+    bool iterative() const { return how == Factorisation::krylov; }
 };
 
 // The pressure condition on traction boundaries (velocity-pressure).

@@ -1,10 +1,13 @@
 #include "coupled_step.hpp"
 #include <algorithm>
+#include <chrono>
+#include <iostream>
 #include <cmath>
 #include <queue>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include "resources.hpp"
 
 namespace unifsi {
 
@@ -169,7 +172,7 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
     ny_ = static_cast<int>(step_.yCell.size());
     const int nx = nx_, ny = ny_;
     const int nc = mesh.nCells();
-    matrixFree_ = how_.iterative(nc);
+    matrixFree_ = how_.iterative();
     RowMatrix J, K, L, M;
     {  // The probing's lists are freed before the factorisation (the run's peak memory).
     // Unknowns probed together lie more than 2*reach cells apart.
@@ -226,20 +229,29 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
             attribute(yn, yn0, step_.yCell, tY);
         }
     };
-    // The history's columns only when they are stored (not with the Krylov solve).
+    // The unknowns' columns first; then, once the solve is chosen (a factor
+    // that fits, or the Krylov solve, which stores no history matrices), the
+    // history's.
     for (bool isX : {true, false}) {
         if (!isX && matrixFree_) break;
         std::vector<Triplets> tR, tY;
         probe(isX ? step_.xCell : step_.yCell, isX ? step_.xScale : step_.yScale, isX, tR, tY);
-        if (!isX || matrixFree_) CellLists().cells.swap(conflict.cells);  // not needed past the last probe
         RowMatrix R = compress(tR, nx, isX ? nx : ny), Y = compress(tY, ny, isX ? nx : ny);
         (isX ? J : K).swap(R);  // Eigen 3.4's sparse matrices have no move assignment: swapped, not copied
         (isX ? L : M).swap(Y);
+        if (isX) {
+            equilibrate(J);
+            Jhat_.swap(J);
+            factorise(mesh);
+        }
+        if (!isX || matrixFree_) CellLists().cells.swap(conflict.cells);  // not needed past the last probe
     }
     }
 
     // Verify the affine model at two random states against direct evaluation
-    // (with the Krylov solve: the parts of J and L, from the residual at x = 0).
+    // (with the Krylov solve: the parts of J and L, from the residual at x = 0);
+    // J x = R^-1 J^ X^-1 x.
+    const Eigen::VectorXd X = Eigen::Map<const Eigen::VectorXd>(step_.xScale.data(), nx);
     std::mt19937 gen(12345);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (int trial = 0; trial < 2; ++trial) {
@@ -252,7 +264,9 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
             rm = K * y + c_;
             ym = M * y + d_;
         }
-        rm += J * x;
+        const Eigen::VectorXd xs = x.cwiseQuotient(X);
+        const Eigen::VectorXd Jxs = equilibratedJacobian() * xs;
+        rm += Jxs.cwiseQuotient(rowScale_);
         ym += L * x;
         step_.evaluate(x, y, r, yn);
         const double er = maxAbs(rm - r) / std::max(maxAbs(r), 1e-300);
@@ -261,8 +275,16 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
             throw std::runtime_error("coupled strategy: the probed matrices do not reproduce the residual (relative error " +
                                      std::to_string(std::max(er, ey)) + "): the equations are not affine");
     }
+    Khat_.swap(K);
+    Lhat_.swap(L);
+    M_.swap(M);
+    if (matrixFree_) startKrylov(mesh);
+    setHat();
+}
 
-    // Equilibrate: columns by the unknowns' scales, rows by their largest entry.
+// Equilibrate: columns by the unknowns' scales, rows by their largest entry.
+void CoupledStep::equilibrate(RowMatrix& J) {
+    const int nx = nx_;
     const Eigen::VectorXd X = Eigen::Map<const Eigen::VectorXd>(step_.xScale.data(), nx);
     scaleColumns(J, X);
     rowScale_ = Eigen::VectorXd::Zero(nx);
@@ -283,93 +305,149 @@ void CoupledStep::build(const Mesh& mesh, int reach) {
         if (!seen[k])
             throw std::runtime_error("coupled strategy: no equation depends on unknown " + std::to_string(k) + " (of cell " +
                                      std::to_string(step_.xCell[k]) + "): the system is singular");
-    Jhat_.swap(J);
-    Khat_.swap(K);
-    Lhat_.swap(L);
-    M_.swap(M);
-    factorise(mesh);
-    setHat();
 }
 
 // The band LU when its envelope is small (up to 2^19 entries, 4 MB) or needs
-// no more memory than the sparse LU (8 bytes an entry against 12 with the
-// index: at most 1.5 times its fill), the sparse LU otherwise; the band only
-// if no pivot is small and a test solve has a backward error at round-off
-// level (it does not pivot).  Measured on the 20x5 beam (reports/bench): the
-// band solves 2.6-3.5 times faster than the sparse LU on 40x10 and 80x20, 1.4
-// times on 160x40; on 320x80 the sparse LU is chosen.  (A nested-dissection
-// ordering does not change that: with the sparse LU it fills more than COLAMD,
-// and even without pivoting the 320x80 displacement system would hold 14.4
-// million entries against COLAMD's 20.4 -- measured, not kept.)
+// no more memory than the sparse factor (8 bytes an entry against 12 with the
+// index: at most 1.5 times its fill), a sparse direct factor otherwise; the
+// band only if no pivot is small and a test solve has a backward error at
+// round-off level (it does not pivot).  Measured on the 20x5 beam
+// (reports/bench): the band solves 2.6-3.5 times faster than a sparse LU on
+// 40x10 and 80x20.  The sparse factor's size is known from its symbolic
+// analysis before it is computed: one that would pass the memory limit is
+// refused, or with "auto" replaced by the Krylov solve (which then stores no
+// history matrices: matrixFree_).
 void CoupledStep::factorise(const Mesh& mesh) {
     const int n = nx_;
-    if (matrixFree_) {
-        hatOf_.resize(n);
-        for (int k = 0; k < n; ++k) hatOf_[k] = k;
-        std::vector<int> ci(n), cj(n);
-        for (int u = 0; u < n; ++u) {
-            ci[u] = step_.xCell[u] % mesh.nx();
-            cj[u] = step_.xCell[u] / mesh.nx();
+    hatOf_.resize(n);
+    for (int k = 0; k < n; ++k) hatOf_[k] = k;
+    if (matrixFree_) return;
+    const bool automatic = how_.how == Factorisation::automatic;
+    if (automatic || how_.how == Factorisation::band) {
+        // Band ordering: cell columns across the short side, the long side outer;
+        // a cell's unknowns keep their relative order.
+        const bool alongX = mesh.nx() >= mesh.ny();
+        auto key = [&](int u) {
+            const int c = step_.xCell[u], i = c % mesh.nx(), j = c / mesh.nx();
+            return alongX ? static_cast<long>(i) * mesh.ny() + j : static_cast<long>(j) * mesh.nx() + i;
+        };
+        std::vector<int> order(n);
+        for (int u = 0; u < n; ++u) order[u] = u;
+        std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+        std::vector<int> bandOf(n);
+        for (int k = 0; k < n; ++k) bandOf[order[k]] = k;
+        Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(Eigen::Map<const Eigen::VectorXi>(bandOf.data(), n));
+        // Below this many envelope entries (4 MB of doubles) the band LU is
+        // taken without analysing a sparse one.
+        constexpr double kSmallBandEntries = 524288.0;
+        double sparseEntries = -1;  // the sparse factor's, once analysed
+        {
+            const Eigen::SparseMatrix<double> Js = Jhat_;
+            Eigen::SparseMatrix<double> A = (P * Js * P.transpose()).eval();
+            const double bandEntries = double(BandLU::envelopeEntries(A));
+            if (automatic && bandEntries > kSmallBandEntries) {
+                SparseDirect probe(directLibrary());
+                probe.analyse(Js);
+                sparseEntries = double(probe.estimatedEntries());
+            }
+            const bool tryIt = !automatic || bandEntries <= kSmallBandEntries ||
+                               (sparseEntries > 0 && bandEntries <= 1.5 * sparseEntries);
+            if (tryIt && tryBand(A)) {
+                hatOf_ = bandOf;
+                return;
+            }
         }
-        // The matrix handed over, not copied: it is the Krylov solve's from now on.
-        krylov_ = std::make_unique<Bicgstab>(std::move(Jhat_), ci, cj, step_.xField, how_.krylovTolerance,
-                                             how_.krylovMaxIterations);
-        return;
+        if (!automatic)
+            throw std::runtime_error("solver.factorisation = \"band\": the band LU (no pivoting) is unstable for this system "
+                                     "(a small pivot or a large backward error); use \"auto\" or \"sparse\"");
     }
-    const Eigen::SparseMatrix<double> Js = Jhat_;
-    // Band ordering: cell columns across the short side, the long side outer;
-    // a cell's unknowns keep their relative order.
-    const bool alongX = mesh.nx() >= mesh.ny();
-    auto key = [&](int u) {
-        const int c = step_.xCell[u], i = c % mesh.nx(), j = c / mesh.nx();
-        return alongX ? static_cast<long>(i) * mesh.ny() + j : static_cast<long>(j) * mesh.nx() + i;
-    };
-    std::vector<int> order(n);
-    for (int u = 0; u < n; ++u) order[u] = u;
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
-    hatOf_.assign(n, 0);
-    for (int k = 0; k < n; ++k) hatOf_[order[k]] = k;
-    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(
-        Eigen::Map<const Eigen::VectorXi>(hatOf_.data(), n));
-    Eigen::SparseMatrix<double> A = (P * Js * P.transpose()).eval();
-    const double bandEntries = double(BandLU::envelopeEntries(A));
-    // Below this many envelope entries (4 MB of doubles) the band LU is taken
-    // without trying the sparse one; above, only if its envelope is at most
-    // 1.5 times the sparse factor's entries.
-    constexpr double kSmallBandEntries = 524288.0;
-    auto tryBand = [&] {
-        if (!band_.factor(A)) return false;
-        std::mt19937 gen(4321);
-        std::uniform_real_distribution<double> u(-1.0, 1.0);
-        Eigen::VectorXd b(n);
-        for (int i = 0; i < n; ++i) b[i] = u(gen);
-        Eigen::VectorXd x = b;
-        band_.solveInPlace(x.data());
-        Eigen::VectorXd rowSum = Eigen::VectorXd::Zero(n);
-        for (int j = 0; j < A.outerSize(); ++j)
-            for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) rowSum[it.row()] += std::abs(it.value());
-        const double normA = maxAbs(rowSum);
-        const double backward = maxAbs(A * x - b) / (normA * maxAbs(x) + maxAbs(b));
-        if (backward < 1e-12) return true;
-        band_ = BandLU();
-        return false;
-    };
-    if (how_.how == Factorisation::band) {
-        if (tryBand()) return;
-        throw std::runtime_error("solver.factorisation = \"band\": the band LU (no pivoting) is unstable for this system "
-                                 "(a small pivot or a large backward error); use \"auto\" or \"sparse\"");
+    const DirectLibrary lib = directLibrary();
+    const char* key = automatic ? "auto" : how_.how == Factorisation::sparse ? "sparse"
+                      : how_.how == Factorisation::mumps ? "mumps" : how_.how == Factorisation::umfpack ? "umfpack" : "eigen";
+    Eigen::SparseMatrix<double> Js = Jhat_;
+    direct_ = std::make_unique<SparseDirect>(lib);
+    try {
+        const auto t0 = std::chrono::steady_clock::now();
+        direct_->analyse(Js);
+        const auto t1 = std::chrono::steady_clock::now();
+        analysisSeconds_ = std::chrono::duration<double>(t1 - t0).count();
+        const double need = direct_->estimatedBytes(), held = residentBytes(), limit = how_.memoryLimitBytes;
+        if (limit > 0 && need > 0 && held + need > limit) {
+            const std::string why = std::string("the ") + directLibraryName(lib) + " factor of the coupled system needs about " +
+                                    std::to_string(long(need / 1048576.0)) + " MB (its symbolic analysis), and the run already holds " +
+                                    std::to_string(long(held / 1048576.0)) + " MB of its limit of " +
+                                    std::to_string(long(limit / 1048576.0)) + " MB (--max-memory)";
+            if (!automatic)
+                throw std::runtime_error(std::string("solver.factorisation = \"") + key + "\": " + why +
+                                         "; raise --max-memory, or use \"krylov\"");
+            note_ = why + ": solved by BiCGSTAB with a multigrid instead (solver.factorisation \"krylov\")";
+            std::cerr << "unifsi: " << note_ << "\n";
+            direct_.reset();
+            matrixFree_ = true;
+            return;
+        }
+        direct_->factorise();
+        factorSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    } catch (const std::runtime_error& e) {
+        direct_.reset();
+        const std::string what = e.what();
+        if (what.rfind("solver.factorisation", 0) == 0) throw;
+        throw std::runtime_error("coupled strategy: the coupled matrix could not be factorised by " +
+                                 std::string(directLibraryName(lib)) + " (" + what + "; solver.factorisation \"" + key + "\")");
     }
-    if (how_.how == Factorisation::automatic && bandEntries <= kSmallBandEntries && tryBand()) return;
-    lu_ = std::make_unique<SparseLU>();
-    lu_->compute(Js);
-    if (lu_->info() != Eigen::Success)
-        throw std::runtime_error("coupled strategy: the coupled matrix could not be factorised (" + lu_->lastErrorMessage() + ")");
-    if (how_.how == Factorisation::automatic && bandEntries > kSmallBandEntries && bandEntries <= 1.5 * (lu_->nnzL() + lu_->nnzU()) &&
-        tryBand()) {
-        lu_.reset();
-        return;
+    // A test solve: the factor's backward error at round-off level.
+    std::mt19937 gen(4321);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Eigen::VectorXd b(n);
+    for (int i = 0; i < n; ++i) b[i] = u(gen);
+    Eigen::VectorXd x = b;
+    direct_->solveInPlace(x);
+    const double backward = backwardError(Js, x, b);
+    if (!(backward < 1e-10)) {
+        direct_.reset();
+        throw std::runtime_error("coupled strategy: the " + std::string(directLibraryName(lib)) + " factor's test solve has a backward error of " +
+                                 std::to_string(backward) + " (solver.factorisation \"" + key + "\"): the system is near singular");
     }
-    for (int k = 0; k < n; ++k) hatOf_[k] = k;  // the sparse LU orders itself
+}
+
+DirectLibrary CoupledStep::directLibrary() const {
+    return how_.how == Factorisation::umfpack ? DirectLibrary::umfpack
+           : how_.how == Factorisation::eigen ? DirectLibrary::eigen
+                                              : kDefaultDirectLibrary;
+}
+
+// max |A x - b| / (||A||_inf max|x| + max|b|).
+double CoupledStep::backwardError(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& x, const Eigen::VectorXd& b) {
+    Eigen::VectorXd rowSum = Eigen::VectorXd::Zero(A.rows());
+    for (int j = 0; j < A.outerSize(); ++j)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) rowSum[it.row()] += std::abs(it.value());
+    return maxAbs(A * x - b) / (maxAbs(rowSum) * maxAbs(x) + maxAbs(b));
+}
+
+bool CoupledStep::tryBand(const Eigen::SparseMatrix<double>& A) {
+    const int n = nx_;
+    if (!band_.factor(A)) return false;
+    std::mt19937 gen(4321);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Eigen::VectorXd b(n);
+    for (int i = 0; i < n; ++i) b[i] = u(gen);
+    Eigen::VectorXd x = b;
+    band_.solveInPlace(x.data());
+    if (backwardError(A, x, b) < 1e-12) return true;
+    band_ = BandLU();
+    return false;
+}
+
+// The Krylov solve, handed the matrix (not copied: it is the Krylov solve's from now on).
+void CoupledStep::startKrylov(const Mesh& mesh) {
+    const int n = nx_;
+    std::vector<int> ci(n), cj(n);
+    for (int u = 0; u < n; ++u) {
+        ci[u] = step_.xCell[u] % mesh.nx();
+        cj[u] = step_.xCell[u] / mesh.nx();
+    }
+    krylov_ = std::make_unique<Bicgstab>(std::move(Jhat_), ci, cj, step_.xField, how_.krylovTolerance,
+                                         how_.krylovMaxIterations);
 }
 
 void CoupledStep::setHat() {
@@ -416,9 +494,8 @@ void CoupledStep::solveHat(Eigen::VectorXd& b) const {
         Eigen::VectorXd x = Eigen::VectorXd::Zero(b.size());
         krylovSolve(b, x);
         b.swap(x);
-    } else if (lu_) {
-        const Eigen::VectorXd r = b;
-        b = lu_->solve(r);
+    } else if (direct_) {
+        direct_->solveInPlace(b);
     } else {
         band_.solveInPlace(b.data());
     }
@@ -426,8 +503,8 @@ void CoupledStep::solveHat(Eigen::VectorXd& b) const {
 
 // (For the step map only: never with the Krylov solve, which stores no K.)
 void CoupledStep::solveHat(Eigen::MatrixXd& B) const {
-    if (lu_) {
-        B = lu_->solve(B);
+    if (direct_) {
+        direct_->solveInPlace(B);
         return;
     }
     for (long j = 0; j < B.cols(); ++j) band_.solveInPlace(B.col(j).data());
@@ -466,9 +543,10 @@ void CoupledStep::advance(Eigen::VectorXd& y, Eigen::VectorXd& x) {
     z_.tail(ny) = y;
     xh.noalias() = Khat_ * y;
     xh += chat_;
-    if (lu_) {
-        const Eigen::VectorXd b = xh;
-        xh = lu_->solve(b);
+    if (direct_) {
+        sweep_ = xh;
+        direct_->solveInPlace(sweep_);
+        xh = sweep_;
     } else {
         band_.solveInPlace(xh.data());
     }
@@ -562,12 +640,12 @@ void CoupledStep::solveJacobian(const Eigen::VectorXd& b, Eigen::VectorXd& x) co
 
 long CoupledStep::factorNonZeros() const {
     if (krylov_) return krylov_->storedEntries();
-    return lu_ ? static_cast<long>(lu_->nnzL() + lu_->nnzU()) : band_.storage();
+    return direct_ ? direct_->factorEntries() : band_.storage();
 }
 
 std::string CoupledStep::factorisation() const {
-    if (krylov_) return krylov_->describe();
-    if (lu_) return "sparse LU (COLAMD)";
+    if (krylov_) return krylov_->describe() + (note_.empty() ? "" : "; " + note_);
+    if (direct_) return direct_->describe();
     return "band LU (lower " + std::to_string(band_.lower()) + ", upper " + std::to_string(band_.upper()) + ")";
 }
 

@@ -32,9 +32,9 @@
 #include "formulation.hpp"
 #include "mesh.hpp"
 #include "multigrid.hpp"
+#include "sparse_direct.hpp"
 #include "time_scheme.hpp"
 #include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
 #include <functional>
 #include <memory>
 #include <string>
@@ -102,13 +102,23 @@ public:
 
     int unknowns() const { return nx_; }
     long factorNonZeros() const;  // entries of the factors (the band's, zeros included; the multigrid's)
-    // Which factorisation a step uses: "band LU (lower 68, upper 68)", "sparse LU (COLAMD)",
+    // Which factorisation a step uses: "band LU (lower 68, upper 68)", "MUMPS (METIS)",
     // "BiCGSTAB + aggregation multigrid (5 levels)".
     std::string factorisation() const;
     bool iterative() const { return static_cast<bool>(krylov_); }
     // The Krylov iterations per solve so far (0 for the direct solves).
     double meanIterations() const { return krylovSolves_ ? double(krylovIterations_) / krylovSolves_ : 0.0; }
+    // Why the solve differs from the one asked for ("auto": the factor did not
+    // fit in memory); empty otherwise.
+    const std::string& note() const { return note_; }
     int probes() const { return probes_; }
+    // The sparse direct factor's symbolic analysis and numeric factorisation, s
+    // (0 for the band and the Krylov solve), and its analysed size (-1: none).
+    double analysisSeconds() const { return analysisSeconds_; }
+    double factorSeconds() const { return factorSeconds_; }
+    double estimatedFactorBytes() const { return direct_ ? direct_->estimatedBytes() : -1.0; }
+    // R of the equilibrated system R J X (the row scaling).
+    const Eigen::VectorXd& rowScales() const { return rowScale_; }
     int reach() const { return reach_; }
     using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
     const std::vector<int>& unknownCells() const { return step_.xCell; }
@@ -124,7 +134,6 @@ public:
 private:
     AffineStep step_;
     int nx_ = 0, ny_ = 0;
-    using SparseLU = Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>;
     Eigen::VectorXd c_, d_, rowScale_;
     // The system as solved ("hat"), with R the row scaling, X the unknowns'
     // scales and P the band ordering (identity for the sparse LU, which
@@ -141,7 +150,9 @@ private:
     Eigen::VectorXd zeroX_, r0_, y0_;
     std::vector<int> hatOf_;  // position of each unknown in the solved system
     BandLU band_;
-    std::unique_ptr<SparseLU> lu_;  // when the band is not used
+    std::unique_ptr<SparseDirect> direct_;  // when the band is not used
+    Eigen::VectorXd sweep_;                  // the direct solve's right side
+    std::string note_;                      // why the solve is not the one asked for (empty: it is)
     Eigen::VectorXd z_;  // [x^; y] of the step being taken
     CoupledSolve how_;
     std::unique_ptr<Bicgstab> krylov_;  // instead of a factor, above kKrylovCells
@@ -149,12 +160,20 @@ private:
     Eigen::VectorXd last_, beforeLast_, krylovRhs_;  // the last steps' solutions (the Krylov guess)
     int lastCount_ = 0;
     void krylovSolve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+    // Chooses and computes the factor right after J is probed and equilibrated
+    // (before the history's matrices, which the Krylov solve does not store).
     void factorise(const Mesh& mesh);
+    void equilibrate(RowMatrix& J);
+    bool tryBand(const Eigen::SparseMatrix<double>& A);
+    void startKrylov(const Mesh& mesh);
+    DirectLibrary directLibrary() const;
+    static double backwardError(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& x, const Eigen::VectorXd& b);
     void setHat();
     void solveHat(Eigen::VectorXd& b) const;
     void solveHat(Eigen::MatrixXd& B) const;
     int probes_ = 0;
     int reach_ = 0;
+    double analysisSeconds_ = 0, factorSeconds_ = 0;
     void build(const Mesh& mesh, int reach);
     long powerSteps_ = 0;
     Eigen::MatrixXd power_;  // the augmented [S s; 0 1]^powerSteps_

@@ -33,7 +33,7 @@ double estimateMemoryBytes(const Scene& s, Strategy strategy, bool withRecords) 
     double perCell;
     if (strategy == Strategy::segregated) {
         perCell = (vp ? 2.7 : 2.0) * kB;
-    } else if (s.coupledSolve.iterative(static_cast<long>(N))) {
+    } else if (s.coupledSolve.iterative()) {
         perCell = (vp ? (bdf2 ? 6 : 4) : (bdf2 ? 4.5 : 3)) * kB;
     } else {
         const double a = vp ? (bdf2 ? 53 : 36) : (bdf2 ? 19 : 13);
@@ -60,6 +60,13 @@ double physicalMemoryBytes() {
 }
 
 double defaultMemoryLimitBytes() { return 0.5 * physicalMemoryBytes(); }
+
+double residentBytes() {
+    std::ifstream in("/proc/self/status");
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("VmRSS:", 0) == 0) return 1024.0 * std::stod(line.substr(6));  // kB
+    return peakResidentBytes();
+}
 
 double peakResidentBytes() {
     std::ifstream in("/proc/self/status");

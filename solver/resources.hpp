@@ -20,5 +20,7 @@ double defaultMemoryLimitBytes();
 // starts afresh at exec (getrusage's maxrss does not: it keeps the forking
 // parent's image); elsewhere getrusage's.  NaN if neither is available.
 double peakResidentBytes();
+// The resident memory now (Linux VmRSS; elsewhere the peak).
+double residentBytes();
 
 }  // namespace unifsi

@@ -135,6 +135,7 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
     c.linear = s.linearSolver;
     c.strategy = s.strategy;
     c.coupledSolve = s.coupledSolve;
+    c.coupledSolve.memoryLimitBytes = s.maxMemoryBytes;
     c.piso = s.piso;
     c.pressureBC = s.pressureBC;
     c.interfacePressureBC = s.interfacePressureBC;
@@ -224,9 +225,23 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
         }
     };
     if (s.time.steady) {
-        account(form->solveSteady());
         r.steps = 0;
-        record();
+        try {
+            account(form->solveSteady());
+            record();
+        } catch (const IoError&) {
+            throw;
+        } catch (const InputError&) {
+            throw;
+        } catch (const std::runtime_error& e) {
+            // A factorisation or an iterative solve that failed: summary.json
+            // says so (no probe values: there is no solution to record).
+            r.divergence = std::string("the static solve failed: ") + e.what();
+            r.solverFailed = true;
+        } catch (const std::bad_alloc&) {
+            r.divergence = "the static solve failed: out of memory (lower the mesh, or see --max-memory)";
+            r.solverFailed = true;
+        }
     } else {
         if (!s.initial.atRest()) {
             // initial.displacement "static": the static solution of the scene's
@@ -292,6 +307,12 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
             // solve): the same, the records up to it kept.
             r.divergence = std::string("the solver failed at step ") + std::to_string(n) + ": " + e.what();
             r.steps = std::min(n, s.time.steps);
+            r.solverFailed = true;
+        } catch (const std::bad_alloc&) {
+            r.divergence = std::string("the solver failed at step ") + std::to_string(n) +
+                           ": out of memory (lower the mesh, or see --max-memory)";
+            r.steps = std::min(n, s.time.steps);
+            r.solverFailed = true;
         }
     }
     if (s.fundamentalFrequency)
@@ -364,6 +385,7 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
         json pj;
         pj["point"] = {p.point.x(), p.point.y()};
         for (size_t c = 0; c < 2 + p.columns.size(); ++c) {
+            if (p.values.empty()) break;  // a static solve that failed: nothing recorded
             std::vector<double> x(p.values.size());
             for (size_t i = 0; i < x.size(); ++i) x[i] = c < 2 ? p.values[i][c] : p.series[c - 2][i];
             SignalStats st = analyseSignal(r.t, x);

@@ -39,7 +39,8 @@ struct RunResult {
     std::string fieldsCsv;  // final cell fields
     long frames = 0;        // VTK frames written (fields/*.vts)
     double fundamentalFrequency = std::nan("");
-    std::string divergence;  // why the run stopped early (empty: it ran to the end)  // output.fundamental_frequency [Hz]
+    std::string divergence;  // why the run stopped early (empty: it ran to the end)
+    bool solverFailed = false;  // it stopped because a solve failed (not a divergence of the scheme: no result)  // output.fundamental_frequency [Hz]
     // velocity-pressure only: max |p + K tr(grad D)| over the cells at the end,
     // and that over max |p|: how far the solved pressure is from the
     // constitutive one (NaN for the displacement formulation, where p is derived)

@@ -2,6 +2,7 @@
 // README.md, section "Scene keys", documents each of them.  One reader per
 // section of the scene (below the Reader class), called in order by parseScene.
 #include "scene.hpp"
+#include "sparse_direct.hpp"
 #include <cstring>
 #include "resources.hpp"
 #include "stability_map.hpp"
@@ -664,10 +665,13 @@ void readSolver(Reader& top, Scene& s) {
             c.markUsed(k);
         }
     } else {
-        std::string fa = c.choice("factorisation", {"auto", "band", "sparse", "krylov"}, "auto");
+        std::string fa = c.choice("factorisation", {"auto", "band", "sparse", "mumps", "umfpack", "eigen", "krylov"}, "auto");
         CoupledSolve& cs = s.coupledSolve;
         cs.how = fa == "band" ? Factorisation::band : fa == "sparse" ? Factorisation::sparse
-               : fa == "krylov" ? Factorisation::krylov : Factorisation::automatic;
+               : fa == "mumps" ? Factorisation::mumps : fa == "umfpack" ? Factorisation::umfpack
+               : fa == "eigen" ? Factorisation::eigen : fa == "krylov" ? Factorisation::krylov : Factorisation::automatic;
+        if (cs.how == Factorisation::mumps && !directLibraryAvailable(DirectLibrary::mumps))
+            c.fail("factorisation", "\"mumps\" needs a build with MUMPS (make MUMPS=1); this one has \"umfpack\" and \"eigen\"");
         cs.krylovTolerance = c.number("krylov_tolerance", 1e-10);
         if (!(cs.krylovTolerance >= 1e-15 && cs.krylovTolerance <= 1e-3))
             c.fail("krylov_tolerance", "must be in [1e-15, 1e-3], got " + show(cs.krylovTolerance));
@@ -675,10 +679,9 @@ void readSolver(Reader& top, Scene& s) {
         s.propagate = c.boolean("propagate", false);
         if (s.propagate && s.time.steady) c.fail("propagate", "has no meaning for a static solve");
         if (s.propagate && s.partitioned.on) c.fail("propagate", "takes steps with the coupled step's direct solve, not the partitioned iteration");
-        if (s.propagate && cs.iterative(static_cast<long>(s.mesh.nx) * s.mesh.ny))
+        if (s.propagate && cs.iterative())
             c.fail("propagate", "takes steps at once with the step's stored matrices, which the Krylov solve (solver.factorisation "
-                                "\"krylov\", or \"auto\" above " + std::to_string(kKrylovCells) +
-                                " cells) does not keep; step directly (propagate false) or use \"sparse\"");
+                                "\"krylov\") does not keep; step directly (propagate false) or use \"sparse\"");
     }
     s.allowUnconverged = c.boolean("allow_unconverged", false);
     c.finish();

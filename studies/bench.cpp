@@ -404,8 +404,8 @@ private:
         const double fine = richardson(tip[1], tip[2], tip[3], pFine), coarse = richardson(tip[0], tip[1], tip[2], pCoarse);
         std::ostringstream o;
         o << "\n## The static beam on 160x40 to 1280x320 (displacement formulation, coupled)\n\n"
-          << "Tip deflection (20, 0), plane strain; the coupled solve as chosen (sparse LU up to 320x80, BiCGSTAB + multigrid above "
-          << kKrylovCells << " cells, relative residual 1e-10). Richardson values from 320x80-1280x320 (order "
+          << "Tip deflection (20, 0), plane strain; the coupled solve as `auto` chooses (the band LU on small meshes, the "
+          << "sparse direct factor above). Richardson values from 320x80-1280x320 (order "
           << fmt(pFine, 3) << ") and from 160x40-640x160 (order " << fmt(pCoarse, 3) << ").\n\n"
           << "| mesh | tip [m] | against Richardson (320-1280) | against Richardson (160-640) | wall s | peak MB | solve | iterations |\n"
           << "|---|---|---|---|---|---|---|---|\n";

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <set>
@@ -161,7 +162,8 @@ public:
         if (!runPlace().emitJobs.empty()) writeJobs(runs, runPlace().emitJobs);  // throws JobsWritten
         if (runPlace().collect) requireCached(runs);
         auto start = std::chrono::steady_clock::now();
-        int executed = 0, pending = 0, failed = 0;
+        int executed = 0, pending = 0;
+        std::vector<std::string> failedNames;  // the study goes on past them, and fails at the end
         for (const auto& r : runs) pending += cached(r) ? 0 : 1;
         std::map<pid_t, std::string> active;
         auto reap = [&](bool block) {
@@ -170,7 +172,7 @@ public:
             if (pid <= 0) return false;
             if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
                 std::fprintf(stderr, "%s: failed\n", active[pid].c_str());
-                ++failed;
+                failedNames.push_back(active[pid]);
             }
             active.erase(pid);
             return true;
@@ -188,7 +190,14 @@ public:
             std::fprintf(stderr, "[%zu/%zu] %s: running%s\n", i + 1, runs.size(), r.name.c_str(), eta.c_str());
             ++executed;
             if (jobs <= 1) {
-                runOne(r);
+                try {
+                    runOne(r);
+                } catch (const IoError&) {
+                    throw;  // the results cannot be written: no run can
+                } catch (const std::exception& e) {
+                    std::fprintf(stderr, "%s: failed: %s\n", r.name.c_str(), e.what());
+                    failedNames.push_back(r.name);
+                }
                 continue;
             }
             std::fflush(nullptr);
@@ -215,7 +224,12 @@ public:
         double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::fprintf(stderr, "%d runs executed (%d at a time), %zu cached, %.1f s\n", executed, std::max(jobs, 1),
                      runs.size() - executed, total);
-        if (failed > 0) throw InputError(std::to_string(failed) + " run(s) failed (messages above)");
+        if (!failedNames.empty()) {
+            std::string names;
+            for (const auto& n : failedNames) names += (names.empty() ? "" : ", ") + n;
+            throw InputError(std::to_string(failedNames.size()) + " of " + std::to_string(runs.size()) + " runs failed: " + names +
+                             " (messages above; each one's summary.json under " + dir_ + "/ says why)");
+        }
     }
     json summary(const std::string& name) const { return loadJson(folder(name) + "/summary.json"); }
     Series probes(const std::string& name) const { return readProbes(folder(name) + "/probes.csv"); }
@@ -279,6 +293,7 @@ private:
         RunResult result = runScene(scene, true, &dir);
         writeResults(dir, scene, result);
         const Verdict v = verdictOf(scene, result);
+        if (result.solverFailed) throw std::runtime_error(result.divergence);
         if (v.unconvergedRefused) {
             std::string why;
             for (const auto& l : v.lines) why += (why.empty() ? "" : "; ") + l;
@@ -624,6 +639,57 @@ inline bool gnuplot(const std::string& script, std::vector<std::pair<std::string
     return rc == 0;
 }
 
+// The inputs a study's report depends on besides the library sources and the
+// build (which the runs' cache key holds): the shipped scenes, the prose
+// templates, this header and the study's own driver -- hashed (FNV-1a, 64
+// bits, over the files' names and contents in name order), so that `make
+// reports-status` can say whether a committed report is still current.
+inline std::vector<std::string> studyInputs(const std::string& study) {
+    namespace fs = std::filesystem;
+    std::vector<std::string> files;
+    auto add = [&](const fs::path& dir, bool recursive) {
+        std::error_code ec;
+        if (recursive) {
+            for (const auto& e : fs::recursive_directory_iterator(dir, ec))
+                if (e.is_regular_file()) files.push_back(e.path().string());
+        } else {
+            for (const auto& e : fs::directory_iterator(dir, ec))
+                if (e.is_regular_file()) files.push_back(e.path().string());
+        }
+    };
+    add("studies/scenes", false);
+    add("studies/templates", false);
+    files.push_back("studies/study.hpp");
+    if (study == "exercises") add("studies/exercises", true);
+    else if (study == "bench" || study == "output") files.push_back(study == "bench" ? "studies/bench.cpp" : "studies/bench_output.cpp");
+    else files.push_back("studies/study_" + study + ".cpp");
+    std::sort(files.begin(), files.end());
+    return files;
+}
+inline std::string inputsHash(const std::vector<std::string>& files) {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&](const std::string& text) {
+        for (unsigned char c : text) {
+            h ^= c;
+            h *= 1099511628211ull;
+        }
+    };
+    for (const auto& f : files) {
+        mix(f + "\n");
+        mix(readFile(f));
+    }
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+}
+// reports/<study>/STAMP: the program, library sources, build and inputs that made it.
+inline void writeStamp(const std::string& reports, const std::string& study) {
+    std::ostringstream o;
+    o << "program " << unifsiVersion() << "\nsource_hash " << unifsiSourceHash() << "\nbuild " << unifsiBuild()
+      << "\ninputs " << inputsHash(studyInputs(study)) << "\n";
+    writeFileAtomically(reports + "/" + study + "/STAMP", o.str());
+}
+
 // reports/index.md lists every table and figure: each study writes its own
 // captions (reports/<study>/CAPTIONS.md, one "- `file`: caption" line each)
 // and the index is rebuilt from all of them.
@@ -634,6 +700,7 @@ inline void writeIndex(const std::string& reports, const std::string& study, con
     for (const auto& [file, caption] : captions) c << "- [`" << study << "/" << file << "`](" << study << "/" << file << "): " << caption << "\n";
     c << "\n";
     writeFileAtomically(reports + "/" + study + "/CAPTIONS.md", c.str());
+    writeStamp(reports, study);
     std::ostringstream index;
     index << "# Reports\n\nGenerated by the studies (`make study-...`); regenerate rather than edit.\n\n";
     std::vector<std::string> names;

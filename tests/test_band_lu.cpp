@@ -93,7 +93,7 @@ std::vector<Vec2> tipHistory(const json& scene, const std::string& how, std::str
 }
 }  // namespace
 
-TEST_CASE("coupled step: the band LU and the sparse LU give the same run", "[band][coupled]") {
+TEST_CASE("coupled step: the band LU and the sparse direct factor give the same run", "[band][coupled]") {
     for (const char* form : {"displacement", "velocity-pressure"}) {
         json scene = unifsi::test::beamScene(40, 10, "strain", 0.03);
         scene["formulation"] = form;
@@ -104,7 +104,7 @@ TEST_CASE("coupled step: the band LU and the sparse LU give the same run", "[ban
         const auto s = tipHistory(scene, "sparse", usedSparse);
         INFO(form << ": auto used " << usedAuto);
         CHECK(usedAuto.rfind("band LU", 0) == 0);  // 40x10 is small: the band
-        CHECK(usedSparse == "sparse LU (COLAMD)");
+        CHECK(usedSparse == "UMFPACK (SuiteSparse)");  // "sparse": the default sparse direct library
         double diff = 0, scale = 0, same = 0;
         for (size_t k = 0; k < s.size(); ++k) {
             diff = std::max(diff, (b[k] - s[k]).norm());

@@ -36,3 +36,45 @@ TEST_CASE("a diverging run stops with the reason and keeps its records", "[diver
     REQUIRE(sum.good());
     CHECK(json::parse(sum).contains("diverged"));
 }
+
+namespace {
+// `unifsi run` of the 20x5 beam with extra --set options; its exit status, and
+// the summary.json it left (null if none).
+json runWith(const std::string& sets, const std::string& out, int& status) {
+    const int rc = std::system(("./unifsi run ../studies/scenes/beam20x5.json --quiet --set solver.strategy=coupled " + sets +
+                                " --out " + out + " 2>" + out + ".err").c_str());
+    status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    std::ifstream sum(out + "/summary.json");
+    return sum.good() ? json::parse(sum) : json();
+}
+}  // namespace
+
+// Issue 35: any solver failure -- here a Krylov solve forced to stop after one
+// iteration (80x20: the multigrid has a coarse level, so one iteration does not
+// solve it), static and transient -- writes summary.json with "verdict":
+// "failed", the reason naming the key to change, probes.csv up to the last
+// good step, and exits 1.
+TEST_CASE("a failed solve keeps its records and names the key", "[divergence][direct]") {
+    int status = 0;
+    const std::string krylov = "--set solver.factorisation=krylov --set solver.krylov_max_iterations=1 --set mesh.nx=80 --set mesh.ny=20 ";
+    json s = runWith(krylov + "--set 'time={\"scheme\":\"static\"}'", "test-failed-static", status);
+    CHECK(status == 1);
+    REQUIRE(s.is_object());
+    CHECK(s["verdict"] == "failed");
+    CHECK_THAT(s["diverged"].get<std::string>(), Catch::Matchers::Contains("static solve failed") &&
+                                                     Catch::Matchers::Contains("solver.krylov_max_iterations"));
+    CHECK(std::ifstream("test-failed-static/probes.csv").good());
+    s = runWith(krylov + "--set time.end=0.01", "test-failed-transient", status);
+    CHECK(status == 1);
+    REQUIRE(s.is_object());
+    CHECK(s["verdict"] == "failed");
+    CHECK_THAT(s["diverged"].get<std::string>(), Catch::Matchers::Contains("failed at step 1"));
+    // probes.csv: its header and t = 0, the last good state.
+    std::ifstream p("test-failed-transient/probes.csv");
+    std::string header, row, extra;
+    std::getline(p, header);
+    std::getline(p, row);
+    CHECK(row.rfind("0,", 0) == 0);
+    CHECK_FALSE(std::getline(p, extra));
+    // (A factor refused by the memory limit: tests/test_krylov.cpp, in-process.)
+}

@@ -1,5 +1,6 @@
 // The coupled strategy's iterative solve (solver/multigrid.hpp): BiCGSTAB with
-// an aggregation multigrid, the choice above kKrylovCells cells.
+// an aggregation multigrid, the fallback of "auto" when no factor fits; and the
+// choice between the factors and it.
 //
 // References: the direct solves of the same systems (a sparse LU), and for the
 // multigrid itself the five-point Poisson problem, whose exact discrete
@@ -8,6 +9,7 @@
 #include "beam_scene.hpp"
 #include "coupled_step.hpp"
 #include "multigrid.hpp"
+#include "resources.hpp"
 #include "run.hpp"
 #include "scene.hpp"
 #include <catch2/catch.hpp>
@@ -119,15 +121,40 @@ TEST_CASE("coupled step: the Krylov solve gives the sparse LU's run", "[krylov][
         }
 }
 
-TEST_CASE("coupled step: auto solves iteratively above kKrylovCells cells", "[krylov][coupled]") {
-    json scene = unifsi::test::beamScene(300, 170, "strain", 0.0002);  // 51 000 cells
+// solver.factorisation "auto": the band LU on small meshes, the sparse direct
+// factor above; the Krylov solve only when the factor's analysed size does
+// not fit the memory limit; an explicit library refused there, naming the key.
+TEST_CASE("coupled step: auto factorises, and falls back to the Krylov solve only when the factor does not fit",
+          "[krylov][coupled][direct]") {
+    json scene = unifsi::test::beamScene(160, 40, "strain", 0.0002);
     scene["solver"] = {{"strategy", "coupled"}};
-    Scene s = parseScene(scene);
-    REQUIRE(s.mesh.nx * s.mesh.ny > kKrylovCells);
-    const Mesh mesh = buildMesh(s.mesh);
-    auto form = makeFormulation(s, mesh);
-    form->advance();
-    CHECK(form->coupledStep()->iterative());
+    auto stepOf = [&](const std::string& how, double limitBytes, std::string& error) -> std::string {
+        json j = scene;
+        j["solver"]["factorisation"] = how;
+        Scene s = parseScene(j);
+        s.maxMemoryBytes = limitBytes;
+        const Mesh mesh = buildMesh(s.mesh);
+        auto form = makeFormulation(s, mesh);
+        try {
+            form->advance();
+        } catch (const std::runtime_error& e) {
+            error = e.what();
+            return "";
+        }
+        return form->coupledStep()->factorisation();
+    };
+    std::string error;
+    // 6400 cells: the band's envelope is above its small limit and more than
+    // 1.5 times the sparse factor's entries.
+    CHECK_THAT(stepOf("auto", 0, error), Contains("UMFPACK"));
+    CHECK(error.empty());
+    // A limit just above what the run holds: the factor (about 20 MB) cannot fit.
+    const double held = residentBytes();
+    const std::string fallback = stepOf("auto", held + 4 * 1048576.0, error);
+    CHECK_THAT(fallback, Contains("BiCGSTAB") && Contains("--max-memory") && Contains("UMFPACK"));
+    CHECK(error.empty());
+    CHECK(stepOf("umfpack", held + 4 * 1048576.0, error).empty());
+    CHECK_THAT(error, Contains("solver.factorisation = \"umfpack\"") && Contains("--max-memory"));
 }
 
 TEST_CASE("scene: the Krylov keys are checked", "[krylov][scene]") {
