@@ -307,9 +307,9 @@ void CoupledStep::equilibrate(RowMatrix& J) {
                                      std::to_string(step_.xCell[k]) + "): the system is singular");
 }
 
-// The band LU when its envelope is small (up to 2^19 entries, 4 MB) or needs
-// no more memory than the sparse factor (8 bytes an entry against 12 with the
-// index: at most 1.5 times its fill), a sparse direct factor otherwise; the
+// The band LU when its envelope is small (up to 2^19 entries, 4 MB) or fits
+// in cache (2^21) with at most twice the sparse factor's entries, a sparse
+// direct factor otherwise; the
 // band only if no pivot is small and a test solve has a backward error at
 // round-off level (it does not pivot).  Measured on the 20x5 beam
 // (reports/bench): the band solves 2.6-3.5 times faster than a sparse LU on
@@ -338,20 +338,25 @@ void CoupledStep::factorise(const Mesh& mesh) {
         for (int k = 0; k < n; ++k) bandOf[order[k]] = k;
         Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(Eigen::Map<const Eigen::VectorXi>(bandOf.data(), n));
         // Below this many envelope entries (4 MB of doubles) the band LU is
-        // taken without analysing a sparse one.
-        constexpr double kSmallBandEntries = 524288.0;
+        // taken without analysing a sparse one; up to 16 MB if its envelope
+        // is at most twice the sparse factor's entries.  Measured
+        // (reports/bench/factor.md): on 80x20 the band (envelope 1.7 and 1.4
+        // times UMFPACK's entries, displacement and velocity-pressure) solves
+        // 1.9 and 2.1 times faster than UMFPACK; on 160x40 (2.2 and 1.8 times,
+        // 36 and 82 MB: out of cache) UMFPACK solves 3.7 and 2 times faster.
+        constexpr double kSmallBandEntries = 524288.0, kCachedBandEntries = 2097152.0;
         double sparseEntries = -1;  // the sparse factor's, once analysed
         {
             const Eigen::SparseMatrix<double> Js = Jhat_;
             Eigen::SparseMatrix<double> A = (P * Js * P.transpose()).eval();
             const double bandEntries = double(BandLU::envelopeEntries(A));
-            if (automatic && bandEntries > kSmallBandEntries) {
+            if (automatic && bandEntries > kSmallBandEntries && bandEntries <= kCachedBandEntries) {
                 SparseDirect probe(directLibrary());
                 probe.analyse(Js);
                 sparseEntries = double(probe.estimatedEntries());
             }
             const bool tryIt = !automatic || bandEntries <= kSmallBandEntries ||
-                               (sparseEntries > 0 && bandEntries <= 1.5 * sparseEntries);
+                               (sparseEntries > 0 && bandEntries <= kCachedBandEntries && bandEntries <= 2 * sparseEntries);
             if (tryIt && tryBand(A)) {
                 hatOf_ = bandOf;
                 return;
@@ -413,6 +418,7 @@ void CoupledStep::factorise(const Mesh& mesh) {
 DirectLibrary CoupledStep::directLibrary() const {
     return how_.how == Factorisation::umfpack ? DirectLibrary::umfpack
            : how_.how == Factorisation::eigen ? DirectLibrary::eigen
+           : how_.how == Factorisation::mumps ? DirectLibrary::mumps
                                               : kDefaultDirectLibrary;
 }
 

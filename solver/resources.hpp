@@ -12,7 +12,8 @@ struct Scene;
 // fitted to measured peaks (README "Memory"), with a margin of 20% over them.
 // withRecords false: the solver's own part only (what solver.strategy "auto"
 // compares with solver.coupled_memory_mb), without the recorded probe series.
-double estimateMemoryBytes(const Scene& s, Strategy strategy, bool withRecords = true);
+// krylov: the coupled solve by the Krylov solve whatever solver.factorisation says.
+double estimateMemoryBytes(const Scene& s, Strategy strategy, bool withRecords = true, bool krylov = false);
 // This machine's physical memory, and the default limit (half of it).
 double physicalMemoryBytes();
 double defaultMemoryLimitBytes();

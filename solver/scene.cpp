@@ -787,13 +787,28 @@ void chooseStrategy(Reader& top, Scene& s, const Limits& limits) {
     if (s.strategyChoice == "auto") {
         // The solver's own memory against solver.coupled_memory_mb; the whole
         // run's (with its recorded series) against --max-memory.
-        const double solver = estimateMemoryBytes(s, Strategy::coupled, false);
-        const double total = estimateMemoryBytes(s, Strategy::coupled, true);
-        const bool fits = solver <= s.coupledMemoryLimitBytes, runFits = total <= s.maxMemoryBytes;
+        // A factor first; with solver.factorisation "auto", the Krylov solve
+        // (no factor) where the factor would not fit; the loops last.
+        double solver = estimateMemoryBytes(s, Strategy::coupled, false);
+        double total = estimateMemoryBytes(s, Strategy::coupled, true);
+        bool fits = solver <= s.coupledMemoryLimitBytes, runFits = total <= s.maxMemoryBytes;
+        const double factorNeed = solver;
+        std::string krylovNote;
+        if (!(fits && runFits) && s.coupledSolve.how == Factorisation::automatic && !s.propagate) {
+            const double ks = estimateMemoryBytes(s, Strategy::coupled, false, true), kt = estimateMemoryBytes(s, Strategy::coupled, true, true);
+            if (ks <= s.coupledMemoryLimitBytes && kt <= s.maxMemoryBytes) {
+                krylovNote = " with a factor; " + megabytes(ks) + " with the Krylov solve (solver.factorisation \"krylov\"), which it takes";
+                s.coupledSolve.how = Factorisation::krylov;
+                solver = ks;
+                total = kt;
+                fits = runFits = true;
+            }
+        }
         s.strategy = fits && runFits ? Strategy::coupled : Strategy::segregated;
         s.strategyReason = std::string(s.strategy == Strategy::coupled ? "coupled" : "segregated") +
-                           ": the coupled solve needs about " + megabytes(solver) + (fits ? ", within " : ", over ") +
-                           megabytes(s.coupledMemoryLimitBytes) + " (solver.coupled_memory_mb)" +
+                           ": the coupled solve needs about " +
+                           megabytes(factorNeed) + krylovNote + (fits ? ", within " : ", over ") + megabytes(s.coupledMemoryLimitBytes) +
+                           " (solver.coupled_memory_mb)" +
                            (runFits ? "" : ", and the run with it " + megabytes(total) + ", over " +
                                                megabytes(s.maxMemoryBytes) + " (--max-memory)");
         if (s.strategy == Strategy::segregated && s.propagate)

@@ -39,10 +39,11 @@ constexpr int kMumpsCommWorld = -987654;
 // the diagonal in that order).
 long choleskyFill(const Eigen::SparseMatrix<double>& A, void* symbolic) {
     const int n = static_cast<int>(A.rows());
-    std::vector<int> P(n), Q(n), fronts(n + 1);
-    int nr, nc, n1, nz, nfr, nchains;
-    std::vector<int> f1(n + 1), f2(n + 1), f3(n + 1), c1(n + 1), c2(n + 1), c3(n + 1);
-    if (umfpack_di_get_symbolic(&nr, &nc, &n1, &nz, &nfr, &nchains, P.data(), Q.data(), fronts.data(), f1.data(),
+    using L = SuiteSparse_long;
+    std::vector<L> P(n), Q(n), fronts(n + 1);
+    L nr, nc, n1, nz, nfr, nchains;
+    std::vector<L> f1(n + 1), f2(n + 1), f3(n + 1), c1(n + 1), c2(n + 1), c3(n + 1);
+    if (umfpack_dl_get_symbolic(&nr, &nc, &n1, &nz, &nfr, &nchains, P.data(), Q.data(), fronts.data(), f1.data(),
                                 f2.data(), f3.data(), c1.data(), c2.data(), c3.data(), symbolic) != UMFPACK_OK)
         return -1;
     // The upper triangle of the pattern of A + A^T.
@@ -74,9 +75,10 @@ long choleskyFill(const Eigen::SparseMatrix<double>& A, void* symbolic) {
     cs.sorted = 1;
     cs.packed = 1;
     long lnz = -1;
-    if (cholmod_factor* L = cholmod_analyze_p(&cs, Q.data(), nullptr, 0, &c)) {
+    std::vector<int> q(Q.begin(), Q.end());
+    if (cholmod_factor* F = cholmod_analyze_p(&cs, q.data(), nullptr, 0, &c)) {
         lnz = static_cast<long>(c.lnz);
-        cholmod_free_factor(&L, &c);
+        cholmod_free_factor(&F, &c);
     }
     cholmod_finish(&c);
     return lnz;
@@ -92,6 +94,7 @@ struct SparseDirect::Impl {
     void* numeric = nullptr;
     double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
     mutable Eigen::VectorXd work;
+    std::vector<SuiteSparse_long> ap, ai;  // A's indices, long, until factorised
 #ifdef UNIFSI_MUMPS
     mutable DMUMPS_STRUC_C mumps{};
     bool mumpsOn = false;
@@ -99,8 +102,8 @@ struct SparseDirect::Impl {
 #endif
 
     ~Impl() {
-        if (symbolic) umfpack_di_free_symbolic(&symbolic);
-        if (numeric) umfpack_di_free_numeric(&numeric);
+        if (symbolic) umfpack_dl_free_symbolic(&symbolic);
+        if (numeric) umfpack_dl_free_numeric(&numeric);
 #ifdef UNIFSI_MUMPS
         if (mumpsOn) {
             mumps.job = -2;
@@ -151,14 +154,18 @@ void SparseDirect::analyse(const Eigen::SparseMatrix<double>& A) {
         return;
     }
     if (lib_ == DirectLibrary::umfpack) {
-        umfpack_di_defaults(s.control);
+        umfpack_dl_defaults(s.control);
         s.control[UMFPACK_IRSTEP] = 0;
         // The symmetric strategy with METIS on A + A^T: on the coupled beams
         // a quarter to a tenth of the fill of the default (unsymmetric, COLAMD),
         // measured on 160x40 (2.1 against 19.2 million entries) and 640x160.
         s.control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
         s.control[UMFPACK_ORDERING] = UMFPACK_ORDERING_METIS;  // the caller checks the backward error; a step is then one pair of sweeps
-        const int status = umfpack_di_symbolic(s.n, s.n, A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr(), &s.symbolic,
+        // The long-index interface: with int indices UMFPACK's workspace
+        // bound (ten times the factor) overflows on 1280x320 ("out of memory").
+        s.ap.assign(A.outerIndexPtr(), A.outerIndexPtr() + s.n + 1);
+        s.ai.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+        const long status = umfpack_dl_symbolic(s.n, s.n, s.ap.data(), s.ai.data(), A.valuePtr(), &s.symbolic,
                                                s.control, s.info);
         if (status != UMFPACK_OK)
             throw std::runtime_error("UMFPACK's symbolic analysis failed (status " + std::to_string(status) + ")");
@@ -171,6 +178,11 @@ void SparseDirect::analyse(const Eigen::SparseMatrix<double>& A) {
         // 53.7 million entries on 640x160).
         estimatedEntries_ = 2 * choleskyFill(A, s.symbolic) - s.n;
         estimatedBytes_ = 1.25 * 8.0 * double(estimatedEntries_);
+        // The numeric factorisation's first allocation: by default 0.7 times
+        // UMFPACK's bound, which on 1280x320 passes what its int-sized
+        // workspace can address ("out of memory"); given here in units of
+        // 8 bytes from the count above (it grows if the pivots need more).
+        if (estimatedEntries_ > 0) s.control[UMFPACK_ALLOC_INIT] = -1.25 * double(estimatedEntries_);
         return;
     }
 #ifdef UNIFSI_MUMPS
@@ -220,13 +232,15 @@ void SparseDirect::factorise() {
         if (s.eigen.info() != Eigen::Success)
             throw std::runtime_error("the sparse LU failed (" + s.eigen.lastErrorMessage() + ")");
     } else if (lib_ == DirectLibrary::umfpack) {
-        const int status = umfpack_di_numeric(s.A->outerIndexPtr(), s.A->innerIndexPtr(), s.A->valuePtr(), s.symbolic,
+        const long status = umfpack_dl_numeric(s.ap.data(), s.ai.data(), s.A->valuePtr(), s.symbolic,
                                               &s.numeric, s.control, s.info);
         if (status == UMFPACK_WARNING_singular_matrix)
             throw std::runtime_error("UMFPACK: the matrix is singular");
         if (status == UMFPACK_ERROR_out_of_memory) throw std::runtime_error("UMFPACK: out of memory for the factor");
         if (status != UMFPACK_OK) throw std::runtime_error("UMFPACK's factorisation failed (status " + std::to_string(status) + ")");
-        umfpack_di_free_symbolic(&s.symbolic);
+        umfpack_dl_free_symbolic(&s.symbolic);
+        std::vector<SuiteSparse_long>().swap(s.ap);  // the factor holds what it needs
+        std::vector<SuiteSparse_long>().swap(s.ai);
         s.work.resize(s.n);
     } else {
 #ifdef UNIFSI_MUMPS
@@ -260,7 +274,7 @@ void SparseDirect::solveInPlace(Eigen::VectorXd& b) const {
         b = s.eigen.solve(r);
     } else if (lib_ == DirectLibrary::umfpack) {
         // Without refinement the matrix itself is not read.
-        umfpack_di_solve(UMFPACK_A, nullptr, nullptr, nullptr, s.work.data(), b.data(), s.numeric, s.control, nullptr);
+        umfpack_dl_solve(UMFPACK_A, nullptr, nullptr, nullptr, s.work.data(), b.data(), s.numeric, s.control, nullptr);
         b.swap(s.work);
     } else {
 #ifdef UNIFSI_MUMPS
@@ -298,8 +312,8 @@ long SparseDirect::factorEntries() const {
     const Impl& s = *impl_;
     if (lib_ == DirectLibrary::eigen) return long(s.eigen.nnzL() + s.eigen.nnzU());
     if (lib_ == DirectLibrary::umfpack) {
-        int lnz = 0, unz = 0, nr = 0, nc = 0, nzud = 0;
-        if (s.numeric) umfpack_di_get_lunz(&lnz, &unz, &nr, &nc, &nzud, s.numeric);
+        SuiteSparse_long lnz = 0, unz = 0, nr = 0, nc = 0, nzud = 0;
+        if (s.numeric) umfpack_dl_get_lunz(&lnz, &unz, &nr, &nc, &nzud, s.numeric);
         return long(lnz) + long(unz);
     }
 #ifdef UNIFSI_MUMPS

@@ -23,6 +23,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 using namespace unifsi;
@@ -138,6 +139,104 @@ std::string measure(const std::string& scenePath, const Case& c) {
     return o.str();
 }
 
+// A CSV line's fields (double quotes group a field holding commas).
+std::vector<std::string> fields(const std::string& line) {
+    std::vector<std::string> f(1);
+    bool quoted = false;
+    for (char c : line) {
+        if (c == '"') quoted = !quoted;
+        else if (c == ',' && !quoted) f.emplace_back();
+        else f.back() += c;
+    }
+    return f;
+}
+
+double number(const std::string& s) {
+    try {
+        return s.empty() ? NAN : std::stod(s);
+    } catch (const std::exception&) {
+        return NAN;
+    }
+}
+
+std::string cpuName() {
+    std::ifstream in("/proc/cpuinfo");
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+    return "unknown CPU";
+}
+
+// The tables: per formulation and scheme, every mesh and library; the solve's
+// cost per cell against the 40x10 one of the same formulation and scheme, and
+// the bytes of the factor read per solve (16 per entry: L and U, each value
+// read once forward or backward with its index half as wide) over its time.
+std::string markdown(const std::string& csv, double totalSeconds) {
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    const std::vector<std::string> head = fields(line);
+    std::vector<std::map<std::string, std::string>> rows;
+    while (std::getline(in, line)) {
+        const std::vector<std::string> f = fields(line);
+        std::map<std::string, std::string> r;
+        for (size_t k = 0; k < head.size() && k < f.size(); ++k) r[head[k]] = f[k];
+        rows.push_back(r);
+    }
+    std::map<std::string, double> base;  // formulation + scheme: the 40x10 auto solve's us per cell
+    for (const auto& r : rows)
+        if (r.at("mesh") == "40x10" && r.at("requested") == "auto")
+            base[r.at("formulation") + r.at("scheme")] = number(r.at("solve_us")) / number(r.at("cells"));
+    std::ostringstream o;
+    o << "# The coupled step's sparse direct solve, per library (make bench-factor)\n\n"
+      << "The 20x5 beam's coupled matrices (studies/scenes/beam20x5.json and beam20x5_vp.json, dt = 1e-4 s), "
+      << "equilibrated as the coupled step solves them; each configuration in a process of its own, one core ("
+      << cpuName() << ", " << unifsiBuild() << "; OpenBLAS on one thread). Program " << unifsiVersion() << ", "
+      << (std::isfinite(totalSeconds) ? fmt(totalSeconds / 60, 2) + " minutes in all" : std::string("tables from factor.csv")) << ".\n\n"
+      << "Columns: the solve `solver.factorisation` asked for (`auto`: what the coupled strategy chooses: the band LU "
+      << "on small meshes, UMFPACK above), the one used, the factor's entries (L and U; the band's envelope; the "
+      << "multigrid's stored entries), the size the symbolic analysis predicted (UMFPACK: CHOLMOD's count, "
+      << "1.25 x 8 bytes an entry; MUMPS: its INFOG(16)), the analysis and numeric factorisation, the coupled "
+      << "step's setup (probing, equilibration, factorisation), one solve with the factor (median of 5; the Krylov "
+      << "solve: from a zero guess, median of 2), that solve per cell against the 40x10 `auto` solve per cell of the "
+      << "same formulation and scheme, the factor's bytes read per solve (16 an entry) over the solve's time, the "
+      << "backward error max|J x - b| / (||J|| max|x| + max|b|) of a solve, the run's peak resident memory.\n\n";
+    std::string group;
+    for (const auto& r : rows) {
+        const std::string g = r.at("formulation") + ", " + r.at("scheme");
+        if (g != group) {
+            group = g;
+            o << "\n## " << g << "\n\n| mesh | asked | used | unknowns | factor entries (M) | predicted MB | analysis s | "
+                 "factor s | setup s | solve ms | per cell vs 40x10 | GB/s | backward error | peak MB |\n"
+                 "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        }
+        if (r.at("factorisation").rfind("failed", 0) == 0) {
+            o << "| " << r.at("mesh") << " | " << r.at("requested") << " | " << r.at("factorisation") << " |||||||||||\n";
+            continue;
+        }
+        const double cells = number(r.at("cells")), us = number(r.at("solve_us")), entries = number(r.at("factor_entries"));
+        const auto b = base.find(r.at("formulation") + r.at("scheme"));
+        const double ratio = b != base.end() ? us / cells / b->second : NAN;
+        const bool krylov = r.at("factorisation").rfind("BiCGSTAB", 0) == 0;
+        const double predicted = number(r.at("estimated_factor_mb"));
+        o << "| " << r.at("mesh") << " | " << r.at("requested") << " | " << r.at("factorisation")
+          << (krylov ? " (" + fmt(number(r.at("krylov_iterations")), 3) + " iterations)" : std::string()) << " | "
+          << r.at("unknowns") << " | " << fmt(entries / 1e6, 3) << " | " << (predicted > 0 ? fmt(predicted, 3) : "-") << " | "
+          << fmt(number(r.at("analysis_s")), 2) << " | " << fmt(number(r.at("factor_s")), 3) << " | "
+          << fmt(number(r.at("setup_s")), 3) << " | " << fmt(us / 1000, 3) << " | " << fmt(ratio, 3) << " | "
+          << (krylov ? "-" : fmt(16 * entries / (us * 1e-6) / 1e9, 3)) << " | " << fmt(number(r.at("backward_error")), 2)
+          << " | " << fmt(number(r.at("peak_memory_mb")), 4) << " |\n";
+    }
+    o << "\n## Is the displacement system symmetric?\n\n| mesh | ||J - J^T|| / ||J|| | off-diagonal pairs with J_ij J_ji <= 0 |\n|---|---|---|\n";
+    for (const auto& r : rows)
+        if (!r.at("asymmetry").empty() && r.at("scheme") == "euler")
+            o << "| " << r.at("mesh") << " | " << r.at("asymmetry") << " | " << r.at("sign_mismatch") << " |\n";
+    o << "\nA diagonal scaling D J can be symmetric only where J_ij and J_ji have the same sign (and the same "
+         "pattern); the fraction of pairs where they do not is the second column. So CHOLMOD (a Cholesky "
+         "factorisation) does not apply to the coupled system as it stands; UMFPACK's symmetric strategy uses "
+         "the symmetry of its pattern only.\n";
+    return o.str();
+}
+
 const char* usage =
     "usage: bench_factor [--quick] [--out DIR]\n"
     "The coupled step's sparse direct solve by MUMPS (METIS), UMFPACK and Eigen's SparseLU (COLAMD),\n"
@@ -145,7 +244,8 @@ const char* usage =
     "static, Euler and BDF2: factor entries, analysis, factorisation and solve times, peak memory,\n"
     "backward error; each in a process of its own.  Writes DIR/factor.csv and DIR/factor.md (default\n"
     "reports/bench).  About 30 minutes on one core; --quick: 40x10 to 160x40; --filter TEXT: only the\n"
-    "cases whose \"MESH FORMULATION SCHEME LIBRARY\" holds TEXT (e.g. \"160x40 displacement euler\").\n";
+    "cases whose \"MESH FORMULATION SCHEME LIBRARY\" holds TEXT (e.g. \"160x40 displacement euler\");\n"
+    "--markdown CSV: only write DIR/factor.md from a factor.csv made before.\n";
 
 }  // namespace
 
@@ -153,6 +253,7 @@ int main(int argc, char** argv) {
     std::string out = "reports/bench";
     bool quick = false;
     std::string filter;  // only the cases whose "mesh formulation scheme library" holds it
+    std::string fromCsv;  // --markdown: factor.md from this factor.csv, nothing run
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--help" || a == "-h") {
@@ -160,6 +261,8 @@ int main(int argc, char** argv) {
             return 0;
         } else if (a == "--quick") {
             quick = true;
+        } else if (a == "--markdown" && i + 1 < argc) {
+            fromCsv = argv[++i];
         } else if (a == "--filter" && i + 1 < argc) {
             filter = argv[++i];
         } else if (a == "--out" && i + 1 < argc) {
@@ -168,6 +271,18 @@ int main(int argc, char** argv) {
             std::cerr << "bench_factor: unknown argument '" << a << "'\n" << usage;
             return 2;
         }
+    }
+    if (!fromCsv.empty()) {
+        std::ifstream in(fromCsv);
+        if (!in) {
+            std::cerr << "bench_factor: cannot read " << fromCsv << "\n";
+            return 2;
+        }
+        std::stringstream ss;
+        ss << in.rdbuf();
+        makeDirectories(out);
+        writeFileAtomically(out + "/factor.md", markdown(ss.str(), NAN));
+        return 0;
     }
     const std::string scene = "studies/scenes/beam20x5.json", sceneVp = "studies/scenes/beam20x5_vp.json";
     std::vector<std::pair<int, int>> meshes = {{40, 10}, {80, 20}, {160, 40}, {320, 80}, {640, 160}, {1280, 320}};
@@ -228,6 +343,7 @@ int main(int argc, char** argv) {
             << (line.rfind("failed", 0) == 0 ? ",,\"" + line + "\",,,,,,,,,,," : line) << '\n';
     }
     writeFileAtomically(out + "/factor.csv", csv.str());
+    writeFileAtomically(out + "/factor.md", markdown(csv.str(), seconds(start)));
     std::fprintf(stderr, "bench_factor: %s/factor.csv (%.0f s)\n", out.c_str(), seconds(start));
     return 0;
 }

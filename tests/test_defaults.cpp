@@ -5,6 +5,7 @@
 // its segregated loops stopped unconverged (6% off, exit status 0) and damped
 // the vibration within one period.
 #include "beam.hpp"
+#include "resources.hpp"
 #include "run.hpp"
 #include "signal.hpp"
 #include "time_schemes.hpp"
@@ -167,14 +168,30 @@ TEST_CASE("auto falls back to the segregated loops above solver.coupled_memory_m
     const Scene s = parseScene(j);
     CHECK(s.strategy == Strategy::segregated);
     CHECK_THAT(s.strategyReason, Catch::Matchers::Contains("over 5.0 MB (solver.coupled_memory_mb)"));
-    // --max-memory below the coupled run but above the segregated one.
+    // --max-memory below the coupled run with a factor (about 12 MB here) but
+    // above it with the Krylov solve (9.5 MB): the Krylov solve, said.
     j["solver"] = json::object();
     Limits small;
-    small.maxMemoryBytes = 12.0 * 1048576;
+    small.maxMemoryBytes = 11.0 * 1048576;
+    const Scene k = parseScene(j, small);
+    CHECK(k.strategy == Strategy::coupled);
+    CHECK(k.coupledSolve.how == Factorisation::krylov);
+    CHECK_THAT(k.strategyReason, Catch::Matchers::Contains("with the Krylov solve"));
+    // Below that too, but above the segregated run: the loops (on 200x50,
+    // where the Krylov solve's 3 kB a cell and the loops' 2 differ by 12 MB).
+    j["mesh"]["nx"] = 200;
+    j["mesh"]["ny"] = 50;
+    const Scene big = parseScene(j);
+    const double loops = estimateMemoryBytes(big, Strategy::segregated),
+                 krylov = estimateMemoryBytes(big, Strategy::coupled, true, true);
+    REQUIRE(krylov > loops + 4 * 1048576);
+    small.maxMemoryBytes = 0.5 * (loops + krylov);
     const Scene m = parseScene(j, small);
     CHECK(m.strategy == Strategy::segregated);
-    CHECK_THAT(m.strategyReason, Catch::Matchers::Contains("over 12 MB (--max-memory)"));
+    CHECK_THAT(m.strategyReason, Catch::Matchers::Contains("(--max-memory)") && Catch::Matchers::Contains("over"));
     CHECK(m.memoryEstimateBytes <= small.maxMemoryBytes);
+    j["mesh"]["nx"] = 40;
+    j["mesh"]["ny"] = 10;
     // The estimate is above the measured peak of the same run (README, "Memory"):
     // 40x10 coupled Euler, displacement, measured 7.8 MB; segregated 5.8 MB.
     j["solver"] = json::object();
