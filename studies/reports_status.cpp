@@ -113,7 +113,7 @@ std::string firstDifference(const std::string& path, const std::string& a, const
             if (x != y) return "line " + std::to_string(i + 1) + " (the table's header) differs";
             continue;
         }
-        if (!table && (timingText(x) || timingText(y))) continue;
+        if (timingText(x) || timingText(y)) continue;  // a line (or a table's row) about wall times
         std::vector<std::string> cx = {x}, cy = {y};
         if (table) {
             cx = cellsOf(x, csv ? ',' : '|');
