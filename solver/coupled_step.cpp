@@ -339,11 +339,13 @@ void CoupledStep::factorise(const Mesh& mesh) {
         Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(Eigen::Map<const Eigen::VectorXi>(bandOf.data(), n));
         // Below this many envelope entries (4 MB of doubles) the band LU is
         // taken without analysing a sparse one; up to 16 MB if its envelope
-        // is at most twice the sparse factor's entries.  Measured
-        // (reports/bench/factor.md): on 80x20 the band (envelope 1.7 and 1.4
-        // times UMFPACK's entries, displacement and velocity-pressure) solves
-        // 1.9 and 2.1 times faster than UMFPACK; on 160x40 (2.2 and 1.8 times,
-        // 36 and 82 MB: out of cache) UMFPACK solves 3.7 and 2 times faster.
+        // is at most twice the sparse factor's entries.  Measured side by
+        // side on 80x20: the band (envelope 1.7 and 1.4 times UMFPACK's
+        // entries, displacement and velocity-pressure) solves 1.6 and 1.8
+        // times faster than UMFPACK (150 against 235 us, 332 against 606); on
+        // 160x40 (2.2 and 1.8 times, 36 and 82 MB: out of cache) UMFPACK's
+        // 1.4 and 5.1 ms (reports/bench/factor.md) against the band's 5.6 and
+        // 11.5 ms (reports/bench/bench.md).
         constexpr double kSmallBandEntries = 524288.0, kCachedBandEntries = 2097152.0;
         double sparseEntries = -1;  // the sparse factor's, once analysed
         {

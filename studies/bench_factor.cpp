@@ -170,7 +170,7 @@ std::string cpuName() {
 // cost per cell against the 40x10 one of the same formulation and scheme, and
 // the bytes of the factor read per solve (16 per entry: L and U, each value
 // read once forward or backward with its index half as wide) over its time.
-std::string markdown(const std::string& csv, double totalSeconds) {
+std::string markdown(const std::string& csv, double totalSeconds, const std::string& note = "") {
     std::istringstream in(csv);
     std::string line;
     std::getline(in, line);
@@ -182,6 +182,12 @@ std::string markdown(const std::string& csv, double totalSeconds) {
         for (size_t k = 0; k < head.size() && k < f.size(); ++k) r[head[k]] = f[k];
         rows.push_back(r);
     }
+    // One table per formulation and scheme, the meshes in order within it.
+    auto rank = [](const std::map<std::string, std::string>& r) {
+        const std::string& sc = r.at("scheme");
+        return std::make_pair(r.at("formulation"), sc == "static" ? 0 : sc == "euler" ? 1 : 2);
+    };
+    std::stable_sort(rows.begin(), rows.end(), [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
     std::map<std::string, double> base;  // formulation + scheme: the 40x10 auto solve's us per cell
     for (const auto& r : rows)
         if (r.at("mesh") == "40x10" && r.at("requested") == "auto")
@@ -192,6 +198,7 @@ std::string markdown(const std::string& csv, double totalSeconds) {
       << "equilibrated as the coupled step solves them; each configuration in a process of its own, one core ("
       << cpuName() << ", " << unifsiBuild() << "; OpenBLAS on one thread). Program " << unifsiVersion() << ", "
       << (std::isfinite(totalSeconds) ? fmt(totalSeconds / 60, 2) + " minutes in all" : std::string("tables from factor.csv")) << ".\n\n"
+      << (note.empty() ? std::string() : note + "\n\n")
       << "Columns: the solve `solver.factorisation` asked for (`auto`: what the coupled strategy chooses: the band LU "
       << "on small meshes, UMFPACK above), the one used, the factor's entries (L and U; the band's envelope; the "
       << "multigrid's stored entries), the size the symbolic analysis predicted (UMFPACK: CHOLMOD's count, "
@@ -245,7 +252,8 @@ const char* usage =
     "backward error; each in a process of its own.  Writes DIR/factor.csv and DIR/factor.md (default\n"
     "reports/bench).  About 30 minutes on one core; --quick: 40x10 to 160x40; --filter TEXT: only the\n"
     "cases whose \"MESH FORMULATION SCHEME LIBRARY\" holds TEXT (e.g. \"160x40 displacement euler\");\n"
-    "--markdown CSV: only write DIR/factor.md from a factor.csv made before.\n";
+    "--markdown CSV: only write DIR/factor.md from a factor.csv made before (--note TEXT: a paragraph\n"
+    "saying where its rows come from).\n";
 
 }  // namespace
 
@@ -254,6 +262,7 @@ int main(int argc, char** argv) {
     bool quick = false;
     std::string filter;  // only the cases whose "mesh formulation scheme library" holds it
     std::string fromCsv;  // --markdown: factor.md from this factor.csv, nothing run
+    std::string note;     // --note: a paragraph for factor.md (where its rows come from)
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--help" || a == "-h") {
@@ -261,6 +270,8 @@ int main(int argc, char** argv) {
             return 0;
         } else if (a == "--quick") {
             quick = true;
+        } else if (a == "--note" && i + 1 < argc) {
+            note = argv[++i];
         } else if (a == "--markdown" && i + 1 < argc) {
             fromCsv = argv[++i];
         } else if (a == "--filter" && i + 1 < argc) {
@@ -281,7 +292,7 @@ int main(int argc, char** argv) {
         std::stringstream ss;
         ss << in.rdbuf();
         makeDirectories(out);
-        writeFileAtomically(out + "/factor.md", markdown(ss.str(), NAN));
+        writeFileAtomically(out + "/factor.md", markdown(ss.str(), NAN, note));
         return 0;
     }
     const std::string scene = "studies/scenes/beam20x5.json", sceneVp = "studies/scenes/beam20x5_vp.json";
