@@ -114,6 +114,7 @@ check-deps:
 	for h in "Eigen/Core:Eigen (brew install eigen; dnf install eigen3-devel)" \
 	         "gsl/gsl_errno.h:GSL (brew install gsl; dnf install gsl-devel)" \
 	         "nlohmann/json.hpp:nlohmann-json (brew install nlohmann-json; dnf install json-devel)" \
+	         "suitesparse/umfpack.h:SuiteSparse (brew install suite-sparse; dnf install suitesparse-devel)" \
 	         "catch2/catch.hpp:Catch2 version 2, for make test only (dnf install catch2-devel; Homebrew has only version 3)"; do \
 	  header=$${h%%:*}; what=$${h#*:}; \
 	  printf '#include <%s>\n' "$$header" | $(CXX) $(filter-out -MMD -MP,$(CXXFLAGS)) -x c++ -fsyntax-only - >/dev/null 2>&1 || bad="$$bad\n  $$what"; \

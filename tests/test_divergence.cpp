@@ -5,8 +5,10 @@
 // t = 0.28 s on 20x5 cells, dt = 1e-4 s).
 #include "beam_scene.hpp"
 #include "run.hpp"
+#include "../studies/study.hpp"
 #include <catch2/catch.hpp>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 using namespace unifsi;
@@ -77,4 +79,25 @@ TEST_CASE("a failed solve keeps its records and names the key", "[divergence][di
     CHECK(row.rfind("0,", 0) == 0);
     CHECK_FALSE(std::getline(p, extra));
     // (A factor refused by the memory limit: tests/test_krylov.cpp, in-process.)
+}
+
+// A study that meets a failed run goes on with the others, keeps the failed
+// one's records, and fails at the end naming it (issue 35).
+TEST_CASE("a study's runner goes on past a failed run and names it", "[divergence][study]") {
+    json good = unifsi::test::beamScene(8, 2, "stress", 0.001);
+    good["time"] = {{"scheme", "static"}};
+    json bad = unifsi::test::beamScene(80, 20, "stress", 0.001);
+    bad["time"] = {{"scheme", "static"}};
+    bad["solver"] = {{"strategy", "coupled"}, {"factorisation", "krylov"}, {"krylov_max_iterations", 1}};
+    std::filesystem::remove_all("test-runner");
+    study::Runner runner("test-runner");
+    std::string message;
+    try {
+        runner.runAll({{"first-fails", bad}, {"second-runs", good}});
+    } catch (const std::exception& e) {
+        message = e.what();
+    }
+    CHECK_THAT(message, Catch::Matchers::Contains("1 of 2 runs failed: first-fails"));
+    CHECK(runner.summary("second-runs")["verdict"] == "ok");
+    CHECK(runner.summary("first-fails")["verdict"] == "failed");
 }
