@@ -47,7 +47,7 @@ EXERCISE_SRC   := $(wildcard studies/exercises/*/exercise.cpp)
 EXERCISE_NAMES := $(patsubst studies/exercises/%/exercise.cpp,%,$(EXERCISE_SRC))
 EXERCISE_BIN   := $(EXERCISE_NAMES:%=$(BUILD)/exercises/%)
 
-.PHONY: all exercises answers worksheets deps check-deps deps-pandoc deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-layered study-fsi study-waves study-stability study-tradeoff bench bench-factor bench-output reports-status render-paraview deps-paraview deps-slurm test-slurm deps-ssh test-sshlogin FORCE
+.PHONY: all exercises answers worksheets deps check-deps deps-pandoc deps-fuzz asan fuzz faults test help clean clean-reports study-beam study-dissipation study-cylinder study-layered study-fsi study-waves study-stability study-tradeoff bench bench-factor bench-output largest-runs reports-status render-paraview deps-paraview deps-slurm test-slurm deps-ssh test-sshlogin FORCE
 # Keep the object files of the study programs (make would delete them as intermediates).
 .SECONDARY:
 
@@ -79,6 +79,7 @@ help:
 	@echo "make fuzz         fuzz the scene reader with libFuzzer (FUZZ_SECONDS=600); corpus in tests/fuzz/corpus"
 	@echo "make faults       kill -9 runs and a study at random moments (FAULT_TRIALS=20 each) and check the results"
 	@echo "make deps         install missing Debian packages ($(PACKAGES); make test also $(TEST_PACKAGES))"
+	@echo "make largest-runs    the largest static and transient run of every study (a transient one for 5 steps; CI)"
 	@echo "make reports-status  whether each committed report is current (regenerates the beam report and the keys; CHECK=1 fails on a difference)"
 	@echo "  (any study) QUICK=1: its quick form, into build/quick/NAME"
 	@echo "make clean        remove build/;  make clean-reports  remove generated reports"
@@ -286,6 +287,12 @@ reports-status: all
 	$(MAKE) --no-print-directory study-beam
 	$(MAKE) --no-print-directory answers
 	$(BUILD)/reports_status $(if $(CHECK),--check)
+
+# The largest static and the largest transient run of every study, as the
+# study would run them (a transient one for its first 5 steps): the large
+# meshes' solve path on every CI run (studies/largest_runs.cpp).
+largest-runs: all
+	$(BUILD)/largest_runs --work $(BUILD)/largest
 
 # The cost of the VTK frames (reports/output/output_cost.md).
 bench-output: all
