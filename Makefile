@@ -15,7 +15,7 @@ override CXXFLAGS += -std=c++17 -Wall -Wextra -MMD -MP -isystem $(EIGEN_INC) $(i
 # analysis (SuiteSparse), on OpenBLAS; MUMPS only with MUMPS=1 (Debian's
 # sequential MUMPS depends on its MPI build: OpenMPI and ScaLAPACK).
 MUMPS    ?=
-LDLIBS   := $(if $(BREW),-L$(BREW)/lib) $(if $(MUMPS),-ldmumps_seq -lmumps_common_seq -lmpiseq_seq -lpord_seq) -lumfpack -lcholmod -lamd -lsuitesparseconfig -lgsl -lgslcblas -lm
+LDLIBS   := $(if $(BREW),-L$(BREW)/lib) $(if $(MUMPS),-ldmumps_seq -lsmumps_seq -lmumps_common_seq -lmpiseq_seq -lpord_seq) -lumfpack -lcholmod -lamd -lsuitesparseconfig -lgsl -lgslcblas -lm
 override CXXFLAGS += $(if $(MUMPS),-DUNIFSI_MUMPS)
 
 # Builds use every core unless a -j is given (GNU make 4.3 and later honour this).
@@ -276,8 +276,10 @@ render-paraview: deps-paraview
 # The sparse direct libraries on the coupled matrices (reports/bench/factor.md),
 # MUMPS among them: built apart, in build-mumps/, with MUMPS=1.
 # QUICK=1: 40x10 to 160x40 with the default build (no MUMPS rows).
+# VARIANTS=1: MUMPS in single precision and block low-rank against double
+# (reports/bench/mumps_variants.md).
 bench-factor: $(if $(QUICK),all,deps)
-	$(if $(QUICK),$(BUILD)/bench_factor $(call quick,bench),$(MAKE) BUILD=build-mumps MUMPS=1 build-mumps/bench_factor && build-mumps/bench_factor)
+	$(if $(QUICK),$(BUILD)/bench_factor $(call quick,bench),$(MAKE) BUILD=build-mumps MUMPS=1 build-mumps/bench_factor && build-mumps/bench_factor $(if $(VARIANTS),--mumps-variants))
 
 # Whether each committed report is current: the beam report and the exercise
 # keys regenerated and compared number by number with the committed ones (wall

@@ -17,6 +17,11 @@
 #include "study.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
+#ifdef UNIFSI_MUMPS
+#include <dmumps_c.h>
+#include <smumps_c.h>
+#endif
+#include <functional>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -139,6 +144,283 @@ std::string measure(const std::string& scenePath, const Case& c) {
     return o.str();
 }
 
+std::vector<std::string> fields(const std::string& line);
+double number(const std::string& s);
+std::string cpuName();
+
+#ifdef UNIFSI_MUMPS
+// --mumps-variants: what a smaller factor buys (issue 36's targets: memory and
+// the solve's cost are both the factor's size). MUMPS on the coupled step's
+// equilibrated matrix J in four forms: double full rank (the solver's
+// "mumps"), single precision, and block low-rank (BLR, ICNTL(35) = 2,
+// CNTL(7) the dropping threshold) in double and in single; a solve is refined
+// in double on J (x += S^-1 (b - J x)) until its backward error is at most
+// kRefineTarget, so every variant returns the same accuracy and its cost
+// counts every solve it needed.
+constexpr double kRefineTarget = 1e-14;
+constexpr int kMumpsComm = -987654;  // the sequential MUMPS's MPI_COMM_WORLD
+long mumpsEntries(int v) { return v >= 0 ? long(v) : -long(v) * 1000000L; }
+
+struct VariantSpec {
+    const char* name;
+    bool single;
+    double blr;  // CNTL(7); 0: full rank
+};
+constexpr VariantSpec kVariants[] = {{"double", false, 0}, {"single", true, 0}, {"double BLR 1e-8", false, 1e-8},
+                                     {"single BLR 1e-5", true, 1e-5}};
+
+double residentNow() {
+    std::ifstream in("/proc/self/status");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) * 1024.0;
+    return NAN;
+}
+
+// One variant (in a process of its own: its peak memory over what J took):
+// analysis s, factor s, entries, MUMPS's INFOG(22) MB, solve ms, solves, backward error, peak MB.
+template <class Struc, class Real>
+std::string mumpsVariant(void (*call)(Struc*), const Eigen::SparseMatrix<double>& A, const VariantSpec& v) {
+    {
+        std::ofstream clear("/proc/self/clear_refs");
+        clear << "5";  // VmHWM back to VmRSS: the peak below is this variant's
+    }
+    const double rss0 = residentNow();
+    const int n = int(A.rows());
+    std::vector<int> irn(A.nonZeros()), jcn(A.nonZeros());
+    std::vector<Real> a(A.nonZeros());
+    for (int j = 0; j < A.outerSize(); ++j)
+        for (int k = A.outerIndexPtr()[j]; k < A.outerIndexPtr()[j + 1]; ++k) {
+            irn[k] = A.innerIndexPtr()[k] + 1;
+            jcn[k] = j + 1;
+            a[k] = Real(A.valuePtr()[k]);
+        }
+    Struc m{};
+    m.comm_fortran = kMumpsComm;
+    m.par = 1;
+    m.sym = 0;
+    m.job = -1;
+    call(&m);
+    m.icntl[0] = m.icntl[1] = m.icntl[2] = -1;
+    m.icntl[3] = 0;
+    m.icntl[6] = 4;  // PORD, as the solver's MUMPS (deterministic)
+    m.icntl[7] = 0;  // J is equilibrated already
+    if (v.blr > 0) {
+        m.icntl[34] = 2;  // ICNTL(35): BLR in the factorisation and the solve
+        m.cntl[6] = Real(v.blr);
+    }
+    m.n = n;
+    m.nnz = A.nonZeros();
+    m.irn = irn.data();
+    m.jcn = jcn.data();
+    m.a = a.data();
+    auto t0 = std::chrono::steady_clock::now();
+    m.job = 1;
+    call(&m);
+    const double analysis = seconds(t0);
+    t0 = std::chrono::steady_clock::now();
+    for (int attempt = 0;; ++attempt) {
+        m.job = 2;
+        call(&m);
+        if ((m.infog[0] == -8 || m.infog[0] == -9) && attempt < 3) {
+            m.icntl[13] = 2 * std::max(m.icntl[13], 20);
+            continue;
+        }
+        break;
+    }
+    const double factor = seconds(t0);
+    if (m.infog[0] < 0) {
+        const int e = m.infog[0];
+        m.job = -2;
+        call(&m);
+        return "failed: MUMPS INFOG(1) = " + std::to_string(e);
+    }
+    // INFOG(35): the entries stored (after BLR compression; INFOG(29) without it)
+    const long entries = mumpsEntries(m.infog[34] != 0 ? m.infog[34] : m.infog[28]);
+    const int memMB = m.infog[21];                   // INFOG(22): MB effectively used by the factorisation
+    std::vector<Real> r(n);
+    auto solve = [&](const Eigen::VectorXd& b, Eigen::VectorXd& x, int& solves, double& be) {
+        double normA = 0;
+        {
+            Eigen::VectorXd rowSum = Eigen::VectorXd::Zero(n);
+            for (int j = 0; j < A.outerSize(); ++j)
+                for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) rowSum[it.row()] += std::abs(it.value());
+            normA = rowSum.maxCoeff();
+        }
+        x.setZero(n);
+        Eigen::VectorXd res = b;
+        for (solves = 0; solves < 20;) {
+            for (int i = 0; i < n; ++i) r[i] = Real(res[i]);
+            m.nrhs = 1;
+            m.lrhs = n;
+            m.rhs = r.data();
+            m.job = 3;
+            call(&m);
+            ++solves;
+            for (int i = 0; i < n; ++i) x[i] += double(r[i]);
+            res = b - A * x;
+            be = res.cwiseAbs().maxCoeff() / (normA * x.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff());
+            if (!(be > kRefineTarget)) break;
+        }
+    };
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
+    Eigen::VectorXd x;
+    int solves = 0;
+    double be = NAN;
+    std::vector<double> t;
+    for (int rep = 0; rep < 3; ++rep) {
+        t0 = std::chrono::steady_clock::now();
+        solve(b, x, solves, be);
+        t.push_back(1e3 * seconds(t0));
+    }
+    m.job = -2;
+    call(&m);
+    std::ostringstream o;
+    o.precision(6);
+    o << analysis << ',' << factor << ',' << entries << ',' << memMB << ',' << median(t) << ',' << solves << ',' << be << ','
+      << (peakResidentBytes() - rss0) / 1048576.0;
+    return o.str();
+}
+
+// The coupled step's equilibrated J of the case, without a factor: the Krylov
+// path with one iteration (its failure ends the step after J is built).
+Eigen::SparseMatrix<double> coupledMatrix(const std::string& scenePath, const Case& c) {
+    std::vector<std::string> sets = {"mesh.nx=" + std::to_string(c.nx), "mesh.ny=" + std::to_string(c.ny),
+                                     "formulation=\"" + c.formulation + "\"", "solver.strategy=\"coupled\"",
+                                     "solver.factorisation=\"krylov\"", "solver.krylov_max_iterations=1"};
+    if (c.scheme == "static") sets.push_back("time={\"scheme\":\"static\"}");
+    else sets.push_back("time.scheme=\"" + c.scheme + "\"");
+    Limits limits;
+    limits.maxMemoryBytes = 0.9 * physicalMemoryBytes();
+    Scene scene = loadScene(scenePath, sets, limits);
+    const Mesh mesh = buildMesh(scene.mesh);
+    auto form = makeFormulation(scene, mesh);
+    try {
+        if (c.scheme == "static") form->solveSteady();
+        else form->advance();
+    } catch (const std::exception&) {
+        // expected: one Krylov iteration does not converge
+    }
+    if (!form->coupledStep()) throw std::runtime_error("no coupled step");
+    return Eigen::SparseMatrix<double>(form->coupledStep()->equilibratedJacobian());
+}
+
+int mumpsVariants(const std::string& out, bool quick, const std::string& filter) {
+    const std::string scene = "studies/scenes/beam20x5.json", sceneVp = "studies/scenes/beam20x5_vp.json";
+    std::vector<Case> cases;
+    const std::vector<std::pair<int, int>> meshes = quick ? std::vector<std::pair<int, int>>{{80, 20}, {160, 40}}
+                                                          : std::vector<std::pair<int, int>>{{640, 160}, {1280, 320}};
+    for (const auto& [nx, ny] : meshes)
+        for (const std::string f : {"displacement", "velocity-pressure"})
+            for (const std::string sc : {"static", "euler"}) {
+                const std::string name = std::to_string(nx) + "x" + std::to_string(ny) + " " + f + " " + sc;
+                if (name.find(filter) == std::string::npos) continue;
+                cases.push_back({nx, ny, f, sc, "mumps"});
+            }
+    std::ostringstream csv;
+    csv << "mesh,cells,formulation,scheme,variant,unknowns,analysis_s,factor_s,factor_entries,mumps_memory_mb,solve_ms,"
+           "solves,backward_error,peak_memory_mb\n";
+    const auto start = std::chrono::steady_clock::now();
+    // A child per case builds J; a grandchild per variant factorises it.
+    auto inChild = [](const std::function<std::string()>& f) {
+        int fd[2];
+        if (pipe(fd) != 0) return std::string("failed: pipe");
+        const pid_t pid = fork();
+        if (pid == 0) {
+            close(fd[0]);
+            std::string line;
+            try {
+                line = f();
+            } catch (const std::exception& e) {
+                line = std::string("failed: ") + e.what();
+            }
+            (void)!write(fd[1], line.data(), line.size());
+            close(fd[1]);
+            _exit(0);
+        }
+        close(fd[1]);
+        std::string line;
+        char buf[4096];
+        for (ssize_t k; (k = read(fd[0], buf, sizeof buf)) > 0;) line.append(buf, k);
+        close(fd[0]);
+        int status = 0;
+        waitpid(pid, &status, 0);
+        return line.empty() ? "failed: the child died (status " + std::to_string(status) + ")" : line;
+    };
+    int done = 0;
+    for (const Case& c : cases) {
+        ++done;
+        std::fprintf(stderr, "[%d/%zu] %dx%d %s %s (%.0f s so far)\n", done, cases.size(), c.nx, c.ny, c.formulation.c_str(),
+                     c.scheme.c_str(), seconds(start));
+        const std::string lines = inChild([&]() {
+            const Eigen::SparseMatrix<double> A = coupledMatrix(c.formulation == "displacement" ? scene : sceneVp, c);
+            std::string all;
+            for (const VariantSpec& v : kVariants) {
+                std::fprintf(stderr, "  %s\n", v.name);
+                const std::string row = inChild([&]() {
+                    return v.single ? mumpsVariant<SMUMPS_STRUC_C, float>(smumps_c, A, v)
+                                    : mumpsVariant<DMUMPS_STRUC_C, double>(dmumps_c, A, v);
+                });
+                if (row.rfind("failed", 0) == 0) std::fprintf(stderr, "  %s\n", row.c_str());
+                all += std::string(v.name) + "," + std::to_string(A.rows()) + "," +
+                       (row.rfind("failed", 0) == 0 ? ",,,,,,\"" + row + "\"," : row) + "\n";
+            }
+            return all;
+        });
+        const std::string mesh = std::to_string(c.nx) + "x" + std::to_string(c.ny);
+        std::istringstream in(lines);
+        for (std::string l; std::getline(in, l);)
+            csv << mesh << ',' << long(c.nx) * c.ny << ',' << c.formulation << ',' << c.scheme << ',' << l << '\n';
+        if (lines.rfind("failed", 0) == 0) std::fprintf(stderr, "  %s\n", lines.c_str());
+    }
+    makeDirectories(out);
+    writeFileAtomically(out + "/mumps_variants.csv", csv.str());
+    // The tables: per case, each variant against the double full-rank factor.
+    std::ostringstream md;
+    md << "# A smaller factor: MUMPS in single precision and block low-rank (make bench-factor VARIANTS=1)\n\n"
+       << "The coupled step's equilibrated matrices of the 20x5 beam (dt = 1e-4 s), factorised by MUMPS (PORD "
+          "ordering, as the solver's `mumps`) in four forms: double precision full rank, single precision, and "
+          "block low-rank (ICNTL(35) = 2, dropping threshold CNTL(7)) in double and in single. Every solve is "
+          "refined in double on J until its backward error max|J x - b| / (||J|| max|x| + max|b|) is at most "
+       << kRefineTarget << " (at most 20 solves), so every variant returns the same accuracy; `solves` counts "
+          "them and the solve time includes them all (median of 3). Entries: MUMPS's INFOG(35) (the entries "
+          "stored, after compression; INFOG(29) for full rank); MUMPS MB: its INFOG(22), the memory its factorisation used; peak MB: the process's "
+          "peak resident memory over what it held before (the matrix copies and the factor). One core ("
+       << cpuName() << "; OpenBLAS on one thread), program " << unifsiVersion() << ", " << fmt(seconds(start) / 60, 2)
+       << " minutes in all.\n";
+    {
+        std::istringstream in(csv.str());
+        std::string line, group;
+        std::getline(in, line);
+        double ref = NAN, refEntries = NAN;
+        while (std::getline(in, line)) {
+            const std::vector<std::string> f = fields(line);
+            if (f.size() < 14) continue;
+            const std::string g = f[0] + " " + f[2] + ", " + f[3];
+            if (g != group) {
+                group = g;
+                ref = refEntries = NAN;
+                md << "\n## " << g << " (" << f[5] << " unknowns)\n\n| variant | factor entries (M) | vs double | MUMPS MB | "
+                      "peak MB | analysis s | factor s | solves | solve ms | vs double | backward error |\n"
+                      "|---|---|---|---|---|---|---|---|---|---|---|\n";
+            }
+            if (f[6].empty()) {
+                md << "| " << f[4] << " | " << f[12] << " ||||||||||\n";
+                continue;
+            }
+            const double entries = number(f[8]), ms = number(f[10]);
+            if (f[4] == "double") ref = ms, refEntries = entries;
+            md << "| " << f[4] << " | " << fmt(entries / 1e6, 3) << " | " << fmt(entries / refEntries, 3) << " | " << f[9]
+               << " | " << fmt(number(f[13]), 4) << " | " << fmt(number(f[6]), 3) << " | " << fmt(number(f[7]), 3) << " | "
+               << f[11] << " | " << fmt(ms, 3) << " | " << fmt(ms / ref, 3) << " | " << fmt(number(f[12]), 2) << " |\n";
+        }
+    }
+    writeFileAtomically(out + "/mumps_variants.md", md.str());
+    std::fprintf(stderr, "bench_factor: %s/mumps_variants.csv (%.0f s)\n", out.c_str(), seconds(start));
+    return 0;
+}
+#endif
+
 // A CSV line's fields (double quotes group a field holding commas).
 std::vector<std::string> fields(const std::string& line) {
     std::vector<std::string> f(1);
@@ -253,7 +535,10 @@ const char* usage =
     "reports/bench).  About 30 minutes on one core; --quick: 40x10 to 160x40; --filter TEXT: only the\n"
     "cases whose \"MESH FORMULATION SCHEME LIBRARY\" holds TEXT (e.g. \"160x40 displacement euler\");\n"
     "--markdown CSV: only write DIR/factor.md from a factor.csv made before (--note TEXT: a paragraph\n"
-    "saying where its rows come from).\n";
+    "saying where its rows come from).\n"
+    "--mumps-variants (a MUMPS build): MUMPS in double, single precision and block low-rank, each solve\n"
+    "refined in double to the same backward error, on 640x160 and 1280x320 (--quick: 80x20, 160x40),\n"
+    "both formulations, static and Euler: DIR/mumps_variants.csv and .md.\n";
 
 }  // namespace
 
@@ -263,6 +548,7 @@ int main(int argc, char** argv) {
     std::string filter;  // only the cases whose "mesh formulation scheme library" holds it
     std::string fromCsv;  // --markdown: factor.md from this factor.csv, nothing run
     std::string note;     // --note: a paragraph for factor.md (where its rows come from)
+    bool variants = false;  // --mumps-variants: MUMPS single / BLR against double
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--help" || a == "-h") {
@@ -274,6 +560,8 @@ int main(int argc, char** argv) {
             note = argv[++i];
         } else if (a == "--markdown" && i + 1 < argc) {
             fromCsv = argv[++i];
+        } else if (a == "--mumps-variants") {
+            variants = true;
         } else if (a == "--filter" && i + 1 < argc) {
             filter = argv[++i];
         } else if (a == "--out" && i + 1 < argc) {
@@ -294,6 +582,14 @@ int main(int argc, char** argv) {
         makeDirectories(out);
         writeFileAtomically(out + "/factor.md", markdown(ss.str(), NAN, note));
         return 0;
+    }
+    if (variants) {
+#ifdef UNIFSI_MUMPS
+        return mumpsVariants(out, quick, filter);
+#else
+        std::cerr << "bench_factor: --mumps-variants needs MUMPS (make bench-factor VARIANTS=1 builds it)\n";
+        return 2;
+#endif
     }
     const std::string scene = "studies/scenes/beam20x5.json", sceneVp = "studies/scenes/beam20x5_vp.json";
     std::vector<std::pair<int, int>> meshes = {{40, 10}, {80, 20}, {160, 40}, {320, 80}, {640, 160}, {1280, 320}};
