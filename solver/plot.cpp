@@ -172,25 +172,33 @@ std::string terminal(const std::string& format, int w, int h) {
     return "set terminal pngcairo" + size + " enhanced font 'DejaVu Sans,11'\n";
 }
 
-// One panel's data: the deformed nodes (pm3d grid, colour of the cell above
-// and to the right of each node: corners2color c3), the mesh lines across,
-// and the undeformed outline.
+// One panel's data: each cell a pm3d quadrangle of its own (a data block of
+// two scans of two nodes, all four carrying the cell's value), so that a cell
+// is drawn in one colour, its own, whichever corner gnuplot takes the colour
+// from; the mesh lines along the node rows and across them; the undeformed
+// outline.
 struct Panel {
-    std::string grid, cross, outline;
+    std::string cells, rows, cross, outline;
 };
 
 Panel writePanel(const TempDir& tmp, const std::string& tag, const VtsGrid& g, const std::vector<double>& v,
                  double scale, double factor) {
     const int nx = g.nx, ny = g.ny;
     auto X = [&](int i, int j) { return g.nodes[i + (nx + 1) * j] + scale * g.frame.nodeD[i + (nx + 1) * j]; };
-    std::ostringstream grid, cross, outline;
-    grid.precision(9), cross.precision(9), outline.precision(9);
-    for (int j = 0; j <= ny; ++j) {
-        for (int i = 0; i <= nx; ++i) {
-            const Vec2 x = X(i, j);
-            grid << x.x() << ' ' << x.y() << ' ' << factor * v[std::min(i, nx - 1) + nx * std::min(j, ny - 1)] << '\n';
+    std::ostringstream cells, rows, cross, outline;
+    cells.precision(9), rows.precision(9), cross.precision(9), outline.precision(9);
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+            const double c = factor * v[i + nx * j];
+            for (int b = 0; b < 2; ++b) {
+                for (int a = 0; a < 2; ++a) cells << X(i + a, j + b).x() << ' ' << X(i + a, j + b).y() << ' ' << c << '\n';
+                cells << '\n';
+            }
+            cells << '\n';
         }
-        grid << '\n';
+    for (int j = 0; j <= ny; ++j) {
+        for (int i = 0; i <= nx; ++i) rows << X(i, j).x() << ' ' << X(i, j).y() << '\n';
+        rows << "\n\n";
     }
     for (int i = 0; i <= nx; ++i) {
         for (int j = 0; j <= ny; ++j) cross << X(i, j).x() << ' ' << X(i, j).y() << '\n';
@@ -201,8 +209,10 @@ Panel writePanel(const TempDir& tmp, const std::string& tag, const VtsGrid& g, c
     for (int j = 1; j <= ny; ++j) node(nx, j);
     for (int i = nx - 1; i >= 0; --i) node(i, ny);
     for (int j = ny - 1; j >= 0; --j) node(0, j);
-    Panel p{tmp.path() + "/" + tag + "-grid.dat", tmp.path() + "/" + tag + "-cross.dat", tmp.path() + "/" + tag + "-outline.dat"};
-    writeFileAtomically(p.grid, grid.str());
+    const std::string base = tmp.path() + "/" + tag;
+    Panel p{base + "-cells.dat", base + "-rows.dat", base + "-cross.dat", base + "-outline.dat"};
+    writeFileAtomically(p.cells, cells.str());
+    writeFileAtomically(p.rows, rows.str());
     writeFileAtomically(p.cross, cross.str());
     writeFileAtomically(p.outline, outline.str());
     return p;
@@ -210,11 +220,11 @@ Panel writePanel(const TempDir& tmp, const std::string& tag, const VtsGrid& g, c
 
 std::string panelPlot(const Panel& p, double scale, bool meshLines) {
     // The legend's entries are lines (a pm3d entry has no sample to show).
-    std::string s = "splot " + gq(p.grid) + " using 1:2:(0):3 with pm3d notitle, \\\n  1/0 with lines lc rgb '#303030' title " +
+    std::string s = "splot " + gq(p.cells) + " using 1:2:(0):3 with pm3d notitle, \\\n  1/0 with lines lc rgb '#303030' title " +
                     gq("deformed mesh, displacement ×" + number(scale, 3)) + ", \\\n  " + gq(p.outline) +
                     " using 1:2:(0) with lines lc rgb 'black' dt 2 lw 1.5 title 'undeformed outline'";
     if (meshLines)
-        s += ", \\\n  " + gq(p.grid) + " using 1:2:(0) with lines lc rgb '#303030' lw 0.4 notitle, \\\n  " +
+        s += ", \\\n  " + gq(p.rows) + " using 1:2:(0) with lines lc rgb '#303030' lw 0.4 notitle, \\\n  " +
              gq(p.cross) + " using 1:2:(0) with lines lc rgb '#303030' lw 0.4 notitle";
     return s + "\n";
 }
@@ -355,8 +365,8 @@ std::string fieldFigure(const std::vector<Run>& runs, const PlotOptions& o, cons
     const Layout l = layoutFor(grids[0], grids.size() + (difference ? 1 : 0));
     const std::string tmpOut = target + ".tmp" + std::to_string(::getpid());
     std::string s = header(format, tmpOut, l.w, l.h);
-    s += "set view map\nset size ratio -1\nset pm3d map corners2color c3\nset style fill solid\n" + colours(lo, hi, factor);
-    s += "set cblabel " + gq(info.label + " [" + unit + "]") + "\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n";
+    s += "set view map\nset size ratio -1\nset pm3d map corners2color c1\nset style fill solid\n" + colours(lo, hi, factor);
+    s += "set cblabel " + gq(info.label + " [" + unit + "], one colour per cell") + "\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n";
     s += box.ranges() + "set key at screen 0.5, screen 0.05 center center horizontal maxrows 1 noenhanced\n";
     const bool meshLines = grids[0].nx * grids[0].ny <= 4000;
     if (runs.size() > 1) {
@@ -384,7 +394,7 @@ std::string fieldFigure(const std::vector<Run>& runs, const PlotOptions& o, cons
         for (size_t i = 0; i < d.size(); ++i) d[i] = values[1][i] - values[0][i], dlo = std::min(dlo, d[i]), dhi = std::max(dhi, d[i]);
         const auto [dfactor, dunit] = scaledUnit(info.unit, std::max(std::abs(dlo), std::abs(dhi)));
         const Panel p = writePanel(tmp, "diff", grids[1], d, scale, dfactor);
-        s += "set colorbox\n" + colours(dlo, dhi, dfactor) + "set cblabel " + gq("difference [" + dunit + "]") + "\nset title " +
+        s += "set colorbox\n" + colours(dlo, dhi, dfactor) + "set cblabel " + gq("difference [" + dunit + "], one colour per cell") + "\nset title " +
              gq(labels[1] + " minus " + labels[0]) + " noenhanced\n" + panelPlot(p, scale, meshLines);
     }
     if (runs.size() > 1) s += "unset multiplot\n";
@@ -410,8 +420,8 @@ std::string animation(const Run& r, const PlotOptions& o, const std::string& tar
     const Layout l = layoutFor(grids[0], 1);
     const std::string tmpOut = target + ".tmp" + std::to_string(::getpid());
     std::string s = header("gif", tmpOut, std::min(l.w, 900), std::min(l.h, 700));
-    s += "set view map\nset size ratio -1\nset pm3d map corners2color c3\n" + colours(lo, hi, factor);
-    s += "set cblabel " + gq(info.plain + " [" + unit + "]") + " noenhanced\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n" +
+    s += "set view map\nset size ratio -1\nset pm3d map corners2color c1\n" + colours(lo, hi, factor);
+    s += "set cblabel " + gq(info.plain + " [" + unit + "], one colour per cell") + " noenhanced\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n" +
          box.ranges() + "set key at screen 0.5, screen 0.05 center center horizontal maxrows 1 noenhanced\n";
     const bool meshLines = grids[0].nx * grids[0].ny <= 4000;
     for (size_t k = 0; k < grids.size(); ++k) {
