@@ -7,22 +7,26 @@ set datafile separator ","
 set grid
 set key outside right
 if (what eq "wave") {
-    set title "Plane pulse, water on steel (finest mesh): water at 0.25 m, steel at 0.75 m, both sides of the interface" noenhanced
+    # The legend below the data (six curves); the one-cell water probe as
+    # points, so that the cell-average line it follows stays visible.
+    set title "Plane pulse, water on steel (finest mesh)\nwater at 0.25 m, steel at 0.75 m, both sides of the interface" noenhanced
+    set key outside below center horizontal maxcols 2
     set xlabel "time t [ms]"
-    set ylabel "pressure or stress [kPa]"
-    plot data using ($1*1e3):($2/1e3) skip 1 with lines lw 2 lc 1 title "p, water at 0.25 m", \
-         data using ($1*1e3):(-$4/1e3) skip 1 with lines lw 2 lc 2 title "-s_xx, steel at 0.75 m", \
-         data using ($1*1e3):($3/1e3) skip 1 with lines lc 3 title "p = -tr(s)/3, steel at 0.75 m", \
+    set ylabel "pressure p or stress -σ_xx [kPa]"
+    plot data using ($1*1e3):($7/1e3) skip 1 every 12 with points pt 6 ps 0.6 lc 8 title "p, one water cell at 0.25 m (odd-even wave)", \
+         data using ($1*1e3):($2/1e3) skip 1 with lines lw 2 lc 1 title "p, water at 0.25 m", \
+         data using ($1*1e3):(-$4/1e3) skip 1 with lines lw 2 lc 2 title "-σ_xx, steel at 0.75 m", \
+         data using ($1*1e3):($3/1e3) skip 1 with lines lw 1.5 dt 4 lc 3 title "p = -tr(σ)/3, steel at 0.75 m", \
          data using ($1*1e3):($5/1e3) skip 1 with lines dt 2 lc 4 title "p, last water cell", \
-         data using ($1*1e3):($6/1e3) skip 1 with lines dt 2 lc 7 title "p, first steel cell", \
-         data using ($1*1e3):($7/1e3) skip 1 with lines lc 8 title "p, one water cell at 0.25 m (with the odd-even wave)"
+         data using ($1*1e3):($6/1e3) skip 1 with lines dt 2 lc 7 title "p, first steel cell"
 } else { if (what eq "profile") {
-    set title "Pulse at the water-steel interface (x = 0.5 m): p jumps, s_xx does not" noenhanced
+    set title "Pulse at the water-steel interface (x = 0.5 m): p jumps, σ_xx does not" noenhanced
     set xlabel "x [m]"
-    set ylabel "[kPa]"
+    set ylabel "pressure p or stress -σ_xx [kPa]"
+    set key outside below center horizontal
     set arrow from 0.5, graph 0 to 0.5, graph 1 nohead dt 3
-    plot data using 1:($2/1e3) skip 1 with lines lw 2 lc 1 title "p (water: the fluid's; steel: -tr(s)/3)", \
-         data using 1:(-$3/1e3) skip 1 with lines lw 2 dt 2 lc 2 title "-s_xx"
+    plot data using 1:($2/1e3) skip 1 with lines lw 2 lc 1 title "p (water: the fluid's; steel: -tr(σ)/3)", \
+         data using 1:(-$3/1e3) skip 1 with lines lw 2 dt 2 lc 2 title "-σ_xx"
 } else { if (what eq "suction") {
     set title "Couette flow with suction (Re = 10): steady u across the gap, finest mesh" noenhanced
     set xlabel "velocity u [m/s]"
