@@ -104,6 +104,31 @@ std::string number(double x, int digits = 4) {
     return o.str();
 }
 
+// x as a person writes it on a slide: 1000, 0.002, 1.2 (at most `digits`
+// significant digits, no exponent between 1e-4 and 1e6), else 2.5×10⁻⁷.
+std::string readable(double x, int digits = 3) {
+    if (x == 0 || !std::isfinite(x)) return number(x, digits);
+    const double a = std::abs(x);
+    if (a >= 1e-4 && a < 1e6) {
+        const int decimals = std::max(0, digits - 1 - int(std::floor(std::log10(a))));
+        std::ostringstream o;
+        o.setf(std::ios::fixed);
+        o.precision(decimals);
+        o << x;
+        std::string t = o.str();
+        if (t.find('.') != std::string::npos) {
+            while (t.back() == '0') t.pop_back();
+            if (t.back() == '.') t.pop_back();
+        }
+        return t;
+    }
+    static const char* sup[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+    const int e = int(std::floor(std::log10(a)));
+    std::string m = readable(x / std::pow(10.0, e), digits), ex = e < 0 ? "⁻" : "";
+    for (char c : std::to_string(std::abs(e))) ex += sup[c - '0'];
+    return (m == "1" ? std::string() : m == "-1" ? std::string("-") : m + "×") + "10" + ex;
+}
+
 // Values of a field per cell of a frame (Dmag derived).
 std::vector<double> fieldValues(const VtsGrid& g, const std::string& field, const std::string& where) {
     if (field == "Dmag") {
@@ -221,7 +246,7 @@ Panel writePanel(const TempDir& tmp, const std::string& tag, const VtsGrid& g, c
 std::string panelPlot(const Panel& p, double scale, bool meshLines) {
     // The legend's entries are lines (a pm3d entry has no sample to show).
     std::string s = "splot " + gq(p.cells) + " using 1:2:(0):3 with pm3d notitle, \\\n  1/0 with lines lc rgb '#303030' title " +
-                    gq("deformed mesh, displacement ×" + number(scale, 3)) + ", \\\n  " + gq(p.outline) +
+                    gq("deformed mesh, displacement ×" + readable(scale)) + ", \\\n  " + gq(p.outline) +
                     " using 1:2:(0) with lines lc rgb 'black' dt 2 lw 1.5 title 'undeformed outline'";
     if (meshLines)
         s += ", \\\n  " + gq(p.rows) + " using 1:2:(0) with lines lc rgb '#303030' lw 0.4 notitle, \\\n  " +
@@ -233,17 +258,32 @@ std::string panelPlot(const Panel& p, double scale, bool meshLines) {
 // diverging palette centred on zero for values of both signs, a sequential
 // one otherwise (the strongest colour at the largest magnitude).
 std::string colours(double lo, double hi, double factor) {
-    const std::string range = "set cbrange [";
+    const std::string range = "set cbrange [", format = "set format cb '%g'\n";
     if (lo < 0 && hi > 0) {
         const double m = std::max(-lo, hi) * factor;
-        return "set palette defined (0 '#2140a8', 0.25 '#6fa0e0', 0.5 '#f7f7f7', 0.75 '#f08060', 1 '#a81b1b')\n" + range +
+        return format + "set palette defined (0 '#2140a8', 0.25 '#6fa0e0', 0.5 '#f7f7f7', 0.75 '#f08060', 1 '#a81b1b')\n" + range +
                number(-m, 8) + ":" + number(m, 8) + "]\n";
     }
     const bool negative = hi <= 0 && lo < 0;
-    std::string s = negative ? "set palette defined (0 '#1a0c40', 0.4 '#b73779', 0.7 '#fc8961', 1 '#fcfdbf')\n"
-                             : "set palette defined (0 '#fcfdbf', 0.3 '#fc8961', 0.6 '#b73779', 1 '#1a0c40')\n";
+    std::string s = format + (negative ? "set palette defined (0 '#1a0c40', 0.4 '#b73779', 0.7 '#fc8961', 1 '#fcfdbf')\n"
+                             : "set palette defined (0 '#fcfdbf', 0.3 '#fc8961', 0.6 '#b73779', 1 '#1a0c40')\n");
     if (hi > lo) s += range + number(lo * factor, 8) + ":" + number(hi * factor, 8) + "]\n";
     return s;
+}
+
+// A transient run's frame of largest displacement (max over the nodes of
+// |D|): the default picture, which shows the motion at its fullest (the last
+// frame may catch the structure passing its rest position).
+size_t largestFrame(const Run& r) {
+    size_t best = r.frames.size() - 1;
+    double most = -1;
+    for (size_t k = 0; k < r.frames.size(); ++k) {
+        const VtsGrid g = readVts(r.dir + "/" + r.frames[k].second);
+        double m = 0;
+        for (const Vec2& d : g.frame.nodeD) m = std::max(m, d.norm());
+        if (m > most) most = m, best = k;
+    }
+    return best;
 }
 
 size_t nearestFrame(const Run& r, double t) {
@@ -344,12 +384,15 @@ std::string fieldFigure(const std::vector<Run>& runs, const PlotOptions& o, cons
     const FieldInfo info = fieldInfo(o.field);
     std::vector<VtsGrid> grids;
     std::vector<double> times;
+    std::vector<bool> picked;  // the frame of largest displacement (no --time)
     for (size_t i = 0; i < runs.size(); ++i) {
         const Run& r = runs[i];
         const double t = o.times.empty() ? -1.0 : o.times.size() == 1 ? o.times[0] : o.times[i];
-        const size_t k = nearestFrame(r, t);
+        const bool largest = o.times.empty() && !r.scene.time.steady && r.frames.size() > 1;
+        const size_t k = largest ? largestFrame(r) : nearestFrame(r, t);
         grids.push_back(readVts(r.dir + "/" + r.frames[k].second));
         times.push_back(r.frames[k].first);
+        picked.push_back(largest);
     }
     std::vector<std::string> dirs;
     for (const Run& r : runs) dirs.push_back(r.dir);
@@ -375,7 +418,10 @@ std::string fieldFigure(const std::vector<Run>& runs, const PlotOptions& o, cons
              " margins 0.08,0.86,0.14,0.9 spacing 0.1,0.12 title " + gq(info.plain + " of " + runs[0].scene.title) +
              " noenhanced\n";
     }
-    auto when = [&](size_t k) { return runs[k].scene.time.steady ? std::string("static") : "t = " + number(times[k], 5) + " s"; };
+    auto when = [&](size_t k) {
+        return runs[k].scene.time.steady ? std::string("static")
+                                         : "t = " + readable(times[k], 5) + " s" + (picked[k] ? " (largest displacement)" : "");
+    };
     std::vector<std::string> labels;
     for (size_t k = 0; k < grids.size(); ++k) labels.push_back(k < o.labels.size() ? o.labels[k] : formulationLabel(runs[k].scene));
     for (size_t k = 0; k < grids.size(); ++k) {
@@ -484,7 +530,10 @@ std::vector<Reference> references(const Scene& s, const ProbeSpec& p, const std:
         const an::PlaneMaterial m = s.material.plane == Plane::strain ? an::planeStrainEquivalent(E, nu) : an::PlaneMaterial{E, nu};
         const double d = an::cantileverEndDeflection(b[1].traction.y(), s.mesh.length, s.mesh.height, m.E, m.nu);
         out.push_back({d, "static deflection δ (Eq. 19)"});
-        if (!s.time.steady) out.push_back({2 * d, "2δ: the peak of a load applied at once"});
+        // 2δ is the first peak of a load applied at once to a beam at rest,
+        // and of nothing else (a ramp, a released beam, a harmonic load).
+        if (!s.time.steady && s.initial.atRest() && b[1].history.constant())
+            out.push_back({2 * d, "2δ: the peak of a load applied at once"});
     }
     if (s.mesh.type == "annulus" && s.material.plane == Plane::strain && is(Side::left, "traction") &&
         b[0].traction.norm() == 0 && free(Side::right) && is(Side::bottom, "symmetry") && is(Side::top, "symmetry")) {
@@ -538,7 +587,10 @@ std::string probesFigure(const Run& r, const std::string& target, const TempDir&
     const std::string tmpOut = target + ".tmp" + std::to_string(::getpid());
     std::string s = header(format, tmpOut, 1000, std::min(2400, 140 + 330 * rows));
     s += "set multiplot layout " + std::to_string(rows) + ",1 title " + gq(r.scene.title) + " noenhanced\n";
-    s += "set key outside right top vertical noenhanced\nset grid\nset lmargin at screen 0.09\nset rmargin at screen 0.6\n";
+    // A static run's values beside their references, labelled with both and
+    // the difference, over the whole width; a time series' legend to the right.
+    s += steady ? "set key inside center top horizontal noenhanced\nset grid\nset lmargin at screen 0.09\nset rmargin at screen 0.95\n"
+                : "set key outside right top vertical noenhanced\nset grid\nset lmargin at screen 0.09\nset rmargin at screen 0.6\n";
     static const char* colours[] = {"#1f5fa8", "#c0392b", "#27864a", "#8e44ad", "#d98a00", "#2c3e50", "#16a085", "#7f8c8d"};
     for (const Group& g : groups) {
         double maxAbs = 0;
@@ -563,26 +615,45 @@ std::string probesFigure(const Run& r, const std::string& target, const TempDir&
             std::string tics;
             for (size_t i = 0; i < g.columns.size(); ++i) tics += (i ? ", " : "") + gq(g.columns[i]) + " " + std::to_string(i);
             s += "set xtics (" + tics + ")\nset xrange [-0.5:" + number(g.columns.size() - 0.5) + "]\nset xlabel 'component'\n";
-            std::ostringstream pts, refs;
-            pts.precision(12), refs.precision(12);
+            std::ostringstream pts, refs, labels;
+            pts.precision(12), refs.precision(12), labels.precision(12);
+            double top = 0, bottom = 0;
             for (size_t i = 0; i < g.columns.size(); ++i) {
-                pts << i << ' ' << factor * t.rows.back()[columnIndex(g.probe + "_" + g.columns[i]) - 1] << '\n';
-                for (const auto& ref : references(r.scene, probe, g.columns[i])) refs << i << ' ' << factor * ref.value << '\n';
+                const double v = factor * t.rows.back()[columnIndex(g.probe + "_" + g.columns[i]) - 1];
+                pts << i << ' ' << v << '\n';
+                std::string text = readable(v, 5) + " " + unit;
+                for (const auto& ref : references(r.scene, probe, g.columns[i])) {
+                    refs << i << ' ' << factor * ref.value << '\n';
+                    text += "\\n" + ref.label + ":\\n" + readable(factor * ref.value, 5) + " " + unit +
+                            (ref.value != 0 ? "\\n(computed " + readable(100 * (v / (factor * ref.value) - 1), 3) + "%)" : std::string());
+                    top = std::max(top, factor * ref.value), bottom = std::min(bottom, factor * ref.value);
+                }
+                top = std::max(top, v), bottom = std::min(bottom, v);
+                labels << i << " \"" << text << "\"\n";
             }
+            // Room above and below the values for their labels.
+            const double span = std::max(top - bottom, 1e-300);
+            // The labels in a row above every marker.
+            s += "set yrange [" + number(bottom - 0.15 * span, 8) + ":" + number(top + 0.9 * span, 8) + "]\n";
+            const std::string lf = tmp.path() + "/labels-" + g.probe + g.unit + ".dat";
+            writeFileAtomically(lf, labels.str());
             const std::string pf = tmp.path() + "/pts-" + g.probe + g.unit + ".dat", rf = tmp.path() + "/refs-" + g.probe + g.unit + ".dat";
             writeFileAtomically(pf, pts.str());
             writeFileAtomically(rf, refs.str() + "\n");
             parts.push_back(gq(pf) + " using 1:2 with points pt 7 ps 1.6 lc rgb '#1f5fa8' title 'computed'");
             if (!refs.str().empty()) parts.push_back(gq(rf) + " using 1:2 with points pt 2 ps 2.2 lw 2 lc rgb '#c0392b' title 'analytic'");
+            parts.push_back(gq(lf) + " using 1:(" + number(top + 0.5 * span, 12) + "):2 with labels center font ',9' notitle");
         } else {
-            s += "unset xtics\nset xtics\nset autoscale x\nset xlabel 't [s]'\n";
+            s += "unset xtics\nset xtics\nset autoscale x\nset autoscale y\nset xlabel 't [s]'\n";
             for (const auto& c : g.columns) {
                 const char* col = colours[colour++ % 8];
                 parts.push_back(gq(data) + " using 1:($" + std::to_string(columnIndex(g.probe + "_" + c)) + "*" +
                                 number(factor, 17) + ") with lines lw 1.5 lc rgb '" + col + "' title " + gq(c));
+                // References dashed (data solid), each its own dash: δ dashed, 2δ dotted.
+                int dash = 2;
                 for (const auto& ref : references(r.scene, probe, c))
-                    parts.push_back(number(factor * ref.value, 12) + " with lines dt 2 lw 1.5 lc rgb '" + col + "' title " +
-                                    gq(c + ": " + ref.label));
+                    parts.push_back(number(factor * ref.value, 12) + " with lines dt " + std::to_string(dash++) + " lw 1.5 lc rgb '" +
+                                    col + "' title " + gq(c + ": " + ref.label));
             }
         }
         s += "plot ";
