@@ -4,11 +4,13 @@
 if (term eq "png") { set terminal pngcairo size 1000,600 font ",11" } else { if (term eq "svg") { set terminal svg size 1000,600 } else { set terminal pdfcairo size 6in,3.6in } }
 set output out
 set datafile separator ","
-set key top right
+# The legend below the data; room above the highest line (2δ would lie on the frame).
+set key outside below center horizontal
+set offsets 0, 0, graph 0.08, 0
 set grid
 set title title
 set xlabel "time t [s]"
 set ylabel "end displacement D_y [m]"
 plot data using 1:2 skip 1 with lines lw 1.5 title "velocity-pressure (BDF2, dt = 1e-4 s)", \
      (static_ + 0) with lines dt 2 lc rgb "#555555" title "analytic static deflection (Eq. 19)", \
-     (maximum + 0) with lines dt 3 lc rgb "#aa0000" title "analytic maximum 2{/Symbol d}"
+     (maximum + 0) with lines dt 3 lc rgb "#aa0000" title "analytic maximum 2{/Symbol d} (a load applied at once)"
