@@ -379,6 +379,66 @@ Scaled scaleFrames(const std::vector<VtsGrid>& grids, const std::vector<std::str
     return sc;
 }
 
+// A strip (one side over 20 times the other: a 1.5 m x 0.01 m wall) is
+// unreadable as a coloured map; it is drawn as the field along its length
+// instead, a line per row of cells (at most 5 rows: the first, the middle and
+// the last when there are more).
+bool isStrip(const VtsGrid& g) {
+    Box b;
+    b.add(g, 0.0);
+    const double w = b.x1 - b.x0, h = b.y1 - b.y0;
+    return std::min(w, h) > 0 && std::max(w, h) > 20 * std::min(w, h);
+}
+
+std::string stripFigure(const std::vector<Run>& runs, const std::vector<VtsGrid>& grids, const std::vector<double>& times,
+                        const std::vector<bool>& picked, const Scaled& sc, const FieldInfo& info, const std::string& target,
+                        const TempDir& tmp, const std::string& format) {
+    Box b;
+    b.add(grids[0], 0.0);
+    const bool alongX = b.x1 - b.x0 >= b.y1 - b.y0;
+    const std::string tmpOut = target + ".tmp" + std::to_string(::getpid());
+    std::string s = header(format, tmpOut, 1000, 600);
+    s += "set grid\nset key outside below center horizontal noenhanced\nset xlabel " + gq(alongX ? "x [m]" : "y [m]") +
+         "\nset ylabel " + gq(info.plain + " [" + sc.unit + "]") + " noenhanced\n";
+    std::string title = runs[0].scene.title + "\n" + info.plain + " along the strip (cell values, a line per row of cells), ";
+    title += runs[0].scene.time.steady ? std::string("static")
+                                       : "t = " + readable(times[0], 5) + " s" + (picked[0] ? " (largest displacement)" : "");
+    s += "set title " + gq(title) + " noenhanced\n";
+    static const char* colours[] = {"#1f5fa8", "#c0392b", "#27864a", "#8e44ad", "#d98a00", "#2c3e50"};
+    std::vector<std::string> parts;
+    for (size_t k = 0; k < grids.size(); ++k) {
+        const VtsGrid& g = grids[k];
+        // Rows across the strip's short side: j across x-long strips, i across y-long ones.
+        const int n = alongX ? g.ny : g.nx, along = alongX ? g.nx : g.ny;
+        std::vector<int> rows;
+        if (n <= 5) for (int r = 0; r < n; ++r) rows.push_back(r);
+        else rows = {0, n / 2, n - 1};
+        for (size_t q = 0; q < rows.size(); ++q) {
+            std::ostringstream d;
+            d.precision(12);
+            for (int a = 0; a < along; ++a) {
+                const int i = alongX ? a : rows[q], j = alongX ? rows[q] : a;
+                const Vec2 c = 0.25 * (g.nodes[i + (g.nx + 1) * j] + g.nodes[i + 1 + (g.nx + 1) * j] +
+                                       g.nodes[i + (g.nx + 1) * (j + 1)] + g.nodes[i + 1 + (g.nx + 1) * (j + 1)]);
+                d << (alongX ? c.x() : c.y()) << ' ' << sc.factor * sc.values[k][i + g.nx * j] << '\n';
+            }
+            const std::string f = tmp.path() + "/strip-" + std::to_string(k) + "-" + std::to_string(q) + ".dat";
+            writeFileAtomically(f, d.str());
+            const Vec2 c0 = g.nodes[(alongX ? 0 : rows[q]) + (g.nx + 1) * (alongX ? rows[q] : 0)];
+            std::string label = (runs.size() > 1 ? formulationLabel(runs[k].scene) + ", " : std::string()) +
+                                (alongX ? "row " : "column ") + std::to_string(rows[q] + 1) + " of " + std::to_string(n) +
+                                (alongX ? " (y from " + readable(c0.y(), 4) + " m)" : " (x from " + readable(c0.x(), 4) + " m)");
+            parts.push_back(gq(f) + " using 1:2 with lines lw 1.5 dt " + std::to_string(int(q) + 1) + " lc rgb '" +
+                            colours[k % 6] + "' title " + gq(label));
+        }
+    }
+    s += "plot ";
+    for (size_t i = 0; i < parts.size(); ++i) s += (i ? ", \\\n  " : "") + parts[i];
+    s += "\n";
+    runGnuplot(tmp, s, tmpOut, target);
+    return target;
+}
+
 std::string fieldFigure(const std::vector<Run>& runs, const PlotOptions& o, const std::string& target, const TempDir& tmp,
                         const std::string& format) {
     const FieldInfo info = fieldInfo(o.field);
@@ -401,6 +461,7 @@ std::string fieldFigure(const std::vector<Run>& runs, const PlotOptions& o, cons
     const std::string& unit = sc.unit;
     const std::vector<std::vector<double>>& values = sc.values;
     const Box& box = sc.box;
+    if (isStrip(grids[0])) return stripFigure(runs, grids, times, picked, sc, info, target, tmp, format);
     // --difference: a last panel with the second run's field minus the first's.
     const bool difference = o.difference;
     if (difference && (runs.size() != 2 || grids[0].nx != grids[1].nx || grids[0].ny != grids[1].ny))
