@@ -1,7 +1,7 @@
 // The classroom exercises in their quick form (build/exercises/NN-name
 // --quick --answers): each writes its tables and its answer key, and the key's
 // central numbers agree with the theory the worksheet teaches.
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -14,13 +14,15 @@
 namespace {
 
 // Runs the exercise from the top folder (it reads its scene from there) into build/test-exercises/NAME.
-std::string runExercise(const std::string& name) {
+// extra: the worksheet's own --set arguments for a task (into NAME-TAG).
+std::string runExercise(const std::string& name, const std::string& extra = "", const std::string& tag = "") {
     const std::string b = std::filesystem::current_path().filename().string();  // build/ (build-asan/ for make asan)
-    const std::string out = b + "/test-exercises/" + name;
-    const std::string cmd = "cd .. && rm -rf " + out + " && " + b + "/exercises/" + name + " --quick --answers --out " + out + " 2>/dev/null";
+    const std::string dir = "test-exercises/" + name + (tag.empty() ? "" : "-" + tag), out = b + "/" + dir;
+    const std::string cmd = "cd .. && rm -rf " + out + " && " + b + "/exercises/" + name + " --quick --answers --out " + out +
+                            (extra.empty() ? "" : " " + extra) + " 2>/dev/null";
     REQUIRE(std::system(cmd.c_str()) == 0);
-    REQUIRE(std::filesystem::exists("test-exercises/" + name + "/answers.md"));
-    return "test-exercises/" + name;
+    REQUIRE(std::filesystem::exists(dir + "/answers.md"));
+    return dir;
 }
 
 // A CSV by header name: rows of fields.
@@ -68,6 +70,22 @@ TEST_CASE("exercise 01: the observed order and Richardson's value against Eq. 19
     // Eq. 19 lets the clamped section warp; the scene clamps it whole: 0.43% stiffer, measured.
     CHECK(std::abs(richardson / timoshenko - 1) < 0.01);
     CHECK(t.number(2, "observed_order") == Approx(p).epsilon(1e-3));
+}
+
+TEST_CASE("exercise 01, task 4 as the worksheet runs it (SET='mesh.length=20'): the tip's deflection, not the midpoint's",
+          "[exercise]") {
+    const std::string dir = runExercise("01-cantilever", "--set mesh.length=20", "task4");
+    const Table t = readTable(dir + "/deflection.csv");
+    REQUIRE(t.rows.size() == 3);
+    const double d1 = t.number(0, "tip_deflection_m"), d2 = t.number(1, "tip_deflection_m"), d3 = t.number(2, "tip_deflection_m");
+    const double p = std::log2((d2 - d1) / (d3 - d2)), richardson = d3 + (d3 - d2) / (std::pow(2.0, p) - 1);
+    // Eq. 19 at L = 20 m: 4 tau L^3/(E h^2) [1 + 3/4 (1 + nu)(h/L)^2] = 0.801950 m (the midpoint's
+    // deflection, which a probe left at x = 10 m reads, is 0.251 m).
+    const double timoshenko = 4 * 1e5 * 8000 / 4e9 * (1 + 0.75 * 1.3 / 400);
+    INFO("Richardson " << richardson << " m, Eq. 19 " << timoshenko << " m");
+    // The whole clamped section is stiffer than Eq. 19's warping one, by less at L/h = 20 than at 10 (0.43%).
+    CHECK(richardson < timoshenko);
+    CHECK(std::abs(richardson / timoshenko - 1) < 0.004);
 }
 
 TEST_CASE("exercise 04: Euler's loss per period within 1 point of its amplification factor, BDF2's below the resolution",
@@ -140,6 +158,25 @@ TEST_CASE("exercise 09: the front travels at sqrt((lambda + 2 mu)/rho) and smear
     CHECK(t.number(2, "front_width_m") > 2 * t.number(1, "front_width_m"));  // C = 4 smears (measured 3.3x)
 }
 
+TEST_CASE("exercise 09, task 4 as the worksheet runs it (the top side free): the plate speed sqrt(E/(rho(1-nu^2))), not sqrt(E/rho)",
+          "[exercise]") {
+    const std::string dir =
+        runExercise("09-waves", "--set boundaries.top.type=traction --set 'boundaries.top.traction=[0,0]'", "task4");
+    const Table t = readTable(dir + "/waves.csv");
+    REQUIRE(t.rows.size() == 3);
+    const double plate = std::sqrt(4e9 / (1450 * (1 - 0.09))), bar = std::sqrt(4e9 / 1450), rollers = std::sqrt(4e9 * 0.7 / (1.3 * 0.4) / 1450);
+    // The key's reference is the plate speed (1741 m/s): exact_5_s = 5 m / c.
+    CHECK(t.number(0, "exact_5_s") == Approx(5 / plate).epsilon(1e-4));
+    // The measured speeds: dispersed below the long-wave limit (the strip is 0.5 m wide), within 10% of it,
+    // and far from the rollers' 1927 m/s.
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+        const double v = t.number(r, "measured_speed_m_s");
+        INFO("run " << r << ": " << v << " m/s; plate " << plate << ", bar " << bar << ", rollers " << rollers);
+        CHECK(std::abs(v / plate - 1) < 0.1);
+        CHECK(v < 0.95 * rollers);
+    }
+}
+
 TEST_CASE("exercise 07: both pressure conditions near the displacement formulation, traction balance nearer Hooke's law",
           "[exercise]") {
     const std::string dir = runExercise("07-pressure");
@@ -174,6 +211,24 @@ TEST_CASE("exercise 05: the paper's 2x4 loops diverge at Courant number 3.9, the
             CHECK(t.at(r, "diverged") == "yes");  // measured: at steps 35 and 23
         }
     }
+}
+
+TEST_CASE("exercise 05, task 4 as the worksheet runs it (SET='piso.outer=20'): 20 outer loops hold Courant number 3.9",
+          "[exercise]") {
+    const std::string dir = runExercise("05-stability", "--set piso.outer=20", "task4");
+    const Table t = readTable(dir + "/stability.csv");
+    REQUIRE(t.rows.size() == 4);  // quick: dt = 1e-3 and 3e-3 s, segregated and coupled
+    // The paper's 2x4 loops diverge at Courant number 3.85 (the test above); 20 outer loops stay bounded there
+    // (the stability study's map: 2x20 bounded to Courant number 10 on 20x5) and the coupled solve at every step.
+    CHECK(t.at(0, "strategy") == "segregated");
+    CHECK(t.number(0, "courant") == Approx(3.85).epsilon(0.01));
+    CHECK(t.at(0, "diverged") == "no");
+    CHECK(t.at(1, "diverged") == "no");
+    CHECK(t.at(3, "diverged") == "no");
+    std::ifstream key(dir + "/answers.md");
+    std::stringstream k;
+    k << key.rdbuf();
+    CHECK_THAT(k.str(), Contains("segregated 2x20"));
 }
 
 TEST_CASE("exercise 03: the free vibration's frequency equals the eigen-solve's and follows Timoshenko, not Euler-Bernoulli",
