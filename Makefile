@@ -18,13 +18,17 @@ MUMPS    ?=
 LDLIBS   := $(if $(BREW),-L$(BREW)/lib) $(if $(MUMPS),-ldmumps_seq -lsmumps_seq -lmumps_common_seq -lmpiseq_seq -lpord_seq) -lumfpack -lcholmod -lamd -lsuitesparseconfig -lgsl -lgslcblas -lm
 override CXXFLAGS += $(if $(MUMPS),-DUNIFSI_MUMPS)
 
+# GNU make 3.81 (macOS's) reads this file but ignores the -j below.
+ifeq ($(MAKE_VERSION),3.81)
+$(info make 3.81 (macOS's own): the build runs one file at a time; for a parallel build: brew install make, then use gmake)
+endif
 # Builds use every core unless a -j is given (GNU make 4.3 and later honour this).
 ifeq (,$(filter -j%,$(MAKEFLAGS)))
 MAKEFLAGS += -j$(shell nproc 2>/dev/null || sysctl -n hw.ncpu 2>/dev/null || echo 2)
 endif
 
 BUILD    := build
-PACKAGES := g++ make libeigen3-dev libgsl-dev nlohmann-json3-dev catch2 gnuplot-nox libsuitesparse-dev libopenblas0-pthread $(if $(MUMPS),libmumps-seq-dev)
+PACKAGES := g++ make libeigen3-dev libgsl-dev nlohmann-json3-dev gnuplot-nox libsuitesparse-dev libopenblas0-pthread $(if $(MUMPS),libmumps-seq-dev)
 FUZZ_PACKAGES := clang libfuzzer-14-dev
 PARAVIEW_PACKAGES := paraview python3-paraview xvfb xauth
 PANDOC_PACKAGES := pandoc
@@ -33,7 +37,7 @@ SSH_PACKAGES := parallel openssh-server
 # The tests read the VTK files back with VTK's own reader (its Python module:
 # 75 packages, against several hundred for libvtk9-dev and its -dev tree), and
 # run a study's job list with GNU parallel.
-TEST_PACKAGES := python3-vtk9 parallel
+TEST_PACKAGES := catch2 python3-vtk9 parallel
 
 LIB_SRC  := $(wildcard solver/*.cpp) $(wildcard analytic/*.cpp)
 LIB_SRC  := $(filter-out solver/main.cpp,$(LIB_SRC))
@@ -112,15 +116,19 @@ deps deps-fuzz deps-paraview deps-pandoc deps-slurm deps-ssh:
 check-deps:
 	@bad=""; \
 	command -v $(CXX) >/dev/null 2>&1 || bad="$$bad\n  a C++17 compiler ($(CXX)): Xcode's command line tools (xcode-select --install), or g++/clang++"; \
-	for h in "Eigen/Core:Eigen (brew install eigen; dnf install eigen3-devel)" \
-	         "gsl/gsl_errno.h:GSL (brew install gsl; dnf install gsl-devel)" \
-	         "nlohmann/json.hpp:nlohmann-json (brew install nlohmann-json; dnf install json-devel)" \
-	         "suitesparse/umfpack.h:SuiteSparse (brew install suite-sparse; dnf install suitesparse-devel)" \
-	         "catch2/catch.hpp:Catch2 version 2, for make test only (dnf install catch2-devel; Homebrew has only version 3)"; do \
+	for h in "Eigen/Core:Eigen (apt install libeigen3-dev; brew install eigen; dnf install eigen3-devel)" \
+	         "gsl/gsl_errno.h:GSL (apt install libgsl-dev; brew install gsl; dnf install gsl-devel)" \
+	         "nlohmann/json.hpp:nlohmann-json (apt install nlohmann-json3-dev; brew install nlohmann-json; dnf install json-devel)" \
+	         "suitesparse/umfpack.h:SuiteSparse (apt install libsuitesparse-dev; brew install suite-sparse; dnf install suitesparse-devel)"; do \
 	  header=$${h%%:*}; what=$${h#*:}; \
 	  printf '#include <%s>\n' "$$header" | $(CXX) $(filter-out -MMD -MP,$(CXXFLAGS)) -x c++ -fsyntax-only - >/dev/null 2>&1 || bad="$$bad\n  $$what"; \
 	done; \
-	command -v gnuplot >/dev/null 2>&1 || bad="$$bad\n  gnuplot, for the figures (brew install gnuplot; dnf install gnuplot)"; \
+	if [ -n "$(filter test asan,$(MAKECMDGOALS))" ] && [ -z "$(CATCH2_AMALGAMATED)" ]; then \
+	  printf '#if !__has_include(<catch2/catch.hpp>) && !__has_include(<catch2/catch_all.hpp>)\n#error no Catch2\n#endif\n' | \
+	    $(CXX) $(filter-out -MMD -MP,$(CXXFLAGS)) -x c++ -fsyntax-only - >/dev/null 2>&1 || \
+	    bad="$$bad\n  Catch2, version 2 or 3, for the tests (apt install catch2; brew install catch2; dnf install catch2-devel)"; \
+	fi; \
+	command -v gnuplot >/dev/null 2>&1 || bad="$$bad\n  gnuplot, for the figures (apt install gnuplot-nox; brew install gnuplot; dnf install gnuplot)"; \
 	if [ -n "$$bad" ]; then printf "deps: this system has no apt-get; missing:$$bad\n"; exit 1; fi
 
 # The program version (git describe; "-modified" when the code differs from
@@ -135,11 +143,14 @@ check-deps:
 # not mixed in.
 BAND_LU_FLAGS  := -O3 -ffp-contract=off
 ROUNDING_FLAGS = $(filter -O% -f% -m%,$(CXXFLAGS)) (band LU: $(BAND_LU_FLAGS))
+# The hash's tool: sha1sum (GNU), else shasum (macOS), else openssl.
+SHA1 := $(or $(shell command -v sha1sum 2>/dev/null),$(if $(shell command -v shasum 2>/dev/null),shasum -a 1),$(if $(shell command -v openssl 2>/dev/null),openssl sha1 -r))
 $(BUILD)/version.cpp: FORCE
 	@mkdir -p $(BUILD)
 	@v=$$(git describe --always 2>/dev/null || echo unknown); \
 	git diff --quiet HEAD -- solver analytic studies tests Makefile 2>/dev/null || v="$$v-modified"; \
-	h=$$(cat $$(ls solver/*.cpp solver/*.hpp analytic/*.cpp analytic/*.hpp | grep -v '^solver/plot\.') | sha1sum | cut -c1-16); \
+	$(if $(SHA1),,echo "make: no sha1sum, shasum or openssl to hash the sources with: install coreutils or openssl"; exit 1;) \
+	h=$$(cat $$(ls solver/*.cpp solver/*.hpp analytic/*.cpp analytic/*.hpp | grep -v '^solver/plot\.') | $(SHA1) | cut -c1-16); \
 	c=$$($(CXX) --version 2>/dev/null | head -n 1 | tr -d '"\\'); \
 	line="const char* unifsiVersion() { return \"$$v\"; } const char* unifsiSourceHash() { return \"$$h\"; } const char* unifsiBuild() { return \"$$c; $(ROUNDING_FLAGS)\"; }"; \
 	[ -f $@ ] && [ "$$(cat $@)" = "$$line" ] || echo "$$line" > $@
@@ -163,8 +174,21 @@ $(BUILD)/libunifsi.a: $(LIB_OBJ)
 $(BUILD)/unifsi: $(BUILD)/obj/solver/main.o $(BUILD)/libunifsi.a
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
-$(BUILD)/tests: $(TEST_OBJ) $(BUILD)/libunifsi.a
-	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
+# Catch2: version 2 (Debian 12) or 3 (tests/catch.hpp takes whichever is
+# installed; version 3's library is linked, without its main); or version 3's
+# amalgamated sources from a folder (make test CATCH2_AMALGAMATED=DIR, DIR
+# holding catch_amalgamated.hpp and .cpp), compiled with the tests.
+CATCH2_AMALGAMATED ?=
+CATCH3_HEADER := $(wildcard /usr/include/catch2/catch_all.hpp /usr/local/include/catch2/catch_all.hpp $(BREW)/include/catch2/catch_all.hpp)
+TEST_LDLIBS   := $(if $(CATCH2_AMALGAMATED),,$(if $(CATCH3_HEADER),-lCatch2))
+TEST_EXTRA    := $(if $(CATCH2_AMALGAMATED),$(BUILD)/obj/catch_amalgamated.o)
+$(TEST_OBJ) $(TEST_EXTRA): CXXFLAGS += $(if $(CATCH2_AMALGAMATED),-DUNIFSI_CATCH_AMALGAMATED -DCATCH_AMALGAMATED_CUSTOM_MAIN -I$(CATCH2_AMALGAMATED))
+$(BUILD)/obj/catch_amalgamated.o: $(CATCH2_AMALGAMATED)/catch_amalgamated.cpp | deps
+	@mkdir -p $(dir $@)
+	$(CXX) $(CXXFLAGS) -c $< -o $@
+
+$(BUILD)/tests: $(TEST_OBJ) $(TEST_EXTRA) $(BUILD)/libunifsi.a
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS) $(TEST_LDLIBS)
 
 $(BUILD)/%: $(BUILD)/obj/studies/%.o $(BUILD)/libunifsi.a
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)

@@ -1,14 +1,20 @@
 // Catch2 runner for unifsi.  A listener counts test cases and prints
 // "N passed, N failed" as the last line, the summary CI reads.
 #define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cstdio>
 
 namespace {
 int passed = 0, failed = 0;
 
-struct CountingListener : Catch::TestEventListenerBase {
-    using TestEventListenerBase::TestEventListenerBase;
+#ifdef UNIFSI_CATCH3
+using EventListenerBase = Catch::EventListenerBase;
+#else
+using EventListenerBase = Catch::TestEventListenerBase;  // declared with CATCH_CONFIG_RUNNER
+#endif
+
+struct CountingListener : EventListenerBase {
+    using EventListenerBase::EventListenerBase;
     void testCaseEnded(Catch::TestCaseStats const& s) override {
         (s.totals.assertions.failed > 0 ? failed : passed) += 1;
     }

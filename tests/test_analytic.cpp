@@ -9,13 +9,12 @@
 #include "oscillating_shear.hpp"
 #include "suction_couette.hpp"
 #include "compliant_channel.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 
 using namespace unifsi::analytic;
-using Catch::Detail::Approx;
 
 namespace {
 const double E = 4e9, nu = 0.3, rho = 1450, h = 5, tau = 1e6;

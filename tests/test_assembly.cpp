@@ -8,7 +8,7 @@
 // correction.
 #include "fvmatrix.hpp"
 #include "operators.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 
 using namespace unifsi;
 

@@ -10,7 +10,7 @@
 #include "run.hpp"
 #include "scene_message.hpp"
 #include <fstream>
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 
 using namespace unifsi;
@@ -184,46 +184,46 @@ TEST_CASE("axisymmetric scenes: a mesh crossing r < 0, an axis condition off the
     CHECK(sceneMessage(rect) == "accepted");
     json j = rect;
     j["mesh"]["origin"] = json::array({-0.5, 0});
-    CHECK_THAT(sceneMessage(j), Catch::Contains("mesh.origin") && Catch::Contains("r < 0"));
+    CHECK_THAT(sceneMessage(j), Contains("mesh.origin") && Contains("r < 0"));
     j = rect;
     j["mesh"]["origin"] = json::array({0.5, 0});  // off the axis: the left side is not on it
-    CHECK_THAT(sceneMessage(j), Catch::Contains("boundaries.left.type") && Catch::Contains("does not lie on it"));
+    CHECK_THAT(sceneMessage(j), Contains("boundaries.left.type") && Contains("does not lie on it"));
     j = rect;
     j["boundaries"]["left"] = json{{"type", "symmetry"}};  // on the axis, another condition
-    CHECK_THAT(sceneMessage(j), Catch::Contains("boundaries.left.type") && Catch::Contains("must be \"axis\""));
+    CHECK_THAT(sceneMessage(j), Contains("boundaries.left.type") && Contains("must be \"axis\""));
     j = rect;
     j["boundaries"]["right"] = json{{"type", "axis"}};
-    CHECK_THAT(sceneMessage(j), Catch::Contains("boundaries.right.type") && Catch::Contains("does not lie on it"));
+    CHECK_THAT(sceneMessage(j), Contains("boundaries.right.type") && Contains("does not lie on it"));
     j = sphere;
     j["boundaries"]["bottom"] = json{{"type", "axis"}};
-    CHECK_THAT(sceneMessage(j), Catch::Contains("boundaries.bottom.type") && Catch::Contains("top side"));
+    CHECK_THAT(sceneMessage(j), Contains("boundaries.bottom.type") && Contains("top side"));
     j = rect;
     j["mesh"].erase("geometry");  // planar: no axis
     j["plane"] = "strain";
-    CHECK_THAT(sceneMessage(j), Catch::Contains("boundaries.left.type") && Catch::Contains("needs mesh.geometry"));
+    CHECK_THAT(sceneMessage(j), Contains("boundaries.left.type") && Contains("needs mesh.geometry"));
     j = rect;
     j["plane"] = "strain";
-    CHECK_THAT(sceneMessage(j), Catch::Contains("plane") && Catch::Contains("no meaning"));
+    CHECK_THAT(sceneMessage(j), Contains("plane") && Contains("no meaning"));
     j = rect;
     j["mesh"]["depth"] = 2.0;
-    CHECK_THAT(sceneMessage(j), Catch::Contains("mesh.depth") && Catch::Contains("no meaning"));
+    CHECK_THAT(sceneMessage(j), Contains("mesh.depth") && Contains("no meaning"));
     j = rect;
     j["mesh"]["geometry"] = "cylindrical";
-    CHECK_THAT(sceneMessage(j), Catch::Contains("mesh.geometry"));
+    CHECK_THAT(sceneMessage(j), Contains("mesh.geometry"));
     // A static body of revolution with nothing holding its axial translation
     j = rect;
     j["boundaries"]["bottom"] = json{{"type", "traction"}};
-    CHECK_THAT(sceneMessage(j), Catch::Contains("rigid-body"));
+    CHECK_THAT(sceneMessage(j), Contains("rigid-body"));
     // A loaded bore narrower than half a cell is refused, one narrower than four cells warned of
     j = rect;
     j["mesh"]["origin"] = json::array({0.01, 0});
     j["mesh"]["nx"] = 16;
     j["boundaries"]["left"] = json{{"type", "traction"}, {"pressure", 1e5}};
-    CHECK_THAT(sceneMessage(j), Catch::Contains("boundaries.left") && Catch::Contains("bore") && Catch::Contains("mesh.nx at least"));
+    CHECK_THAT(sceneMessage(j), Contains("boundaries.left") && Contains("bore") && Contains("mesh.nx at least"));
     j["mesh"]["nx"] = 64;
     const Scene warned = parseScene(j);
     REQUIRE(warned.warnings.size() == 1);
-    CHECK_THAT(warned.warnings[0], Catch::Contains("bore") && Catch::Contains("not resolved well"));
+    CHECK_THAT(warned.warnings[0], Contains("bore") && Contains("not resolved well"));
     // The Mesh itself refuses a node at r < 0
     CHECK_THROWS_AS(rectangleMesh(-0.1, 0, 1, 1, 2, 2, 1.0, 0.0, Geometry::axisymmetric), InputError);
 }

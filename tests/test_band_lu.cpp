@@ -13,7 +13,7 @@
 #include "run.hpp"
 #include "velocity_pressure_solver.hpp"
 #include <Eigen/Dense>
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <random>
 
 using namespace unifsi;

@@ -8,7 +8,7 @@
 #include "beam_scene.hpp"
 #include "displacement_solver.hpp"
 #include "run.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 
 using namespace unifsi;

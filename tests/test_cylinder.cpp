@@ -6,7 +6,7 @@
 // traction balance), so that a regression of half the error fails.
 #include "lame.hpp"
 #include "run.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 #include <fstream>
 

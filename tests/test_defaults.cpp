@@ -9,7 +9,7 @@
 #include "run.hpp"
 #include "signal.hpp"
 #include "time_schemes.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -108,8 +108,8 @@ TEST_CASE("an unconverged segregated solve fails loudly: stderr, exit status 1, 
     writeScene("unconverged.json", j);
     std::string err;
     CHECK(program("run unconverged.json --quiet --out unconverged-run", err) == 1);
-    CHECK_THAT(err, Catch::Matchers::Contains("the static solve did not converge"));
-    CHECK_THAT(err, Catch::Matchers::Contains("solver.allow_unconverged"));
+    CHECK_THAT(err, Contains("the static solve did not converge"));
+    CHECK_THAT(err, Contains("solver.allow_unconverged"));
     const json sum = json::parse(slurp("unconverged-run/summary.json"));
     CHECK(sum["verdict"] == "failed");
     CHECK(sum["outer_iterations"]["unconverged"] == 1);
@@ -117,7 +117,7 @@ TEST_CASE("an unconverged segregated solve fails loudly: stderr, exit status 1, 
     CHECK(std::filesystem::exists("unconverged-run/probes.csv"));
     // Allowed: the same warning, exit status 0.
     CHECK(program("run unconverged.json --quiet --out unconverged-run --set solver.allow_unconverged=true", err) == 0);
-    CHECK_THAT(err, Catch::Matchers::Contains("warning: the static solve did not converge"));
+    CHECK_THAT(err, Contains("warning: the static solve did not converge"));
     CHECK(json::parse(slurp("unconverged-run/summary.json"))["verdict"] == "ok");
 }
 
@@ -128,7 +128,7 @@ TEST_CASE("one PISO outer loop with cell pressure and BDF2: the stability map's 
     j["piso"] = {{"correctors", 1}, {"outer", 1}};
     const Scene s = parseScene(j);
     REQUIRE(s.warnings.size() == 1);
-    CHECK_THAT(s.warnings[0], Catch::Matchers::Contains("one PISO outer loop a step (1x1) with cell pressure and BDF2"));
+    CHECK_THAT(s.warnings[0], Contains("one PISO outer loop a step (1x1) with cell pressure and BDF2"));
     j["piso"]["outer"] = 2;
     CHECK(parseScene(j).warnings.empty());  // two outer loops: no finding of the map
     j["piso"]["outer"] = 1;
@@ -146,12 +146,12 @@ TEST_CASE("the paper's 2x4 PISO at Courant number 11.6: unconverged steps and th
     j["time"] = {{"scheme", "euler"}, {"dt", 3e-3}, {"end", 0.015}};
     const Scene s = parseScene(j);
     REQUIRE(s.warnings.size() == 1);
-    CHECK_THAT(s.warnings[0], Catch::Matchers::Contains("every fixed PISO loop count"));
+    CHECK_THAT(s.warnings[0], Contains("every fixed PISO loop count"));
     writeScene("piso-courant.json", j);
     std::string err;
     CHECK(program("run piso-courant.json --quiet --out piso-courant", err) == 1);
-    CHECK_THAT(err, Catch::Matchers::Contains("warning: Courant number 12"));
-    CHECK_THAT(err, Catch::Matchers::Contains("piso.residual_limit 0.1"));
+    CHECK_THAT(err, Contains("warning: Courant number 12"));
+    CHECK_THAT(err, Contains("piso.residual_limit 0.1"));
     const json sum = json::parse(slurp("piso-courant/summary.json"));
     CHECK(sum["outer_iterations"]["unconverged"].get<long>() >= 1);
     CHECK(sum["outer_iterations"]["worst_unconverged_residual"].get<double>() > 0.1);
@@ -167,7 +167,7 @@ TEST_CASE("auto falls back to the segregated loops above solver.coupled_memory_m
     j["solver"] = {{"coupled_memory_mb", 5}};
     const Scene s = parseScene(j);
     CHECK(s.strategy == Strategy::segregated);
-    CHECK_THAT(s.strategyReason, Catch::Matchers::Contains("over 5.0 MB (solver.coupled_memory_mb)"));
+    CHECK_THAT(s.strategyReason, Contains("over 5.0 MB (solver.coupled_memory_mb)"));
     // --max-memory below the coupled run with a factor (about 12 MB here) but
     // above it with the Krylov solve (9.5 MB): the Krylov solve, said.
     j["solver"] = json::object();
@@ -176,7 +176,7 @@ TEST_CASE("auto falls back to the segregated loops above solver.coupled_memory_m
     const Scene k = parseScene(j, small);
     CHECK(k.strategy == Strategy::coupled);
     CHECK(k.coupledSolve.how == Factorisation::krylov);
-    CHECK_THAT(k.strategyReason, Catch::Matchers::Contains("with the Krylov solve"));
+    CHECK_THAT(k.strategyReason, Contains("with the Krylov solve"));
     // Below that too, but above the segregated run: the loops (on 200x50,
     // where the Krylov solve's 3 kB a cell and the loops' 2 differ by 12 MB).
     j["mesh"]["nx"] = 200;
@@ -188,7 +188,7 @@ TEST_CASE("auto falls back to the segregated loops above solver.coupled_memory_m
     small.maxMemoryBytes = 0.5 * (loops + krylov);
     const Scene m = parseScene(j, small);
     CHECK(m.strategy == Strategy::segregated);
-    CHECK_THAT(m.strategyReason, Catch::Matchers::Contains("(--max-memory)") && Catch::Matchers::Contains("over"));
+    CHECK_THAT(m.strategyReason, Contains("(--max-memory)") && Contains("over"));
     CHECK(m.memoryEstimateBytes <= small.maxMemoryBytes);
     j["mesh"]["nx"] = 40;
     j["mesh"]["ny"] = 10;

@@ -3,7 +3,7 @@
 // and on a skewed grid, with fixed and traction boundaries.
 #include "displacement_solver.hpp"
 #include "manufactured.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 
 using namespace unifsi;

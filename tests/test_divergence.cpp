@@ -6,7 +6,7 @@
 #include "beam_scene.hpp"
 #include "run.hpp"
 #include "../studies/study.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -22,7 +22,7 @@ TEST_CASE("a diverging run stops with the reason and keeps its records", "[diver
     Scene s = parseScene(j);
     RunResult r = runScene(s, false);
     INFO(r.divergence);
-    CHECK_THAT(r.divergence, Catch::Matchers::Contains("diverged"));
+    CHECK_THAT(r.divergence, Contains("diverged"));
     CHECK(r.steps < s.time.steps);
     CHECK(r.steps > 100);
     CHECK(r.t.size() == r.probes[0].values.size());
@@ -63,14 +63,14 @@ TEST_CASE("a failed solve keeps its records and names the key", "[divergence][di
     CHECK(status == 1);
     REQUIRE(s.is_object());
     CHECK(s["verdict"] == "failed");
-    CHECK_THAT(s["diverged"].get<std::string>(), Catch::Matchers::Contains("static solve failed") &&
-                                                     Catch::Matchers::Contains("solver.krylov_max_iterations"));
+    CHECK_THAT(s["diverged"].get<std::string>(), Contains("static solve failed") &&
+                                                     Contains("solver.krylov_max_iterations"));
     CHECK(std::ifstream("test-failed-static/probes.csv").good());
     s = runWith(krylov + "--set time.end=0.01", "test-failed-transient", status);
     CHECK(status == 1);
     REQUIRE(s.is_object());
     CHECK(s["verdict"] == "failed");
-    CHECK_THAT(s["diverged"].get<std::string>(), Catch::Matchers::Contains("failed at step 1"));
+    CHECK_THAT(s["diverged"].get<std::string>(), Contains("failed at step 1"));
     // probes.csv: its header and t = 0, the last good state.
     std::ifstream p("test-failed-transient/probes.csv");
     std::string header, row, extra;
@@ -97,7 +97,7 @@ TEST_CASE("a study's runner goes on past a failed run and names it", "[divergenc
     } catch (const std::exception& e) {
         message = e.what();
     }
-    CHECK_THAT(message, Catch::Matchers::Contains("1 of 2 runs failed: first-fails"));
+    CHECK_THAT(message, Contains("1 of 2 runs failed: first-fails"));
     CHECK(runner.summary("second-runs")["verdict"] == "ok");
     CHECK(runner.summary("first-fails")["verdict"] == "failed");
 }

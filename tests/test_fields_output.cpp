@@ -7,7 +7,7 @@
 #include "lame.hpp"
 #include "output.hpp"
 #include "run.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 #include <cstdio>
 #include <filesystem>

@@ -17,7 +17,7 @@
 #include "run.hpp"
 #include "scene.hpp"
 #include "scene_message.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -242,10 +242,10 @@ TEST_CASE("interface_pressure_bc: defaults to pressure_bc, its own choice, veloc
     CHECK(s.pressureBC == PressureBC::normalMomentum);
     CHECK(s.interfacePressureBC == PressureBC::tractionBalance);
     j["interface_pressure_bc"] = "balance";
-    CHECK_THROWS_WITH(parseScene(j), Catch::Contains("interface_pressure_bc"));
+    CHECK_THROWS_WITH(parseScene(j), Contains("interface_pressure_bc"));
     json d = loadJson_("../studies/scenes/beam20x5.json");
     d["interface_pressure_bc"] = "cell-pressure";
-    CHECK_THROWS_WITH(parseScene(d), Catch::Contains("belongs to the \"velocity-pressure\" formulation only"));
+    CHECK_THROWS_WITH(parseScene(d), Contains("belongs to the \"velocity-pressure\" formulation only"));
 }
 
 namespace {
@@ -465,16 +465,16 @@ TEST_CASE("convection: needs a viscous fluid, one scheme, and a regulariser that
     REQUIRE(message(base) == "accepted");
     json j = base;
     j["regions"][0]["fluid"]["viscosity"] = 0;
-    CHECK_THAT(message(j), Catch::Contains("regions[0].fluid.convection") && Catch::Contains("viscous"));
+    CHECK_THAT(message(j), Contains("regions[0].fluid.convection") && Contains("viscous"));
     j = base;
     j["regions"][0]["fluid"]["convection"] = "yes";
-    CHECK_THAT(message(j), Catch::Contains("convection") && Catch::Contains("true or false"));
+    CHECK_THAT(message(j), Contains("convection") && Contains("true or false"));
     j = base;
     j["regions"][0]["fluid"]["convection_scheme"] = "quick";
-    CHECK_THAT(message(j), Catch::Contains("convection_scheme"));
+    CHECK_THAT(message(j), Contains("convection_scheme"));
     j["regions"][0]["fluid"]["convection"] = false;
     j["regions"][0]["fluid"]["convection_scheme"] = "upwind";
-    CHECK_THAT(message(j), Catch::Contains("convection_scheme") && Catch::Contains("needs"));
+    CHECK_THAT(message(j), Contains("convection_scheme") && Contains("needs"));
     // Two convective fluids, two schemes
     j = base;
     j["regions"][0]["cells"] = {{"box", {{0, 0}, {0.05, 0.5}}}};
@@ -482,14 +482,14 @@ TEST_CASE("convection: needs a viscous fluid, one scheme, and a regulariser that
     j["regions"][1]["name"] = "upper";
     j["regions"][1]["cells"] = {{"box", {{0, 0.5}, {0.05, 1}}}};
     j["regions"][1]["fluid"]["convection_scheme"] = "upwind";
-    CHECK_THAT(message(j), Catch::Contains("regions[1].fluid.convection_scheme") && Catch::Contains("one scheme"));
+    CHECK_THAT(message(j), Contains("regions[1].fluid.convection_scheme") && Contains("one scheme"));
     // A stiff solid makes the regulariser 1e-8 of it: 0.0038 Pa here, 23 times
     // the viscous stress by t = 60 s (measured: the profile 68% off): refused.
     j = base;
     j["material"]["E"] = 1e6;
-    CHECK_THAT(message(j), Catch::Contains("regions[0].fluid.convection") && Catch::Contains("regularising"));
+    CHECK_THAT(message(j), Contains("regions[0].fluid.convection") && Contains("regularising"));
     j["time"]["end"] = 0.2;  // 0.077 of it at 0.2 s: still refused; 2e-3 at 6 ms (warned)
-    CHECK_THAT(message(j), Catch::Contains("regularising"));
+    CHECK_THAT(message(j), Contains("regularising"));
     j["time"]["end"] = 0.006;
     j["time"]["dt"] = 0.002;
     REQUIRE(message(j) == "accepted");
@@ -511,7 +511,7 @@ TEST_CASE("a pressure past 1000 times the stiffest modulus stops the run as dive
     j["time"]["end"] = 900 * 1.6875e-6;
     Scene s = parseScene(j);
     REQUIRE(s.warnings.size() == 1);
-    CHECK_THAT(s.warnings[0], Catch::Contains("between two fluid regions"));
+    CHECK_THAT(s.warnings[0], Contains("between two fluid regions"));
     const Mesh mesh = buildMesh(s.mesh);
     auto f = makeFormulation(s, mesh);
     long n = 0;
@@ -520,7 +520,7 @@ TEST_CASE("a pressure past 1000 times the stiffest modulus stops the run as dive
         FAIL("no divergence in " << n << " steps");
     } catch (const DivergenceError& e) {
         CAPTURE(e.what());
-        CHECK_THAT(e.what(), Catch::Contains("1000 times the stiffest modulus"));
+        CHECK_THAT(e.what(), Contains("1000 times the stiffest modulus"));
         CHECK(n > 700);  // not at once: a growth
     }
 }

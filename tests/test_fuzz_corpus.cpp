@@ -2,7 +2,7 @@
 // through the scene reader as the harness reads it: every input is accepted
 // or refused with an InputError -- the findings of the fuzzing stay fixed.
 #include "fuzz/fuzz_input.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <filesystem>
 #include <fstream>
 #include <sstream>

@@ -4,7 +4,7 @@
 // message -- never a crash, a hang, or a silent default.
 #include "beam_scene.hpp"
 #include "output.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cstdlib>
 #include <fcntl.h>
 #include <filesystem>
@@ -273,7 +273,7 @@ TEST_CASE("hostile input: every case exits with its status and a message about t
         const Outcome o = run(k.args, k.text.empty() ? validText() : k.text, k.name);
         INFO("stderr: " << o.err.substr(0, 600));
         CHECK(o.status == k.status);
-        CHECK_THAT(o.err, Catch::Matchers::Contains(k.fragment));
+        CHECK_THAT(o.err, Contains(k.fragment));
         CHECK(o.err.size() < 2000);  // a message, not the offending value
     }
 }
@@ -287,7 +287,7 @@ TEST_CASE("a second run into a directory in use is refused with exit status 3", 
     const Outcome o = run("run {} --quiet --out " + out, validText(), "busy");
     ::close(fd);
     CHECK(o.status == 3);
-    CHECK_THAT(o.err, Catch::Matchers::Contains("is in use by another run"));
+    CHECK_THAT(o.err, Contains("is in use by another run"));
     // Released, the same run succeeds.
     CHECK(run("run {} --quiet --out " + out, validText(), "busy").status == 0);
     CHECK(std::filesystem::exists(out + "/summary.json"));

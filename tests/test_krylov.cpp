@@ -12,11 +12,10 @@
 #include "resources.hpp"
 #include "run.hpp"
 #include "scene.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 
 using namespace unifsi;
-using Catch::Matchers::Contains;
 
 namespace {
 

@@ -1,11 +1,10 @@
 // The Lame cylinder (analytic/lame): equilibrium, boundary values, Hooke's law
 // in plane strain for the displacement, and the thin-wall limits.
 #include "lame.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 
 using namespace unifsi::analytic;
-using Catch::Detail::Approx;
 
 TEST_CASE("Lame: equilibrium d(srr)/dr + (srr - stt)/r = 0 and the boundary values", "[analytic][lame]") {
     for (double h : {0.05, 0.5, 2.0}) {

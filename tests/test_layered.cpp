@@ -10,7 +10,7 @@
 #include "layered_beam.hpp"
 #include "layered_cylinder.hpp"
 #include "run.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 #include <fstream>
 

@@ -5,7 +5,7 @@
 #include "beam.hpp"
 #include "beam_scene.hpp"
 #include "run.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 
 using namespace unifsi;

@@ -2,7 +2,7 @@
 // (the first cell in index order that holds the point) for every point:
 // inside, on edges and nodes, and outside, on rectangles and skewed annuli.
 #include "mesh.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <random>
 
 using namespace unifsi;

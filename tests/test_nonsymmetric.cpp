@@ -5,7 +5,7 @@
 // convection is first order: the error must halve with the cell size.
 #include "fvmatrix.hpp"
 #include "operators.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 
 using namespace unifsi;

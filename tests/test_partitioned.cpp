@@ -5,7 +5,7 @@
 #include "run.hpp"
 #include "scene.hpp"
 #include "scene_message.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 #include <fstream>
 
@@ -81,23 +81,23 @@ TEST_CASE("partitioned coupling: its keys only with it, a fluid and a solid, a t
     j["solver"] = {{"strategy", "partitioned"}};
     REQUIRE(message(j) == "accepted");
     j["solver"]["relaxation"] = 1.5;
-    CHECK_THAT(message(j), Catch::Contains("solver.relaxation") && Catch::Contains("(0, 1]"));
+    CHECK_THAT(message(j), Contains("solver.relaxation") && Contains("(0, 1]"));
     j["solver"] = {{"strategy", "coupled"}, {"aitken", false}};
-    CHECK_THAT(message(j), Catch::Contains("solver.aitken") && Catch::Contains("needs solver.strategy = \"partitioned\""));
+    CHECK_THAT(message(j), Contains("solver.aitken") && Contains("needs solver.strategy = \"partitioned\""));
     j["solver"] = {{"strategy", "partitioned"}, {"propagate", true}};
     j["output"] = {{"probe_every", 2}};
-    CHECK_THAT(message(j), Catch::Contains("solver.propagate"));
+    CHECK_THAT(message(j), Contains("solver.propagate"));
     j = channel();
     j["solver"] = {{"strategy", "partitioned"}};
     j.erase("regions");
     j["boundaries"]["left"] = {{"type", "traction"}, {"pressure", 1e5}};
     j.erase("interface_pressure_bc");
-    CHECK_THAT(message(j), Catch::Contains("solver.strategy") && Catch::Contains("no fluid region"));
+    CHECK_THAT(message(j), Contains("solver.strategy") && Contains("no fluid region"));
     j = channel();
     j["solver"] = {{"strategy", "partitioned"}};
     j["time"] = {{"scheme", "static"}};
     j["boundaries"]["left"].erase("history");
-    CHECK_THAT(message(j), Catch::Contains("solver.strategy") && Catch::Contains("static"));
+    CHECK_THAT(message(j), Contains("solver.strategy") && Contains("static"));
 }
 
 // One row of reports/waves' added-mass test (a channel 0.2 m long, 40 x 6

@@ -14,7 +14,7 @@
 #include "output.hpp"
 #include "plot.hpp"
 #include "run.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <array>
 #include <filesystem>
 #include <fstream>

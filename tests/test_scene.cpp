@@ -1,7 +1,7 @@
 // Bad input: each malformed scene gets one clear message that names the key
 // and the reason, and the program exits non-zero.
 #include "beam_scene.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cstdlib>
 #include <fstream>
 
@@ -38,7 +38,6 @@ TEST_CASE("the valid scene parses, with defaults filled into the resolved scene"
 }
 
 TEST_CASE("malformed scenes: each message names the key and the reason", "[scene][input]") {
-    using Catch::Matchers::Contains;
     CHECK_THAT(errorOf({"colour=\"red\""}), Contains("colour: unknown key"));
     CHECK_THAT(errorOf({"material.Young=1"}), Contains("material.Young: unknown key"));
     CHECK_THAT(errorOf({"material.E=\"4e9\""}), Contains("material.E: must be a number"));

@@ -2,11 +2,10 @@
 // and decay; and the measurement behind the choice of up-crossings over the
 // FFT peak for the frequency.
 #include "signal.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 
 using namespace unifsi;
-using Catch::Detail::Approx;
 
 namespace {
 struct Synthetic {

@@ -7,11 +7,10 @@
 #include "scene.hpp"
 #include <fstream>
 #include <Eigen/Dense>
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <random>
 
 using namespace unifsi;
-using Catch::Matchers::Contains;
 
 namespace {
 

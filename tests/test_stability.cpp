@@ -11,7 +11,7 @@
 #include "time_schemes.hpp"
 #include "velocity_pressure_solver.hpp"
 #include <Eigen/Eigenvalues>
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 
 using namespace unifsi;
 

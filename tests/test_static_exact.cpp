@@ -2,11 +2,10 @@
 // solutions: a uniaxial bar (linear displacement: exact to round-off) and
 // pure bending (quadratic displacement: second order).
 #include "displacement_solver.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 
 using namespace unifsi;
-using Catch::Detail::Approx;
 
 TEST_CASE("uniaxial bar under end traction: exact to round-off, plane stress and plane strain", "[static][exact]") {
     for (Plane plane : {Plane::stress, Plane::strain}) {

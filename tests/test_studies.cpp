@@ -2,7 +2,7 @@
 // format, and hold finite numbers in a plausible range.
 #include "time_schemes.hpp"
 #include "fields.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <nlohmann/json.hpp>
 #include <cmath>
 #include <cstdlib>

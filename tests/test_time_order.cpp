@@ -13,7 +13,7 @@
 // not pollute it.
 #include "displacement_solver.hpp"
 #include "manufactured.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 
 using namespace unifsi;

@@ -1,7 +1,7 @@
 // The time-scheme theory against a direct step-by-step integration of the
 // oscillator, its known limits, and the paper's measured dissipation.
 #include "time_schemes.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 #include <vector>
 

@@ -5,7 +5,7 @@
 // equilibrium, so the same body force and tractions hold.
 #include "manufactured.hpp"
 #include "velocity_pressure_solver.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 
 using namespace unifsi;

@@ -3,11 +3,10 @@
 #include "displacement_solver.hpp"
 #include "scene.hpp"
 #include "velocity_pressure_solver.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 
 using namespace unifsi;
-using Catch::Detail::Approx;
 
 namespace {
 // The static velocity-pressure solve's controls: its pressure condition, tolerance and loops.

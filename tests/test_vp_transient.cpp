@@ -3,7 +3,7 @@
 // against the displacement formulation on the same mesh.
 #include "beam_scene.hpp"
 #include "run.hpp"
-#include <catch2/catch.hpp>
+#include "catch.hpp"
 #include <cmath>
 
 using namespace unifsi;
