@@ -84,7 +84,7 @@ help:
 	@echo "make faults       kill -9 runs and a study at random moments (FAULT_TRIALS=20 each) and check the results"
 	@echo "make deps         install missing Debian packages ($(PACKAGES); make test also $(TEST_PACKAGES))"
 	@echo "make largest-runs    the largest static and transient run of every study (a transient one for 5 steps; CI)"
-	@echo "make reports-status  whether each committed report is current (regenerates the beam report and the keys; CHECK=1 fails on a difference)"
+	@echo "make reports-status  whether each committed report is current (regenerates the beam report and the exercises; CHECK=1 fails on a difference)"
 	@echo "  (any study) QUICK=1: its quick form, into build/quick/NAME"
 	@echo "make clean        remove build/;  make clean-reports  remove generated reports"
 
@@ -305,8 +305,8 @@ render-paraview: deps-paraview
 bench-factor: $(if $(QUICK),all,deps)
 	$(if $(QUICK),$(BUILD)/bench_factor $(call quick,bench),$(MAKE) BUILD=build-mumps MUMPS=1 build-mumps/bench_factor && build-mumps/bench_factor $(if $(VARIANTS),--mumps-variants))
 
-# Whether each committed report is current: the beam report and the exercise
-# keys regenerated and compared number by number with the committed ones (wall
+# Whether each committed report is current: the beam report and the exercises'
+# tables regenerated and compared number by number with the committed ones (wall
 # times aside), the long studies by their STAMP (studies/reports_status.cpp).
 # CHECK=1: fail when the regenerated ones differ (CI).
 reports-status: all

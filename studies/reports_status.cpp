@@ -1,7 +1,8 @@
 // make reports-status: whether each committed report is current.
 //
-//  - The main job's report (reports/beam) and the exercise keys
-//    (reports/exercises) are regenerated first (the Makefile runs make
+//  - The main job's report (reports/beam) and the exercises' tables
+//    (reports/exercises; their keys, answers.md, are kept out of git and so
+//    not compared) are regenerated first (the Makefile runs make
 //    study-beam and make answers); every number of their text files (.csv,
 //    .md, .dat, .tex) is then compared with the committed file (git's HEAD),
 //    wall times aside: "current", or "stale" with the first differing number.
@@ -194,8 +195,8 @@ int main(int argc, char** argv) {
         } else if (a == "--help" || a == "-h") {
             std::cout << "usage: reports_status [--check]\n"
                          "Whether each report under reports/ is current (run from the top folder; make\n"
-                         "reports-status regenerates the beam report and the exercise keys first).\n"
-                         "--check: exit 1 when the beam report or an exercise key differs from the committed one.\n";
+                         "reports-status regenerates the beam report and the exercises first).\n"
+                         "--check: exit 1 when the beam report or an exercise table differs from the committed one.\n";
             return 0;
         } else {
             std::cerr << "reports_status: unknown argument " << a << " (see --help)\n";
@@ -249,7 +250,7 @@ int main(int argc, char** argv) {
     const long others = std::count_if(names.begin(), names.end(), [](const std::string& n) { return n != "beam" && n != "exercises"; });
     std::printf("%d of %ld long studies' report folders stale (not rerun: make study-NAME regenerates one)\n", staleCount, others);
     if (check && regeneratedDiffer) {
-        std::fprintf(stderr, "reports_status: the regenerated beam report or an exercise key differs from the committed one\n");
+        std::fprintf(stderr, "reports_status: the regenerated beam report or an exercise table differs from the committed one\n");
         return 1;
     }
     return 0;
