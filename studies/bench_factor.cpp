@@ -144,6 +144,34 @@ std::string measure(const std::string& scenePath, const Case& c) {
     return o.str();
 }
 
+// f() in a child process (fork), so that its peak memory is its own: its
+// string, or "failed: ..." with the exception's message or the child's end.
+std::string inChild(const std::function<std::string()>& f) {
+    int fd[2];
+    if (pipe(fd) != 0) return std::string("failed: pipe");
+    const pid_t pid = fork();
+    if (pid == 0) {
+        close(fd[0]);
+        std::string line;
+        try {
+            line = f();
+        } catch (const std::exception& e) {
+            line = std::string("failed: ") + e.what();
+        }
+        (void)!write(fd[1], line.data(), line.size());
+        close(fd[1]);
+        _exit(0);
+    }
+    close(fd[1]);
+    std::string line;
+    char buf[4096];
+    for (ssize_t k; (k = read(fd[0], buf, sizeof buf)) > 0;) line.append(buf, k);
+    close(fd[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return line.empty() ? "failed: the child died (status " + std::to_string(status) + ")" : line;
+}
+
 std::vector<std::string> fields(const std::string& line);
 double number(const std::string& s);
 std::string cpuName();
@@ -322,31 +350,6 @@ int mumpsVariants(const std::string& out, bool quick, const std::string& filter)
            "solves,backward_error,peak_memory_mb\n";
     const auto start = std::chrono::steady_clock::now();
     // A child per case builds J; a grandchild per variant factorises it.
-    auto inChild = [](const std::function<std::string()>& f) {
-        int fd[2];
-        if (pipe(fd) != 0) return std::string("failed: pipe");
-        const pid_t pid = fork();
-        if (pid == 0) {
-            close(fd[0]);
-            std::string line;
-            try {
-                line = f();
-            } catch (const std::exception& e) {
-                line = std::string("failed: ") + e.what();
-            }
-            (void)!write(fd[1], line.data(), line.size());
-            close(fd[1]);
-            _exit(0);
-        }
-        close(fd[1]);
-        std::string line;
-        char buf[4096];
-        for (ssize_t k; (k = read(fd[0], buf, sizeof buf)) > 0;) line.append(buf, k);
-        close(fd[0]);
-        int status = 0;
-        waitpid(pid, &status, 0);
-        return line.empty() ? "failed: the child died (status " + std::to_string(status) + ")" : line;
-    };
     int done = 0;
     for (const Case& c : cases) {
         ++done;
@@ -621,29 +624,7 @@ int main(int argc, char** argv) {
         ++done;
         std::fprintf(stderr, "[%d/%zu] %dx%d %s %s %s (%.0f s so far)\n", done, cases.size(), c.nx, c.ny,
                      c.formulation.c_str(), c.scheme.c_str(), c.library.c_str(), seconds(start));
-        int fd[2];
-        if (pipe(fd) != 0) return 3;
-        const pid_t pid = fork();
-        if (pid == 0) {
-            close(fd[0]);
-            std::string line;
-            try {
-                line = measure(c.formulation == "displacement" ? scene : sceneVp, c);
-            } catch (const std::exception& e) {
-                line = std::string("failed: ") + e.what();
-            }
-            (void)!write(fd[1], line.data(), line.size());
-            close(fd[1]);
-            _exit(0);
-        }
-        close(fd[1]);
-        std::string line;
-        char buf[4096];
-        for (ssize_t k; (k = read(fd[0], buf, sizeof buf)) > 0;) line.append(buf, k);
-        close(fd[0]);
-        int status = 0;
-        waitpid(pid, &status, 0);
-        if (line.empty()) line = "failed: the child died (status " + std::to_string(status) + ")";
+        const std::string line = inChild([&]() { return measure(c.formulation == "displacement" ? scene : sceneVp, c); });
         if (line.rfind("failed", 0) == 0) std::fprintf(stderr, "  %s\n", line.c_str());
         const std::string mesh = std::to_string(c.nx) + "x" + std::to_string(c.ny);
         csv << mesh << ',' << long(c.nx) * c.ny << ',' << c.formulation << ',' << c.scheme << ',' << c.library << ','
