@@ -231,7 +231,9 @@ std::string mumpsVariant(void (*call)(Struc*), const Eigen::SparseMatrix<double>
     call(&m);
     m.icntl[0] = m.icntl[1] = m.icntl[2] = -1;
     m.icntl[3] = 0;
-    m.icntl[6] = 4;  // PORD, as the solver's MUMPS (deterministic)
+    // PORD, as the solver's MUMPS (deterministic); BLR with METIS, which also
+    // clusters its fronts' variables (with PORD, MUMPS 5.5.1's BLR crashed on 640x160)
+    m.icntl[6] = v.blr > 0 ? 5 : 4;
     m.icntl[7] = 0;  // J is equilibrated already
     if (v.blr > 0) {
         m.icntl[34] = 2;  // ICNTL(35): BLR in the factorisation and the solve
@@ -333,7 +335,7 @@ Eigen::SparseMatrix<double> coupledMatrix(const std::string& scenePath, const Ca
     return Eigen::SparseMatrix<double>(form->coupledStep()->equilibratedJacobian());
 }
 
-int mumpsVariants(const std::string& out, bool quick, const std::string& filter) {
+int mumpsVariants(const std::string& out, bool quick, const std::string& filter, const std::string& only) {
     const std::string scene = "studies/scenes/beam20x5.json", sceneVp = "studies/scenes/beam20x5_vp.json";
     std::vector<Case> cases;
     const std::vector<std::pair<int, int>> meshes = quick ? std::vector<std::pair<int, int>>{{80, 20}, {160, 40}}
@@ -359,6 +361,7 @@ int mumpsVariants(const std::string& out, bool quick, const std::string& filter)
             const Eigen::SparseMatrix<double> A = coupledMatrix(c.formulation == "displacement" ? scene : sceneVp, c);
             std::string all;
             for (const VariantSpec& v : kVariants) {
+                if (std::string(v.name).find(only) == std::string::npos) continue;
                 std::fprintf(stderr, "  %s\n", v.name);
                 const std::string row = inChild([&]() {
                     return v.single ? mumpsVariant<SMUMPS_STRUC_C, float>(smumps_c, A, v)
@@ -382,7 +385,7 @@ int mumpsVariants(const std::string& out, bool quick, const std::string& filter)
     std::ostringstream md;
     md << "# A smaller factor: MUMPS in single precision and block low-rank (make bench-factor VARIANTS=1)\n\n"
        << "The coupled step's equilibrated matrices of the 20x5 beam (dt = 1e-4 s), factorised by MUMPS (PORD "
-          "ordering, as the solver's `mumps`) in four forms: double precision full rank, single precision, and "
+          "ordering, as the solver's `mumps`; METIS for the BLR forms, which cluster with it) in four forms: double precision full rank, single precision, and "
           "block low-rank (ICNTL(35) = 2, dropping threshold CNTL(7)) in double and in single. Every solve is "
           "refined in double on J until its backward error max|J x - b| / (||J|| max|x| + max|b|) is at most "
        << kRefineTarget << " (at most 20 solves), so every variant returns the same accuracy; `solves` counts "
@@ -390,7 +393,10 @@ int mumpsVariants(const std::string& out, bool quick, const std::string& filter)
           "stored, after compression; INFOG(29) for full rank); MUMPS MB: its INFOG(22), the memory its factorisation used; peak MB: the process's "
           "peak resident memory over what it held before (the matrix copies and the factor). One core ("
        << cpuName() << "; OpenBLAS on one thread), program " << unifsiVersion() << ", " << fmt(seconds(start) / 60, 2)
-       << " minutes in all.\n";
+       << " minutes in all.\n\nThe BLR forms: Debian 12's MUMPS 5.5.1 crashes (SIGSEGV: \"the child died (status 11)\" below) "
+          "in SCOTCH_graphBuild, called by its BLR clustering of the separators (mumps_scotch_kway), with METIS or PORD "
+          "as the ordering alike; on meshes small enough that no front is large enough for BLR it runs and stores "
+          "the full-rank factor.\n";
     {
         std::istringstream in(csv.str());
         std::string line, group;
@@ -541,7 +547,8 @@ const char* usage =
     "saying where its rows come from).\n"
     "--mumps-variants (a MUMPS build): MUMPS in double, single precision and block low-rank, each solve\n"
     "refined in double to the same backward error, on 640x160 and 1280x320 (--quick: 80x20, 160x40),\n"
-    "both formulations, static and Euler: DIR/mumps_variants.csv and .md.\n";
+    "both formulations, static and Euler: DIR/mumps_variants.csv and .md (--variant TEXT: only those whose\n"
+    "name holds TEXT, e.g. \"BLR\").\n";
 
 }  // namespace
 
@@ -552,6 +559,7 @@ int main(int argc, char** argv) {
     std::string fromCsv;  // --markdown: factor.md from this factor.csv, nothing run
     std::string note;     // --note: a paragraph for factor.md (where its rows come from)
     bool variants = false;  // --mumps-variants: MUMPS single / BLR against double
+    std::string variantFilter;  // --variant: only the variants whose name holds it
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--help" || a == "-h") {
@@ -565,6 +573,8 @@ int main(int argc, char** argv) {
             fromCsv = argv[++i];
         } else if (a == "--mumps-variants") {
             variants = true;
+        } else if (a == "--variant" && i + 1 < argc) {
+            variantFilter = argv[++i];
         } else if (a == "--filter" && i + 1 < argc) {
             filter = argv[++i];
         } else if (a == "--out" && i + 1 < argc) {
@@ -588,7 +598,7 @@ int main(int argc, char** argv) {
     }
     if (variants) {
 #ifdef UNIFSI_MUMPS
-        return mumpsVariants(out, quick, filter);
+        return mumpsVariants(out, quick, filter, variantFilter);
 #else
         std::cerr << "bench_factor: --mumps-variants needs MUMPS (make bench-factor VARIANTS=1 builds it)\n";
         return 2;
