@@ -157,3 +157,22 @@ TEST_CASE("unifsi plot: every cell is drawn in its own value's colour (SVG read 
         CHECK(wrongCells("plot-pixels-hot", nx, ny, v, sequential, 0, 2e6) == 0);
     }
 }
+
+TEST_CASE("unifsi plot: numbers as a person writes them (a magnification of 1000 is x1000, not x1e+03)", "[plot]") {
+    std::vector<double> v(20, 1e6);
+    fakeRun("plot-pixels-scale", 5, 4, v);
+    PlotOptions o;
+    o.runs = {"plot-pixels-scale"};
+    o.kind = "field";
+    o.field = "sxx";
+    o.format = "svg";
+    o.scale = 1000;
+    o.out = "plot-pixels-scale/sxx.svg";
+    o.quiet = true;
+    plotRuns(o);
+    std::ifstream in(o.out);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    CHECK(ss.str().find("displacement ×1000") != std::string::npos);
+    CHECK(ss.str().find("e+03") == std::string::npos);
+}
