@@ -290,6 +290,11 @@ size_t nearestFrame(const Run& r, double t) {
     if (r.frames.empty())
         throw InputError("plot: " + r.dir + " has no field frames (fields.pvd): rerun it with this version");
     if (t < 0) return r.frames.size() - 1;
+    // A time outside the frames' span is a mistake (a unit, a typo), not a request for the last frame.
+    const double first = r.frames.front().first, last = r.frames.back().first, tol = 1e-9 * std::max(1.0, std::abs(last));
+    if (t < first - tol || t > last + tol)
+        throw InputError("plot: --time " + readable(t, 6) + " s: " + r.dir + "'s frames span " + readable(first, 6) + " to " +
+                         readable(last, 6) + " s");
     size_t best = 0;
     for (size_t k = 1; k < r.frames.size(); ++k)
         if (std::abs(r.frames[k].first - t) < std::abs(r.frames[best].first - t)) best = k;
@@ -370,6 +375,20 @@ Scaled scaleFrames(const std::vector<VtsGrid>& grids, const std::vector<std::str
     std::vector<const VtsGrid*> gp;
     for (const auto& g : grids) gp.push_back(&g);
     sc.scale = o.scale >= 0 ? o.scale : automaticScale(gp);
+    if (o.scale >= 0) {
+        // A magnification that draws the largest displacement over 10 domain sizes shows no mesh at all.
+        double maxD = 0, size = 0;
+        for (const VtsGrid* g : gp) {
+            Box b;
+            b.add(*g, 0.0);
+            size = std::max({size, b.x1 - b.x0, b.y1 - b.y0});
+            for (const Vec2& d : g->frame.nodeD) maxD = std::max(maxD, d.norm());
+        }
+        if (o.scale * maxD > 10 * size)
+            throw InputError("plot: --scale " + readable(o.scale) + " draws the largest displacement (" + readable(maxD) +
+                             " m) " + readable(o.scale * maxD / size) + " times the domain's size; at most 10 (here --scale " +
+                             readable(10 * size / maxD) + " or less)");
+    }
     for (size_t k = 0; k < grids.size(); ++k) {
         sc.values.push_back(fieldValues(grids[k], o.field, dirs[k]));
         for (double v : sc.values.back()) sc.lo = std::min(sc.lo, v), sc.hi = std::max(sc.hi, v);
@@ -555,11 +574,25 @@ ProbeTable readProbeTable(const std::string& path) {
     std::stringstream h(line);
     std::getline(h, v, ',');
     while (std::getline(h, v, ',')) t.names.push_back(v);
-    while (std::getline(in, line)) {
+    // Strict: every row holds a number for every column, and time does not run back; a torn or
+    // edited file is an error naming its line, not a plot of part of it.
+    for (long n = 2; std::getline(in, line); ++n) {
         std::stringstream ls(line);
         std::vector<double> row;
-        while (std::getline(ls, v, ',')) row.push_back(std::strtod(v.c_str(), nullptr));
-        if (row.size() == t.names.size() + 1) t.rows.push_back(row);
+        while (std::getline(ls, v, ',')) {
+            char* end = nullptr;
+            const double x = std::strtod(v.c_str(), &end);
+            if (v.empty() || end != v.c_str() + v.size())
+                throw InputError("plot: " + path + ", line " + std::to_string(n) + ": \"" + v +
+                                 "\" is not a number (a torn or edited file: rerun the scene)");
+            row.push_back(x);
+        }
+        if (row.size() != t.names.size() + 1)
+            throw InputError("plot: " + path + ", line " + std::to_string(n) + ": " + std::to_string(row.size()) + " values for " +
+                             std::to_string(t.names.size() + 1) + " columns (a torn or edited file: rerun the scene)");
+        if (!t.rows.empty() && row[0] < t.rows.back()[0])
+            throw InputError("plot: " + path + ", line " + std::to_string(n) + ": t = " + v + " runs back in time");
+        t.rows.push_back(row);
     }
     return t;
 }

@@ -176,3 +176,32 @@ TEST_CASE("unifsi plot: numbers as a person writes them (a magnification of 1000
     CHECK(ss.str().find("displacement ×1000") != std::string::npos);
     CHECK(ss.str().find("e+03") == std::string::npos);
 }
+
+TEST_CASE("unifsi plot refuses what would draw nothing true: a torn probes.csv, a time outside the run, a huge --scale",
+          "[plot][input]") {
+    std::vector<double> v(20, 1e6);
+    fakeRun("plot-pixels-bad", 5, 4, v);
+    PlotOptions o;
+    o.runs = {"plot-pixels-bad"};
+    o.quiet = true;
+    o.out = "plot-pixels-bad/x.png";
+    o.kind = "field";
+    o.times = {1e9};
+    CHECK_THROWS_WITH(plotRuns(o), Contains("--time") && Contains("frames span"));
+    o.times.clear();
+    o.scale = 1e308;
+    // The fake frame has no displacement: a real one is needed for the bound. Its static run's own frame is.
+    writeFileAtomically("plot-pixels-bad/fields.pvd", pvdText(pvdEntry(0.0, "fields/step_0000000000.vts")));
+    CHECK_THROWS_WITH(plotRuns(o), Contains("--scale") && Contains("at most 10"));
+    o.scale = -1;
+    o.kind = "probes";
+    {
+        std::ifstream in("plot-pixels-bad/probes.csv");
+        std::stringstream ss;
+        ss << in.rdbuf();
+        std::string text = ss.str();
+        writeFileAtomically("plot-pixels-bad/probes.csv", text.substr(0, text.find('\n') + 1) + "0,1.5,abc\n");
+    }
+    CHECK_THROWS_WITH(plotRuns(o), Contains("probes.csv, line 2") && Contains("torn or edited"));
+    CHECK(!fs::exists("plot-pixels-bad/x.png"));
+}
