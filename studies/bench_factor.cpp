@@ -176,6 +176,59 @@ std::vector<std::string> fields(const std::string& line);
 double number(const std::string& s);
 std::string cpuName();
 
+// --mumps-variants refines every solve to this backward error.
+constexpr double kRefineTarget = 1e-14;
+
+// mumps_variants.md from its CSV: per case, each variant against the double
+// full-rank factor (note: a paragraph on where the rows come from).
+std::string variantsMarkdown(const std::string& csvText, double minutes, const std::string& note) {
+    std::ostringstream md;
+    md << "# A smaller factor: MUMPS in single precision and block low-rank (make bench-factor VARIANTS=1)\n\n"
+       << "The coupled step's equilibrated matrices of the 20x5 beam (dt = 1e-4 s), factorised by MUMPS (PORD "
+          "ordering, as the solver's `mumps`; METIS for the BLR forms, which cluster with it) in four forms: double precision full rank, single precision, and "
+          "block low-rank (ICNTL(35) = 2, dropping threshold CNTL(7)) in double and in single. Every solve is "
+          "refined in double on J until its backward error max|J x - b| / (||J|| max|x| + max|b|) is at most "
+       << kRefineTarget << " (at most 20 solves), so every variant returns the same accuracy; `solves` counts "
+          "them and the solve time includes them all (median of 3). Entries: MUMPS's INFOG(35) (the entries "
+          "stored, after compression; INFOG(29) for full rank); MUMPS MB: its INFOG(22), the memory its factorisation used; peak MB: the process's "
+          "peak resident memory over what it held before (the matrix copies and the factor). One core ("
+       << cpuName() << "; OpenBLAS on one thread)"
+       << (std::isfinite(minutes) ? ", program " + std::string(unifsiVersion()) + ", " + fmt(minutes, 2) + " minutes in all" : std::string())
+       << ".\n\nThe BLR forms: Debian 12's MUMPS 5.5.1 crashed (SIGSEGV, \"the child died (status 11)\") on every "
+          "640x160 matrix, in SCOTCH_graphBuild called by its BLR clustering of the separators (mumps_scotch_kway), "
+          "with METIS or PORD as the ordering alike; it ran on 1280x320, and on 160x40 and smaller no front is "
+          "large enough for BLR (the full-rank factor is stored).\n";
+    {
+        std::istringstream in(csvText);
+        std::string line, group;
+        std::getline(in, line);
+        double ref = NAN, refEntries = NAN;
+        while (std::getline(in, line)) {
+            const std::vector<std::string> f = fields(line);
+            if (f.size() < 14) continue;
+            const std::string g = f[0] + " " + f[2] + ", " + f[3];
+            if (g != group) {
+                group = g;
+                ref = refEntries = NAN;
+                md << "\n## " << g << " (" << f[5] << " unknowns)\n\n| variant | factor entries (M) | vs double | MUMPS MB | "
+                      "peak MB | analysis s | factor s | solves | solve ms | vs double | backward error |\n"
+                      "|---|---|---|---|---|---|---|---|---|---|---|\n";
+            }
+            if (f[6].empty()) {
+                md << "| " << f[4] << " | " << f[12] << " ||||||||||\n";
+                continue;
+            }
+            const double entries = number(f[8]), ms = number(f[10]);
+            if (f[4] == "double") ref = ms, refEntries = entries;
+            md << "| " << f[4] << " | " << fmt(entries / 1e6, 3) << " | " << fmt(entries / refEntries, 3) << " | " << f[9]
+               << " | " << fmt(number(f[13]), 4) << " | " << fmt(number(f[6]), 3) << " | " << fmt(number(f[7]), 3) << " | "
+               << f[11] << " | " << fmt(ms, 3) << " | " << fmt(ms / ref, 3) << " | " << fmt(number(f[12]), 2) << " |\n";
+        }
+    }
+    if (!note.empty()) md << "\n" << note << "\n";
+    return md.str();
+}
+
 #ifdef UNIFSI_MUMPS
 // --mumps-variants: what a smaller factor buys (issue 36's targets: memory and
 // the solve's cost are both the factor's size). MUMPS on the coupled step's
@@ -185,7 +238,6 @@ std::string cpuName();
 // in double on J (x += S^-1 (b - J x)) until its backward error is at most
 // kRefineTarget, so every variant returns the same accuracy and its cost
 // counts every solve it needed.
-constexpr double kRefineTarget = 1e-14;
 constexpr int kMumpsComm = -987654;  // the sequential MUMPS's MPI_COMM_WORLD
 long mumpsEntries(int v) { return v >= 0 ? long(v) : -long(v) * 1000000L; }
 
@@ -381,50 +433,7 @@ int mumpsVariants(const std::string& out, bool quick, const std::string& filter,
     }
     makeDirectories(out);
     writeFileAtomically(out + "/mumps_variants.csv", csv.str());
-    // The tables: per case, each variant against the double full-rank factor.
-    std::ostringstream md;
-    md << "# A smaller factor: MUMPS in single precision and block low-rank (make bench-factor VARIANTS=1)\n\n"
-       << "The coupled step's equilibrated matrices of the 20x5 beam (dt = 1e-4 s), factorised by MUMPS (PORD "
-          "ordering, as the solver's `mumps`; METIS for the BLR forms, which cluster with it) in four forms: double precision full rank, single precision, and "
-          "block low-rank (ICNTL(35) = 2, dropping threshold CNTL(7)) in double and in single. Every solve is "
-          "refined in double on J until its backward error max|J x - b| / (||J|| max|x| + max|b|) is at most "
-       << kRefineTarget << " (at most 20 solves), so every variant returns the same accuracy; `solves` counts "
-          "them and the solve time includes them all (median of 3). Entries: MUMPS's INFOG(35) (the entries "
-          "stored, after compression; INFOG(29) for full rank); MUMPS MB: its INFOG(22), the memory its factorisation used; peak MB: the process's "
-          "peak resident memory over what it held before (the matrix copies and the factor). One core ("
-       << cpuName() << "; OpenBLAS on one thread), program " << unifsiVersion() << ", " << fmt(seconds(start) / 60, 2)
-       << " minutes in all.\n\nThe BLR forms: Debian 12's MUMPS 5.5.1 crashes (SIGSEGV: \"the child died (status 11)\" below) "
-          "in SCOTCH_graphBuild, called by its BLR clustering of the separators (mumps_scotch_kway), with METIS or PORD "
-          "as the ordering alike; on meshes small enough that no front is large enough for BLR it runs and stores "
-          "the full-rank factor.\n";
-    {
-        std::istringstream in(csv.str());
-        std::string line, group;
-        std::getline(in, line);
-        double ref = NAN, refEntries = NAN;
-        while (std::getline(in, line)) {
-            const std::vector<std::string> f = fields(line);
-            if (f.size() < 14) continue;
-            const std::string g = f[0] + " " + f[2] + ", " + f[3];
-            if (g != group) {
-                group = g;
-                ref = refEntries = NAN;
-                md << "\n## " << g << " (" << f[5] << " unknowns)\n\n| variant | factor entries (M) | vs double | MUMPS MB | "
-                      "peak MB | analysis s | factor s | solves | solve ms | vs double | backward error |\n"
-                      "|---|---|---|---|---|---|---|---|---|---|---|\n";
-            }
-            if (f[6].empty()) {
-                md << "| " << f[4] << " | " << f[12] << " ||||||||||\n";
-                continue;
-            }
-            const double entries = number(f[8]), ms = number(f[10]);
-            if (f[4] == "double") ref = ms, refEntries = entries;
-            md << "| " << f[4] << " | " << fmt(entries / 1e6, 3) << " | " << fmt(entries / refEntries, 3) << " | " << f[9]
-               << " | " << fmt(number(f[13]), 4) << " | " << fmt(number(f[6]), 3) << " | " << fmt(number(f[7]), 3) << " | "
-               << f[11] << " | " << fmt(ms, 3) << " | " << fmt(ms / ref, 3) << " | " << fmt(number(f[12]), 2) << " |\n";
-        }
-    }
-    writeFileAtomically(out + "/mumps_variants.md", md.str());
+    writeFileAtomically(out + "/mumps_variants.md", variantsMarkdown(csv.str(), seconds(start) / 60, ""));
     std::fprintf(stderr, "bench_factor: %s/mumps_variants.csv (%.0f s)\n", out.c_str(), seconds(start));
     return 0;
 }
@@ -548,7 +557,8 @@ const char* usage =
     "--mumps-variants (a MUMPS build): MUMPS in double, single precision and block low-rank, each solve\n"
     "refined in double to the same backward error, on 640x160 and 1280x320 (--quick: 80x20, 160x40),\n"
     "both formulations, static and Euler: DIR/mumps_variants.csv and .md (--variant TEXT: only those whose\n"
-    "name holds TEXT, e.g. \"BLR\").\n";
+    "name holds TEXT, e.g. \"BLR\"); --variants-markdown CSV: only write DIR/mumps_variants.md from it\n"
+    "(--note TEXT: where its rows come from).\n";
 
 }  // namespace
 
@@ -560,6 +570,7 @@ int main(int argc, char** argv) {
     std::string note;     // --note: a paragraph for factor.md (where its rows come from)
     bool variants = false;  // --mumps-variants: MUMPS single / BLR against double
     std::string variantFilter;  // --variant: only the variants whose name holds it
+    std::string variantsCsv;    // --variants-markdown: mumps_variants.md from this CSV, nothing run
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--help" || a == "-h") {
@@ -573,6 +584,8 @@ int main(int argc, char** argv) {
             fromCsv = argv[++i];
         } else if (a == "--mumps-variants") {
             variants = true;
+        } else if (a == "--variants-markdown" && i + 1 < argc) {
+            variantsCsv = argv[++i];
         } else if (a == "--variant" && i + 1 < argc) {
             variantFilter = argv[++i];
         } else if (a == "--filter" && i + 1 < argc) {
@@ -594,6 +607,18 @@ int main(int argc, char** argv) {
         ss << in.rdbuf();
         makeDirectories(out);
         writeFileAtomically(out + "/factor.md", markdown(ss.str(), NAN, note));
+        return 0;
+    }
+    if (!variantsCsv.empty()) {
+        std::ifstream in(variantsCsv);
+        if (!in) {
+            std::cerr << "bench_factor: cannot read " << variantsCsv << "\n";
+            return 2;
+        }
+        std::stringstream ss;
+        ss << in.rdbuf();
+        makeDirectories(out);
+        writeFileAtomically(out + "/mumps_variants.md", variantsMarkdown(ss.str(), NAN, note));
         return 0;
     }
     if (variants) {
