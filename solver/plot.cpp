@@ -326,14 +326,23 @@ struct Box {
     }
 };
 
-double automaticScale(const std::vector<const VtsGrid*>& grids) {
+// The frames' largest displacement and the undeformed domain's largest side.
+struct Extent {
     double maxD = 0, size = 0;
+};
+Extent extentOf(const std::vector<const VtsGrid*>& grids) {
+    Extent e;
     for (const VtsGrid* g : grids) {
         Box b;
         b.add(*g, 0.0);
-        size = std::max({size, b.x1 - b.x0, b.y1 - b.y0});
-        for (const Vec2& d : g->frame.nodeD) maxD = std::max(maxD, d.norm());
+        e.size = std::max({e.size, b.x1 - b.x0, b.y1 - b.y0});
+        for (const Vec2& d : g->frame.nodeD) e.maxD = std::max(e.maxD, d.norm());
     }
+    return e;
+}
+
+double automaticScale(const std::vector<const VtsGrid*>& grids) {
+    const auto [maxD, size] = extentOf(grids);
     if (!(maxD > 0) || !std::isfinite(maxD)) return 1.0;
     // The largest displacement drawn as a tenth of the domain, rounded down to 1, 2 or 5 x 10^k.
     const double s = 0.1 * size / maxD, e = std::pow(10.0, std::floor(std::log10(s))), m = s / e;
@@ -377,13 +386,7 @@ Scaled scaleFrames(const std::vector<VtsGrid>& grids, const std::vector<std::str
     sc.scale = o.scale >= 0 ? o.scale : automaticScale(gp);
     if (o.scale >= 0) {
         // A magnification that draws the largest displacement over 10 domain sizes shows no mesh at all.
-        double maxD = 0, size = 0;
-        for (const VtsGrid* g : gp) {
-            Box b;
-            b.add(*g, 0.0);
-            size = std::max({size, b.x1 - b.x0, b.y1 - b.y0});
-            for (const Vec2& d : g->frame.nodeD) maxD = std::max(maxD, d.norm());
-        }
+        const auto [maxD, size] = extentOf(gp);
         if (o.scale * maxD > 10 * size)
             throw InputError("plot: --scale " + readable(o.scale) + " draws the largest displacement (" + readable(maxD) +
                              " m) " + readable(o.scale * maxD / size) + " times the domain's size; at most 10 (here --scale " +

@@ -69,15 +69,22 @@ void symmetry(const Eigen::SparseMatrix<double>& A, double& asym, double& signMi
 }
 
 // One configuration, in the child: the CSV line's fields after the case's own.
-std::string measure(const std::string& scenePath, const Case& c) {
+// The case's scene: the beam on its mesh, formulation and scheme, the coupled
+// strategy with the given solver.factorisation (and any further settings).
+Scene caseScene(const std::string& scenePath, const Case& c, const std::string& library, std::vector<std::string> more = {}) {
     std::vector<std::string> sets = {"mesh.nx=" + std::to_string(c.nx), "mesh.ny=" + std::to_string(c.ny),
                                      "formulation=\"" + c.formulation + "\"", "solver.strategy=\"coupled\"",
-                                     "solver.factorisation=\"" + c.library + "\""};
+                                     "solver.factorisation=\"" + library + "\""};
+    sets.insert(sets.end(), more.begin(), more.end());
     if (c.scheme == "static") sets.push_back("time={\"scheme\":\"static\"}");
     else sets.push_back("time.scheme=\"" + c.scheme + "\"");
     Limits limits;
     limits.maxMemoryBytes = 0.9 * physicalMemoryBytes();
-    Scene scene = loadScene(scenePath, sets, limits);
+    return loadScene(scenePath, sets, limits);
+}
+
+std::string measure(const std::string& scenePath, const Case& c) {
+    Scene scene = caseScene(scenePath, c, c.library);
     const Mesh mesh = buildMesh(scene.mesh);
     auto form = makeFormulation(scene, mesh);
     const auto t0 = std::chrono::steady_clock::now();
@@ -367,14 +374,7 @@ std::string mumpsVariant(void (*call)(Struc*), const Eigen::SparseMatrix<double>
 // The coupled step's equilibrated J of the case, without a factor: the Krylov
 // path with one iteration (its failure ends the step after J is built).
 Eigen::SparseMatrix<double> coupledMatrix(const std::string& scenePath, const Case& c) {
-    std::vector<std::string> sets = {"mesh.nx=" + std::to_string(c.nx), "mesh.ny=" + std::to_string(c.ny),
-                                     "formulation=\"" + c.formulation + "\"", "solver.strategy=\"coupled\"",
-                                     "solver.factorisation=\"krylov\"", "solver.krylov_max_iterations=1"};
-    if (c.scheme == "static") sets.push_back("time={\"scheme\":\"static\"}");
-    else sets.push_back("time.scheme=\"" + c.scheme + "\"");
-    Limits limits;
-    limits.maxMemoryBytes = 0.9 * physicalMemoryBytes();
-    Scene scene = loadScene(scenePath, sets, limits);
+    Scene scene = caseScene(scenePath, c, "krylov", {"solver.krylov_max_iterations=1"});
     const Mesh mesh = buildMesh(scene.mesh);
     auto form = makeFormulation(scene, mesh);
     try {
@@ -597,30 +597,23 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    if (!fromCsv.empty()) {
-        std::ifstream in(fromCsv);
+    // --markdown, --variants-markdown: a table rewritten from its CSV, nothing run.
+    auto fromFile = [&](const std::string& csvPath, const std::string& file,
+                        const std::function<std::string(const std::string&)>& write) {
+        std::ifstream in(csvPath);
         if (!in) {
-            std::cerr << "bench_factor: cannot read " << fromCsv << "\n";
+            std::cerr << "bench_factor: cannot read " << csvPath << "\n";
             return 2;
         }
         std::stringstream ss;
         ss << in.rdbuf();
         makeDirectories(out);
-        writeFileAtomically(out + "/factor.md", markdown(ss.str(), NAN, note));
+        writeFileAtomically(out + "/" + file, write(ss.str()));
         return 0;
-    }
-    if (!variantsCsv.empty()) {
-        std::ifstream in(variantsCsv);
-        if (!in) {
-            std::cerr << "bench_factor: cannot read " << variantsCsv << "\n";
-            return 2;
-        }
-        std::stringstream ss;
-        ss << in.rdbuf();
-        makeDirectories(out);
-        writeFileAtomically(out + "/mumps_variants.md", variantsMarkdown(ss.str(), NAN, note));
-        return 0;
-    }
+    };
+    if (!fromCsv.empty()) return fromFile(fromCsv, "factor.md", [&](const std::string& c) { return markdown(c, NAN, note); });
+    if (!variantsCsv.empty())
+        return fromFile(variantsCsv, "mumps_variants.md", [&](const std::string& c) { return variantsMarkdown(c, NAN, note); });
     if (variants) {
 #ifdef UNIFSI_MUMPS
         return mumpsVariants(out, quick, filter, variantFilter);
