@@ -3,6 +3,7 @@
 #include <chrono>
 #include <iostream>
 #include <cmath>
+#include <cstdio>
 #include <queue>
 #include <random>
 #include <stdexcept>
@@ -415,6 +416,12 @@ void CoupledStep::factorise(const Mesh& mesh) {
         throw std::runtime_error("coupled strategy: the " + std::string(directLibraryName(lib)) + " factor's test solve has a backward error of " +
                                  std::to_string(backward) + " (solver.factorisation \"" + key + "\"): the system is near singular");
     }
+    try {
+        checkCondition(Js, x, b, directLibraryName(lib));
+    } catch (...) {
+        direct_.reset();
+        throw;
+    }
 }
 
 DirectLibrary CoupledStep::directLibrary() const {
@@ -422,6 +429,41 @@ DirectLibrary CoupledStep::directLibrary() const {
            : how_.how == Factorisation::eigen ? DirectLibrary::eigen
            : how_.how == Factorisation::mumps ? DirectLibrary::mumps
                                               : kDefaultDirectLibrary;
+}
+
+// A small backward error does not make a good answer: a matrix singular to
+// working precision (a mesh of one cell across a bent beam: a mode nothing
+// resists) has a factor whose solves are tiny-residual and meaningless.  The
+// test solve's growth ||A||_inf max|x| / max|b| is a lower bound of the
+// condition number kappa_inf (measured on random right-hand sides: within a
+// factor of a few of it); the answer's relative error is up to kappa times
+// the round-off 2.2e-16.  Measured: at most 1.1e10 on every study's and
+// exercise's runs and 5e14 on a fluid-fluid interface the stability map warns
+// of, 8.7e15 on the 20x1 cantilever (its UMFPACK tip 3e7 m, Eigen's 1.9e7 m).
+// Refused from 1e15 (kappa eps > 0.1: not one correct digit); warned of from
+// 1e12 (fewer than 4 correct digits may be left).
+void CoupledStep::checkCondition(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& x, const Eigen::VectorXd& b,
+                                 const std::string& solve) {
+    Eigen::VectorXd rowSum = Eigen::VectorXd::Zero(A.rows());
+    for (int j = 0; j < A.outerSize(); ++j)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) rowSum[it.row()] += std::abs(it.value());
+    const double kappa = maxAbs(rowSum) * maxAbs(x) / maxAbs(b);
+    conditionBound_ = kappa;
+    char k[32];
+    std::snprintf(k, sizeof k, "%.2g", kappa);
+    if (!(kappa < 1e15))
+        throw std::runtime_error("coupled strategy: the coupled matrix is singular to working precision (its condition number is at least " +
+                                 std::string(k) + ", measured by the " + solve +
+                                 "'s test solve): its solution would carry no correct digit. A mode nothing resists: "
+                                 "a mesh too coarse to bend (one cell across a beam), or a body nothing holds");
+    if (kappa >= 1e12) {
+        char e[32];
+        std::snprintf(e, sizeof e, "%.1g", kappa * 2.2e-16);
+        const std::string w = "the coupled matrix's condition number is at least " + std::string(k) + " (the " + solve +
+                              "'s test solve): its answer's relative error may reach " + std::string(e) + " (the condition number times the round-off 2.2e-16)";
+        note_ = note_.empty() ? w : note_ + "; " + w;
+        std::cerr << "unifsi: warning: " << w << "\n";
+    }
 }
 
 // max |A x - b| / (||A||_inf max|x| + max|b|).
@@ -441,7 +483,10 @@ bool CoupledStep::tryBand(const Eigen::SparseMatrix<double>& A) {
     for (int i = 0; i < n; ++i) b[i] = u(gen);
     Eigen::VectorXd x = b;
     band_.solveInPlace(x.data());
-    if (backwardError(A, x, b) < 1e-12) return true;
+    if (backwardError(A, x, b) < 1e-12) {
+        checkCondition(A, x, b, "band LU");
+        return true;
+    }
     band_ = BandLU();
     return false;
 }

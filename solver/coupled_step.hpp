@@ -111,6 +111,7 @@ public:
     // Why the solve differs from the one asked for ("auto": the factor did not
     // fit in memory); empty otherwise.
     const std::string& note() const { return note_; }
+    double conditionBound() const { return conditionBound_; }
     int probes() const { return probes_; }
     // The sparse direct factor's symbolic analysis and numeric factorisation, s
     // (0 for the band and the Krylov solve), and its analysed size (-1: none).
@@ -152,6 +153,7 @@ private:
     BandLU band_;
     std::unique_ptr<SparseDirect> direct_;  // when the band is not used
     Eigen::VectorXd sweep_;                  // the direct solve's right side
+    double conditionBound_ = 0;             // the test solve's lower bound of the condition number (checkCondition)
     std::string note_;                      // why the solve is not the one asked for (empty: it is)
     Eigen::VectorXd z_;  // [x^; y] of the step being taken
     CoupledSolve how_;
@@ -168,6 +170,8 @@ private:
     void startKrylov(const Mesh& mesh);
     DirectLibrary directLibrary() const;
     static double backwardError(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& x, const Eigen::VectorXd& b);
+    void checkCondition(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& x, const Eigen::VectorXd& b,
+                        const std::string& solve);
     void setHat();
     void solveHat(Eigen::VectorXd& b) const;
     void solveHat(Eigen::MatrixXd& B) const;
