@@ -7,22 +7,6 @@ namespace unifsi {
 
 namespace {
 
-// The boundary face of `cell` on side s that holds x, or -1.
-int boundaryFaceAt(const Mesh& m, int cell, const Vec2& x) {
-    const int i = cell % m.nx(), j = cell / m.nx();
-    const double tol = 1e-9 * std::sqrt(m.A[cell]);
-    for (const Patch& p : m.patches()) {
-        const bool along = p.side == Side::left || p.side == Side::right;
-        const bool here = p.side == Side::left ? i == 0 : p.side == Side::right ? i == m.nx() - 1
-                        : p.side == Side::bottom ? j == 0 : j == m.ny() - 1;
-        if (!here) continue;
-        const int f = p.start + (along ? j : i);
-        const Vec2 n = m.Sf[f] / m.magSf[f];
-        if (std::abs(n.dot(x - m.Cf[f])) < tol) return f;
-    }
-    return -1;
-}
-
 Vec2 constrain(const Mesh& m, const Formulation& form, const Constraints& sides, const std::vector<int>& faces, Vec2 v) {
     const int nI = m.nInternalFaces();
     const VectorField& D = form.displacement();
@@ -45,6 +29,28 @@ Vec2 constrain(const Mesh& m, const Formulation& form, const Constraints& sides,
 }
 
 }  // namespace
+
+int boundaryFaceAt(const Mesh& m, int cell, const Vec2& x) {
+    const int i = cell % m.nx(), j = cell / m.nx();
+    const double tol = 1e-9 * std::sqrt(m.A[cell]);
+    for (const Patch& p : m.patches()) {
+        const bool along = p.side == Side::left || p.side == Side::right;
+        const bool here = p.side == Side::left ? i == 0 : p.side == Side::right ? i == m.nx() - 1
+                        : p.side == Side::bottom ? j == 0 : j == m.ny() - 1;
+        if (!here) continue;
+        const int f = p.start + (along ? j : i);
+        const Vec2 n = m.Sf[f] / m.magSf[f];
+        if (std::abs(n.dot(x - m.Cf[f])) < tol) return f;
+    }
+    return -1;
+}
+
+int boundaryFaceOn(const Mesh& m, int cell, Side side) {
+    const int i = cell % m.nx(), j = cell / m.nx();
+    const bool along = side == Side::left || side == Side::right;
+    const bool here = side == Side::left ? i == 0 : side == Side::right ? i == m.nx() - 1 : side == Side::bottom ? j == 0 : j == m.ny() - 1;
+    return here ? m.patch(side).start + (along ? j : i) : -1;
+}
 
 Vec2 pointDisplacement(const Mesh& m, const Formulation& form, const Constraints& sides, int cell, const Vec2& x) {
     // On a traction side nothing is imposed: the linear reconstruction is the
@@ -117,6 +123,47 @@ double pointValue(const Mesh& m, const std::vector<double>& f, int cell, const V
         return f[cell] + ge.dot(x - m.C[cell]);
     }
     return f[cell] + g.dot(x - m.C[cell]);
+}
+
+namespace {
+// The stress at boundary face f's centre (tractionSideStress).
+void faceStress(const Mesh& m, const VectorField& D, const Elasticity& law, int f,
+                const std::function<Vec2(const Vec2&, const Vec2&)>& traction, Tensor2& sigma, double& szz) {
+    const Patch& p = m.patch(m.sideOfFace(f));
+    const int nI = m.nInternalFaces();
+    const int a = std::max(p.start, f - 1), b = std::min(p.start + p.size - 1, f + 1);
+    const Vec2 n = m.Sf[f] / m.magSf[f], s(-n.y(), n.x());
+    double ess = 0;
+    if (b > a) {
+        const Vec2 c = m.Cf[b] - m.Cf[a];
+        ess = (D.boundary[b - nI] - D.boundary[a - nI]).dot(c) / c.squaredNorm();
+    }
+    const Vec2 t = traction(m.Cf[f], n);
+    const double mu = law.mu(), lambda = law.lambda(), snn = t.dot(n), sns = t.dot(s);
+    const double enn = (snn - lambda * ess) / (lambda + 2 * mu);
+    const double sss = (lambda + 2 * mu) * ess + lambda * enn;
+    sigma = snn * n * n.transpose() + sss * s * s.transpose() + sns * (n * s.transpose() + s * n.transpose());
+    szz = law.plane == Plane::strain ? law.nu * (snn + sss) : 0.0;
+}
+}  // namespace
+
+void tractionSideStress(const Mesh& m, const VectorField& D, const Elasticity& law, int f, const Vec2& x,
+                        const std::function<Vec2(const Vec2& x, const Vec2& n)>& traction, Tensor2& sigma, double& szz) {
+    const Patch& p = m.patch(m.sideOfFace(f));
+    faceStress(m, D, law, f, traction, sigma, szz);
+    if (p.size < 2) return;
+    // The neighbouring face centre towards x (past the side's last centre, the one before: extrapolated).
+    const Vec2 d = x - m.Cf[f];
+    const bool after = f + 1 < p.start + p.size, before = f - 1 >= p.start;
+    const int g = after && ((m.Cf[f + 1] - m.Cf[f]).dot(d) >= 0 || !before) ? f + 1 : f - 1;
+    const Vec2 c = m.Cf[g] - m.Cf[f];
+    const double w = (x - m.Cf[f]).dot(c) / c.squaredNorm();
+    if (w == 0) return;
+    Tensor2 sg;
+    double zg;
+    faceStress(m, D, law, g, traction, sg, zg);
+    sigma += w * (sg - sigma);
+    szz += w * (zg - szz);
 }
 
 }  // namespace unifsi

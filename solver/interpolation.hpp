@@ -9,6 +9,8 @@
 #pragma once
 #include "boundary_types.hpp"
 #include "formulation.hpp"
+#include "material.hpp"
+#include <functional>
 #include <array>
 
 namespace unifsi {
@@ -32,5 +34,23 @@ std::vector<Vec2> nodeDisplacements(const Mesh& mesh, const Formulation& form, c
 // the boundary) -- second order for a smooth field.  For fields with no
 // boundary values (stresses, pressure, velocity).
 double pointValue(const Mesh& mesh, const std::vector<double>& f, int cell, const Vec2& x);
+
+// The boundary face of `cell` whose line holds x, or -1.
+int boundaryFaceAt(const Mesh& mesh, int cell, const Vec2& x);
+// The face of `cell` on side `side`, or -1 if the cell does not touch it.
+int boundaryFaceOn(const Mesh& mesh, int cell, Side side);
+
+// The stress at x on boundary face `face` of a side where the traction
+// t(x, n) is imposed, on a solid of law `law` (planar):  sigma n = t exactly,
+// and the strain along the side from the boundary faces' displacements
+// differenced along it (second order: a cell's own stress, from its Gauss
+// gradient, is first order there), Hooke's law closing the rest:
+//   sigma_nn = t.n,  sigma_nt = t.s,  eps_ss = s.dD/ds,
+//   sigma_ss = (lambda + 2 mu) eps_ss + lambda eps_nn,  eps_nn = (sigma_nn - lambda eps_ss)/(lambda + 2 mu),
+// (n the outward normal, s the tangent; lambda the plane-stress one in plane
+// stress).  Between two face centres the linear interpolation of theirs.
+// szz: nu (sigma_nn + sigma_ss) in plane strain, 0 in plane stress.
+void tractionSideStress(const Mesh& mesh, const VectorField& D, const Elasticity& law, int face, const Vec2& x,
+                        const std::function<Vec2(const Vec2& x, const Vec2& n)>& traction, Tensor2& sigma, double& szz);
 
 }  // namespace unifsi

@@ -38,6 +38,11 @@ Commands:
           and the previous result set in DIR is removed before the run starts
           (DIR is locked: a second run into it at the same time is refused).
           Progress (step, time, %, time left) goes to stderr when it is a terminal.
+          At the end, on stdout, a result block: each probe's final value of each
+          recorded component with its unit (a transient run's largest magnitude and
+          when), and where the scene is a case with an analytic answer (the
+          cantilever's deflection, Lame's cylinder, a plane pulse through a
+          fluid-solid interface) that answer and the difference in percent.
   check   Validate the scene, estimate its memory, and exit (0 if valid); allocates
           no solver matrices.
   plot    Pictures of finished runs, with gnuplot, into RUN_DIR/plots/ (or --out):
@@ -73,8 +78,8 @@ Options:
   --max-memory SIZE The most memory the run may need, e.g. 4G, 500M (default: half
                     of this machine's memory); a scene whose estimate is above it
                     is refused before anything is allocated
-  --quiet           No progress, no strategy line and no closing line (warnings and
-                    failures are still printed)
+  --quiet           No progress, no strategy line, no result block and no closing
+                    line (warnings and failures are still printed)
 
 Exit status:
   0  success
@@ -223,6 +228,7 @@ int main(int argc, char** argv) {
             std::cerr << "unifsi: the results up to there are in " << out << "/ (summary.json: \"verdict\": \"failed\")\n";
             return 1;
         }
+        if (!quiet) std::cout << resultBlock(scene, r) << std::flush;
         if (!quiet)
             std::cerr << "unifsi: " << (scene.time.steady ? 0 : r.steps) << " steps in " << r.wallSeconds
                       << " s; results in " << out << "/\n";

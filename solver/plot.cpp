@@ -1,7 +1,7 @@
 #include "plot.hpp"
-#include "beam.hpp"
+#include "references.hpp"
+#include "run.hpp"
 #include "fields.hpp"
-#include "lame.hpp"
 #include "output.hpp"
 #include "scene.hpp"
 #include <algorithm>
@@ -20,7 +20,6 @@ namespace unifsi {
 namespace {
 
 namespace fs = std::filesystem;
-namespace an = analytic;
 
 struct Run {
     std::string dir;
@@ -600,52 +599,6 @@ ProbeTable readProbeTable(const std::string& path) {
     return t;
 }
 
-std::string columnUnit(const std::string& c) {
-    if (c == "x" || c == "y" || c == "Dr" || c == "Dt") return "m";
-    if (c == "Ux" || c == "Uy") return "m/s";
-    return "Pa";
-}
-
-// The analytic value of a probe column where the scene is a case with one.
-struct Reference {
-    double value;
-    std::string label;
-};
-std::vector<Reference> references(const Scene& s, const ProbeSpec& p, const std::string& c) {
-    std::vector<Reference> out;
-    if (!s.regions.empty()) return out;  // the references below are of one homogeneous material
-    const auto& b = s.boundaries;
-    auto is = [&](Side side, const char* type) { return b[static_cast<int>(side)].type == type; };
-    auto free = [&](Side side) {
-        const BoundarySpec& x = b[static_cast<int>(side)];
-        return x.type == "traction" && x.traction.norm() == 0 && x.pressure == 0;
-    };
-    const double E = s.material.E, nu = s.material.nu;
-    if (s.mesh.type == "rectangle" && is(Side::left, "fixed") && b[0].displacement.norm() == 0 && is(Side::right, "traction") &&
-        free(Side::bottom) && free(Side::top) && b[1].traction.x() == 0 && b[1].pressure == 0 && c == "y" &&
-        std::abs(p.point.x() - (s.mesh.origin.x() + s.mesh.length)) < 1e-9 * s.mesh.length) {
-        const an::PlaneMaterial m = s.material.plane == Plane::strain ? an::planeStrainEquivalent(E, nu) : an::PlaneMaterial{E, nu};
-        const double d = an::cantileverEndDeflection(b[1].traction.y(), s.mesh.length, s.mesh.height, m.E, m.nu);
-        out.push_back({d, "static deflection δ (Eq. 19)"});
-        // 2δ is the first peak of a load applied at once to a beam at rest,
-        // and of nothing else (a ramp, a released beam, a harmonic load).
-        if (!s.time.steady && s.initial.atRest() && b[1].history.constant())
-            out.push_back({2 * d, "2δ: the peak of a load applied at once"});
-    }
-    if (s.mesh.type == "annulus" && s.material.plane == Plane::strain && is(Side::left, "traction") &&
-        b[0].traction.norm() == 0 && free(Side::right) && is(Side::bottom, "symmetry") && is(Side::top, "symmetry")) {
-        const an::LameCylinder l(s.mesh.innerRadius, s.mesh.thickness, b[0].pressure, E, nu);
-        const double r = p.point.norm(), th = std::atan2(p.point.y(), p.point.x());
-        const std::string tag = s.time.steady ? "Lamé (Eq. 17)" : "Lamé, static (Eq. 17)";
-        const double v = c == "Dr" ? l.radialDisplacement(r) : c == "x" ? l.radialDisplacement(r) * std::cos(th)
-                         : c == "y" ? l.radialDisplacement(r) * std::sin(th) : c == "srr" ? l.sigmaRR(r)
-                         : c == "stt" ? l.sigmaTT(r) : c == "szz" ? l.sigmaZZ(r) : c == "p" ? l.solidPressure(r)
-                         : c == "srt" || c == "Dt" ? 0.0 : std::nan("");
-        if (std::isfinite(v)) out.push_back({v, tag});
-    }
-    return out;
-}
-
 std::string probesFigure(const Run& r, const std::string& target, const TempDir& tmp, const std::string& format) {
     if (r.scene.probes.empty()) throw InputError("plot: " + r.dir + "'s scene has no probes");
     const ProbeTable t = readProbeTable(r.dir + "/probes.csv");
@@ -660,7 +613,7 @@ std::string probesFigure(const Run& r, const std::string& target, const TempDir&
             for (const auto& n : t.names)
                 if (n.rfind(p.name + "_", 0) == 0 && n.size() > p.name.size() + 1) {
                     const std::string c = n.substr(p.name.size() + 1);
-                    if (columnUnit(c) == unit) g.columns.push_back(c);
+                    if (probeColumnUnit(c) == unit) g.columns.push_back(c);
                 }
             if (!g.columns.empty()) groups.push_back(g);
         }

@@ -3,6 +3,9 @@
 #include "displacement_solver.hpp"
 #include "velocity_pressure_solver.hpp"
 #include "fields.hpp"
+#include "interpolation.hpp"
+#include "materials.hpp"
+#include "references.hpp"
 #include "output.hpp"
 #include "resources.hpp"
 #include "signal.hpp"
@@ -162,6 +165,26 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
     const Constraints sides = constraintsOf(s);
     const bool polar = s.mesh.type == "annulus";
     std::vector<double> sxx, syy, sxy, szz, vm, pr, ux, uy;  // per cell, for the probes that ask
+    // A probe on a traction side of a solid takes the stress the traction and
+    // the side's displacements give (interpolation.hpp: second order there);
+    // elsewhere the cells' stresses interpolated (first order on a fixed or a
+    // symmetry side, where the normal strain is not known from the condition).
+    const Materials media = buildMaterials(s, mesh);
+    std::vector<int> tractionFace(s.probes.size(), -1);
+    for (size_t k = 0; k < s.probes.size(); ++k) {
+        // On an annulus's circles by the radius (a point of the bore between
+        // two nodes lies off the faces' chords), else on a face's line.
+        const Vec2& x = s.probes[k].point;
+        const double tol = 1e-9 * s.mesh.extent();
+        const int f = s.mesh.type == "annulus" && std::abs(x.norm() - s.mesh.innerRadius) < tol
+                          ? boundaryFaceOn(mesh, cells[k], Side::left)
+                      : s.mesh.type == "annulus" && std::abs(x.norm() - s.mesh.innerRadius - s.mesh.thickness) < tol
+                          ? boundaryFaceOn(mesh, cells[k], Side::right)
+                          : boundaryFaceAt(mesh, cells[k], x);
+        if (f >= 0 && s.boundaries[static_cast<int>(mesh.sideOfFace(f))].type == "traction" && !media.isFluid(cells[k]) &&
+            s.mesh.geometry == Geometry::planar)
+            tractionFace[k] = f;
+    }
     auto record = [&] {
         form->prepareOutput();
         r.t.push_back(form->time());
@@ -180,16 +203,26 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
             ux.resize(U->cells.size()), uy.resize(U->cells.size());
             for (size_t i = 0; i < ux.size(); ++i) ux[i] = U->cells[i].x(), uy[i] = U->cells[i].y();
         }
-        for (auto& p : r.probes) {
+        for (size_t k = 0; k < r.probes.size(); ++k) {
+            ProbeSeries& p = r.probes[k];
             const Vec2 D = pointDisplacement(mesh, *form, sides, p.cell, p.point);
             p.values.push_back(D);
             const double th = std::atan2(p.point.y(), p.point.x());
             Tensor2 sig;
             double zz = 0;
-            if (std::find(p.columns.begin(), p.columns.end(), "sxx") != p.columns.end()) {
+            auto has = [&](const char* c) { return std::find(p.columns.begin(), p.columns.end(), c) != p.columns.end(); };
+            if (has("sxx")) {
                 sig << pointValue(mesh, sxx, p.cell, p.point), pointValue(mesh, sxy, p.cell, p.point),
                     pointValue(mesh, sxy, p.cell, p.point), pointValue(mesh, syy, p.cell, p.point);
                 zz = pointValue(mesh, szz, p.cell, p.point);
+            }
+            double pp = std::nan("");  // the pressure, where the traction side gives it
+            if (tractionFace[k] >= 0 && (has("sxx") || has("p"))) {
+                const BoundarySpec& b = s.boundaries[static_cast<int>(mesh.sideOfFace(tractionFace[k]))];
+                const double g = s.time.steady ? 1.0 : b.history.factor(form->time());
+                tractionSideStress(mesh, form->displacement(), media.cell(p.cell), tractionFace[k], p.point,
+                                   [&](const Vec2&, const Vec2& n) { return Vec2(g * (b.traction - b.pressure * n)); }, sig, zz);
+                pp = -(sig.trace() + zz) / 3.0;
             }
             for (size_t k = 0; k < p.columns.size(); ++k) {
                 const std::string& c = p.columns[k];
@@ -206,6 +239,7 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
                                  : c == "srr" ? ps.rr
                                  : c == "stt" ? ps.tt
                                  : c == "srt" ? ps.rt
+                                 : std::isfinite(pp) ? pp
                                               : pointValue(mesh, pr, p.cell, p.point);
                 p.series[k].push_back(v);
             }
@@ -326,7 +360,6 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
     form->prepareOutput();
     frames.write(*form, r.steps, true);  // the final fields (unless just written), and the whole collection
     r.frames = frames.count();
-    const Materials media = buildMaterials(s, mesh);
     r.fieldsCsv = fieldsCsv(mesh, fieldFrame(mesh, s.material, *form, sides, polar, r.steps, &media));
     if (const std::vector<double> pc = form->constitutivePressure(); !pc.empty() && s.material.compressibility() > 0) {
         const std::vector<double> p = form->pressure();
@@ -459,6 +492,68 @@ Verdict verdictOf(const Scene& s, const RunResult& r) {
         v.lines.push_back((s.allowUnconverged ? "warning: " : "run failed: ") + o.str());
     }
     return v;
+}
+
+std::string probeColumnUnit(const std::string& c) {
+    if (c == "x" || c == "y" || c == "Dr" || c == "Dt") return "m";
+    if (c == "Ux" || c == "Uy") return "m/s";
+    return "Pa";
+}
+
+namespace {
+std::string withUnit(double v, const std::string& unit) {
+    char b[48];
+    std::snprintf(b, sizeof b, "%.5g %s", v, unit.c_str());
+    return b;
+}
+}  // namespace
+
+std::string resultBlock(const Scene& s, const RunResult& r) {
+    std::ostringstream o;
+    if (r.t.empty() || s.probes.empty()) return "";
+    const bool steady = s.time.steady;
+    o << "results" << (steady ? " (static)" : " (t = " + withUnit(r.t.back(), "s)"));
+    o << (r.divergence.empty() ? "" : ", up to where the run stopped") << ":\n";
+    for (size_t k = 0; k < r.probes.size() && k < s.probes.size(); ++k) {
+        const ProbeSeries& ps = r.probes[k];
+        o << "  probe " << ps.name << " at (" << ps.point.x() << ", " << ps.point.y() << ") m\n";
+        std::vector<std::pair<std::string, std::vector<double>>> cols;
+        std::vector<double> x(ps.values.size()), y(ps.values.size());
+        for (size_t i = 0; i < ps.values.size(); ++i) x[i] = ps.values[i].x(), y[i] = ps.values[i].y();
+        cols.push_back({"x", x});
+        cols.push_back({"y", y});
+        for (size_t c = 0; c < ps.columns.size(); ++c) cols.push_back({ps.columns[c], ps.series[c]});
+        for (const auto& [name, v] : cols) {
+            if (v.empty()) continue;
+            const std::string unit = probeColumnUnit(name);
+            char line[160];
+            std::snprintf(line, sizeof line, "    %-9s %s", (name == "x" || name == "y" ? "D" + name : name).c_str(),
+                          withUnit(v.back(), unit).c_str());
+            o << line;
+            if (!steady) {
+                size_t m = 0;
+                for (size_t i = 0; i < v.size(); ++i)
+                    if (std::abs(v[i]) > std::abs(v[m])) m = i;
+                o << "  (final; largest " << withUnit(v[m], unit) << " at t = " << withUnit(r.t[std::min(m, r.t.size() - 1)], "s)");
+            }
+            o << "\n";
+            for (const Reference& ref : references(s, s.probes[k], name)) {
+                const double got = comparedValue(ref, v);
+                if (!std::isfinite(got)) continue;
+                o << "              " << ref.label << ": " << withUnit(ref.value, unit);
+                if (ref.of == Reference::Of::peak) o << ", computed peak " << withUnit(got, unit);
+                if (ref.value != 0) {
+                    char d[32];
+                    std::snprintf(d, sizeof d, "%+.3g %%", 100 * (got / ref.value - 1));
+                    o << " (difference " << d << ")";
+                } else {
+                    o << " (difference " << withUnit(got, unit) << ")";
+                }
+                o << "\n";
+            }
+        }
+    }
+    return o.str();
 }
 
 }  // namespace unifsi

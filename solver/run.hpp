@@ -68,4 +68,13 @@ struct Verdict {
 };
 Verdict verdictOf(const Scene& scene, const RunResult& r);
 
+// The unit of a probe column: "m" (x, y, Dr, Dt), "m/s" (Ux, Uy) or "Pa".
+std::string probeColumnUnit(const std::string& column);
+
+// What `unifsi run` prints at its end: each probe's final value of every
+// recorded component with its unit (a transient run's largest magnitude and
+// its time too), and where the scene is a case with an analytic answer
+// (references.hpp) that answer and the difference in percent.
+std::string resultBlock(const Scene& scene, const RunResult& r);
+
 }  // namespace unifsi

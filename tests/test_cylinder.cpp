@@ -8,7 +8,9 @@
 #include "run.hpp"
 #include "catch.hpp"
 #include <cmath>
+#include <algorithm>
 #include <fstream>
+#include <map>
 
 using namespace unifsi;
 
@@ -69,4 +71,52 @@ TEST_CASE("Lame cylinder on a radially graded annulus", "[cylinder][grading]") {
     const double first = (m.node(1, 0) - m.node(0, 0)).norm(), last = (m.node(8, 0) - m.node(7, 0)).norm();
     CHECK(last / first == Approx(3.0).epsilon(1e-12));
     CHECK(m.node(8, 0).x() == Approx(2.0));
+}
+
+// Probe stresses on the loaded bore and the free outer side: sigma n is the
+// traction there (exact), the hoop stress comes from the side's own
+// displacements (interpolation.hpp), so both converge at second order.  The
+// cells' stresses extrapolated to the bore (before) converged at first order
+// (srr at 45 degrees: errors 9.9e4, 4.8e4, 2.4e4 Pa on 8x16, 16x32, 32x64;
+// this test failed).  Probes at nodes of every mesh (22.5 and 45 degrees),
+// so that the error's sequence is that of one point (between nodes the
+// interpolation's share of the error depends on where the point falls).
+TEST_CASE("Lame cylinder: probe stresses on the bore and the outer side converge at second order", "[cylinder][probes]") {
+    const analytic::LameCylinder lame(1.0, 1.0, 1e6, 4e9, 0.3);
+    struct Probe { const char* name; double r, theta; };
+    const Probe probes[] = {{"bore45", 1.0, M_PI / 4}, {"bore22", 1.0, M_PI / 8}, {"outer45", 2.0, M_PI / 4}};
+    for (const char* f : {"displacement", "velocity-pressure"}) {
+        std::map<std::string, std::vector<double>> err;  // per probe and component, per mesh
+        for (int nr : {8, 16, 32}) {
+            std::ifstream in("../studies/scenes/cylinder.json");
+            REQUIRE(in.good());
+            json j = json::parse(in);
+            j["formulation"] = f;
+            if (std::string(f) == "velocity-pressure") j["pressure_bc"] = "traction-balance";
+            j["mesh"]["nx"] = nr;
+            j["mesh"]["ny"] = 2 * nr;
+            j["probes"] = json::array();
+            for (const Probe& p : probes)
+                j["probes"].push_back({{"name", p.name}, {"point", {p.r * std::cos(p.theta), p.r * std::sin(p.theta)}}, {"quantity", {"sigma"}}});
+            const Scene s = parseScene(j);
+            const RunResult r = runScene(s, false);
+            REQUIRE(r.probes.size() == 3);
+            for (size_t k = 0; k < 3; ++k) {
+                const ProbeSeries& ps = r.probes[k];
+                for (const char* c : {"srr", "stt"}) {
+                    const size_t i = std::find(ps.columns.begin(), ps.columns.end(), c) - ps.columns.begin();
+                    REQUIRE(i < ps.columns.size());
+                    const double exact = std::string(c) == "srr" ? lame.sigmaRR(probes[k].r) : lame.sigmaTT(probes[k].r);
+                    err[std::string(ps.name) + " " + c].push_back(std::abs(ps.series[i].back() - exact));
+                }
+            }
+        }
+        for (const auto& [what, e] : err) {
+            const double o1 = std::log2(e[0] / e[1]), o2 = std::log2(e[1] / e[2]);
+            INFO(f << " " << what << ": errors " << e[0] << ", " << e[1] << ", " << e[2] << " Pa (orders " << o1 << ", " << o2 << ")");
+            CHECK(o1 >= 1.8);
+            CHECK(o2 >= 1.8);
+            CHECK(e[2] < 2e-3 * 1e6);  // and small: 0.2 % of the pressure on 32x64
+        }
+    }
 }
