@@ -237,6 +237,19 @@ public:
 private:
     std::string dir_;
 
+    // A path as one word of a POSIX shell line: in single quotes, each ' as
+    // '\'' (nothing inside single quotes is evaluated: no $(), no backquote);
+    // a path that starts with '-' gets "./" so that no program reads it as an
+    // option.  A newline would end the job's line: refused.
+    static std::string shellWord(std::string path) {
+        if (path.find('\n') != std::string::npos || path.find('\r') != std::string::npos)
+            throw InputError("--emit-jobs: the path \"" + path + "\" holds a line break: a job list holds one job per line");
+        if (!path.empty() && path[0] == '-') path = "./" + path;
+        std::string w = "'";
+        for (char c : path) w += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return w + "'";
+    }
+
     // The runs the cache lacks as a job list: one line each, a self-contained
     // `unifsi run SCENE --out DIR` (through studies/run_job.sh, which then
     // writes the cache key, as runOne does); the scenes and keys in FILE.d/.
@@ -252,7 +265,8 @@ private:
             const std::string scene = scenes + "/" + r.name + ".json", keyFile = scenes + "/" + r.name + ".key";
             writeFileAtomically(scene, r.scene.dump(2) + "\n");
             writeFileAtomically(keyFile, key(r));
-            lines << "sh studies/run_job.sh '" << runPlace().unifsi << "' '" << scene << "' '" << folder(r.name) << "' '" << keyFile << "'\n";
+            lines << "sh studies/run_job.sh " << shellWord(runPlace().unifsi) << ' ' << shellWord(scene) << ' '
+                  << shellWord(folder(r.name)) << ' ' << shellWord(keyFile) << '\n';
             ++n;
         }
         writeFileAtomically(file, lines.str());

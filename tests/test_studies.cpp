@@ -342,3 +342,40 @@ TEST_CASE("study_waves --quick: the compliant channel's wave speed within 2% of 
     CHECK(std::stod(r[12]) > 2.9);
     CHECK(exists("test-waves/fig_pipe_xt.png"));
 }
+
+// Job lists safe for any path (issue 39): an output folder holding ', ", $(),
+// backquotes and spaces gives lines that run the study's runs into that very
+// folder, under sh and GNU parallel, and execute nothing the path spells
+// (before: "Unterminated quoted string", or the touch ran); a line break in
+// a path is refused (a job list is one job a line).
+TEST_CASE("a job list runs its scenes whatever the paths hold, and executes nothing they spell", "[study][jobs][hostile]") {
+    const std::string b = std::filesystem::current_path().filename().string();
+    // The test's own quoting (single quotes, ' as '\''), for std::system's shell.
+    auto q = [](const std::string& s) {
+        std::string w = "'";
+        for (char c : s) w += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return w + "'";
+    };
+    auto sh = [&](const std::string& cmd) { return std::system(("cd .. && " + cmd + " >/dev/null 2>&1").c_str()); };
+    const std::string odd = b + "/test-odd q'uo\"te $(touch " + b + "/PWNED1) `touch " + b + "/PWNED2` x";
+    for (const char* runner : {"sh -e", "parallel --jobs 2 <"}) {
+        INFO(runner);
+        REQUIRE(sh("rm -rf " + q(odd) + " " + b + "/test-odd.txt " + b + "/test-odd.txt.d " + b + "/PWNED1 " + b + "/PWNED2") == 0);
+        const std::string ex = b + "/exercises/05-stability --quick --out " + q(odd);
+        REQUIRE(sh(ex + " --emit-jobs " + b + "/test-odd.txt") == 0);
+        CHECK(sh(ex + " --collect") != 0);  // nothing run yet
+        REQUIRE(sh(std::string(runner) + " " + b + "/test-odd.txt") == 0);
+        CHECK(!std::filesystem::exists("PWNED1"));
+        CHECK(!std::filesystem::exists("PWNED2"));
+        CHECK(sh(ex + " --collect") == 0);  // every run landed in the folder named
+    }
+    // A line break in the folder's name: refused, named.
+    const std::string broken = b + "/test-odd\nline";
+    CHECK(std::system(("cd .. && " + b + "/exercises/05-stability --quick --out " + q(broken) + " --emit-jobs " + b +
+                       "/test-odd2.txt >/dev/null 2> " + b + "/test-odd.err").c_str()) != 0);
+    std::ifstream err("test-odd.err");
+    std::stringstream e;
+    e << err.rdbuf();
+    CHECK(e.str().find("line break") != std::string::npos);
+    std::filesystem::remove_all("test-odd\nline");
+}
