@@ -432,7 +432,9 @@ void readHistory(Reader& side, LoadHistory& h) {
     } else if (h.kind == K::harmonic) {
         h.frequency = r.number("frequency");
         positive(r, "frequency", h.frequency);
-        h.phase = r.number("phase", 0.0) * M_PI / 180;  // given in degrees
+        const double degrees = r.number("phase", 0.0);
+        if (!(std::abs(degrees) <= 360)) r.fail("phase", "must be in [-360, 360] degrees (got " + show(degrees) + ")");
+        h.phase = degrees * M_PI / 180;  // given in degrees
     }
     for (const char* k : {"duration", "at", "frequency", "phase"})
         if (r.has(k) && !(((h.kind == K::ramp || h.kind == K::pulse) && !std::strcmp(k, "duration")) || (h.kind == K::removed && !std::strcmp(k, "at")) ||
@@ -458,6 +460,34 @@ void readBodyAndStart(Reader& top, Scene& s) {
                 top.fail(std::string("boundaries.") + sideName(static_cast<Side>(side)) + ".history",
                          "a static solve takes the full load: a history needs a transient time scheme");
         return;
+    }
+    // A history the steps cannot sample means nothing: a frequency above half
+    // the sampling rate 1/(2 dt) is another frequency (aliased), a pulse
+    // shorter than two steps is seen at most once (or never: its load was
+    // exactly 0 on every step).  Refused; fewer than 10 steps a period or a
+    // pulse warned of (its shape is not resolved).
+    for (int side = 0; side < 4; ++side) {
+        const LoadHistory& h = s.boundaries[side].history;
+        const std::string key = std::string("boundaries.") + sideName(static_cast<Side>(side)) + ".history.";
+        const double dt = s.time.dt;
+        if (h.kind == LoadHistory::Kind::harmonic) {
+            const double steps = 1.0 / (h.frequency * dt);
+            if (!(steps >= 2))
+                top.fail(key + "frequency", show(h.frequency) + " Hz is above half the sampling rate 1/(2 dt) = " + show(0.5 / dt) +
+                                                " Hz (time.dt " + show(dt) + " s): the steps would see another frequency; lower it or time.dt");
+            if (steps < 10)
+                s.warnings.push_back(key + "frequency: a period of " + show(steps) + " steps (time.dt " + show(dt) +
+                                     " s): the load's shape is not resolved (10 steps a period or more)");
+        }
+        if (h.kind == LoadHistory::Kind::pulse) {
+            const double steps = h.duration / dt;
+            if (!(steps >= 2))
+                top.fail(key + "duration", "a pulse of " + show(h.duration) + " s spans " + show(steps) + " steps of time.dt " + show(dt) +
+                                               " s: sampled at most once (at fewer than 1, never); lengthen it or shorten time.dt");
+            if (steps < 10)
+                s.warnings.push_back(key + "duration: a pulse of " + show(steps) + " steps (time.dt " + show(dt) +
+                                     " s): its shape is not resolved (10 steps or more)");
+        }
     }
     Reader i = top.section("initial");
     s.initial.fromStatic = i.choice("displacement", {"rest", "static"}, "rest") == "static";
