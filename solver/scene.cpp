@@ -1109,10 +1109,23 @@ Scene loadScene(const std::string& path, const std::vector<std::string>& overrid
     struct stat st{};
     if (::stat(path.c_str(), &st) != 0) throw InputError("cannot read scene file \"" + path + "\" (no such file)");
     if (S_ISDIR(st.st_mode)) throw InputError("scene \"" + path + "\" is a directory, not a JSON file");
-    if (st.st_size > 64L * 1048576) throw InputError("scene \"" + path + "\" is larger than 64 MB");
+    constexpr long kMaxSceneBytes = 64L * 1048576;
+    if (st.st_size > kMaxSceneBytes) throw InputError("scene \"" + path + "\" is larger than 64 MB");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError("cannot read scene file \"" + path + "\"");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // The limit on the bytes read, not on the size reported: a device, a pipe
+    // or a /proc file reports 0 (/dev/urandom would be read without end).  A
+    // named pipe without a writer blocks in the open above: the operating
+    // system's behaviour, as for any program reading one.
+    std::string text;
+    char buf[65536];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+        text.append(buf, static_cast<size_t>(in.gcount()));
+        if (static_cast<long>(text.size()) > kMaxSceneBytes)
+            throw InputError("scene \"" + path + "\": more than 64 MB read (" +
+                             std::string(S_ISREG(st.st_mode) ? "a file that grew" : "not a regular file: a device or a pipe") + ")");
+        if (!in) break;
+    }
     if (in.bad()) throw InputError("cannot read scene file \"" + path + "\"");
     json j = parseJsonText(text, "scene \"" + path + "\"");
     for (const auto& o : overrides) applyOverride(j, o);

@@ -240,6 +240,9 @@ std::vector<Case> catalogue() {
         {"history-ramp-no-duration", c + "--set 'boundaries.right.history={\"type\":\"ramp\"}'", "", 2, "boundaries.right.history.duration: is required"},
         {"history-negative-frequency", c + "--set 'boundaries.right.history={\"type\":\"harmonic\",\"frequency\":-3}'", "", 2, "boundaries.right.history.frequency: must be > 0"},
         {"history-on-fixed", c + "--set 'boundaries.left.history={\"type\":\"held\"}'", "", 2, "boundaries.left.history: unknown key"},
+        // a device as a scene: the bytes read are limited, not the size reported (0)
+        {"scene-urandom", "check /dev/urandom", "", 2, "scene \"/dev/urandom\": more than 64 MB read (not a regular file"},
+        {"scene-zero", "run /dev/zero --quiet --out " + dir + "/out", "", 2, "scene \"/dev/zero\": more than 64 MB read"},
         // histories the steps cannot sample (time.dt 1e-4 s: Nyquist 5 kHz), or whose load would not be finite
         {"history-above-nyquist", c + "--set 'boundaries.right.history={\"type\":\"harmonic\",\"frequency\":1e7}'", "", 2, "boundaries.right.history.frequency: 10000000.0 Hz is above half the sampling rate 1/(2 dt) = 5000.0 Hz"},
         {"history-frequency-1e308", c + "--set 'boundaries.right.history={\"type\":\"harmonic\",\"frequency\":1e308}'", "", 2, "boundaries.right.history.frequency: 1e+308 Hz is above half the sampling rate"},
