@@ -1,7 +1,14 @@
 #include "boundary_types.hpp"
+#include <cstdio>
 #include <stdexcept>
 
 namespace unifsi {
+
+std::string messageNumber(double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", x);
+    return b;
+}
 
 const std::vector<BoundaryType>& boundaryTypes() {
     static const std::vector<BoundaryType> types = {fixedBoundary(), tractionBoundary(), symmetryBoundary(),

@@ -29,6 +29,10 @@ struct BoundarySpec {
 // The keys a condition reads from its side's object.  scene.cpp implements
 // them over its validating reader (a missing required key, a wrong type or an
 // unknown key is an error naming it); the limits are the scene's scales.
+// A limit as a message gives it (6 significant digits: std::to_string's
+// fixed notation prints 5e-321 as 0.000000).
+std::string messageNumber(double x);
+
 class BoundaryKeys {
 public:
     virtual ~BoundaryKeys() = default;

@@ -29,7 +29,7 @@ const BoundaryType& fixedBoundary() {
         [](BoundaryKeys& k, BoundarySpec& b) {
             b.displacement = k.vec2("displacement", Vec2(0, 0));
             if (b.displacement.norm() > k.maxDisplacement)
-                k.fail("displacement", "is more than 1000 times the domain's size (" + std::to_string(k.maxDisplacement) + " m)");
+                k.fail("displacement", "is more than 1000 times the domain's size (" + messageNumber(k.maxDisplacement) + " m)");
         },
         [](const BoundarySpec& b) {
             const Vec2 D = b.displacement;

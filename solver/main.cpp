@@ -3,6 +3,8 @@
 #include "run.hpp"
 #include <cmath>
 #include <cstring>
+#include <regex>
+#include <set>
 #include <iostream>
 
 const char* unifsiVersion();
@@ -99,15 +101,22 @@ std::string stem(const std::string& path) {
     return s.substr(0, s.rfind('.'));
 }
 
+// The length of the decimal number text starts with ("12", "1.5", "2e3"):
+// no hexadecimal (std::stod reads "0x10" as 16), no "inf" or "nan"; 0 if none.
+size_t decimalPrefix(const std::string& text) {
+    static const std::regex number(R"(^[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?)");
+    std::smatch m;
+    if (!std::regex_search(text, m, number)) return 0;
+    // "0x10": the number "0" followed by x, a hexadecimal: refused as a whole.
+    const size_t n = m.length(0);
+    if (n < text.size() && (text[n] == 'x' || text[n] == 'X')) return 0;
+    return n;
+}
+
 // "4G", "500M", "2048" (MB), "1.5G": bytes, or InputError.
 double parseSize(const std::string& text) {
-    size_t used = 0;
-    double x = 0;
-    try {
-        x = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
+    size_t used = decimalPrefix(text);
+    const double x = used ? std::strtod(text.substr(0, used).c_str(), nullptr) : 0.0;
     std::string unit = text.substr(used);
     double scale = unit.empty() || unit == "M" || unit == "MB" ? 1048576.0 : unit == "G" || unit == "GB" ? 1073741824.0
                    : unit == "K" || unit == "KB"                ? 1024.0
@@ -127,13 +136,8 @@ std::string optionValue(int argc, char** argv, int& i, const char* opt) {
 }
 
 double nonNegative(const std::string& text, const char* opt) {
-    size_t used = 0;
-    double x = -1;
-    try {
-        x = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
+    const size_t used = decimalPrefix(text);
+    const double x = used ? std::strtod(text.c_str(), nullptr) : -1.0;
     if (used != text.size() || !(x >= 0) || !std::isfinite(x))
         throw unifsi::InputError(std::string(opt) + ": expected a number >= 0, got \"" + text + "\"");
     return x;
@@ -142,8 +146,11 @@ double nonNegative(const std::string& text, const char* opt) {
 int plotCommand(int argc, char** argv) {
     using namespace unifsi;
     PlotOptions o;
+    std::set<std::string> seen;  // the options given once at most (--time and --label: once per run)
     for (int i = 2; i < argc; ++i) {
         const std::string a = argv[i];
+        if (a != "--time" && a != "--label" && a.rfind("--", 0) == 0 && !seen.insert(a).second)
+            throw InputError(a + " given twice (once is the most)");
         if (a == "--kind") o.kind = optionValue(argc, argv, i, "--kind");
         else if (a == "--field") o.field = optionValue(argc, argv, i, "--field");
         else if (a == "--format") o.format = optionValue(argc, argv, i, "--format");
@@ -173,6 +180,10 @@ int main(int argc, char** argv) {
         return argc < 2 ? 2 : 0;
     }
     if (!std::strcmp(argv[1], "--version")) {
+        if (argc > 2) {
+            std::cerr << "unifsi: error: --version takes no arguments, got \"" << argv[2] << "\"\n";
+            return 2;
+        }
         std::cout << "unifsi " << unifsiVersion() << "\n";
         return 0;
     }
@@ -184,8 +195,11 @@ int main(int argc, char** argv) {
         bool quiet = false;
         std::vector<std::string> sets;
         Limits limits;
+        std::set<std::string> seen;  // every option but --set once at most
         for (int i = 2; i < argc; ++i) {
             std::string a = argv[i];
+            if (a != "--set" && a.rfind("--set=", 0) != 0 && a.rfind("--", 0) == 0 && !seen.insert(a).second)
+                throw InputError(a + " given twice (once is the most)");
             // An option's value is the next word, and never another option.
             auto value = [&](const char* opt) -> std::string {
                 if (i + 1 >= argc) throw InputError(std::string(opt) + " needs a value");

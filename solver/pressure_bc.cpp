@@ -16,7 +16,7 @@ const BoundaryType& pressureBoundary() {
         [](BoundaryKeys& k, BoundarySpec& b) {
             b.pressure = k.number("pressure");
             if (std::abs(b.pressure) > k.maxLoad)
-                k.fail("pressure", "is more than 1000 times the largest modulus (" + std::to_string(k.maxLoad) +
+                k.fail("pressure", "is more than 1000 times the largest modulus (" + messageNumber(k.maxLoad) +
                                        " Pa): far outside the linear (acoustic) range");
             k.history(b.history);
         },

@@ -278,6 +278,7 @@ Elasticity readElasticity(Reader& m, Plane plane, FormulationKind formulation) {
     e.E = m.number("E");
     positive(m, "E", e.E);
     if (e.E > 1e15) m.fail("E", "must be at most 1e15 Pa (got " + show(e.E) + ")");
+    if (e.E < 1e-3) m.fail("E", "must be at least 1e-3 Pa, as a fluid's bulk modulus (got " + show(e.E) + ")");
     e.nu = m.number("nu");
     if (!(e.nu > -1.0 && e.nu <= 0.5)) m.fail("nu", "must be in (-1, 0.5] (got " + show(e.nu) + ")");
     if (e.nu < 0.5 && e.nu > 0.5 - 1e-12)
@@ -1100,8 +1101,34 @@ void applyOverride(json& j, const std::string& a) {
         if (parts[i].empty()) throw InputError("--set " + shown + ": empty key in \"" + path + "\"");
         if (node->is_null()) *node = json::object();  // a new section
         if (!node->is_object()) throw InputError("--set " + shown + ": \"" + parts[i - 1] + "\" is not an object");
-        if (i + 1 == parts.size()) (*node)[parts[i]] = value;
-        else node = &(*node)[parts[i]];
+        // key[n]...: an element of an existing array (probes[0].name).
+        std::string key = parts[i];
+        std::vector<long> index;
+        while (!key.empty() && key.back() == ']') {
+            const size_t open = key.rfind('[');
+            const std::string n = open == std::string::npos ? "" : key.substr(open + 1, key.size() - open - 2);
+            if (n.empty() || n.size() > 9 || n.find_first_not_of("0123456789") != std::string::npos)
+                throw InputError("--set " + shown + ": \"" + parts[i] + "\": an array element is key[n], n a whole number");
+            index.insert(index.begin(), std::stol(n));
+            key = key.substr(0, open);
+        }
+        if (key.empty()) throw InputError("--set " + shown + ": empty key in \"" + path + "\"");
+        if (index.empty()) {
+            if (i + 1 == parts.size()) (*node)[key] = value;
+            else node = &(*node)[key];
+            continue;
+        }
+        node = &(*node)[key];
+        std::string at = key;
+        for (long n : index) {
+            if (!node->is_array()) throw InputError("--set " + shown + ": \"" + at + "\" is not an array");
+            if (n >= static_cast<long>(node->size()))
+                throw InputError("--set " + shown + ": \"" + at + "\" has " + std::to_string(node->size()) +
+                                 " elements (from 0): no element " + std::to_string(n));
+            node = &(*node)[static_cast<size_t>(n)];
+            at += "[" + std::to_string(n) + "]";
+        }
+        if (i + 1 == parts.size()) *node = value;
     }
 }
 

@@ -67,7 +67,7 @@ const BoundaryType& springBoundary() {
             if (b.stiffness > 1e30) k.fail("stiffness", "must be at most 1e30 Pa/m (a rigid support is \"fixed\")");
             b.displacement = k.vec2("rest", Vec2(0, 0));
             if (b.displacement.norm() > k.maxDisplacement)
-                k.fail("rest", "is more than 1000 times the domain's size (" + std::to_string(k.maxDisplacement) + " m)");
+                k.fail("rest", "is more than 1000 times the domain's size (" + messageNumber(k.maxDisplacement) + " m)");
         },
         [](const BoundarySpec& b) { return springBC(b.stiffness, b.displacement); },
         Constraint::none, true};

@@ -75,9 +75,9 @@ const BoundaryType& tractionBoundary() {
             b.traction = k.vec2("traction", Vec2(0, 0));
             b.pressure = k.number("pressure", 0.0);
             if (b.traction.norm() > k.maxLoad)
-                k.fail("traction", "is more than 1000 times E (" + std::to_string(k.maxLoad) + " Pa): far outside small-strain elasticity");
+                k.fail("traction", "is more than 1000 times E (" + messageNumber(k.maxLoad) + " Pa): far outside small-strain elasticity");
             if (std::abs(b.pressure) > k.maxLoad)
-                k.fail("pressure", "is more than 1000 times E (" + std::to_string(k.maxLoad) + " Pa): far outside small-strain elasticity");
+                k.fail("pressure", "is more than 1000 times E (" + messageNumber(k.maxLoad) + " Pa): far outside small-strain elasticity");
             k.history(b.history);
         },
         [](const BoundarySpec& b) {

@@ -369,7 +369,10 @@ inline void locateUnifsi(const std::string& self) {
 // True if argv[i] is one of them (i then past its value).
 inline bool jobListArgument(int argc, char** argv, int& i) {
     const std::string arg = argv[i];
-    if (arg == "--emit-jobs" && i + 1 < argc) {
+    if (arg == "--emit-jobs") {
+        if (i + 1 >= argc || std::string(argv[i + 1]).rfind("--", 0) == 0 || !*argv[i + 1])
+            throw InputError("--emit-jobs needs a value: the job list's file");
+        if (!runPlace().emitJobs.empty()) throw InputError("--emit-jobs given twice (once is the most)");
         runPlace().emitJobs = argv[++i];
         return true;
     }
@@ -378,6 +381,16 @@ inline bool jobListArgument(int argc, char** argv, int& i) {
         return true;
     }
     return false;
+}
+// jobListArgument with its refusal as a message and status 2 in rc (-1: none).
+inline bool jobListArgumentOr2(int argc, char** argv, int& i, const char* name, int& rc) {
+    try {
+        return jobListArgument(argc, argv, i);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: %s\n", name, e.what());
+        rc = 2;
+        return true;
+    }
 }
 // 2 (with the message) if they conflict, else -1.
 inline int checkJobListArguments(const char* name) {
@@ -390,25 +403,33 @@ inline int checkJobListArguments(const char* name) {
 
 inline int parseStudyArgs(int argc, char** argv, const char* name, const char* usage, StudyArgs& a) {
     locateUnifsi(argv[0]);
+    std::set<std::string> seen;
+    int rcJobList = -1;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--help" || arg == "-h") {
             std::fputs(usage, stdout);
             std::fputs(kJobListUsage, stdout);
             return 0;
-        } else if (arg == "--out" && i + 1 < argc) {
+        } else if ((arg == "--out" || arg == "--jobs") && !seen.insert(arg).second) {
+            std::fprintf(stderr, "%s: %s given twice (once is the most)\n", name, arg.c_str());
+            return 2;
+        } else if ((arg == "--out" || arg == "--jobs") &&
+                   (i + 1 >= argc || !*argv[i + 1] || std::string(argv[i + 1]).rfind("--", 0) == 0)) {
+            std::fprintf(stderr, "%s: %s needs a value\n", name, arg.c_str());
+            return 2;
+        } else if (arg == "--out") {
             a.out = argv[++i];
         } else if (arg == "--quick") {
             a.quick = true;
-        } else if (jobListArgument(argc, argv, i)) {
-        } else if (arg == "--jobs" && i + 1 < argc) {
-            try {
-                a.jobs = std::stoi(argv[++i]);
-            } catch (const std::exception&) {
-                a.jobs = 0;
-            }
+        } else if (jobListArgumentOr2(argc, argv, i, name, rcJobList)) {
+            if (rcJobList >= 0) return rcJobList;
+        } else if (arg == "--jobs") {
+            // A whole number, all of it: "2.5" and "3abc" are not 2 and 3.
+            const std::string v = argv[++i];
+            a.jobs = v.size() <= 2 && v.find_first_not_of("0123456789") == std::string::npos ? std::atoi(v.c_str()) : 0;
             if (a.jobs < 1 || a.jobs > 64) {
-                std::fprintf(stderr, "%s: --jobs needs a whole number from 1 to 64\n", name);
+                std::fprintf(stderr, "%s: --jobs needs a whole number from 1 to 64, got \"%s\"\n", name, v.c_str());
                 return 2;
             }
         } else {

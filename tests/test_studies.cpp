@@ -379,3 +379,30 @@ TEST_CASE("a job list runs its scenes whatever the paths hold, and executes noth
     CHECK(e.str().find("line break") != std::string::npos);
     std::filesystem::remove_all("test-odd\nline");
 }
+
+// A study's and an exercise's command line: whole numbers whole, a value where
+// one is needed, an option once (issue 39: --jobs 2.5 and 3abc were 2 and 3).
+TEST_CASE("a study's command line refuses partial numbers, missing values and repeated options", "[study][hostile]") {
+    struct Bad { std::string args, fragment; };
+    const std::vector<Bad> bad = {
+        {"study_cylinder --jobs 2.5", "--jobs needs a whole number from 1 to 64, got \"2.5\""},
+        {"study_cylinder --jobs 3abc", "--jobs needs a whole number from 1 to 64, got \"3abc\""},
+        {"study_cylinder --jobs 0x2", "got \"0x2\""},
+        {"study_cylinder --jobs", "--jobs needs a value"},
+        {"study_cylinder --emit-jobs", "--emit-jobs needs a value"},
+        {"study_cylinder --emit-jobs a.txt --emit-jobs b.txt", "--emit-jobs given twice"},
+        {"study_cylinder --out a --out b", "--out given twice"},
+        {"exercises/05-stability --emit-jobs", "--emit-jobs needs a value"},
+        {"exercises/05-stability --out a --out b", "--out given twice"},
+    };
+    for (const Bad& b : bad) {
+        INFO(b.args);
+        const int rc = std::system(("./" + b.args + " > /dev/null 2> study-args.err").c_str());
+        CHECK(WEXITSTATUS(rc) == 2);
+        std::ifstream in("study-args.err");
+        std::stringstream e;
+        e << in.rdbuf();
+        INFO(e.str());
+        CHECK(e.str().find(b.fragment) != std::string::npos);
+    }
+}

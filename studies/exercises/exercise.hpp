@@ -3,6 +3,7 @@
 // --set, --scene), the exercise's scenes with a student's overrides applied
 // last, and the answer key written only when asked for.
 #pragma once
+#include <set>
 #include "study.hpp"
 #include <cmath>
 #include <cstdio>
@@ -25,6 +26,7 @@ struct Args {
 // -1 to go on, or the exit status (0 after --help, 2 for a bad argument).
 inline int parseArgs(int argc, char** argv, const char* name, const char* usage, Args& a) {
     study::locateUnifsi(argv[0]);
+    std::set<std::string> seen;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         auto value = [&]() -> std::string {
@@ -38,7 +40,11 @@ inline int parseArgs(int argc, char** argv, const char* name, const char* usage,
             std::fputs(usage, stdout);
             std::fputs(study::kJobListUsage, stdout);
             return 0;
-        } else if (study::jobListArgument(argc, argv, i)) {
+        } else if (int rc = -1; study::jobListArgumentOr2(argc, argv, i, name, rc)) {
+            if (rc >= 0) return rc;
+        } else if ((arg == "--out" || arg == "--scene") && !seen.insert(arg).second) {
+            std::fprintf(stderr, "%s: %s given twice (once is the most)\n", name, arg.c_str());
+            return 2;
         } else if (arg == "--out") {
             if ((a.out = value()).empty()) return 2;
         } else if (arg == "--scene") {
