@@ -891,7 +891,10 @@ void checkConvection(Scene& s, const Materials& media) {
             throw InputError("regions[" + std::to_string(r) + "].fluid.convection_scheme: all convective fluids of a "
                              "scene take one scheme (another region asks for the other)");
         first = reg.fluid.convection;
-        if (s.time.steady) continue;
+        // As a load history is: the static solve has no velocity to convect.
+        if (s.time.steady)
+            throw InputError("regions[" + std::to_string(r) + "].fluid.convection: the convective term rho U.grad(U) acts in "
+                             "transient runs: a static solve has no velocity (drop it, or give a transient time scheme)");
         const double mu = media.list[media.ofRegion[r]].mu(), ratio = mu * s.time.end / reg.fluid.viscosity;
         const std::string what = "a mean flow makes the fluid's displacement grow, and its regularising shear modulus " +
                                  show(mu) + " Pa (solver/README.md, \"Convection\") then adds a stress of about " +
@@ -997,6 +1000,17 @@ void checkRegions(Reader& top, Scene& s) {
         for (int i = 0; i < mesh.nCells() && !any; ++i) any = s.regions[r].contains(mesh, i);
         if (!any) top.fail("regions[" + std::to_string(r) + "].cells", "selects no cell of the mesh (a cell belongs to a "
                                                                         "region when its centre does)");
+    }
+    if (s.partitioned.on) {  // the same refusal as the partitioned step's, before the run (check's too)
+        bool anySolid = false;
+        for (int i = 0; i < mesh.nCells() && !anySolid; ++i) {
+            bool fluid = false;  // a later region overrides an earlier one
+            for (const auto& r : s.regions)
+                if (r.contains(mesh, i)) fluid = r.isFluid;
+            anySolid = !fluid;
+        }
+        if (!anySolid)
+            top.fail("solver.strategy", "\"partitioned\" couples a fluid and a solid: every cell is fluid (no solid cell)");
     }
     checkFluids(top, s, mesh);
 }
