@@ -181,7 +181,7 @@ namespace {
 
 std::string slurp(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw IoError("cannot read \"" + path + "\"");
+    if (!in) throw InputError("cannot read \"" + path + "\"");
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
@@ -192,7 +192,7 @@ std::string attribute(const std::string& text, size_t at, const std::string& nam
     const size_t end = text.find('>', at);
     const std::string key = " " + name + "=\"";
     const size_t k = text.find(key, at);
-    if (k == std::string::npos || k > end) throw IoError("\"" + path + "\": a tag without " + name);
+    if (k == std::string::npos || k > end) throw InputError("\"" + path + "\": a tag without " + name);
     const size_t v = k + key.size();
     return text.substr(v, text.find('"', v) - v);
 }
@@ -204,7 +204,7 @@ VtsGrid readVts(const std::string& path) {
     const size_t app = text.find("<AppendedData encoding=\"raw\">");
     const size_t grid = text.find("<StructuredGrid ");
     if (app == std::string::npos || grid == std::string::npos || text.find("header_type=\"UInt64\"") == std::string::npos)
-        throw IoError("\"" + path + "\" is not a structured grid written by unifsi");
+        throw InputError("\"" + path + "\" is not a structured grid written by unifsi");
     const size_t base = text.find('_', app) + 1;
     VtsGrid g;
     std::istringstream ext(attribute(text, grid, "WholeExtent", path));
@@ -214,9 +214,9 @@ VtsGrid readVts(const std::string& path) {
     auto block = [&](size_t tag, size_t count) {
         const size_t off = base + std::stoull(attribute(text, tag, "offset", path));
         uint64_t n = 0;
-        if (off + sizeof n > text.size()) throw IoError("\"" + path + "\" is truncated");
+        if (off + sizeof n > text.size()) throw InputError("\"" + path + "\" is truncated (a torn or edited file: rerun the scene)");
         std::memcpy(&n, text.data() + off, sizeof n);
-        if (n != count * sizeof(double) || off + sizeof n + n > text.size()) throw IoError("\"" + path + "\": a block of the wrong size");
+        if (n != count * sizeof(double) || off + sizeof n + n > text.size()) throw InputError("\"" + path + "\": a block of the wrong size (a torn or edited file: rerun the scene)");
         std::vector<double> v(count);
         std::memcpy(v.data(), text.data() + off + sizeof n, n);
         return v;
@@ -243,13 +243,13 @@ VtsGrid readVts(const std::string& path) {
             g.frame.cells.push_back({name, name[0] == 'D' ? "m" : "Pa", v});
         }
     }
-    if (g.nodes.size() != nNodes || g.frame.nodeD.size() != nNodes) throw IoError("\"" + path + "\": no points or no point displacement");
+    if (g.nodes.size() != nNodes || g.frame.nodeD.size() != nNodes) throw InputError("\"" + path + "\": no points or no point displacement");
     return g;
 }
 
 std::vector<std::pair<double, std::string>> readPvd(const std::string& path) {
     const std::string text = slurp(path);
-    if (text.find("type=\"Collection\"") == std::string::npos) throw IoError("\"" + path + "\" is not a .pvd collection");
+    if (text.find("type=\"Collection\"") == std::string::npos) throw InputError("\"" + path + "\" is not a .pvd collection");
     std::vector<std::pair<double, std::string>> out;
     for (size_t at = text.find("<DataSet"); at != std::string::npos; at = text.find("<DataSet", at + 1))
         out.emplace_back(std::stod(attribute(text, at, "timestep", path)), attribute(text, at, "file", path));

@@ -64,6 +64,8 @@ struct VtsGrid {
     std::vector<Vec2> nodes;
     FieldFrame frame;  // step unknown (0)
 };
+// A frame or a collection that is not what unifsi wrote (torn, edited,
+// missing) is an InputError naming the file: a read error, not a write one.
 VtsGrid readVts(const std::string& path);
 std::vector<std::pair<double, std::string>> readPvd(const std::string& path);
 

@@ -37,7 +37,8 @@ Commands:
                           D at the undeformed nodes for Warp By Vector): the final one,
                           and every output.fields_every steps from step 0 if set
           Every file is written whole or not at all; summary.json is written last,
-          and the previous result set in DIR is removed before the run starts
+          and the previous result set in DIR (with the pictures in DIR/plots/) is
+          removed before the run starts
           (DIR is locked: a second run into it at the same time is refused).
           Progress (step, time, %, time left) goes to stderr when it is a terminal.
           At the end, on stdout, a result block: each probe's final value of each

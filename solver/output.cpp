@@ -84,15 +84,25 @@ ResultDir::ResultDir(const std::string& dir) : dir_(dir) {
         if (std::remove(p.c_str()) != 0 && errno != ENOENT)
             throw IoError("cannot remove the previous result \"" + p + "\": " + reason());
     }
-    // The previous frames: the .vts files (and temporaries) of fields/, only those.
-    const std::string frames = dir_ + "/fields";
-    if (std::filesystem::is_directory(frames, ec))
-        for (const auto& e : std::filesystem::directory_iterator(frames, ec)) {
+    // The previous frames (the .vts files of fields/) and the previous run's
+    // pictures (`unifsi plot`'s .png, .svg and .gif in plots/: they would
+    // show another scene), with their temporaries; only those.
+    auto clear = [&](const std::string& sub, std::initializer_list<const char*> endings) {
+        const std::string d = dir_ + "/" + sub;
+        if (!std::filesystem::is_directory(d, ec)) return;
+        for (const auto& e : std::filesystem::directory_iterator(d, ec)) {
             const std::string name = e.path().filename().string();
-            if (name.size() > 4 && (name.compare(name.size() - 4, 4, ".vts") == 0 || isTemporary(name)))
-                if (!std::filesystem::remove(e.path(), ec) && ec)
-                    throw IoError("cannot remove the previous result \"" + e.path().string() + "\": " + ec.message());
+            bool ours = isTemporary(name);
+            for (const char* x : endings) {
+                const size_t n = std::strlen(x);
+                ours = ours || (name.size() > n && name.compare(name.size() - n, n, x) == 0);
+            }
+            if (ours && !std::filesystem::remove(e.path(), ec) && ec)
+                throw IoError("cannot remove the previous result \"" + e.path().string() + "\": " + ec.message());
         }
+    };
+    clear("fields", {".vts"});
+    clear("plots", {".png", ".svg", ".gif"});
 }
 
 ResultDir::~ResultDir() {

@@ -325,16 +325,50 @@ TEST_CASE("a second run into a directory in use is refused with exit status 3", 
 TEST_CASE("opening a run's directory removes the previous result set and a killed run's temporary files", "[io]") {
     const std::string out = dir + "/old-set";
     std::filesystem::create_directories(out);
-    for (const char* f : {"summary.json", "probes.csv", "fields.csv", "cache-key", "probes.csv.tmp12345", "notes.txt"})
+    std::filesystem::create_directories(out + "/plots");
+    for (const char* f : {"summary.json", "probes.csv", "fields.csv", "cache-key", "probes.csv.tmp12345", "notes.txt",
+                          "plots/vonmises.png", "plots/probes.svg", "plots/animation.gif", "plots/probes.png.tmp777", "plots/notes.txt"})
         std::ofstream(out + "/" + f) << "old\n";
     {
         ResultDir d(out);
-        for (const char* f : {"summary.json", "probes.csv", "fields.csv", "cache-key", "probes.csv.tmp12345"})
+        // The previous run's pictures too (they would show another scene: issue 39).
+        for (const char* f : {"summary.json", "probes.csv", "fields.csv", "cache-key", "probes.csv.tmp12345", "plots/vonmises.png",
+                              "plots/probes.svg", "plots/animation.gif", "plots/probes.png.tmp777"})
             CHECK_FALSE(std::filesystem::exists(out + "/" + f));
         CHECK(std::filesystem::exists(out + "/notes.txt"));  // not a result file: left alone
+        CHECK(std::filesystem::exists(out + "/plots/notes.txt"));
         CHECK_THROWS_AS(ResultDir(out), IoError);            // held: a second run is refused
         d.write("summary.json", "{}\n");
     }
     ResultDir again(out);  // released when the first closed
     CHECK_FALSE(std::filesystem::exists(out + "/summary.json"));
+}
+
+// A torn frame or a collection naming a deleted one is a read error about the
+// run (exit 2, the file named), not "cannot write the results" (exit 3).
+TEST_CASE("plot: a torn .vts frame or a .pvd naming a deleted one is a read error naming the file", "[io][plot]") {
+    const std::string run = dir + "/torn-frames";
+    REQUIRE(std::system(("./unifsi run ../studies/scenes/beam20x5.json --set time.end=0.006 --set output.fields_every=20 --quiet --out " +
+                         run + " > /dev/null 2>&1").c_str()) == 0);
+    const std::string frame = run + "/fields/step_0000000020.vts";
+    REQUIRE(std::filesystem::exists(frame));
+    std::filesystem::resize_file(frame, std::filesystem::file_size(frame) / 2);
+    const std::string err = dir + "/torn-frames.err";
+    auto plot = [&](const std::string& args) {
+        const int rc = std::system(("./unifsi plot " + run + " " + args + " --quiet > /dev/null 2> " + err).c_str());
+        std::ifstream in(err);
+        std::stringstream e;
+        e << in.rdbuf();
+        return std::make_pair(WEXITSTATUS(rc), e.str());
+    };
+    auto [rc, e] = plot("--kind animation");
+    INFO(e);
+    CHECK(rc == 2);
+    CHECK(e.find("step_0000000020.vts") != std::string::npos);
+    CHECK(e.find("cannot write") == std::string::npos);
+    std::filesystem::remove(frame);
+    auto [rc2, e2] = plot("--kind animation");
+    INFO(e2);
+    CHECK(rc2 == 2);
+    CHECK(e2.find("step_0000000020.vts") != std::string::npos);
 }
