@@ -27,7 +27,8 @@ Commands:
                           the strategy used and why, steps, wall time, outer iterations
                           (unconverged steps, worst residual), warnings, and for each
                           probe the min, max, mean, final value and dominant frequency
-                          of each component (x, y)
+                          of each component (x, y); each result file's size and
+                          checksum, and its own (plot and the studies check them)
             probes.csv    t and each probe's components, one row per recorded step
             fields.csv    final cell fields, one row per cell, a blank line after each
                           grid row (gnuplot pm3d): x, y, Dx, Dy [m], (Ux, Uy [m/s]),

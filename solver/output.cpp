@@ -1,4 +1,7 @@
 #include "output.hpp"
+#include <sstream>
+#include <fstream>
+#include <cstdint>
 #include "types.hpp"
 #include <cerrno>
 #include <cstdio>
@@ -52,6 +55,33 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
         std::remove(tmp.c_str());
         throw IoError("cannot rename \"" + tmp + "\" to \"" + path + "\": " + r);
     }
+}
+
+std::string fileChecksum(const std::string& content) {
+    std::uint64_t h = 14695981039346656037ull;
+    for (unsigned char c : content) {
+        h ^= c;
+        h *= 1099511628211ull;
+    }
+    char b[24];
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+    return b;
+}
+
+std::string checkResultFiles(const std::string& dir, const std::map<std::string, FileRecord>& recorded) {
+    for (const auto& [name, rec] : recorded) {
+        const std::string path = dir + "/" + name;
+        std::ifstream in(path, std::ios::binary);
+        if (!in) return path + " is missing (summary.json records it)";
+        std::ostringstream s;
+        s << in.rdbuf();
+        const std::string text = s.str();
+        if (text.size() != rec.bytes)
+            return path + " has " + std::to_string(text.size()) + " bytes, summary.json records " + std::to_string(rec.bytes) +
+                   " (torn or edited)";
+        if (fileChecksum(text) != rec.checksum) return path + " differs from the checksum summary.json records (edited)";
+    }
+    return "";
 }
 
 void makeDirectories(const std::string& dir) {

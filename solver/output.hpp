@@ -2,11 +2,25 @@
 // the target, then renamed over it.  A run's directory holds one run's
 // result set only (ResultDir).  Failures are IoError (exit status 3).
 #pragma once
+#include <cstddef>
+#include <map>
 #include <string>
 
 namespace unifsi {
 
 void writeFileAtomically(const std::string& path, const std::string& content);
+
+// A file's checksum as summary.json records it: FNV-1a, 64 bits, in hex.  It
+// finds a torn, truncated or edited result file (any changed byte), not a
+// forger who rewrites summary.json too.
+std::string fileChecksum(const std::string& content);
+struct FileRecord {
+    std::size_t bytes = 0;
+    std::string checksum;
+};
+// Empty if every file of `recorded` (names relative to dir) has its size and
+// checksum; else which file does not, and how.
+std::string checkResultFiles(const std::string& dir, const std::map<std::string, FileRecord>& recorded);
 void makeDirectories(const std::string& dir);
 
 // The files a run writes into its directory, summary.json last: its presence
@@ -28,12 +42,17 @@ public:
     ResultDir(const ResultDir&) = delete;
     ResultDir& operator=(const ResultDir&) = delete;
     const std::string& path() const { return dir_; }
+    // Each file written is recorded (its last content's size and checksum)
+    // for summary.json's "files".
     void write(const std::string& name, const std::string& content) const {
         writeFileAtomically(dir_ + "/" + name, content);
+        written_[name] = {content.size(), fileChecksum(content)};
     }
+    const std::map<std::string, FileRecord>& written() const { return written_; }
 
 private:
     std::string dir_;
+    mutable std::map<std::string, FileRecord> written_;
     int lockFd_ = -1;
 };
 

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <tuple>
 #include <sys/wait.h>
@@ -42,6 +43,12 @@ Run loadRun(const std::string& dir) {
     } catch (const InputError& e) {
         throw InputError("plot: the scene in " + summary + " is not one this program runs: " + e.what());
     }
+    // The files the summary records, each of its size and checksum (a torn or
+    // edited probes.csv or frame is refused, named).
+    if (!j.contains("checksum"))
+        std::cerr << "unifsi: plot: " << summary << " records no checksums (an older unifsi made it): its files are not checked\n";
+    else if (const std::string why = checkRunFiles(dir, j); !why.empty())
+        throw InputError("plot: " + why + ": rerun the scene");
     if (fs::exists(dir + "/fields.pvd")) r.frames = readPvd(dir + "/fields.pvd");
     return r;
 }

@@ -374,6 +374,26 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
     return r;
 }
 
+std::map<std::string, FileRecord> recordedFiles(const nlohmann::json& summary) {
+    std::map<std::string, FileRecord> m;
+    if (!summary.contains("files") || !summary["files"].is_object()) return m;
+    for (const auto& [name, v] : summary["files"].items())
+        if (v.is_object() && v.contains("bytes") && v.contains("fnv1a64") && v["bytes"].is_number_unsigned() && v["fnv1a64"].is_string())
+            m[name] = {v["bytes"].get<std::size_t>(), v["fnv1a64"].get<std::string>()};
+        else
+            m[name] = {static_cast<std::size_t>(-1), "unreadable"};  // fails the check, named
+    return m;
+}
+
+std::string checkRunFiles(const std::string& dir, const nlohmann::json& summary) {
+    if (!summary.contains("checksum") || !summary.contains("files")) return "summary.json records no checksums";
+    json rest = summary;
+    rest.erase("checksum");
+    if (!summary["checksum"].is_string() || summary["checksum"].get<std::string>() != fileChecksum(rest.dump()))
+        return dir + "/summary.json differs from its own checksum (edited)";
+    return checkResultFiles(dir, recordedFiles(summary));
+}
+
 nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
     json j;
     j["program"] = "unifsi";
@@ -458,8 +478,16 @@ void writeResults(const ResultDir& dir, const Scene& s, const RunResult& r) {
     }
     dir.write("probes.csv", csv.str());
     if (!r.fieldsCsv.empty()) dir.write("fields.csv", r.fieldsCsv);
-    // The summary last: its presence means the run finished and the rest is whole.
-    dir.write("summary.json", summaryOf(s, r).dump(2) + "\n");
+    // The summary last: its presence means the run finished and the rest is
+    // whole; it records each file's size and checksum (cache, --collect and
+    // plot check them: output.hpp).
+    json j = summaryOf(s, r);
+    json files = json::object();
+    for (const auto& [name, rec] : dir.written())
+        if (name != "summary.json") files[name] = {{"bytes", rec.bytes}, {"fnv1a64", rec.checksum}};
+    j["files"] = files;
+    j["checksum"] = fileChecksum(j.dump());  // of the summary itself, without this key
+    dir.write("summary.json", j.dump(2) + "\n");
 }
 
 Verdict verdictOf(const Scene& s, const RunResult& r) {

@@ -55,6 +55,13 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& scene, const Mesh& mes
 // goes: fields/step_NNNNNNNNNN.vts and fields.pvd, each whole.
 RunResult runScene(const Scene& scene, bool progress, const ResultDir* dir = nullptr);
 nlohmann::json summaryOf(const Scene& scene, const RunResult& r);
+// summary.json's "files": each result file's recorded size and checksum
+// (empty for a summary that records none: made before they were recorded).
+std::map<std::string, FileRecord> recordedFiles(const nlohmann::json& summary);
+// Empty if summary.json matches its own checksum and every file it records
+// its size and checksum; else why not, the file named ("summary.json records
+// no checksums" for one made before they were recorded).
+std::string checkRunFiles(const std::string& dir, const nlohmann::json& summary);
 // Writes probes.csv, fields.csv and summary.json (last) into a directory
 // opened for this run (output.hpp: locked, the previous result set removed).
 void writeResults(const ResultDir& dir, const Scene& scene, const RunResult& r);

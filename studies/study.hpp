@@ -290,7 +290,7 @@ private:
         }
         if (nForeign > 0)
             throw InputError("--collect: " + std::to_string(nForeign) + " run(s) in " + dir_ +
-                             " were made by another program, and are refused (rerun them with this build): " + foreign +
+                             " are refused (made by another program, or a file unlike its summary's checksum; rerun them with this build): " + foreign +
                              (n ? "; and " + std::to_string(n) + " are not in the cache: " + missing : std::string()));
         if (n > 0)
             throw InputError("--collect: " + std::to_string(n) + " of " + std::to_string(runs.size()) +
@@ -334,7 +334,10 @@ private:
         try {
             const json s = loadJson(path);
             const std::string h = s.value("source_hash", std::string("?")), b = s.value("build", std::string("?"));
-            if (h == unifsiSourceHash() && b == unifsiBuild()) return "";
+            if (h == unifsiSourceHash() && b == unifsiBuild()) {
+                // Its files as they were written: a torn or edited one is not a result.
+                return checkRunFiles(folder(name), s);
+            }
             return "made by library sources " + h + ", build \"" + b + "\"; this study is " + unifsiSourceHash() + ", \"" +
                    unifsiBuild() + "\"";
         } catch (const std::exception& e) {

@@ -3,6 +3,7 @@
 #include "time_schemes.hpp"
 #include "fields.hpp"
 #include "catch.hpp"
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -404,5 +405,59 @@ TEST_CASE("a study's command line refuses partial numbers, missing values and re
         e << in.rdbuf();
         INFO(e.str());
         CHECK(e.str().find(b.fragment) != std::string::npos);
+    }
+}
+
+// Results that prove themselves (issue 39): summary.json records each result
+// file's size and checksum, and its own; --collect refuses a run whose
+// probes.csv was edited or cut, or whose summary was edited, naming the file,
+// and a plain rerun runs it again; plot refuses it too.
+TEST_CASE("a tampered or truncated cached run is found: --collect names it, a rerun redoes it, plot refuses it", "[study][jobs][hostile]") {
+    const std::string b = std::filesystem::current_path().filename().string();
+    auto sh = [&](const std::string& cmd, const std::string& err = "/dev/null") {
+        return std::system(("cd .. && " + cmd + " >/dev/null 2>" + err).c_str());
+    };
+    auto slurp = [](const std::string& path) {
+        std::ifstream in(path);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    };
+    REQUIRE(sh("rm -rf " + b + "/test-tamper") == 0);
+    const std::string ex = b + "/exercises/05-stability --quick --out " + b + "/test-tamper";
+    REQUIRE(sh(ex) == 0);
+    REQUIRE(sh(ex + " --collect") == 0);
+    std::string run;
+    for (const auto& e : std::filesystem::directory_iterator("test-tamper/runs"))
+        if (std::filesystem::exists(e.path() / "probes.csv")) run = e.path().string();
+    REQUIRE(!run.empty());
+    const std::string probes = run + "/probes.csv", summary = run + "/summary.json", original = slurp(probes), sumText = slurp(summary);
+    struct Tamper { const char* what; std::function<void()> act; const char* fragment; };
+    const std::vector<Tamper> cases = {
+        {"a digit of probes.csv changed", [&] { std::string t = original; t[t.find_last_of("0123456789")] ^= 1; std::ofstream(probes) << t; },
+         "differs from the checksum summary.json records"},
+        {"probes.csv cut to a third", [&] { std::ofstream(probes) << original.substr(0, original.size() / 3); }, "bytes, summary.json records"},
+        {"summary.json's steps edited", [&] {
+             std::string t = sumText;
+             const size_t at = t.find("\"steps\": ");
+             REQUIRE(at != std::string::npos);
+             t.insert(at + 9, "1");
+             std::ofstream(summary) << t;
+         }, "summary.json differs from its own checksum"},
+    };
+    for (const Tamper& c : cases) {
+        INFO(c.what);
+        c.act();
+        CHECK(sh(ex + " --collect", b + "/test-tamper.err") != 0);
+        const std::string e = slurp("test-tamper.err");
+        INFO(e);
+        CHECK(e.find(c.fragment) != std::string::npos);
+        CHECK(e.find(std::filesystem::path(run).filename().string()) != std::string::npos);
+        CHECK(sh("./" + b + "/unifsi plot " + b + "/" + run + " --kind probes --quiet", b + "/test-tamper.err") != 0);
+        CHECK(slurp("test-tamper.err").find(c.fragment) != std::string::npos);
+        // A plain rerun runs it again (cached() refuses it), after which it is whole.
+        REQUIRE(sh(ex) == 0);
+        CHECK(slurp(probes) == original);
+        CHECK(sh(ex + " --collect") == 0);
     }
 }
