@@ -696,7 +696,13 @@ inline std::vector<std::string> studyInputs(const std::string& study) {
         }
     };
     add("studies/scenes", false);
-    add("studies/templates", false);
+    // Its own templates only (templates/<study>*.md: each driver fills those),
+    // so that the text of one study's report does not make another's stale.
+    {
+        std::error_code ec;
+        for (const auto& e : fs::directory_iterator("studies/templates", ec))
+            if (e.is_regular_file() && e.path().filename().string().rfind(study, 0) == 0) files.push_back(e.path().string());
+    }
     files.push_back("studies/study.hpp");
     if (study == "exercises") add("studies/exercises", true);
     else if (study == "bench" || study == "output") files.push_back(study == "bench" ? "studies/bench.cpp" : "studies/bench_output.cpp");
