@@ -219,7 +219,7 @@ TEST_CASE("the same scene run twice gives byte-identical results (wall times and
         json a = json::parse(slurp("twice-a/summary.json")), b = json::parse(slurp("twice-b/summary.json"));
         for (json* s : {&a, &b})
             for (const char* k : {"wall_time_s", "wall_time_per_step_us", "wall_time_first_two_steps_s", "wall_time_per_later_step_us",
-                                  "peak_memory_mb"})
+                                  "peak_memory_mb", "checksum"})  // the summary's own checksum covers its wall times
                 s->erase(k);
         CHECK(a == b);
     }

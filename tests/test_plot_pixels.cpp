@@ -26,6 +26,33 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// After a test wrote a run's file itself (a known field, a torn line): its
+// summary.json records the file as it now is, so that plot's own readers
+// (not the checksum check, tested in test_studies.cpp) meet the content.
+void reRecord(const std::string& dir) {
+    const std::string path = dir + "/summary.json";
+    std::ifstream in(path);
+    json j = json::parse(in);
+    in.close();
+    for (auto& [name, rec] : j["files"].items()) {
+        std::ifstream f(dir + "/" + name, std::ios::binary);
+        std::stringstream t;
+        t << f.rdbuf();
+        rec = {{"bytes", t.str().size()}, {"fnv1a64", fileChecksum(t.str())}};
+    }
+    for (const char* name : {"fields/known.vts"})
+        if (fs::exists(dir + "/" + name) && !j["files"].contains(name)) {
+            std::ifstream f(dir + "/" + name, std::ios::binary);
+            std::stringstream t;
+            t << f.rdbuf();
+            j["files"][name] = {{"bytes", t.str().size()}, {"fnv1a64", fileChecksum(t.str())}};
+        }
+    j.erase("checksum");
+    j["checksum"] = fileChecksum(j.dump());
+    writeFileAtomically(path, j.dump(2) + "\n");
+}
+
+
 using Rgb = std::array<double, 3>;
 
 Rgb hex(const char* h) {
@@ -89,6 +116,7 @@ void fakeRun(const std::string& dir, int nx, int ny, const std::vector<double>& 
     f.nodeD.assign((nx + 1) * (ny + 1), Vec2(0, 0));
     writeFileAtomically(dir + "/fields/known.vts", vtsText(mesh, f));
     writeFileAtomically(dir + "/fields.pvd", pvdText(pvdEntry(0.0, "fields/known.vts")));
+    reRecord(dir);
 }
 
 // Renders dir's sxx to SVG and checks every cell's colour: returns the number
@@ -192,6 +220,7 @@ TEST_CASE("unifsi plot refuses what would draw nothing true: a torn probes.csv, 
     o.scale = 1e308;
     // The fake frame has no displacement: a real one is needed for the bound. Its static run's own frame is.
     writeFileAtomically("plot-pixels-bad/fields.pvd", pvdText(pvdEntry(0.0, "fields/step_0000000000.vts")));
+    reRecord("plot-pixels-bad");
     CHECK_THROWS_WITH(plotRuns(o), Contains("--scale") && Contains("at most 10"));
     o.scale = -1;
     o.kind = "probes";
@@ -201,6 +230,7 @@ TEST_CASE("unifsi plot refuses what would draw nothing true: a torn probes.csv, 
         ss << in.rdbuf();
         std::string text = ss.str();
         writeFileAtomically("plot-pixels-bad/probes.csv", text.substr(0, text.find('\n') + 1) + "0,1.5,abc\n");
+        reRecord("plot-pixels-bad");
     }
     CHECK_THROWS_WITH(plotRuns(o), Contains("probes.csv, line 2") && Contains("torn or edited"));
     CHECK(!fs::exists("plot-pixels-bad/x.png"));
