@@ -269,3 +269,131 @@ TEST_CASE("exercise 10: a run reaches the 1% budget, and the Pareto front is the
     CHECK(t.number(2, "arrival_error_pct") < t.number(0, "arrival_error_pct"));  // euler 200 vs 50 cells, C = 0.5
     CHECK(t.number(6, "arrival_error_pct") < t.number(4, "arrival_error_pct"));  // bdf2
 }
+
+// Every other task with a variant of its own, run as the worksheet gives it
+// (its SET as --set; the quick form), each against a formula computed here.
+namespace {
+// Eq. 19 (the paper's 2D cantilever): 4 tau L^3/(E h^2) [1 + 3/4 (1 + nu)(h/L)^2];
+// plane strain with E' = E/(1 - nu^2), nu' = nu/(1 - nu).
+double eq19(double tau, double L, double h, double E, double nu, bool strain) {
+    if (strain) E /= 1 - nu * nu, nu /= 1 - nu;
+    return 4 * tau * L * L * L / (E * h * h) * (1 + 0.75 * (1 + nu) * (h / L) * (h / L));
+}
+double richardsonOf(const Table& t, const char* column) {
+    const double d1 = t.number(0, column), d2 = t.number(1, column), d3 = t.number(2, column);
+    const double p = std::log2((d2 - d1) / (d3 - d2));
+    return d3 + (d3 - d2) / (std::pow(2.0, p) - 1);
+}
+}  // namespace
+
+TEST_CASE("exercise 01, task 5 (SET='material.nu=0.45'): Richardson's value against Eq. 19 with nu = 0.45", "[exercise]") {
+    const Table t = readTable(runExercise("01-cantilever", "--set material.nu=0.45", "task5") + "/deflection.csv");
+    REQUIRE(t.rows.size() == 3);
+    const double r = richardsonOf(t, "tip_deflection_m"), d = eq19(1e5, 10, 1, 4e9, 0.45, false);
+    INFO("Richardson " << r << " m, Eq. 19 " << d << " m (nu = 0.3: " << eq19(1e5, 10, 1, 4e9, 0.3, false) << ")");
+    // Only the shear term moves (by 3/4 (0.45 - 0.3) (h/L)^2 = 0.11%); the whole clamp stays
+    // stiffer than Eq. 19's warping one (measured 0.67%, 0.43% at nu = 0.3).
+    CHECK(r < d);
+    CHECK(std::abs(r / d - 1) < 0.01);
+}
+
+TEST_CASE("exercise 02, task 3 (SET='mesh.ny=20'): the analytic columns do not move, the slender beam meets Eq. 19", "[exercise]") {
+    const Table t = readTable(runExercise("02-plane", "--set mesh.ny=20", "task3") + "/table2.csv");
+    REQUIRE(t.rows.size() == 6);
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+        const std::string beam = t.at(r, "beam");
+        const double L = std::stod(beam.substr(0, beam.find('x')));
+        const bool strain = t.at(r, "plane") == "strain";
+        INFO(beam << ", plane " << t.at(r, "plane"));
+        // The paper's beams: E 4 GPa, nu 0.3, h 5 m, end shear 1 MPa; 2 x Eq. 19 in the run's plane.
+        CHECK(t.number(r, "eq19_this_plane_m") == Approx(2 * eq19(1e6, L, 5, 4e9, 0.3, strain)).epsilon(2e-3));
+        // The slender beam at 4 cells a metre: 2 x static within 1% of 2 x Eq. 19 (measured +0.12% in plane strain).
+        if (L == 40 && strain) CHECK(t.number(r, "twice_static_m") == Approx(t.number(r, "eq19_this_plane_m")).epsilon(0.01));
+    }
+}
+
+TEST_CASE("exercise 03, task 4 (SET='mesh.ny=16'): the offset from Timoshenko falls by about 4, second order", "[exercise]") {
+    const Table a = readTable(runExercise("03-vibration") + "/frequency.csv");
+    const Table b = readTable(runExercise("03-vibration", "--set mesh.ny=16", "task4") + "/frequency.csv");
+    REQUIRE(a.rows.size() == 3);
+    REQUIRE(b.rows.size() == 3);
+    for (size_t r = 1; r < 3; ++r) {  // L/h = 10 and 40 (at 2 the beam is no Timoshenko beam)
+        const double o8 = a.number(r, "eigen_vs_timoshenko_pct"), o16 = b.number(r, "eigen_vs_timoshenko_pct");
+        INFO("L/h " << a.at(r, "L_over_h") << ": offset " << o8 << "% on 8 cells through, " << o16 << "% on 16");
+        CHECK(std::abs(o16) < 0.5);          // measured 0.34 and 0.39%
+        CHECK(o8 / o16 > 3.0);               // second order: 4 (measured 3.8 and 3.2)
+        CHECK(o8 / o16 < 5.0);
+    }
+}
+
+TEST_CASE("exercise 04, task 4 (SET='time.end=1.5'): the loss per period does not depend on the run's length", "[exercise]") {
+    const Table t = readTable(runExercise("04-damping", "--set time.end=1.5", "task4") + "/damping.csv");
+    REQUIRE(t.rows.size() == 8);
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+        // Euler's amplification per period, |lambda|^(steps a period): the roots of the oscillator's
+        // characteristic equation are complex conjugates, so |lambda|^2 is their product:
+        //   displacement, Euler twice: (lambda - 1)^2 = -w^2 lambda^2           -> |lambda|^2 = 1/(1 + w^2);
+        //   velocity-pressure, D trapezoidal (Eq. 8): (lambda - 1)^2 = -w^2 lambda (lambda + 1)/2
+        //                                                                      -> |lambda|^2 = 1/(1 + w^2/2).
+        const double w = t.number(r, "omega_dt"), n = t.number(r, "steps_per_period");
+        const double w2 = t.at(r, "formulation") == "displacement" ? w * w : 0.5 * w * w;
+        const double predicted = 100 * (1 - std::pow(1 + w2, -0.5 * n));
+        INFO(t.at(r, "formulation") << ", " << t.at(r, "scheme") << ", dt " << t.at(r, "dt_s") << ": measured "
+                                    << t.number(r, "measured_loss_per_period_pct") << "%");
+        if (t.at(r, "scheme") == "euler") {
+            CHECK(t.number(r, "predicted_loss_per_period_pct") == Approx(predicted).epsilon(0.01));
+            CHECK(std::abs(t.number(r, "measured_loss_per_period_pct") - predicted) < 1.0);  // measured at most 0.39 points
+        } else {
+            // BDF2's loss is below what five periods resolve: the measured floor is the envelope's (at most 1.9%).
+            CHECK(std::abs(t.number(r, "measured_loss_per_period_pct")) < 2.5);
+        }
+    }
+}
+
+TEST_CASE("exercise 06, task 4 (SET='mesh.height=2'): beam theory for h = 2 m, the thicker beam locks less", "[exercise]") {
+    const Table a = readTable(runExercise("06-locking") + "/locking.csv");
+    const Table b = readTable(runExercise("06-locking", "--set mesh.height=2", "task4") + "/locking.csv");
+    std::map<std::string, double> thin, thick;
+    for (size_t r = 0; r < a.rows.size(); ++r) thin[a.at(r, "formulation") + " " + a.at(r, "nu")] = a.number(r, "ratio");
+    for (size_t r = 0; r < b.rows.size(); ++r) {
+        thick[b.at(r, "formulation") + " " + b.at(r, "nu")] = b.number(r, "ratio");
+        CHECK(b.number(r, "beam_theory_m") == Approx(eq19(1e5, 10, 2, 4e9, b.number(r, "nu"), true)).epsilon(1e-3));
+    }
+    INFO("displacement at nu 0.499: h = 1 m " << thin["displacement 0.499"] << ", h = 2 m " << thick["displacement 0.499"]);
+    CHECK(std::abs(thick["velocity-pressure 0.499"] - 1) < 0.03);  // measured 0.980
+    CHECK(std::abs(thick["velocity-pressure 0.3"] - 1) < 0.03);    // measured 1.011
+    CHECK(thick["displacement 0.499"] > thin["displacement 0.499"] + 0.2);  // measured 0.885 against 0.37
+    CHECK(thick["displacement 0.499"] < thick["velocity-pressure 0.499"]);  // still locked, less
+}
+
+TEST_CASE("exercise 07, task 4 (SET='mesh.length=10 mesh.nx=20'): it runs, and the three formulations' tips agree", "[exercise]") {
+    // Before, the tip probe stayed at x = 20 m, outside the shorter beam, and the worksheet added probes=[], on
+    // which the exercise aborted.
+    const Table t = readTable(runExercise("07-pressure", "--set mesh.length=10 --set mesh.nx=20", "task4") + "/pressure.csv");
+    REQUIRE(t.rows.size() == 3);  // normal momentum, traction balance, displacement
+    const double d = t.number(2, "tip_deflection_m");
+    // A stubby beam (L/h = 2): Eq. 19 is only an estimate (measured 0.0451 against its 0.0489 m); the conditions
+    // are consistent, so both velocity-pressure tips within 5% of the displacement formulation's (measured 4.1, 1.9%).
+    CHECK(d == Approx(eq19(1e6, 10, 5, 4e9, 0.3, false)).epsilon(0.15));
+    for (size_t r = 0; r < 2; ++r) CHECK(t.number(r, "tip_deflection_m") == Approx(d).epsilon(0.05));
+}
+
+TEST_CASE("exercise 08, task 4 (SET='material.nu=0.45'): p_s scales with (1 + nu) as Lame says", "[exercise]") {
+    const Table a = readTable(runExercise("08-interface") + "/interface.csv");
+    const Table b = readTable(runExercise("08-interface", "--set material.nu=0.45", "task4") + "/interface.csv");
+    REQUIRE(b.rows.size() == 6);
+    for (size_t r = 0; r < b.rows.size(); ++r) {
+        const double h = b.number(r, "h_over_ri"), a2 = 1, b2 = (1 + h) * (1 + h);
+        // Lame at the bore, plane strain: p_s = -(1 + nu)/3 (s_rr + s_tt) = -(1 + nu)/3 * 2 a^2 p_i/(b^2 - a^2), over p_i.
+        const double exact = -(1 + 0.45) / 3 * 2 * a2 / (b2 - a2);
+        INFO(b.at(r, "formulation") << ", h/r_i " << h << ": computed " << b.number(r, "ps_over_pfi") << ", exact " << exact);
+        CHECK(b.number(r, "ps_over_pfi_exact") == Approx(exact).epsilon(1e-4));
+        if (b.at(r, "formulation") == "velocity-pressure") {
+            CHECK(b.number(r, "ps_over_pfi") == Approx(exact).epsilon(0.03));  // measured at most 2.7%
+            // Against nu = 0.3: the factor (1.45/1.3) the formula has, to the mesh error.
+            CHECK(b.number(r, "ps_over_pfi") / a.number(r, "ps_over_pfi") == Approx(1.45 / 1.3).epsilon(0.03));
+        } else if (h < 0.1) {
+            CHECK(b.number(r, "ps_over_pfi") == Approx(exact).epsilon(0.01));  // the thin tube: 0.02%
+        }
+    }
+}

@@ -65,6 +65,20 @@ inline int parseArgs(int argc, char** argv, const char* name, const char* usage,
     return study::checkJobListArguments(name);
 }
 
+// The tip probe at the loaded end's centre, wherever --set puts that end (a
+// longer, shorter or thicker beam; a probe left where it was would read
+// another point, or lie outside the beam); added if the scene has none.
+inline void tipProbeAtEnd(json& scene) {
+    const json& m = scene["mesh"];
+    const json origin = m.contains("origin") ? m["origin"] : json::array({0.0, 0.0});
+    const double x = origin[0].get<double>() + m["length"].get<double>(), y = origin[1].get<double>() + m["height"].get<double>() / 2;
+    bool found = false;
+    if (!scene.contains("probes") || !scene["probes"].is_array()) scene["probes"] = json::array();
+    for (json& p : scene["probes"])
+        if (p.value("name", std::string()) == "tip") p["point"] = {x, y}, found = true;
+    if (!found) scene["probes"].push_back({{"name", "tip"}, {"point", {x, y}}});
+}
+
 // The exercise's base scene: --scene if given, else its own file; with the
 // student's --set applied, so that what an exercise derives from it (cells
 // along from cells through the height...) follows the variant.

@@ -26,17 +26,8 @@ its change, the observed order), fig_convergence.png (the error against the cell
 int main(int argc, char** argv) {
     return mainOf(argc, argv, "exercise-01", usage, "reports/exercises/01-cantilever", [](const Args& a) {
         json base = baseScene(a, "studies/exercises/01-cantilever/cantilever.json");
-        // The tip probe at the loaded end's centre, wherever --set puts that end
-        // (task 4 makes the beam longer; a probe left at x = 10 m would read the midpoint).
-        {
-            const json& m = base["mesh"];
-            const double x = m["origin"][0].get<double>() + m["length"].get<double>(),
-                         y = m["origin"][1].get<double>() + m["height"].get<double>() / 2;
-            bool found = false;
-            for (json& p : base["probes"])
-                if (p.value("name", std::string()) == "tip") p["point"] = {x, y}, found = true;
-            if (!found) base["probes"].push_back({{"name", "tip"}, {"point", {x, y}}});
-        }
+        // Task 4 makes the beam longer: a probe left at x = 10 m would read the midpoint.
+        tipProbeAtEnd(base);
         const std::vector<int> nys = a.quick ? std::vector<int>{8, 16, 32} : std::vector<int>{2, 4, 8, 16, 32};
         std::vector<Run> runs;
         for (int ny : nys) {

@@ -26,7 +26,8 @@ fig_locking.png, and with --answers the key answers.md.  --set applies to every 
 
 int main(int argc, char** argv) {
     return mainOf(argc, argv, "exercise-06", usage, "reports/exercises/06-locking", [](const Args& a) {
-        const json base = baseScene(a, "studies/exercises/06-locking/beam.json");
+        json base = baseScene(a, "studies/exercises/06-locking/beam.json");
+        tipProbeAtEnd(base);  // task 4 makes the beam thicker
         const std::vector<double> nus = a.quick ? std::vector<double>{0.3, 0.499} : std::vector<double>{0.3, 0.45, 0.49, 0.499, 0.4999};
         const std::vector<int> refine = a.quick ? std::vector<int>{1} : std::vector<int>{1, 4};
         struct Case { std::string formulation; double nu; int refine; std::string name; };

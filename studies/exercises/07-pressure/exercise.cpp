@@ -27,7 +27,9 @@ and with --answers the key answers.md.  --set applies to every run, last.
 
 int main(int argc, char** argv) {
     return mainOf(argc, argv, "exercise-07", usage, "reports/exercises/07-pressure", [](const Args& a) {
-        const json base = baseScene(a, "studies/exercises/07-pressure/beam.json");
+        json base = baseScene(a, "studies/exercises/07-pressure/beam.json");
+        tipProbeAtEnd(base);  // task 4 shortens the beam
+
         const std::vector<int> refine = a.quick ? std::vector<int>{1} : std::vector<int>{1, 2};
         struct Case { std::string id, formulation, condition; int refine; };
         std::vector<Case> cases;
