@@ -355,6 +355,7 @@ clean:
 	rm -rf $(BUILD) build-asan build-fuzz build-mumps
 
 clean-reports:
-	rm -rf reports/beam reports/dissipation reports/cylinder reports/stability reports/tradeoff reports/index.md
+	rm -rf reports/beam reports/dissipation reports/cylinder reports/layered reports/fsi reports/waves reports/stability \
+	  reports/tradeoff reports/bench reports/output reports/exercises reports/index.md
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
