@@ -13,6 +13,7 @@
 // between records at once (solver.propagate).
 #include "signal.hpp"
 #include "study.hpp"
+#include <algorithm>
 #include "time_schemes.hpp"
 #include <cmath>
 #include <cstring>
@@ -311,6 +312,24 @@ private:
         return {shown, dead};
     }
 
+    // A run's legend text: what it is, not its folder's name ("nm-euler-1e-4":
+    // "normal momentum, Euler, dt 1e-4 s": the velocity-pressure formulation's
+    // pressure condition, scheme and step); as one word,
+    // spaces as underscores (plot_runs.gp's labels).
+    static std::string legendOf(const std::string& run) {
+        std::string t;
+        if (run == "fig4-displacement") t = "displacement, segregated";
+        else if (run == "fig4-vp-4loops") t = "velocity-pressure, the paper's 2x4 loops";
+        else {
+            const std::string b = run.substr(0, 2), rest = run.substr(3), scheme = rest.substr(0, rest.find('-')),
+                              dt = rest.substr(rest.find('-') + 1);
+            t = std::string(b == "nm" ? "normal momentum" : b == "tb" ? "traction balance" : "cell pressure") + ", " +
+                (scheme == "euler" ? "Euler" : "BDF2") + ", dt " + dt + " s";
+        }
+        std::replace(t.begin(), t.end(), ' ', '_');
+        return t;
+    }
+
     // Figures (gnuplot; a missing gnuplot is reported, not fatal), and the index.
     void writeFigures() const {
         struct Fig { std::string file, title, ylabel, runs; double tmax; std::string style; };
@@ -327,11 +346,26 @@ private:
         };
         for (const auto& f : figs) {
             const auto [shown, dead] = alive(f.runs);
-            const std::string title = f.title + (dead.empty() ? "" : " (diverged, not drawn: " + dead + ")");
+            std::string deadText;
+            {
+                std::istringstream in(dead);
+                for (std::string n; std::getline(in, n, ',');) {
+                    n.erase(0, n.find_first_not_of(' '));
+                    std::string l = legendOf(n);
+                    std::replace(l.begin(), l.end(), '_', ' ');
+                    deadText += (deadText.empty() ? "" : "; ") + l;
+                }
+            }
+            const std::string title = f.title + (dead.empty() ? "" : "\n(diverged, not drawn: " + deadText + ")");
+            std::string labels;
+            {
+                std::istringstream in(shown);
+                for (std::string n; in >> n;) labels += (labels.empty() ? "" : " ") + legendOf(n);
+            }
             for (const char* term : {"png", "svg"})
                 gnuplot("studies/plot_runs.gp", {{"data", out + "/" + f.file + ".csv"}, {"out", out + "/" + f.file + "." + term},
                                                  {"term", term}, {"title", title}, {"ylabel", f.ylabel},
-                                                 {"runs", shown}, {"tmax", fmt(f.tmax)}, {"style", f.style}});
+                                                 {"runs", shown}, {"labels", labels}, {"tmax", fmt(f.tmax)}, {"style", f.style}});
         }
         if (quick) return;
         writeIndex("reports", "dissipation", "make study-dissipation",
