@@ -2,7 +2,7 @@
 # (column ecol), log-log, one marker per run -- shape by formulation variant,
 # colour by time scheme -- and the Pareto front (front: wall_s,error,run, in
 # order of wall time) as a staircase with its runs circled.  Variables
-# (gnuplot -e): data, front, out, term (png|svg), ecol, ylabel.
+# (gnuplot -e): data, front, out, term (png|svg), ecol, ylabel, title.
 if (term eq "png") { set terminal pngcairo size 1100,700 font ",11" } else { set terminal svg size 1100,700 }
 set output out
 set datafile separator ","
@@ -11,6 +11,11 @@ set grid
 set key outside right top noenhanced
 set xlabel "wall time of the run [s]"
 set ylabel ylabel noenhanced
+if (exists("title")) { set title title noenhanced }
+# The ranges the data span and a margin around them: no marker on the frame.
+set autoscale xfix
+set autoscale yfix
+set offsets graph 0.05, graph 0.05, graph 0.06, graph 0.06
 set format y "10^{%L}"
 set format x "10^{%L}"
 e = ecol + 0

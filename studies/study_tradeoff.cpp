@@ -417,7 +417,10 @@ private:
                                                    {"out", out + "/fig_pareto_" + m.id + "." + term},
                                                    {"term", term},
                                                    {"ecol", std::to_string(ecol)},
-                                                   {"ylabel", m.label + " [" + m.unit + "]"}});
+                                                   {"ylabel", m.id == "all" ? std::string("largest of the three errors [% or points]")
+                                                                            : m.label + " [" + m.unit + "]"},
+                                                   {"title", "Accuracy against cost: the " + (m.id == "all" ? std::string("largest of the three errors") : m.label) +
+                                                                 " of every run"}});
         }
         std::vector<std::pair<std::string, std::string>> captions = {
             {"tradeoff.md", "every run (formulation, scheme, dt, mesh): wall time, frequency, maximum deflection, envelope loss and their errors against the Richardson-extrapolated reference (also .csv)"},
