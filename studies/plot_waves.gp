@@ -81,10 +81,11 @@ if (what eq "speed") {
     }
     unset multiplot
 } else { if (what eq "added") {
-    set title "Added-mass test: the partitioned iteration per step (missing: not converged)" noenhanced
+    set title "Added-mass test: iterations per step of the partitioned coupling\n(a setting with no marker: none of its runs converged)" noenhanced
     set xlabel "density ratio rho_f / rho_s"
     set ylabel "iterations per step"
     set logscale xy
+    set xrange [0.005:200]  # the ratios 0.01-100, clear of the frame
     set key outside right
     sel(l, h, v) = (strcol(1) eq l && abs(column(3)/h - 1) < 1e-6) ? v : NaN
     step(i) = 10.0**(i - 7)  # the time steps 1e-6, 1e-5, 1e-4 s
