@@ -316,9 +316,10 @@ private:
     // "normal momentum, Euler, dt 1e-4 s": the velocity-pressure formulation's
     // pressure condition, scheme and step); as one word,
     // spaces as underscores (plot_runs.gp's labels).
-    static std::string legendOf(const std::string& run) {
+    static std::string legendOf(const std::string& run, bool fig4 = false) {
         std::string t;
         if (run == "fig4-displacement") t = "displacement, segregated";
+        else if (fig4) t = "velocity-pressure, coupled (the converged equations)";
         else if (run == "fig4-vp-4loops") t = "velocity-pressure, the paper's 2x4 loops";
         else {
             const std::string b = run.substr(0, 2), rest = run.substr(3), scheme = rest.substr(0, rest.find('-')),
@@ -336,12 +337,12 @@ private:
         const std::vector<Fig> figs = {
             {"fig4_formulations", "Fig. 4: end displacement, displacement vs velocity-pressure formulation (Euler, dt = 1e-4 s)",
              "end displacement D_y [m]", "fig4-displacement fig4-vp-4loops nm-euler-1e-4", T4, "lines"},
-            {"fig5_euler_bdf2", "Fig. 5: envelope of the end displacement, Euler vs BDF2 (dt = 1e-4 s)",
+            {"fig5_euler_bdf2", "Fig. 5: envelope of the end displacement, Euler vs BDF2 (dt = 1e-4 s; velocity-pressure, coupled)",
              "envelope (peak per period) [m]", "nm-euler-1e-4 nm-bdf2-1e-4 tb-euler-1e-4 tb-bdf2-1e-4", T100, "lines"},
-            {"fig6_time_step", "Fig. 6: envelope, Euler at dt = 1e-4, 1e-5, 1e-6 s", "envelope (peak per period) [m]",
+            {"fig6_time_step", "Fig. 6: envelope, Euler at dt = 1e-4, 1e-5, 1e-6 s (velocity-pressure, coupled)", "envelope (peak per period) [m]",
              "nm-euler-1e-4 nm-euler-1e-5 nm-euler-1e-6 tb-euler-1e-4 tb-euler-1e-5 tb-euler-1e-6 cp-euler-1e-4 cp-euler-1e-5 cp-euler-1e-6",
              T30, "lines"},
-            {"fig7_euler1e-5_bdf2", "Fig. 7: envelope, Euler at dt = 1e-5 s vs BDF2 at dt = 1e-4 s",
+            {"fig7_euler1e-5_bdf2", "Fig. 7: envelope, Euler at dt = 1e-5 s vs BDF2 at dt = 1e-4 s (velocity-pressure, coupled)",
              "envelope (peak per period) [m]", "nm-euler-1e-5 nm-bdf2-1e-4 tb-euler-1e-5 tb-bdf2-1e-4", T30, "lines"},
         };
         for (const auto& f : figs) {
@@ -360,7 +361,7 @@ private:
             std::string labels;
             {
                 std::istringstream in(shown);
-                for (std::string n; in >> n;) labels += (labels.empty() ? "" : " ") + legendOf(n);
+                for (std::string n; in >> n;) labels += (labels.empty() ? "" : " ") + legendOf(n, f.file == "fig4_formulations");
             }
             for (const char* term : {"png", "svg"})
                 gnuplot("studies/plot_runs.gp", {{"data", out + "/" + f.file + ".csv"}, {"out", out + "/" + f.file + "." + term},
