@@ -7,7 +7,7 @@
 //    .md, .dat, .tex) is then compared with the committed file (git's HEAD),
 //    wall times aside: "current", or "stale" with the first differing number.
 //  - The long studies are not rerun: their STAMP (written with the report:
-//    program, library source hash, build, hash of the scenes, its own templates and
+//    program, library source hash, build, hash of the scenes its driver names, its own templates and
 //    driver) is compared with this build's; "stale since <commit>" names the
 //    first commit after the report's program that changed what it depends on.
 //

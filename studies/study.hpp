@@ -695,7 +695,31 @@ inline std::vector<std::string> studyInputs(const std::string& study) {
                 if (e.is_regular_file()) files.push_back(e.path().string());
         }
     };
-    add("studies/scenes", false);
+    // The scenes its driver names ("studies/scenes/NAME.json", or a prefix
+    // such as "studies/scenes/beam" that the driver completes), so that a
+    // scene of one study does not make another's report stale.
+    const std::string driver = study == "exercises" ? "" : study == "bench" ? "studies/bench.cpp"
+                               : study == "output" ? "studies/bench_output.cpp" : "studies/study_" + study + ".cpp";
+    if (!driver.empty()) {
+        std::ifstream in(driver);
+        std::stringstream text;
+        text << in.rdbuf();
+        const std::string t = text.str(), mark = "\"studies/scenes/";
+        std::vector<std::string> prefixes;
+        for (size_t at = t.find(mark); at != std::string::npos; at = t.find(mark, at + 1)) {
+            const size_t end = t.find('"', at + 1);
+            if (end != std::string::npos) prefixes.push_back(t.substr(at + 1, end - at - 1));
+        }
+        std::error_code ec;
+        for (const auto& e : fs::directory_iterator("studies/scenes", ec)) {
+            const std::string path = e.path().string();
+            for (const std::string& p : prefixes)
+                if (e.is_regular_file() && path.rfind(p, 0) == 0) {
+                    files.push_back(path);
+                    break;
+                }
+        }
+    }
     // Its own templates only (templates/<study>*.md: each driver fills those),
     // so that the text of one study's report does not make another's stale.
     {
