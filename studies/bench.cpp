@@ -216,7 +216,7 @@ public:
                                                              {"thirty_seconds", thirty},
                                                              {"static", statics}}));
         if (!quick && out == "reports/bench")
-            writeIndex("reports", "bench", "make bench",
+            writeIndex(out, "reports", "bench", "make bench",
                        {{"bench.md", "cost of a time step per formulation, strategy and mesh (40x10 to 1280x320): us/step, us/cell-step, outer loops, setup, peak memory, and the ratio to one coupled solve (also .csv); the static 1280x320 beam against Richardson"},
                         {"factor.md", "the sparse direct libraries on the coupled matrices (UMFPACK, MUMPS, Eigen's SparseLU, the Krylov solve), 40x10 to 1280x320: factor entries, analysis, factorisation and solve times, bytes read per second, backward error, peak memory; whether the system is symmetric (made by make bench-factor; also .csv)"}});
         return true;

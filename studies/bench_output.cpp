@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
         std::error_code ec;
         std::filesystem::remove_all(tmp, ec);
         if (out == "reports/output")
-            writeIndex("reports", "output", "make bench-output",
+            writeIndex(out, "reports", "output", "make bench-output",
                        {{"output_cost.md", "the wall time the VTK frames add: the 20x5 beam on 40x10, 30 000 steps, a frame every 100 steps, both formulations (also .csv)"}});
         std::fprintf(stderr, "bench_output: results in %s/output_cost.md\n", out.c_str());
     } catch (const std::exception& e) {

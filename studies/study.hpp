@@ -761,8 +761,14 @@ inline void writeStamp(const std::string& reports, const std::string& study) {
 // reports/index.md lists every table and figure: each study writes its own
 // captions (reports/<study>/CAPTIONS.md, one "- `file`: caption" line each)
 // and the index is rebuilt from all of them.
-inline void writeIndex(const std::string& reports, const std::string& study, const std::string& command,
+// Only for a report written where it is committed (out = reports/<study>): a
+// study run into another folder (--out) leaves the committed report's
+// captions, STAMP and the index alone (its STAMP would call a report current
+// that was not regenerated).
+inline void writeIndex(const std::string& out, const std::string& reports, const std::string& study, const std::string& command,
                        const std::vector<std::pair<std::string, std::string>>& captions) {
+    std::error_code ec;
+    if (std::filesystem::weakly_canonical(out, ec) != std::filesystem::weakly_canonical(reports + "/" + study, ec)) return;
     std::ostringstream c;
     c << "## " << study << "\n\nMade by `" << command << "`.\n\n";
     for (const auto& [file, caption] : captions) c << "- [`" << study << "/" << file << "`](" << study << "/" << file << "): " << caption << "\n";

@@ -454,7 +454,7 @@ private:
         writeFileAtomically(out + "/README.md", fillTemplate("studies/templates/beam.md", {{"version", unifsiVersion()}}));
         if (quick) return;
         std::string reports = out.substr(0, out.find_last_of('/'));
-        writeIndex(reports, out.substr(out.find_last_of('/') + 1), "make study-beam",
+        writeIndex(out, reports, out.substr(out.find_last_of('/') + 1), "make study-beam",
                    {{"table2.md", "Table 2 regenerated: maximum end displacement and frequency of the three beams, analytic, paper and predicted (also .csv, .tex)"},
                     {"fig8_beam10x5.png", "Figure 8: end displacement of the 10x5 beam against time, with the analytic static deflection and maximum (also .svg, data .csv)"},
                     {"fig9_beam40x5.png", "Figure 9: the same for the 40x5 beam (also .svg, data .csv)"},

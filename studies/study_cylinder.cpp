@@ -287,7 +287,7 @@ private:
             {"p_ratio", fmt(std::min(tb.l2p, nm.l2p) / std::max(tb.l2p, nm.l2p), 2)}, {"t_ratio", fmt(tb.l2t / nm.l2t, 2)}};
         writeFileAtomically(out + "/README.md", fillTemplate("studies/templates/cylinder.md", v));
         if (quick) return;
-        writeIndex("reports", "cylinder", "make study-cylinder",
+        writeIndex(out, "reports", "cylinder", "make study-cylinder",
                    {{"convergence.md", "Lame cylinder: L2 and max errors of u_r, s_tt, p and observed orders, 4 meshes, orthogonal and skewed, both formulations and both pressure conditions (also .csv)"},
                     {"interface.md", "p_si/p_fi and s_tt(r_i)/p_fi against h/r_i, analytic and computed (also .csv)"},
                     {"fig_profiles_45deg.png", "radial profiles of s_rr, s_tt, s_zz, p along 45 degrees, computed and analytic (data profiles_45deg.csv)"},

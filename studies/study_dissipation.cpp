@@ -369,7 +369,7 @@ private:
                                                  {"runs", shown}, {"labels", labels}, {"tmax", fmt(f.tmax)}, {"style", f.style}});
         }
         if (quick) return;
-        writeIndex("reports", "dissipation", "make study-dissipation",
+        writeIndex(out, "reports", "dissipation", "make study-dissipation",
                    {{"dissipation.md", "envelope loss of each run, ours vs the paper's vs the time-scheme theory, with wall times"},
                     {"dissipation.csv", "the same as CSV"},
                     {"fig4_formulations.png", "Fig. 4: end displacement, displacement vs velocity-pressure formulation"},

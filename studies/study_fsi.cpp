@@ -709,7 +709,7 @@ private:
         v["shear_worst_seg"] = quick ? "-" : fmt(shearWorst["segregated"], 3);
         writeFileAtomically(out + "/README.md", fillTemplate("studies/templates/fsi.md", v));
         if (quick) return;
-        writeIndex("reports", "fsi", "make study-fsi",
+        writeIndex(out, "reports", "fsi", "make study-fsi",
                    {{"waves.md", "plane pulse through water on steel, PMMA and foam: R, T and the pressure jump against the exact ones, 4 meshes, 3 closures, both strategies (also .csv, .tex)"},
                     {"cylinder.md", "the Lame cylinder with the gas inside: p_si/p_fi against h/r_i, 3 wall meshes, 3 closures, the gas's uniformity (also .csv, .tex)"},
                     {"fig_wave.png", "the pulse in the water before and after the steel, and in the steel, with the pressure on both sides of the interface (data wave_signals.csv)"},

@@ -401,7 +401,7 @@ private:
         text["mode"] = quick ? " (quick: coarse meshes only)" : "";
         writeFileAtomically(out + "/README.md", fillTemplate("studies/templates/layered.md", text));
         if (!quick)
-            writeIndex("reports", "layered", "make study-layered",
+            writeIndex(out, "reports", "layered", "make study-layered",
                    {{"bar.md", "a layered bar in uniaxial strain: every field and the pressure jump exact to round-off, both formulations, both pressure conditions, both strategies (also .csv, .tex)"},
                     {"cylinder.md", "the compound Lame cylinder (two layers, E 1:10): errors of u_r, s_tt and p on 4 meshes and their order (also .csv, .tex)"},
                     {"cantilever.md", "the layered cantilever: static deflection and first frequency on refined meshes, Richardson values against transformed-section beam theory (also .csv, .tex)"},

@@ -668,7 +668,7 @@ private:
     void figureAndIndex() const {
         for (const char* term : {"png", "svg"})
             gnuplot("studies/plot_stability.gp", {{"data", out + "/map.csv"}, {"out", out + "/fig_stability_map." + term}, {"term", term}});
-        writeIndex("reports", "stability", "make study-stability",
+        writeIndex(out, "reports", "stability", "make study-stability",
                    {{"stability.md", "stability map: spectral radius of the coupled step map (Courant number down to dt = 1e-7 s, Poisson's ratio, aspect ratio, slenderness, Young's modulus) and time runs (PISO settings, nu = 0.5, 1e6 steps, dt = 1e-7 s) per formulation and scheme (also stability.csv, runs.csv)"},
                     {"fig_stability_map.png", "stable (green) or growing (red) against the Courant number, per formulation, scheme and solution setting (also .svg; data map.csv)"},
                     {"README.md", "the stable region of each formulation and scheme, and the cause of each failure"}});

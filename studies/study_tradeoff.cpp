@@ -427,7 +427,7 @@ private:
             {"front.md", "what accuracy costs: the cheapest run for each error level, per error"}};
         for (const Metric& m : metrics)
             captions.push_back({"fig_pareto_" + m.id + ".png", "wall time against " + m.label + ", log-log, the Pareto front highlighted (also .svg; the front's runs: front_" + m.id + ".csv)"});
-        writeIndex("reports", "tradeoff", "make study-tradeoff", captions);
+        writeIndex(out, "reports", "tradeoff", "make study-tradeoff", captions);
     }
 };
 

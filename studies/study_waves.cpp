@@ -565,7 +565,7 @@ private:
         v["pipe_strain1_pvc"] = pipe("pvc").strain1, v["pipe_surge1_pvc"] = pipe("pvc").surge1;
         writeFileAtomically(out + "/README.md", fillTemplate("studies/templates/waves.md", v));
         if (quick) return;
-        writeIndex("reports", "waves", "make study-waves",
+        writeIndex(out, "reports", "waves", "make study-waves",
                    {{"channel.md", "a pressure pulse in water between elastic walls: the computed speed against the long-wave formula across the wall's compliance, and where the formula stops holding (also .csv, .tex)"},
                     {"fig_channel_speed.png", "c/c_water against the wall's compliance K_f e/(a M): computed and the formula (data channel_speed.csv)"},
                     {"fig_channel_signals.png", "the pulse on the centreline at x = 0.4 and 1.0 m, walls three times slower and nearly rigid (data channel_signals.csv)"},

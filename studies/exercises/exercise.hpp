@@ -156,7 +156,7 @@ inline void indexExercises() {
         }
     }
     std::sort(captions.begin(), captions.end());
-    study::writeIndex("reports", "exercises", "make exercises (make answers: with the keys)", captions);
+    study::writeIndex("reports/exercises", "reports", "exercises", "make exercises (make answers: with the keys)", captions);
 }
 
 // The exercise's main, with its errors reported as the studies report theirs.
