@@ -4,8 +4,9 @@
 if (term eq "png") { set terminal pngcairo size 1000,600 font ",11" } else { if (term eq "svg") { set terminal svg size 1000,600 } else { set terminal pdfcairo size 6in,3.6in } }
 set output out
 set datafile separator ","
-# The legend below the data; room above the highest line (2δ would lie on the frame).
+# The legend below the x label (with room for its two rows); room above the highest line (2δ would lie on the frame).
 set key outside below center horizontal
+set bmargin 6  # two rows of legend under the x label, not over it
 set offsets 0, 0, graph 0.08, 0
 set grid
 set title title
