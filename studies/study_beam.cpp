@@ -374,7 +374,10 @@ private:
                     for (size_t k = 0; k < p.t.size() && p.t[k] <= window; ++k) m = std::max(m, p.column("tip_y")[k]);
                     mx.push_back(m);
                 }
-                for (const auto& [q, c] : {std::pair{"static_m", converge(st)}, {"max_m", converge(mx)}, {"freq_hz", converge(fr)}}) {
+                for (const auto& qc : {std::pair{"static_m", converge(st)}, {"max_m", converge(mx)}, {"freq_hz", converge(fr)}}) {
+                    // Named, not a structured binding: the lambdas below capture c (C++17 lets clang refuse a binding).
+                    const auto& q = qc.first;
+                    const auto& c = qc.second;
                     const double ref = rich.at(b.id + plane + q), diff = 100 * (c.richardson / ref - 1);
                     auto val = [&](size_t k, int d) { return k < c.v.size() ? fmt(c.v[k], d) : std::string(); };
                     auto num = [](double x, int d) { return std::isfinite(x) ? fmt(x, d) : std::string(); };
