@@ -11,6 +11,7 @@ if (what eq "wave") {
     # points, so that the cell-average line it follows stays visible.
     set title "Plane pulse, water on steel (finest mesh)\nwater at 0.25 m, steel at 0.75 m, both sides of the interface" noenhanced
     set key outside below center horizontal maxcols 2
+    set bmargin 7  # the legend's three rows under the x label, not over it
     set xlabel "time t [ms]"
     set ylabel "pressure p or stress -σ_xx [kPa]"
     plot data using ($1*1e3):($7/1e3) skip 1 every 12 with points pt 6 ps 0.6 lc 8 title "p, one water cell at 0.25 m (odd-even wave)", \
