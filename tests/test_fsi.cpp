@@ -299,8 +299,11 @@ TEST_CASE("Lame cylinder, thick wall: the interface's three pressure conditions"
     j["mesh"]["ny"] = 19;
     j["regions"][0]["cells"]["radius"] = {0.5 - 1e-9, 1.0};
     j.erase("probes");
-    for (const auto& [pbc, tol] : {std::pair<std::string, double>{"traction-balance", 0.003}, {"cell-pressure", 0.04},
-                                   {"normal-momentum", 0.04}}) {
+    for (const auto& closure : {std::pair<std::string, double>{"traction-balance", 0.003}, {"cell-pressure", 0.04},
+                                {"normal-momentum", 0.04}}) {
+        // Named, not a structured binding: the lambda below captures tol (clang refuses a binding in C++17).
+        const std::string& pbc = closure.first;
+        const double tol = closure.second;
         CAPTURE(pbc);
         j["pressure_bc"] = pbc;
         solveStatic(j, [&](const Mesh& mesh, Formulation& f) {
