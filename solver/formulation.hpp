@@ -9,7 +9,8 @@
 
 namespace unifsi {
 
-class CoupledStep;  // coupled_step.hpp
+class CoupledStep;      // coupled_step.hpp
+class PartitionedStep;  // partitioned_step.hpp
 
 struct StepInfo {
     int outer = 0;          // outer (segregated) iterations used
@@ -58,6 +59,8 @@ public:
     //  - the pressure Hooke's law gives from D, -K tr(grad D), where p is an
     //    unknown of its own (velocity-pressure), else empty.
     virtual const CoupledStep* coupledStep() const { return nullptr; }
+    //  - the partitioned iteration (its interface spectrum) once a step used it, else null;
+    virtual const PartitionedStep* partitionedStep() const { return nullptr; }
     virtual double fundamentalFrequency() { return std::nan(""); }
     virtual std::vector<double> constitutivePressure() const { return {}; }
     // Bring the derived fields (gradients, boundary values) up to date before

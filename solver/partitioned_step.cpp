@@ -1,5 +1,8 @@
 #include "partitioned_step.hpp"
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace unifsi {
@@ -18,7 +21,94 @@ Eigen::SparseMatrix<double> block(const Eigen::SparseMatrix<double>& A, const st
     B.setFromTriplets(t.begin(), t.end());
     return B;
 }
+std::string shortNumber(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", v);
+    return b;
+}
 }  // namespace
+
+double InterfaceSpectrum::factor(double w) const {
+    double f = complete ? 0.0 : std::abs(1.0 - w);  // (the modes not computed: between the dominant one and 0)
+    for (const auto& l : eigenvalues) f = std::max(f, std::abs(1.0 - w * (1.0 - l)));
+    return f;
+}
+
+double InterfaceSpectrum::relaxationLimit() const {
+    double limit = 2.0;  // (lambda = 0: any w < 2)
+    for (const auto& l : eigenvalues) {
+        const std::complex<double> mu = 1.0 - l;
+        if (mu.real() <= 0) return 0.0;
+        limit = std::min(limit, 2.0 * mu.real() / std::norm(mu));
+    }
+    return limit;
+}
+
+std::string InterfaceSpectrum::describe() const {
+    if (eigenvalues.empty()) return "the interface operator is empty";
+    const std::complex<double> l = eigenvalues.front();
+    std::string d = "the interface operator's " + std::string(complete ? "" : "estimated ") + "dominant eigenvalue " +
+                    shortNumber(l.real()) + (l.imag() != 0 ? (l.imag() > 0 ? "+" : "") + shortNumber(l.imag()) + "i" : "") +
+                    " (" + std::to_string(size) + " interface unknowns; the fluid's added stiffness over a step times "
+                    "the solid's compliance at the interface over a step)";
+    const double w = relaxationLimit();
+    return d + (w > 0 ? ": fixed relaxation converges for solver.relaxation below " + shortNumber(w)
+                      : ": no fixed relaxation converges");
+}
+
+double PartitionedStep::Result::factor() const {
+    const int k = static_cast<int>(residuals.size());
+    if (k < 4) return std::nan("");
+    const int m = std::min(k - 2, 10);
+    if (!(residuals[k - 1 - m] > 0)) return std::nan("");
+    return std::pow(residuals[k - 1] / residuals[k - 1 - m], 1.0 / m);
+}
+
+// M z_I: the solid's interface answer to the fluid's answer to the interface data z_I.
+Eigen::VectorXd PartitionedStep::applyM(const Eigen::VectorXd& zI) const {
+    Eigen::VectorXd zS = Eigen::VectorXd::Zero(S_.size());
+    for (size_t k = 0; k < iface_.size(); ++k) zS[iface_[k]] = zI[k];
+    const Eigen::VectorXd zF = luF_.solve(JFS_ * zS);
+    const Eigen::VectorXd s = luS_.solve(JSF_ * zF);
+    Eigen::VectorXd out(iface_.size());
+    for (size_t k = 0; k < iface_.size(); ++k) out[k] = s[iface_[k]];
+    return out;
+}
+
+// Every eigenvalue of M (a dense matrix of one column per interface unknown)
+// up to 800 of them; beyond, the dominant one by the power iteration.
+void PartitionedStep::computeSpectrum() {
+    const int m = static_cast<int>(iface_.size());
+    spectrum_.size = m;
+    if (m == 0) return;
+    if (m <= 800) {
+        Eigen::MatrixXd M(m, m);
+        Eigen::VectorXd e = Eigen::VectorXd::Zero(m);
+        for (int k = 0; k < m; ++k) {
+            e[k] = 1.0;
+            M.col(k) = applyM(e);
+            e[k] = 0.0;
+        }
+        Eigen::EigenSolver<Eigen::MatrixXd> es(M, false);
+        if (es.info() == Eigen::Success) {
+            spectrum_.eigenvalues.assign(es.eigenvalues().data(), es.eigenvalues().data() + m);
+            std::sort(spectrum_.eigenvalues.begin(), spectrum_.eigenvalues.end(),
+                      [](const auto& a, const auto& b) { return std::abs(a) > std::abs(b); });
+            spectrum_.complete = true;
+            return;
+        }
+    }
+    Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(m, 1.0, 2.0);  // deterministic start
+    double lambda = 0;
+    for (int it = 0; it < 100; ++it) {
+        v.normalize();
+        const Eigen::VectorXd w = applyM(v);
+        lambda = v.dot(w);  // Rayleigh quotient
+        if (!(w.norm() > 0)) break;
+        v = w;
+    }
+    spectrum_.eigenvalues = {std::complex<double>(lambda, 0.0)};
+}
 
 PartitionedStep::PartitionedStep(const CoupledStep& step, std::vector<char> solid, PartitionedControls controls)
     : step_(step), controls_(controls) {
@@ -41,6 +131,7 @@ PartitionedStep::PartitionedStep(const CoupledStep& step, std::vector<char> soli
             if (it.value() != 0.0) seen[it.col()] = 1;
     for (size_t j = 0; j < S_.size(); ++j)
         if (seen[j]) iface_.push_back(static_cast<int>(j));
+    computeSpectrum();
 }
 
 PartitionedStep::Result PartitionedStep::advance(Eigen::VectorXd& y, Eigen::VectorXd& x) {
@@ -56,6 +147,7 @@ PartitionedStep::Result PartitionedStep::advance(Eigen::VectorXd& y, Eigen::Vect
     }
     const double bNorm = std::max(b.cwiseAbs().maxCoeff(), 1e-300);
     Result r;
+    r.residuals.reserve(controls_.maxIterations);
     Eigen::VectorXd rI, rIold, zI(iface_.size());
     double omega = controls_.relaxation;
     Eigen::VectorXd z(n);
@@ -65,7 +157,14 @@ PartitionedStep::Result PartitionedStep::advance(Eigen::VectorXd& y, Eigen::Vect
         for (size_t i = 0; i < F_.size(); ++i) z[F_[i]] = zF[i];
         for (size_t j = 0; j < S_.size(); ++j) z[S_[j]] = zSnew[j];
         r.residual = (Jhat_ * z - b).cwiseAbs().maxCoeff() / bNorm;  // with this fluid and solid answer
-        if (!std::isfinite(r.residual) || r.residual > 1e12) break;   // diverged
+        r.residuals.push_back(r.residual);
+        // Diverged: past 1e12, or (at the last iteration) no smaller than the
+        // step's right side, so that the answer has no correct digit
+        if (!std::isfinite(r.residual) || r.residual > 1e12 || (r.iterations == controls_.maxIterations && r.residual >= 1)) {
+            last_ = r;
+            if (!advanced_) firstFactor_ = r.factor(), advanced_ = true;
+            throw DivergenceError(diverged(r, omega));
+        }
         if (r.residual <= controls_.tolerance) {
             r.converged = true;
             zS = zSnew;
@@ -85,11 +184,27 @@ PartitionedStep::Result PartitionedStep::advance(Eigen::VectorXd& y, Eigen::Vect
         rIold = rI;
     }
     r.iterations = std::min(r.iterations, controls_.maxIterations);
+    if (!advanced_) firstFactor_ = r.factor(), advanced_ = true;
+    last_ = r;
     x.resize(n);
     for (size_t i = 0; i < F_.size(); ++i) x[F_[i]] = scale[F_[i]] * zF[i];
     for (size_t j = 0; j < S_.size(); ++j) x[S_[j]] = scale[S_[j]] * zS[j];
     y = step_.newHistory(x, y);
     return r;
+}
+
+std::string PartitionedStep::diverged(const Result& r, double omega) const {
+    const double measured = r.factor();
+    std::string why = controls_.aitken
+                          ? "Aitken's relaxation (last factor " + shortNumber(omega) + ")"
+                          : "solver.relaxation " + shortNumber(controls_.relaxation) + " multiplies the interface's error by " +
+                                shortNumber(spectrum_.factor(controls_.relaxation)) + " per iteration" +
+                                (std::isfinite(measured) ? " (measured " + shortNumber(measured) + ")" : "");
+    const double limit = spectrum_.relaxationLimit();
+    return "the partitioned iteration diverged (iteration " + std::to_string(r.iterations) + ", residual " +
+           shortNumber(r.residual) + "): " + why + "; " + spectrum_.describe() + ". Use " +
+           (controls_.aitken ? "" : "solver.aitken true, ") +
+           (limit > 0 ? "solver.relaxation below " + shortNumber(limit) + ", " : "") + "or solver.strategy \"coupled\"";
 }
 
 }  // namespace unifsi

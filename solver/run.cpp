@@ -2,6 +2,7 @@
 #include "allocations.hpp"
 #include "displacement_solver.hpp"
 #include "velocity_pressure_solver.hpp"
+#include "partitioned_step.hpp"
 #include "fields.hpp"
 #include "interpolation.hpp"
 #include "materials.hpp"
@@ -357,6 +358,11 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
         r.coupledSolve = c->factorisation();
         r.krylovIterations = c->meanIterations();
     }
+    if (const PartitionedStep* p = form->partitionedStep(); p && !p->spectrum().eigenvalues.empty()) {
+        const InterfaceSpectrum& sp = p->spectrum();
+        r.partitioned = {true, sp.size, sp.eigenvalues.front(), sp.complete, sp.relaxationLimit(),
+                         p->controls().aitken ? std::nan("") : sp.factor(p->controls().relaxation), p->firstFactor(), sp.describe()};
+    }
     form->prepareOutput();
     frames.write(*form, r.steps, true);  // the final fields (unless just written), and the whole collection
     r.frames = frames.count();
@@ -419,6 +425,15 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
     if (!r.coupledSolve.empty()) {
         j["strategy"]["coupled_solve"] = r.coupledSolve;
         if (r.krylovIterations > 0) j["strategy"]["krylov_iterations_per_solve"] = r.krylovIterations;
+    }
+    if (r.partitioned.on) {
+        json pj = {{"interface_unknowns", r.partitioned.interfaceUnknowns},
+                   {"dominant_eigenvalue", {r.partitioned.dominant.real(), r.partitioned.dominant.imag()}},
+                   {"spectrum", r.partitioned.complete ? "complete" : "dominant (power iteration)"},
+                   {"relaxation_limit", r.partitioned.relaxationLimit}};
+        if (std::isfinite(r.partitioned.predictedFactor)) pj["predicted_factor"] = r.partitioned.predictedFactor;
+        if (std::isfinite(r.partitioned.measuredFactor)) pj["measured_factor_first_step"] = r.partitioned.measuredFactor;
+        j["strategy"]["partitioned"] = pj;
     }
     j["outer_iterations"] = {{"mean", r.meanOuter}, {"max", r.maxOuter}, {"unconverged", r.unconvergedSteps},
                              {"worst_residual", r.worstResidual}};
@@ -504,18 +519,34 @@ Verdict verdictOf(const Scene& s, const RunResult& r) {
         if (s.time.steady)
             o << "the static solve did not converge: residual " << r.worstUnconvergedResidual << " after " << r.maxOuter
               << " outer iterations (solver.tolerance " << s.tolerance << ", solver.max_outer " << s.maxOuter << ")";
+        else if (s.partitioned.on)
+            o << r.unconvergedSteps << " of " << r.steps << " steps' partitioned iterations did not converge (first: step "
+              << r.firstUnconvergedStep << "; worst residual " << r.worstUnconvergedResidual
+              << ", against solver.partitioned_tolerance " << s.partitioned.tolerance << " within solver.partitioned_max_iterations "
+              << s.partitioned.maxIterations << ")";
         else
             o << r.unconvergedSteps << " of " << r.steps << " steps did not converge (first: step "
               << r.firstUnconvergedStep << "; worst residual " << r.worstUnconvergedResidual << ", against "
               << (piso ? (s.piso.tolerance > 0 ? "piso.tolerance " : "piso.residual_limit ") : "solver.tolerance ")
               << (piso ? (s.piso.tolerance > 0 ? s.piso.tolerance : s.piso.residualLimit) : s.tolerance) << ")";
-        o << ": the answer carries the loops' splitting error";
+        if (s.partitioned.on && !s.time.steady) {
+            o << ": the answer carries the interface iteration's error";
+            if (r.partitioned.on) {
+                o << "; " << r.partitioned.description;
+                if (std::isfinite(r.partitioned.predictedFactor))
+                    o << " (solver.relaxation " << s.partitioned.relaxation << ": a factor " << r.partitioned.predictedFactor
+                      << " per iteration)";
+            }
+        } else {
+            o << ": the answer carries the loops' splitting error";
+        }
         if (s.allowUnconverged) {
             o << " (solver.allow_unconverged: reported, not failed)";
         } else {
             v.failed = v.unconvergedRefused = true;
             o << "; use solver.strategy \"coupled\" (the converged equations), more "
-              << (piso ? "piso.outer" : "solver.max_outer") << ", or solver.allow_unconverged to keep it";
+              << (s.partitioned.on ? "solver.partitioned_max_iterations, solver.aitken" : piso ? "piso.outer" : "solver.max_outer")
+              << ", or solver.allow_unconverged to keep it";
         }
         v.lines.push_back((s.allowUnconverged ? "warning: " : "run failed: ") + o.str());
     }

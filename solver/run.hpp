@@ -6,6 +6,7 @@
 #include "output.hpp"
 #include "scene.hpp"
 #include <cmath>
+#include <complex>
 #include <memory>
 
 namespace unifsi {
@@ -45,6 +46,16 @@ struct RunResult {
     // and that over max |p|: how far the solved pressure is from the
     // constitutive one (NaN for the displacement formulation, where p is derived)
     double pressureDrift = std::nan(""), pressureDriftRelative = std::nan("");
+    // solver.strategy "partitioned": its interface operator (partitioned_step.hpp)
+    // on the last step's system, and the first step's measured factor per iteration
+    struct Partitioned {
+        bool on = false;
+        int interfaceUnknowns = 0;
+        std::complex<double> dominant;
+        bool complete = false;
+        double relaxationLimit = 0, predictedFactor = std::nan(""), measuredFactor = std::nan("");
+        std::string description;  // InterfaceSpectrum::describe
+    } partitioned;
 };
 
 std::unique_ptr<Formulation> makeFormulation(const Scene& scene, const Mesh& mesh);

@@ -53,6 +53,7 @@ public:
     void prepareOutput() override;
     void advanceMany(long steps) override;
     const CoupledStep* coupledStep() const override { return coupled_.current(); }
+    const PartitionedStep* partitionedStep() const override { return partitioned_.get(); }
     Vec2 displacementAt(int cell, const Vec2& x) const override;
 
     const VectorField& D() const { return D_; }

@@ -436,10 +436,12 @@ private:
         return ok ? fmt(mean, 3) : "no convergence (" + std::to_string(o["unconverged"].get<long>()) + "/20 steps)";
     }
     void writeAddedMass() {
-        Table t({"liquid", "rho_f_over_rho_s", "dt_s", "fixed_iterations", "aitken_iterations", "segregated_loops", "coupled_ms",
-                 "fixed_ms", "aitken_ms", "segregated_ms"},
+        Table t({"liquid", "rho_f_over_rho_s", "dt_s", "fixed_iterations", "aitken_iterations", "segregated_loops", "lambda",
+                 "relaxation_limit", "factor_predicted", "factor_measured", "coupled_ms", "fixed_ms", "aitken_ms", "segregated_ms"},
                 {"liquid", "rho_f/rho_s", "dt [s]", "partitioned, fixed 0.5: iterations/step", "partitioned, Aitken: iterations/step",
-                 "segregated PISO: loops/step", "coupled [ms/step]", "fixed [ms/step]", "Aitken [ms/step]", "segregated [ms/step]"});
+                 "segregated PISO: loops/step", "interface operator's lambda", "fixed relaxation converges below",
+                 "factor at 0.5: predicted", "measured", "coupled [ms/step]", "fixed [ms/step]", "Aitken [ms/step]",
+                 "segregated [ms/step]"});
         std::ostringstream cost, region;
         cost << "liquid,ratio,dt_s,fixed,aitken\n";
         // The stability region: per setting and strategy (1 fixed, 2 Aitken, 3 segregated, 4 coupled) whether
@@ -465,6 +467,18 @@ private:
                                << fmt(1e3 * runner.summary(name)["wall_time_s"].get<double>() / 20, 4) << '\n';
                     }
                     ++total;
+                    // The fixed relaxation's interface operator (partitioned_step.hpp) on the run's
+                    // last system (the first step's where it diverged there): its dominant eigenvalue,
+                    // the limit it sets, and the factor per iteration at 0.5 it predicts against the
+                    // one measured in that system's first step
+                    const json pj = runner.summary(addedName(liquid, ratio, h, "partitioned-fixed"))["strategy"].value("partitioned", json::object());
+                    auto num = [&](const char* k, int digits) {
+                        return pj.contains(k) && pj[k].is_number() ? fmt(pj[k].get<double>(), digits) : std::string("-");
+                    };
+                    row.push_back(pj.contains("dominant_eigenvalue") ? fmt(pj["dominant_eigenvalue"][0].get<double>(), 4) : "-");
+                    row.push_back(num("relaxation_limit", 3));
+                    row.push_back(num("predicted_factor", 4));
+                    row.push_back(num("measured_factor_first_step", 4));
                     row.push_back(ms[3]);
                     row.push_back(ms[0]);
                     row.push_back(ms[1]);
