@@ -4,9 +4,9 @@
 
 namespace unifsi {
 
-std::string messageNumber(double x) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.6g", x);
+std::string messageNumber(double x, int digits) {
+    char b[48];
+    std::snprintf(b, sizeof b, "%.*g", digits, x);
     return b;
 }
 

@@ -31,7 +31,7 @@ struct BoundarySpec {
 // unknown key is an error naming it); the limits are the scene's scales.
 // A limit as a message gives it (6 significant digits: std::to_string's
 // fixed notation prints 5e-321 as 0.000000).
-std::string messageNumber(double x);
+std::string messageNumber(double x, int digits = 6);
 
 class BoundaryKeys {
 public:

@@ -1,4 +1,5 @@
 #include "partitioned_step.hpp"
+#include "boundary_types.hpp"
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -20,11 +21,6 @@ Eigen::SparseMatrix<double> block(const Eigen::SparseMatrix<double>& A, const st
     Eigen::SparseMatrix<double> B(static_cast<int>(rows.size()), static_cast<int>(cols.size()));
     B.setFromTriplets(t.begin(), t.end());
     return B;
-}
-std::string shortNumber(double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.3g", v);
-    return b;
 }
 }  // namespace
 
@@ -48,11 +44,11 @@ std::string InterfaceSpectrum::describe() const {
     if (eigenvalues.empty()) return "the interface operator is empty";
     const std::complex<double> l = eigenvalues.front();
     std::string d = "the interface operator's " + std::string(complete ? "" : "estimated ") + "dominant eigenvalue " +
-                    shortNumber(l.real()) + (l.imag() != 0 ? (l.imag() > 0 ? "+" : "") + shortNumber(l.imag()) + "i" : "") +
+                    messageNumber(l.real(), 3) + (l.imag() != 0 ? (l.imag() > 0 ? "+" : "") + messageNumber(l.imag(), 3) + "i" : "") +
                     " (" + std::to_string(size) + " interface unknowns; the fluid's added stiffness over a step times "
                     "the solid's compliance at the interface over a step)";
     const double w = relaxationLimit();
-    return d + (w > 0 ? ": fixed relaxation converges for solver.relaxation below " + shortNumber(w)
+    return d + (w > 0 ? ": fixed relaxation converges for solver.relaxation below " + messageNumber(w, 3)
                       : ": no fixed relaxation converges");
 }
 
@@ -196,15 +192,15 @@ PartitionedStep::Result PartitionedStep::advance(Eigen::VectorXd& y, Eigen::Vect
 std::string PartitionedStep::diverged(const Result& r, double omega) const {
     const double measured = r.factor();
     std::string why = controls_.aitken
-                          ? "Aitken's relaxation (last factor " + shortNumber(omega) + ")"
-                          : "solver.relaxation " + shortNumber(controls_.relaxation) + " multiplies the interface's error by " +
-                                shortNumber(spectrum_.factor(controls_.relaxation)) + " per iteration" +
-                                (std::isfinite(measured) ? " (measured " + shortNumber(measured) + ")" : "");
+                          ? "Aitken's relaxation (last factor " + messageNumber(omega, 3) + ")"
+                          : "solver.relaxation " + messageNumber(controls_.relaxation, 3) + " multiplies the interface's error by " +
+                                messageNumber(spectrum_.factor(controls_.relaxation), 3) + " per iteration" +
+                                (std::isfinite(measured) ? " (measured " + messageNumber(measured, 3) + ")" : "");
     const double limit = spectrum_.relaxationLimit();
     return "the partitioned iteration diverged (iteration " + std::to_string(r.iterations) + ", residual " +
-           shortNumber(r.residual) + "): " + why + "; " + spectrum_.describe() + ". Use " +
+           messageNumber(r.residual, 3) + "): " + why + "; " + spectrum_.describe() + ". Use " +
            (controls_.aitken ? "" : "solver.aitken true, ") +
-           (limit > 0 ? "solver.relaxation below " + shortNumber(limit) + ", " : "") + "or solver.strategy \"coupled\"";
+           (limit > 0 ? "solver.relaxation below " + messageNumber(limit, 3) + ", " : "") + "or solver.strategy \"coupled\"";
 }
 
 }  // namespace unifsi

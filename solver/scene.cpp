@@ -1015,6 +1015,73 @@ void checkRegions(Reader& top, Scene& s) {
     checkFluids(top, s, mesh);
 }
 
+// The resolution of a load's wave (issue 40): a pulse of duration tau (or a
+// harmonic of period tau) travels in each medium as a wave c tau long, which
+// the cells of h resolve by N = c tau / h, and the steps by S = tau / dt.
+// Measured on plane pulses through two media (reports/fsi/pairs_space.md and
+// pairs_time.md, studies/fsi_pairs.hpp): the peak's propagation error over 2
+// pulse lengths of path falls to 1% at N = 25.7 cells (the slower medium a
+// solid; 17 for a fluid; either time scheme, with the steps resolved) and at
+// S = 27 steps with BDF2, 900 with Euler (with the cells resolved).  Warned
+// below, per region at its own dilatational (or sound) speed and its largest
+// cell along the loaded side's normal (the plane wave the load launches);
+// velocity-pressure scenes, where it was measured.  A mode slower than every
+// medium (the compliant channel's, reports/waves) is not seen.
+constexpr double kCellsPerPulse = 26, kStepsPerPulseBdf2 = 27, kStepsPerPulseEuler = 900;
+
+void warnResolution(Scene& s) {
+    if (s.formulation != FormulationKind::velocityPressure || s.time.steady) return;
+    std::string load;
+    double tau = std::numeric_limits<double>::infinity();
+    bool alongI = true;  // the loaded side's normal: along the i lines (left, right) or the j lines
+    for (int side = 0; side < 4; ++side) {
+        const LoadHistory& h = s.boundaries[side].history;
+        const std::string key = std::string("boundaries.") + sideName(static_cast<Side>(side)) + ".history.";
+        const double t = h.kind == LoadHistory::Kind::pulse ? h.duration : h.kind == LoadHistory::Kind::harmonic ? 1.0 / h.frequency : tau;
+        if (t < tau) {
+            tau = t, load = h.kind == LoadHistory::Kind::pulse ? key + "duration" : key + "frequency";
+            alongI = static_cast<Side>(side) == Side::left || static_cast<Side>(side) == Side::right;
+        }
+    }
+    if (!std::isfinite(tau)) return;
+    const bool bdf2 = s.time.scheme == Scheme::bdf2;
+    const double stepsNeeded = bdf2 ? kStepsPerPulseBdf2 : kStepsPerPulseEuler;
+    const double steps = tau / s.time.dt;
+    const std::string what = load.find("duration") != std::string::npos ? "pulse" : "period";
+    if (steps >= 10 && steps < stepsNeeded)  // (fewer than 10: warned above, the shape itself)
+        s.warnings.push_back(load + ": a " + what + " of " + messageNumber(steps, 3) + " steps (time.dt " + messageNumber(s.time.dt, 3) + " s): a 1% peak error over 2 " +
+                             what + " lengths of path needs " + messageNumber(stepsNeeded, 3) + " steps or more with time.scheme \"" + (bdf2 ? "bdf2" : "euler") +
+                             "\" (measured: reports/fsi/pairs_time.md): time.dt " + messageNumber(tau / stepsNeeded, 3) + " s or shorter");
+    // Per medium: the region each cell belongs to (a later one overrides; -1: material)
+    const Mesh mesh = buildMesh(s.mesh);
+    std::vector<double> largest(s.regions.size() + 1, 0.0);
+    for (int j = 0; j < mesh.ny(); ++j)
+        for (int i = 0; i < mesh.nx(); ++i) {
+            const int c = mesh.cell(i, j);
+            int owner = -1;
+            for (size_t r = 0; r < s.regions.size(); ++r)
+                if (s.regions[r].contains(mesh, c)) owner = static_cast<int>(r);
+            const double h = alongI ? (mesh.node(i + 1, j) - mesh.node(i, j)).norm() : (mesh.node(i, j + 1) - mesh.node(i, j)).norm();
+            double& l = largest[owner + 1];
+            l = std::max(l, h);
+        }
+    for (size_t k = 0; k < largest.size(); ++k) {
+        if (!(largest[k] > 0)) continue;
+        const bool base = k == 0;
+        const RegionSpec* r = base ? nullptr : &s.regions[k - 1];
+        const double c = r && r->isFluid ? r->fluid.soundSpeed() : (r ? r->material : s.material).dilatationalSpeed();
+        if (!std::isfinite(c)) continue;  // incompressible: no wave
+        const double n = c * tau / largest[k];
+        if (n >= kCellsPerPulse) continue;
+        const std::string name = base ? std::string("material (the cells of no region)")
+                                      : "regions[" + std::to_string(k - 1) + "] (\"" + r->name + "\")";
+        s.warnings.push_back(name + ": the load's " + what + " (" + load + ") is " + messageNumber(n, 3) + " cells long at its wave speed " + messageNumber(c, 3) +
+                             " m/s (its largest cell " + messageNumber(largest[k], 3) + " m along the loaded side's normal): a 1% peak error over 2 " + what +
+                             " lengths of path needs " + messageNumber(kCellsPerPulse, 3) + " cells or more (measured: reports/fsi/pairs_space.md): cells of " +
+                             messageNumber(c * tau / kCellsPerPulse, 3) + " m or smaller");
+    }
+}
+
 void locateProbes(Reader& top, const Scene& s) {
     if (s.probes.empty()) return;
     const Mesh mesh = buildMesh(s.mesh);
@@ -1084,6 +1151,7 @@ Scene parseScene(const json& j, const Limits& limits) {
     top.finish();
     chooseStrategy(top, s, limits);
     checkRegions(top, s);
+    warnResolution(s);
     locateProbes(top, s);
     for (auto& w : knownGrowth(s)) s.warnings.push_back(std::move(w));
     return s;

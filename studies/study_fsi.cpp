@@ -9,9 +9,14 @@
 //     the velocity profiles at four phases against the time-periodic solution;
 //  4. the convective term: Couette flow with uniform suction, the steady
 //     profile against the exact one (both schemes, both strategies), and the
-//     start-up's order in time.
+//     start-up's order in time;
+//  5. plane pulses on pairs not chosen to be easy (fsi_pairs.hpp): a solid
+//     slower than the fluid and an impedance ratio of 4e4, on a ladder of
+//     cells per pulse length, both time schemes, the interface's error and the
+//     propagation's apart.
 // Each on meshes refined by 2, with the three closures of the fluid's pressure
 // side (pressure_bc) and, for the waves, both strategies.
+#include "fsi_pairs.hpp"
 #include "lame.hpp"
 #include "oscillating_shear.hpp"
 #include "plane_wave.hpp"
@@ -89,7 +94,7 @@ public:
           shearCells(quick ? std::vector<int>{30, 60} : std::vector<int>{30, 60, 120, 240}),
           suctionCells(quick ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64, 128, 256}),
           suctionSchemes(quick ? std::vector<std::string>{"linear"} : std::vector<std::string>{"linear", "upwind"}),
-          suctionSteps(quick ? std::vector<int>{20, 40} : std::vector<int>{20, 40, 80, 160}) {}
+          suctionSteps(quick ? std::vector<int>{20, 40} : std::vector<int>{20, 40, 80, 160}), unseen(quick) {}
 
     void run(int jobs) {
         std::vector<Run> runs = planWaves();
@@ -97,11 +102,14 @@ public:
         runs.insert(runs.end(), cyl.begin(), cyl.end());
         runs.insert(runs.end(), shear.begin(), shear.end());
         runs.insert(runs.end(), suction.begin(), suction.end());
+        const std::vector<Run> pairRuns = unseen.plan();
+        runs.insert(runs.end(), pairRuns.begin(), pairRuns.end());
         runner.runAll(runs, jobs);
         writeWaves();
         writeCylinder();
         writeShear();
         writeSuction();
+        unseen.write(runner, out, summary);
         writeFigures();
         writeReadme();
     }
@@ -125,6 +133,7 @@ private:
     const std::vector<std::string> suctionSchemes;
     const std::vector<int> suctionSteps;  // steps of the start-up's order in time (to t = 10 s, 64 cells)
     std::map<std::string, std::string> summary;  // README values
+    UnseenPairs unseen;                           // part 5
 
     static std::string waveName(const Pair& p, int k, const std::string& c, const std::string& s) {
         return "wave-" + p.id + "-k" + std::to_string(k) + "-" + c + "-" + s;
@@ -720,6 +729,7 @@ private:
                     {"suction.md", "the convective term: Couette flow with suction, the steady profile against the exact one, 5 meshes, linear and upwind, both strategies (also .csv, .tex)"},
                     {"suction_time.md", "the convective start-up at t = 10 s: error against the finest step, order in time (also .csv, .tex)"},
                     {"fig_suction.png", "the suction profile: exact, linear and upwind convection and no convection, finest mesh (data suction_profiles.csv)"},
+                    {"pairs.md", "plane pulses on water/rubber (c_s < c_f) and air/aluminium (Z_s/Z_f 4e4): R and T at the interface and after the path, 5 meshes, both schemes (also .csv, .tex)"},
                     {"README.md", "what the unified method does at a fluid-solid interface, with numbers"}});
     }
 };

@@ -527,3 +527,55 @@ TEST_CASE("a pressure past 1000 times the stiffest modulus stops the run as dive
         CHECK(n > 700);  // not at once: a growth
     }
 }
+
+namespace {
+// The warnings of a scene that name `what`
+int warningsNaming(const Scene& s, const std::string& what) {
+    int n = 0;
+    for (const auto& w : s.warnings) n += w.find(what) != std::string::npos;
+    return n;
+}
+}  // namespace
+
+// Water on a rubber-like solid slower than the water (issue 40), as shipped:
+// 40 cells per pulse length in the solid, 80 steps per pulse.  Measured (the
+// cell either side of the far fluid probe, the first solid cell): R -0.82139
+// against -0.82252 (-0.14%), T 0.17789 against 0.17748 (+0.23%); bound 1% each.
+// With 10 cells per pulse length (nx 430) the solid's resolution is warned of
+// (the measured 1% threshold: 26 cells), naming the material and the cells
+// needed; with 40 it is not; 20 steps per pulse are warned of (27 needed).
+TEST_CASE("water on rubber as shipped: R and T, and the resolution warned of where it is short", "[fsi][waves][resolution]") {
+    const json j = loadJson_("../studies/scenes/fsi_rubber_wave.json");
+    const Scene s = parseScene(j);
+    CHECK(warningsNaming(s, "cells or more") == 0);
+    CHECK(warningsNaming(s, "steps or more") == 0);
+    const an::PlaneWaveInterface w{1000, 2.2e9, 5e6, 0.45, 1100};
+    const RunResult r = runScene(s, false);
+    REQUIRE(r.divergence.empty());
+    auto series = [&](const std::string& probe, const std::string& c) -> const std::vector<double>& {
+        for (const auto& p : r.probes)
+            if (p.name == probe)
+                for (size_t k = 0; k < p.columns.size(); ++k)
+                    if (p.columns[k] == c) return p.series[k];
+        FAIL("no probe " + probe + " " + c);
+        throw;
+    };
+    const auto& pf = series("fluid_a", "p");
+    const auto& sx = series("side_a", "sxx");
+    const double incident = *std::max_element(pf.begin(), pf.end()), reflected = *std::min_element(pf.begin(), pf.end());
+    const double transmitted = -*std::min_element(sx.begin(), sx.end());
+    CAPTURE(incident, reflected / incident, transmitted / incident);
+    CHECK(reflected / incident == Approx(w.reflection()).epsilon(0.01));
+    CHECK(transmitted / incident == Approx(w.transmission()).epsilon(0.01));
+
+    json coarse = j;
+    coarse["mesh"]["nx"] = 430;
+    const Scene c = parseScene(coarse);
+    REQUIRE(warningsNaming(c, "cells or more") == 1);
+    for (const auto& m : c.warnings)
+        if (m.find("cells or more") != std::string::npos)
+            CHECK_THAT(m, Contains("material") && Contains("is 9.99 cells long") && Contains("131 m/s") && Contains("26 cells"));
+    json fast = j;
+    fast["time"]["dt"] = 1.35e-4 / 20;
+    CHECK(warningsNaming(parseScene(fast), "27 steps or more") == 1);
+}
