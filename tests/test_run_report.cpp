@@ -88,8 +88,11 @@ TEST_CASE("the result block: Lame's cylinder statically, a plane pulse's peaks, 
         const ProbeSeries& fluid = r.probes[0];
         const auto& p = fluid.series[std::find(fluid.columns.begin(), fluid.columns.end(), "p") - fluid.columns.begin()];
         CHECK(numberAfter(b, "incident pulse p_i: 1e+05 Pa, computed peak ") == Approx(*std::max_element(p.begin(), p.end())).epsilon(1e-4));
-        // Dispersion lowers the computed peaks by a few percent (5 mm cells): measured 3.7 and 0.34 %.
+        // The incident peak (a single cell's value, with the odd-even wave: 5 mm cells) measured 3.7% low,
+        // the transmitted one 0.34%: bounds 5% and 0.5%.
         CHECK(std::abs(numberAfter(b, "p_i: 1e+05 Pa, computed peak ") / 1e5 - 1) < 0.05);
+        const std::string t = b.substr(b.find("transmitted -T p_i: "));
+        CHECK(std::abs(numberAfter(t, "computed peak ") / (-w.transmission() * 1e5) - 1) < 0.005);
     }
     SECTION("a beam under a load applied at once: 2 delta against its largest deflection; a ramp: none") {
         json j = loadJson("../studies/scenes/beam20x5.json");
