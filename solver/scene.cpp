@@ -1022,12 +1022,18 @@ void checkRegions(Reader& top, Scene& s) {
 // pairs_time.md, studies/fsi_pairs.hpp): the peak's propagation error over 2
 // pulse lengths of path falls to 1% at N = 25.7 cells (the slower medium a
 // solid; 17 for a fluid; either time scheme, with the steps resolved) and at
-// S = 27 steps with BDF2, 900 with Euler (with the cells resolved).  Warned
+// S = 28 steps with BDF2 (26.6 and 27.2), 1000 with Euler (929 and 998; with
+// the cells resolved).  Warned
 // below, per region at its own dilatational (or sound) speed and its largest
 // cell along the loaded side's normal (the plane wave the load launches);
 // velocity-pressure scenes, where it was measured.  A mode slower than every
 // medium (the compliant channel's, reports/waves) is not seen.
-constexpr double kCellsPerPulse = 26, kStepsPerPulseBdf2 = 27, kStepsPerPulseEuler = 900;
+constexpr double kCellsPerPulse = 26, kStepsPerPulseBdf2 = 28, kStepsPerPulseEuler = 1000;
+}  // namespace
+
+ResolutionThresholds resolutionThresholds() { return {kCellsPerPulse, kStepsPerPulseBdf2, kStepsPerPulseEuler}; }
+
+namespace {
 
 void warnResolution(Scene& s) {
     if (s.formulation != FormulationKind::velocityPressure || s.time.steady) return;

@@ -114,6 +114,14 @@ struct Scene {
     bool fundamentalFrequency = false;  // static displacement runs: the mesh's fundamental frequency too
 };
 
+// The resolution warning's thresholds (scene.cpp): cells per pulse length, and
+// steps per pulse with BDF2 and with Euler, for a 1% peak error over 2 pulse
+// lengths of path (measured: reports/fsi/pairs_space.csv, pairs_time.csv).
+struct ResolutionThresholds {
+    double cellsPerPulse, stepsBdf2, stepsEuler;
+};
+ResolutionThresholds resolutionThresholds();
+
 // Parse and validate; throws InputError naming the offending key.  The
 // memory the run needs is estimated (and refused above limits.maxMemoryBytes)
 // before the mesh is built to locate the probes.

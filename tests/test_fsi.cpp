@@ -22,6 +22,8 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
+#include <sstream>
 
 using namespace unifsi;
 namespace an = unifsi::analytic;
@@ -543,7 +545,7 @@ int warningsNaming(const Scene& s, const std::string& what) {
 // against -0.82252 (-0.14%), T 0.17789 against 0.17748 (+0.23%); bound 1% each.
 // With 10 cells per pulse length (nx 430) the solid's resolution is warned of
 // (the measured 1% threshold: 26 cells), naming the material and the cells
-// needed; with 40 it is not; 20 steps per pulse are warned of (27 needed).
+// needed; with 40 it is not; 20 steps per pulse are warned of (28 needed).
 TEST_CASE("water on rubber as shipped: R and T, and the resolution warned of where it is short", "[fsi][waves][resolution]") {
     const json j = loadJson_("../studies/scenes/fsi_rubber_wave.json");
     const Scene s = parseScene(j);
@@ -577,5 +579,53 @@ TEST_CASE("water on rubber as shipped: R and T, and the resolution warned of whe
             CHECK_THAT(m, Contains("material") && Contains("is 9.99 cells long") && Contains("131 m/s") && Contains("26 cells"));
     json fast = j;
     fast["time"]["dt"] = 1.35e-4 / 20;
-    CHECK(warningsNaming(parseScene(fast), "27 steps or more") == 1);
+    CHECK(warningsNaming(parseScene(fast), "28 steps or more") == 1);
+}
+
+namespace {
+// The N (or S) at which |error| falls to 1% in a reports/fsi ladder (CSV rows
+// of pair, scheme, N, S, error), log-log interpolated: the largest over the pairs
+double onePercentLevel(const std::string& path, const std::string& scheme, bool cells) {
+    std::ifstream in(path);
+    REQUIRE(in);
+    std::string line;
+    std::getline(in, line);  // pair,slower_medium,scheme,cells_per_pulse,steps_per_pulse,path_error_pct
+    std::map<std::string, std::vector<std::pair<double, double>>> byPair;
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+        REQUIRE(f.size() == 6);
+        if (f[2] == scheme) byPair[f[0]].push_back({std::stod(cells ? f[3] : f[4]), std::abs(std::stod(f[5]))});
+    }
+    REQUIRE(byPair.size() == 2);
+    double worst = 0;
+    for (const auto& [pair, v] : byPair) {
+        double level = NAN;
+        for (size_t i = 1; i < v.size() && std::isnan(level); ++i)
+            if (v[i].second <= 1 && v[i - 1].second > 1)
+                level = v[i - 1].first * std::pow(v[i].first / v[i - 1].first, std::log(1 / v[i - 1].second) / std::log(v[i].second / v[i - 1].second));
+        REQUIRE(std::isfinite(level));
+        worst = std::max(worst, level);
+    }
+    return worst;
+}
+}  // namespace
+
+// The warning's thresholds are the committed report's measurements (reports/fsi
+// part 5), rounded up: regenerating the report with other numbers fails this.
+TEST_CASE("the resolution warning's thresholds are those reports/fsi measured", "[fsi][resolution]") {
+    const ResolutionThresholds t = resolutionThresholds();
+    for (const char* scheme : {"bdf2", "euler"}) {
+        const double cells = onePercentLevel("../reports/fsi/pairs_space.csv", scheme, true);
+        CAPTURE(scheme, cells);
+        CHECK(t.cellsPerPulse >= cells);
+        CHECK(t.cellsPerPulse < 1.1 * cells + 1);
+    }
+    const double bdf2 = onePercentLevel("../reports/fsi/pairs_time.csv", "bdf2", false), euler = onePercentLevel("../reports/fsi/pairs_time.csv", "euler", false);
+    CAPTURE(bdf2, euler);
+    CHECK(t.stepsBdf2 >= bdf2);
+    CHECK(t.stepsBdf2 < 1.1 * bdf2 + 1);
+    CHECK(t.stepsEuler >= euler);
+    CHECK(t.stepsEuler < 1.1 * euler + 1);
 }
