@@ -81,7 +81,7 @@ if (what eq "speed") {
     }
     unset multiplot
 } else { if (what eq "added") {
-    set title "Added-mass test: iterations per step of the partitioned coupling\n(a setting with no marker: none of its runs converged)" noenhanced
+    set title "Added-mass test: iterations per step of the partitioned coupling\n(no marker: a step did not converge, or the iteration diverged)" noenhanced
     set xlabel "density ratio rho_f / rho_s"
     set ylabel "iterations per step"
     set logscale xy

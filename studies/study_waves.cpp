@@ -459,6 +459,7 @@ private:
                         const std::string name = addedName(liquid, ratio, h, addedStrategies[k]);
                         bool ok;
                         const std::string v = addedVerdict(name, means[k], ok);
+                        if (!ok) means[k] = NAN;  // the figure: no marker for a run with an unconverged step (its mean is the cap)
                         if (k < 3) row.push_back(v);
                         if (!ok) (k == 0 ? fixedFail : k == 1 ? aitkenFail : segFail) += 1;
                         if (k == 0 && !ok && liquid == "incompressible" && !(ratio >= fixedFirstFail)) fixedFirstFail = ratio;
