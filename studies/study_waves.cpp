@@ -297,7 +297,8 @@ private:
 
     // The pipe's table: the speed against Korteweg's formula and the thick-wall
     // form (free axially; anchored too where nu > 0), Joukowsky's p = rho c v
-    // at z2 (the peaks of p and of the axial velocity on the axis), and the
+    // at z2 (the peaks of p and of the axial velocity on the axis, c the
+    // thick-wall form's), and the
     // wall's hoop strain there at the pressure's peak against D dp/(2 E e) and
     // Lame's thick tube at that radius.
     void writePipe() {
@@ -305,7 +306,7 @@ private:
                  "error_korteweg_mean_pct", "error_thick_pct", "error_anchored_pct", "slowing", "joukowsky_pct", "hoop_thin_pct",
                  "hoop_lame_pct", "wall_s"},
                 {"case", "what", "D/e", "E [Pa]", "nu", "Korteweg [m/s]", "thick wall [m/s]", "computed [m/s]", "vs Korteweg %",
-                 "vs Korteweg, mean D %", "vs thick %", "vs anchored %", "c_rigid/c", "p/(rho c v) - 1 %", "hoop vs D dp/(2Ee) %",
+                 "vs Korteweg, mean D %", "vs thick %", "vs anchored %", "c_rigid/c", "p/(rho c_thick v) - 1 %", "hoop vs D dp/(2Ee) %",
                  "hoop vs Lame %", "wall [s]"});
         std::ostringstream speeds;
         speeds << "beta,c_over_crigid,korteweg_over_crigid\n";
@@ -340,7 +341,9 @@ private:
             an::CompliantPipe mean = ex;
             mean.a = p.a + 0.5 * p.e;
             const double errM = 100 * (c / mean.kortewegSpeed() - 1);
-            const double joukowsky = 100 * (pz[k] / ex.joukowsky(c, vmax) - 1);
+            // Joukowsky with the exact speed of the form the scene models (the free thick-wall tube), not
+            // the computed one: with the computed c it would not test the speed (issue 40)
+            const double joukowsky = 100 * (pz[k] / ex.joukowsky(c0, vmax) - 1);
             const double hoopThin = 100 * (hoop / ex.thinHoopStrain(pz[k]) - 1), hoopLame = 100 * (hoop / ex.hoopStrain(pz[k], rWall) - 1);
             t.add({p.id, p.what, fmt(2 * p.a / p.e, 3), fmt(p.E, 3), fmt(p.nu), fmt(ex.kortewegSpeed(), 5), fmt(c0, 5), fmt(c, 5), fmt(errK, 3),
                    fmt(errM, 3), fmt(errT, 3), p.nu > 0 ? fmt(errA, 3) : "(= thick)", fmt(ex.rigidSpeed() / c, 4), fmt(joukowsky, 3), fmt(hoopThin, 3),
