@@ -91,6 +91,7 @@ if (what eq "speed") {
     step(i) = 10.0**(i - 7)  # the time steps 1e-6, 1e-5, 1e-4 s
     plot for [i=1:3] data using 2:(sel("incompressible", step(i), column(4))) skip 1 with linespoints lw 2 lc i title sprintf("fixed 0.5, incompressible, dt %g s", step(i)), \
          for [i=1:3] data using 2:(sel("incompressible", step(i), column(5))) skip 1 with linespoints dt 2 lc i title sprintf("Aitken, incompressible, dt %g s", step(i)), \
+         for [i=1:3] data using 2:(sel("water", step(i), column(4))) skip 1 with points pt 4 ps 1.5 lc i title sprintf("fixed 0.5, water, dt %g s", step(i)), \
          for [i=1:3] data using 2:(sel("water", step(i), column(5))) skip 1 with points pt 6 ps 1.5 lc i title sprintf("Aitken, water, dt %g s", step(i))
 } else {
     set title "Pressure on the centreline: walls three times slower (K_f e/(a M) = 8) and nearly rigid" noenhanced
