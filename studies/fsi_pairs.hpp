@@ -24,6 +24,24 @@
 
 namespace unifsi::study {
 
+// The extreme of v over t in [from, to): the largest value, or (absolute) the
+// value of largest modulus, with its sign.
+inline double peakOf(const std::vector<double>& t, const std::vector<double>& v, double from, double to, bool absolute) {
+    double best = 0;
+    for (size_t i = 0; i < t.size(); ++i)
+        if (t[i] >= from && t[i] < to && (absolute ? std::abs(v[i]) > std::abs(best) : v[i] > best)) best = v[i];
+    return best;
+}
+
+// The mean of a quantity on the two cells either side of a probe's point:
+// the columns PROBE_a_Q and PROBE_b_Q.
+inline std::vector<double> faceSignal(const Series& s, const std::string& probe, const std::string& q) {
+    const auto &a = s.column(probe + "_a_" + q), &b = s.column(probe + "_b_" + q);
+    std::vector<double> m(a.size());
+    for (size_t i = 0; i < a.size(); ++i) m[i] = 0.5 * (a[i] + b[i]);
+    return m;
+}
+
 struct WavePair {
     std::string id, label;
     analytic::PlaneWaveInterface w;
@@ -118,26 +136,16 @@ public:
     };
     // The errors of one run (every % of its exact value).
     static Errors errorsOf(const WavePair& p, const Series& sr) {
-        auto mean = [&](const std::string& a, const std::string& b) {
-            const auto &x = sr.column(a), &y = sr.column(b);
-            std::vector<double> m(x.size());
-            for (size_t i = 0; i < x.size(); ++i) m[i] = 0.5 * (x[i] + y[i]);
-            return m;
-        };
-        auto peak = [&](const std::vector<double>& v, double from, double to) {  // largest |v| in [from, to) tau
-            double best = 0;
-            for (size_t i = 0; i < sr.t.size(); ++i)
-                if (sr.t[i] >= from * kTau && sr.t[i] < to * kTau && std::abs(v[i]) > std::abs(best)) best = v[i];
-            return best;
-        };
+        // the largest |v| in [from, to) tau
+        auto peak = [&](const std::vector<double>& v, double from, double to) { return peakOf(sr.t, v, from * kTau, to * kTau, true); };
         // Windows (tau): the incident passes the near probe in [0.5, 1.5] (the
         // reflected: after 6.5), the far one in [2.5, 3.5], the reflected the
         // far one in [4.5, 5.5]; the transmitted the first solid cells in
         // [3.5, 4.5], the solid probe in [5.5, 6.5] (its echo: after 8.5).
-        const std::vector<double> fp = mean("fluid_a_p", "fluid_b_p"), side = mean("side_a_sxx", "side_b_sxx"),
-                                  solid = mean("solid_a_sxx", "solid_b_sxx");
+        const std::vector<double> fp = faceSignal(sr, "fluid", "p"), side = faceSignal(sr, "side", "sxx"),
+                                  solid = faceSignal(sr, "solid", "sxx");
         const double inc = peak(fp, 0, 4), ref = peak(fp, 4, 7.5), sSide = -peak(side, 0, 6), sPath = -peak(solid, 0, 7.75);
-        const double near = peak(mean("near_a_p", "near_b_p"), 0, 2.5);
+        const double near = peak(faceSignal(sr, "near", "p"), 0, 2.5);
         Errors e;
         e.R = 100 * (ref / inc / p.w.reflection() - 1);
         e.Tiface = 100 * (sSide / inc / p.w.transmission() - 1);

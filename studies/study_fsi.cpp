@@ -66,21 +66,6 @@ const std::vector<std::string> closures = {"cell-pressure", "traction-balance", 
 constexpr double kInterface = 0.5, kLength = 1.5, kPulse = 1.35e-4, kP0 = 1e5, kEnd = 6.75e-4;
 constexpr double kFluidProbe = 0.25, kSolidProbe = 0.75;
 
-double peakOf(const std::vector<double>& t, const std::vector<double>& v, double from, double to, bool absolute) {
-    double best = 0;
-    for (size_t i = 0; i < t.size(); ++i)
-        if (t[i] >= from && t[i] < to && (absolute ? std::abs(v[i]) > std::abs(best) : v[i] > best)) best = v[i];
-    return best;
-}
-
-// The mean of a quantity on the two cells either side of a probe's point.
-std::vector<double> faceSignal(const Series& s, const std::string& probe, const std::string& q) {
-    const auto &a = s.column(probe + "_a_" + q), &b = s.column(probe + "_b_" + q);
-    std::vector<double> m(a.size());
-    for (size_t i = 0; i < a.size(); ++i) m[i] = 0.5 * (a[i] + b[i]);
-    return m;
-}
-
 class FsiStudy {
 public:
     FsiStudy(std::string out, bool quick)
