@@ -9,9 +9,14 @@
 // u(a) from Lame's thick tube (analytic/lame.hpp) depends on how the wall is
 // held along the axis:
 //   sigma_z = 0 (free to shorten):  (1/A) dA/dp = (2/E) [(b^2 + a^2)/(b^2 - a^2) + nu],
-//   eps_z = 0 (anchored):           (1/A) dA/dp = (2(1+nu)/E) [(1 - 2nu) a^2 + b^2]/(b^2 - a^2).
-// For a thin wall both are D/(E e) times Korteweg's Poisson factor psi:
-// psi = 1 (free), 1 - nu^2 (anchored), and
+//   eps_z = 0 (anchored):           (1/A) dA/dp = (2(1+nu)/E) [(1 - 2nu) a^2 + b^2]/(b^2 - a^2),
+//   sigma_z = p a^2/(b^2 - a^2) (closed ends: the wall carries the thrust
+//   of the end caps, free to stretch):
+//                                   (1/A) dA/dp = (2/E) [(b^2 + (1 - nu) a^2)/(b^2 - a^2) + nu]
+// (hoop strain at a, (sigma_t - nu (sigma_r + sigma_z))/E with Lame's sigma_r,
+// sigma_t, which no axial stress changes).
+// For a thin wall all are D/(E e) times Korteweg's Poisson factor psi:
+// psi = 1 (free), 1 - nu^2 (anchored), 1 - nu/2 (closed ends), and
 //   c = sqrt((K_f/rho_f) / (1 + psi K_f D/(E e)))        (Korteweg 1878),
 // the thin-wall limit of the thick forms (their ratio to it -> 1 as e/D -> 0).
 // A wave front of speed c carries the liquid's velocity step dv with the
@@ -28,7 +33,7 @@
 
 namespace unifsi::analytic {
 
-enum class AxialRestraint { free, anchored };
+enum class AxialRestraint { free, anchored, closedEnds };
 
 struct CompliantPipe {
     double rhoF, Kf;  // the liquid
@@ -39,13 +44,16 @@ struct CompliantPipe {
     double D() const { return 2 * a; }
     double b() const { return a + e; }
     double rigidSpeed() const { return std::sqrt(Kf / rhoF); }
-    double psi() const { return restraint == AxialRestraint::free ? 1.0 : 1.0 - nu * nu; }
+    double psi() const {
+        return restraint == AxialRestraint::free ? 1.0 : restraint == AxialRestraint::anchored ? 1.0 - nu * nu : 1.0 - nu / 2;
+    }
     // Korteweg's thin-wall speed
     double kortewegSpeed() const { return rigidSpeed() / std::sqrt(1.0 + psi() * Kf * D() / (E * e)); }
     // (1/A) dA/dp of the thick wall [1/Pa]
     double distensibility() const {
         const double a2 = a * a, b2 = b() * b();
         if (restraint == AxialRestraint::free) return 2.0 / E * ((b2 + a2) / (b2 - a2) + nu);
+        if (restraint == AxialRestraint::closedEnds) return 2.0 / E * ((b2 + (1 - nu) * a2) / (b2 - a2) + nu);
         return 2.0 * (1 + nu) / E * ((1 - 2 * nu) * a2 + b2) / (b2 - a2);
     }
     double thickSpeed() const { return 1.0 / std::sqrt(rhoF * (1.0 / Kf + distensibility())); }

@@ -10,6 +10,7 @@
 #include "output.hpp"
 #include "resources.hpp"
 #include "signal.hpp"
+#include "splitting_check.hpp"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -149,6 +150,26 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
     return std::make_unique<DisplacementSolver>(mesh, materials, displacementBCs(s), ts, c, body);
 }
 
+void startState(const Scene& s, const Mesh& mesh, Formulation& form) {
+    if (s.initial.atRest()) return;
+    // initial.displacement "static": the static solution of the scene's
+    // loads at full value (a second formulation, solved once).
+    VectorField D0{std::vector<Vec2>(mesh.nCells(), Vec2::Zero()), std::vector<Vec2>(mesh.nBoundaryFaces(), Vec2::Zero())};
+    const std::vector<Vec2> V0(mesh.nCells(), s.initial.velocity);
+    if (s.initial.fromStatic) {
+        Scene st = s;
+        st.time.steady = true;
+        auto statics = makeFormulation(st, mesh);
+        const StepInfo info = statics->solveSteady();
+        if (!info.converged)
+            throw DivergenceError("the static solve of initial.displacement \"static\" did not converge (residual " +
+                                  std::to_string(info.residual) + ")");
+        statics->prepareOutput();
+        D0 = statics->displacement();
+    }
+    form.setInitialState(D0, V0);
+}
+
 RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
     const Mesh mesh = buildMesh(s.mesh);
     auto form = makeFormulation(s, mesh);
@@ -248,6 +269,10 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
     };
     FrameWriter frames(dir, s, mesh);
     const double size = s.mesh.extent();
+    // The segregated loops' splitting error (splitting_check.hpp): the coupled
+    // answers of the first steps, made before the clock starts.
+    const SplittingReference splitting(s, mesh);
+    r.splitting = splitting.check();
     auto start = std::chrono::steady_clock::now();
     long outerSum = 0, stepNumber = 0;
     auto account = [&](const StepInfo& info) {
@@ -278,24 +303,7 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
             r.solverFailed = true;
         }
     } else {
-        if (!s.initial.atRest()) {
-            // initial.displacement "static": the static solution of the scene's
-            // loads at full value (a second formulation, solved once).
-            VectorField D0{std::vector<Vec2>(mesh.nCells(), Vec2::Zero()), std::vector<Vec2>(mesh.nBoundaryFaces(), Vec2::Zero())};
-            const std::vector<Vec2> V0(mesh.nCells(), s.initial.velocity);
-            if (s.initial.fromStatic) {
-                Scene st = s;
-                st.time.steady = true;
-                auto statics = makeFormulation(st, mesh);
-                const StepInfo info = statics->solveSteady();
-                if (!info.converged)
-                    throw DivergenceError("the static solve of initial.displacement \"static\" did not converge (residual " +
-                                          std::to_string(info.residual) + ")");
-                statics->prepareOutput();
-                D0 = statics->displacement();
-            }
-            form->setInitialState(D0, V0);
-        }
+        startState(s, mesh, *form);
         record();  // t = 0: at rest, or the initial state
         if (s.fieldsEvery > 0) frames.write(*form, 0);
         Progress bar(progress, s.time.steps);
@@ -317,6 +325,10 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
             // The first two steps include one-off work (the coupled strategy
             // factorises its systems then: BDF2 starts with its own).
             if (n == 2) r.firstStepsSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            if (n == splitting.step()) {
+                r.splitting = splitting.compare(*form);
+                for (auto& w : r.splitting.warnings(s)) r.warnings.push_back(std::move(w));
+            }
             if (n % s.probeEvery == 0 || n == s.time.steps) {
                 record();
                 for (const auto& p : r.probes)
@@ -442,7 +454,24 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
         j["outer_iterations"]["worst_unconverged_residual"] = r.worstUnconvergedResidual;
     }
     j["field_frames"] = r.frames;
-    j["warnings"] = s.warnings;
+    if (r.splitting.applies) {
+        json sj;
+        if (!r.splitting.skipped.empty() || !r.splitting.compared) {
+            sj["skipped"] = r.splitting.skipped.empty() ? "the run stopped before step " + std::to_string(r.splitting.steps)
+                                                        : r.splitting.skipped;
+        } else {
+            sj = {{"steps", r.splitting.steps}, {"coarser", r.splitting.coarser}, {"wall_time_s", r.splitting.seconds}};
+            json media = json::array();
+            for (const auto& m : r.splitting.media)
+                media.push_back({{"medium", m.name}, {"amplitude_ms", m.amplitude}, {"splitting", m.splitting},
+                                 {"discretisation", m.discretisation}});
+            sj["media"] = media;
+        }
+        j["strategy"]["splitting_check"] = sj;
+    }
+    json warnings = s.warnings;
+    for (const auto& w : r.warnings) warnings.push_back(w);
+    j["warnings"] = warnings;
     j["verdict"] = verdictOf(s, r).failed ? "failed" : "ok";
     if (std::isfinite(r.fundamentalFrequency)) j["fundamental_frequency_hz"] = r.fundamentalFrequency;
     if (!r.divergence.empty()) j["diverged"] = r.divergence;
@@ -508,6 +537,7 @@ void writeResults(const ResultDir& dir, const Scene& s, const RunResult& r) {
 Verdict verdictOf(const Scene& s, const RunResult& r) {
     Verdict v;
     for (const auto& w : s.warnings) v.lines.push_back("warning: " + w);
+    for (const auto& w : r.warnings) v.lines.push_back("warning: " + w);
     if (!r.divergence.empty()) {
         v.failed = true;
         v.lines.push_back("run failed: " + r.divergence);

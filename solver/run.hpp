@@ -5,6 +5,7 @@
 #include "formulation.hpp"
 #include "output.hpp"
 #include "scene.hpp"
+#include "splitting_check.hpp"
 #include <cmath>
 #include <complex>
 #include <memory>
@@ -56,9 +57,14 @@ struct RunResult {
         double relaxationLimit = 0, predictedFactor = std::nan(""), measuredFactor = std::nan("");
         std::string description;  // InterfaceSpectrum::describe
     } partitioned;
+    SplittingCheck splitting;           // the segregated loops' (splitting_check.hpp)
+    std::vector<std::string> warnings;  // found by the run (the scene's are Scene::warnings)
 };
 
 std::unique_ptr<Formulation> makeFormulation(const Scene& scene, const Mesh& mesh);
+// The transient's start (initial.*): nothing at rest; else the initial
+// velocity, and the static solution of the loads for "static".
+void startState(const Scene& scene, const Mesh& mesh, Formulation& form);
 // progress: print step, time, % and time left on stderr (when it is a terminal).
 // A run that diverges stops there: its result holds what was recorded until
 // then and the reason in `divergence`.  With a directory, the VTK frames

@@ -715,6 +715,7 @@ void readSolver(Reader& top, Scene& s) {
                                 "\"krylov\") does not keep; step directly (propagate false) or use \"sparse\"");
     }
     s.allowUnconverged = c.boolean("allow_unconverged", false);
+    s.splittingCheck = c.boolean("splitting_check", true);
     c.finish();
 }
 

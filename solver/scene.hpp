@@ -99,6 +99,7 @@ struct Scene {
     double memoryEstimateBytes = 0;      // of the run as it will be run
     double maxMemoryBytes = 0;           // the limit it was checked against
     bool allowUnconverged = false;       // solver.allow_unconverged
+    bool splittingCheck = true;          // solver.splitting_check (splitting_check.hpp)
     // Settings inside a region the stability map measured as growing (stability_map.hpp).
     std::vector<std::string> warnings;
     CoupledSolve coupledSolve;  // coupled: band or sparse LU, or Krylov, and the Krylov controls

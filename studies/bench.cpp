@@ -282,7 +282,10 @@ private:
                                              "--set", "output.probe_every=" + std::to_string(m.steps)};
             for (const auto& s : c.sets) args.insert(args.end(), {"--set", s});
             // The segregated loops' splitting error is measured here, not refused.
-            if (c.strategy == "segregated") args.insert(args.end(), {"--set", "solver.allow_unconverged=true"});
+            // Its splitting check (coupled solves beside the run) is off: the
+            // peak memory is the loops' own.
+            if (c.strategy == "segregated")
+                args.insert(args.end(), {"--set", "solver.allow_unconverged=true", "--set", "solver.splitting_check=false"});
             const double mb = runChild(exe, args);
             if (mb < 0) {
                 std::fprintf(stderr, "bench: the run in %s failed\n", dir.c_str());

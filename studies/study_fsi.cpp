@@ -77,6 +77,8 @@ public:
           cylClosures(quick ? std::vector<std::string>{"cell-pressure"} : closures),
           solidCells(quick ? std::vector<int>{4, 8} : std::vector<int>{8, 16, 32}),
           shearCells(quick ? std::vector<int>{30, 60} : std::vector<int>{30, 60, 120, 240}),
+          gelCells(quick ? std::vector<int>{60, 120} : std::vector<int>{30, 60, 120, 240}),
+          gelViscosities(quick ? std::vector<double>{4} : std::vector<double>{1, 3, 4}),
           suctionCells(quick ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64, 128, 256}),
           suctionSchemes(quick ? std::vector<std::string>{"linear"} : std::vector<std::string>{"linear", "upwind"}),
           suctionSteps(quick ? std::vector<int>{20, 40} : std::vector<int>{20, 40, 80, 160}), unseen(quick) {}
@@ -93,6 +95,7 @@ public:
         writeWaves();
         writeCylinder();
         writeShear();
+        writeGels();
         writeSuction();
         unseen.write(runner, out, summary);
         writeFigures();
@@ -114,6 +117,11 @@ private:
     const std::vector<double> ratios = {0.01, 0.05, 0.1, 0.5, 1, 2};
     const std::vector<int> solidCells;  // radial cells in the wall
     const std::vector<int> shearCells;  // cells across the shear layers (3 cm): dt = T/200 on 30, with the mesh
+    // The splitting check's cases: the shear layers with more viscous fluids
+    // (the gel then moves at 23% and 31% of the wall speed; 1 Pa s is the
+    // shipped scene's, whose runs are shared with part 3), both strategies.
+    const std::vector<int> gelCells;
+    const std::vector<double> gelViscosities;
     const std::vector<int> suctionCells;  // cells across the suction gap (1 m), steady state
     const std::vector<std::string> suctionSchemes;
     const std::vector<int> suctionSteps;  // steps of the start-up's order in time (to t = 10 s, 64 cells)
@@ -210,8 +218,12 @@ private:
     static std::string shearName(int ny, const std::string& c, const std::string& s) {
         return "shear-" + std::to_string(ny) + "-" + c + "-" + s;
     }
-    json shearScene(int ny, const std::string& closure, const std::string& strategy) const {
+    static std::string gelName(double eta, int ny, const std::string& s) {
+        return eta == 1 ? shearName(ny, "cell-pressure", s) : "gel-" + fmt(eta) + "-" + std::to_string(ny) + "-" + s;
+    }
+    json shearScene(int ny, const std::string& closure, const std::string& strategy, double eta = 1) const {
         json j = loadJson("studies/scenes/fsi_shear.json");
+        if (eta != 1) j["regions"][0]["fluid"]["viscosity"] = eta;
         const double H = j["mesh"]["height"].get<double>(), f = j["boundaries"]["top"]["history"]["frequency"].get<double>();
         const int k = ny / 30;
         const long perQuarter = 50L * k;  // steps in T/4 with dt = T/(200 k)
@@ -231,12 +243,19 @@ private:
         for (int ny : shearCells)
             for (const auto& c : waveClosures)
                 for (const auto& s : strategies) runs.push_back({shearName(ny, c, s), shearScene(ny, c, s)});
+        for (double eta : gelViscosities)
+            for (int ny : gelCells)
+                for (const char* s : {"coupled", "segregated"})
+                    if (eta != 1 || std::find(shearCells.begin(), shearCells.end(), ny) == shearCells.end() ||
+                        std::find(strategies.begin(), strategies.end(), s) == strategies.end())
+                        runs.push_back({gelName(eta, ny, s), shearScene(ny, "cell-pressure", s, eta)});
         return runs;
     }
-    an::OscillatingShear shearExact() const {
+    an::OscillatingShear shearExact(double eta = 1) const {
         const json j = loadJson("studies/scenes/fsi_shear.json");
         const json& m = j["material"];
-        const json& fl = j["regions"][0]["fluid"];
+        json fl = j["regions"][0]["fluid"];
+        if (eta != 1) fl["viscosity"] = eta;
         const double Hs = j["regions"][0]["cells"]["box"][0][1].get<double>(), H = j["mesh"]["height"].get<double>();
         const double E = m["E"].get<double>(), nu = m["nu"].get<double>();
         return {fl["rho"].get<double>(), fl["viscosity"].get<double>(), H - Hs, m["rho"].get<double>(), E / (2 * (1 + nu)), Hs,
@@ -552,6 +571,74 @@ private:
     }
     std::map<std::string, double> shearWorst, shearOrder, shearWorstOf;
 
+    // The splitting check on the shear layers: per medium, the L2 error over
+    // the cells at the last period's four phases (the largest) over that
+    // medium's own largest exact amplitude, and what the run's check estimated
+    // (summary.json strategy.splitting_check) and whether it warned.
+    void writeGels() {
+        Table t({"viscosity_pa_s", "gel_speed_pct", "cells", "strategy", "gel_error_pct", "gel_order", "fluid_error_pct", "fluid_order",
+                 "gel_splitting_pct", "gel_discretisation_pct", "fluid_splitting_pct", "fluid_discretisation_pct", "warned", "wall_s"},
+                {"eta [Pa s]", "gel max/V %", "cells", "strategy", "gel err %", "order", "fluid err %", "order",
+                 "gel splitting est %", "gel discr. est %", "fluid splitting est %", "fluid discr. est %", "warned", "wall [s]"});
+        for (double eta : gelViscosities) {
+            const an::OscillatingShear ex = shearExact(eta);
+            const double H = ex.Hs + ex.Hf, T = 2 * M_PI / ex.omega;
+            double ampGel = 0, ampFluid = 0;
+            for (int i = 0; i <= 1000; ++i) {
+                ampGel = std::max(ampGel, std::abs(ex.amplitude(ex.Hs * i / 1000)));
+                ampFluid = std::max(ampFluid, std::abs(ex.amplitude(ex.Hs + ex.Hf * i / 1000)));
+            }
+            for (const char* s : {"coupled", "segregated"}) {
+                double prevGel = NAN, prevFluid = NAN;
+                for (int ny : gelCells) {
+                    const std::string name = gelName(eta, ny, s);
+                    const Series sr = readProbes(runner.folder(name) + "/probes.csv");
+                    double eGel = 0, eFluid = 0;
+                    for (int q = 0; q < 4; ++q) {
+                        const double tq = sr.t.back() - T + q * T / 4;
+                        size_t row = 0;
+                        for (size_t i = 0; i < sr.t.size(); ++i)
+                            if (std::abs(sr.t[i] - tq) < std::abs(sr.t[row] - tq)) row = i;
+                        double g2 = 0, f2 = 0;
+                        int ng = 0, nf = 0;
+                        for (int i = 0; i < ny; ++i) {
+                            const double y = (i + 0.5) * H / ny;
+                            const double d = sr.column("c" + std::to_string(i) + "_Ux")[row] - ex.velocity(y, sr.t[row]);
+                            (y < ex.Hs ? g2 : f2) += d * d;
+                            ++(y < ex.Hs ? ng : nf);
+                        }
+                        eGel = std::max(eGel, 100 * std::sqrt(g2 / ng) / ampGel);
+                        eFluid = std::max(eFluid, 100 * std::sqrt(f2 / nf) / ampFluid);
+                    }
+                    const json sum = runner.summary(name);
+                    std::string est[4] = {"", "", "", ""}, warned = "";
+                    if (std::string(s) == "segregated") {
+                        const json& sc = sum["strategy"]["splitting_check"];
+                        for (const json& m : sc["media"]) {
+                            const int k = m["medium"].get<std::string>() == "material" ? 0 : 2;
+                            est[k] = fmt(100 * m["splitting"].get<double>(), 3);
+                            est[k + 1] = fmt(100 * m["discretisation"].get<double>(), 3);
+                        }
+                        bool w = false;
+                        for (const json& line : sum["warnings"]) w = w || line.get<std::string>().find("splitting error") != std::string::npos;
+                        warned = w ? "yes" : "no";
+                        gelWarned[fmt(eta) + "-" + std::to_string(ny)] = w;
+                    }
+                    gelError[fmt(eta) + "-" + std::to_string(ny) + "-" + s] = eGel;
+                    t.add({fmt(eta), fmt(100 * ampGel / ex.V, 3), std::to_string(ny), s, fmt(eGel, 3),
+                           std::isfinite(prevGel) ? fmt(std::log2(prevGel / eGel), 3) : "", fmt(eFluid, 3),
+                           std::isfinite(prevFluid) ? fmt(std::log2(prevFluid / eFluid), 3) : "", est[0], est[1], est[2], est[3], warned,
+                           fmt(sum["wall_time_s"].get<double>(), 3)});
+                    prevGel = eGel, prevFluid = eFluid;
+                }
+            }
+        }
+        t.write(out + "/shear_gels");
+        summary["gel_rows"] = t.markdown();
+    }
+    std::map<std::string, bool> gelWarned;
+    std::map<std::string, double> gelError;
+
     // The steady profile's error (max and RMS over the cells, over U0) and the
     // RMS's observed order; the start-up's error at t = 10 s against the finest
     // step, and its order.
@@ -710,6 +797,7 @@ private:
                     {"fig_wave_profile.png", "the pulse at the water-steel interface: p (= -tr(sigma)/3 in the steel) and -s_xx along the axis, the pressure jump (data wave_profile.csv)"},
                     {"fig_cylinder.png", "the pressure through the gas and the wall, h/r_i = 1, computed and exact (data cylinder_profile.csv)"},
                     {"shear.md", "oscillating shear through a viscous layer into a gel layer: L2 error of the velocity at four phases, 4 meshes, both strategies, observed order (also .csv, .tex)"},
+                    {"shear_gels.md", "the segregated loops' splitting check on three shear layers (eta 1, 3, 4 Pa s): each medium's error over its own amplitude, both strategies, 4 meshes, the check's estimates and warnings (also .csv, .tex)"},
                     {"fig_shear.png", "the velocity profiles at four phases, computed (finest mesh) and exact (data shear_profiles.csv)"},
                     {"suction.md", "the convective term: Couette flow with suction, the steady profile against the exact one, 5 meshes, linear and upwind, both strategies (also .csv, .tex)"},
                     {"suction_time.md", "the convective start-up at t = 10 s: error against the finest step, order in time (also .csv, .tex)"},

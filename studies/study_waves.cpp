@@ -59,6 +59,7 @@ struct Pipe {
     double dr, dz, dt;  // cells [m] and step [s]
     an::CompliantPipe exact(double Kf) const { return {rhoF, Kf, a, e, E, nu}; }
     an::CompliantPipe anchored(double Kf) const { return {rhoF, Kf, a, e, E, nu, an::AxialRestraint::anchored}; }
+    an::CompliantPipe closedEnds(double Kf) const { return {rhoF, Kf, a, e, E, nu, an::AxialRestraint::closedEnds}; }
 };
 
 constexpr double kA = 0.01, kRhoF = 1000, kKf = 2.2e9, kNu = 0.3, kX1 = 0.4, kX2 = 1.0, kLength = 1.5, kInlet = 0.05;
@@ -303,10 +304,10 @@ private:
     // Lame's thick tube at that radius.
     void writePipe() {
         Table t({"case", "what", "D_over_e", "E_pa", "nu", "c_korteweg_ms", "c_thick_ms", "c_ms", "error_korteweg_pct",
-                 "error_korteweg_mean_pct", "error_thick_pct", "error_anchored_pct", "slowing", "joukowsky_pct", "hoop_thin_pct",
+                 "error_korteweg_mean_pct", "error_thick_pct", "error_anchored_pct", "error_closed_pct", "slowing", "joukowsky_pct", "hoop_thin_pct",
                  "hoop_lame_pct", "wall_s"},
                 {"case", "what", "D/e", "E [Pa]", "nu", "Korteweg [m/s]", "thick wall [m/s]", "computed [m/s]", "vs Korteweg %",
-                 "vs Korteweg, mean D %", "vs thick %", "vs anchored %", "c_rigid/c", "p/(rho c_thick v) - 1 %", "hoop vs D dp/(2Ee) %",
+                 "vs Korteweg, mean D %", "vs thick %", "vs anchored %", "vs closed ends %", "c_rigid/c", "p/(rho c_thick v) - 1 %", "hoop vs D dp/(2Ee) %",
                  "hoop vs Lame %", "wall [s]"});
         std::ostringstream speeds;
         speeds << "beta,c_over_crigid,korteweg_over_crigid\n";
@@ -317,8 +318,8 @@ private:
             const json sm = runner.summary(name);
             if (sm.value("verdict", "") == "failed") {
                 t.add({p.id, p.what, fmt(2 * p.a / p.e, 3), fmt(p.E, 3), fmt(p.nu), fmt(ex.kortewegSpeed(), 5), fmt(ex.thickSpeed(), 5), "diverged",
-                       "", "", "", "", "", "", "", "", fmt(sm["wall_time_s"].get<double>(), 3)});
-                pipeResults_[p.id] = {"diverged", "-", "-", "-", "-", "-", "-", "-", "-", "-", "-"};
+                       "", "", "", "", "", "", "", "", "", fmt(sm["wall_time_s"].get<double>(), 3)});
+                pipeResults_[p.id] = {"diverged", "-", "-", "-", "-", "-", "-", "-", "-", "-", "-", "-"};
                 continue;
             }
             const Series s = runner.probes(name);
@@ -336,7 +337,7 @@ private:
             for (size_t i = 0; i < vz.size() && s.t[i] <= (2 * p.length - p.z2) / c0; ++i) vmax = std::max(vmax, vz[i]);
             const double rWall = p.a + 0.5 * p.dr, hoop = ur[k] / rWall;
             const double errK = 100 * (c / ex.kortewegSpeed() - 1), errT = 100 * (c / c0 - 1);
-            const double errA = 100 * (c / anch.thickSpeed() - 1);
+            const double errA = 100 * (c / anch.thickSpeed() - 1), errC = 100 * (c / p.closedEnds(kKf).thickSpeed() - 1);
             // Korteweg's formula read with the wall's mean diameter D + e (the other convention of the thin-wall theory)
             an::CompliantPipe mean = ex;
             mean.a = p.a + 0.5 * p.e;
@@ -346,9 +347,10 @@ private:
             const double joukowsky = 100 * (pz[k] / ex.joukowsky(c0, vmax) - 1);
             const double hoopThin = 100 * (hoop / ex.thinHoopStrain(pz[k]) - 1), hoopLame = 100 * (hoop / ex.hoopStrain(pz[k], rWall) - 1);
             t.add({p.id, p.what, fmt(2 * p.a / p.e, 3), fmt(p.E, 3), fmt(p.nu), fmt(ex.kortewegSpeed(), 5), fmt(c0, 5), fmt(c, 5), fmt(errK, 3),
-                   fmt(errM, 3), fmt(errT, 3), p.nu > 0 ? fmt(errA, 3) : "(= thick)", fmt(ex.rigidSpeed() / c, 4), fmt(joukowsky, 3), fmt(hoopThin, 3),
+                   fmt(errM, 3), fmt(errT, 3), p.nu > 0 ? fmt(errA, 3) : "(= thick)",
+                   p.nu > 0 ? fmt(errC, 3) : "(= thick)", fmt(ex.rigidSpeed() / c, 4), fmt(joukowsky, 3), fmt(hoopThin, 3),
                    fmt(hoopLame, 3), fmt(sm["wall_time_s"].get<double>(), 3)});
-            pipeResults_[p.id] = {fmt(errT, 3), fmt(errK, 3), fmt(errA, 3), fmt(c, 4), fmt(ex.rigidSpeed() / c, 4),
+            pipeResults_[p.id] = {fmt(errT, 3), fmt(errK, 3), fmt(errA, 3), fmt(errC, 3), fmt(c, 4), fmt(ex.rigidSpeed() / c, 4),
                                   fmt(ex.rigidSpeed() / c0, 4), fmt(joukowsky, 3), fmt(hoopThin, 3), fmt(hoopLame, 3),
                                   // the hoop strain of a surge that stops a flow of 1 m/s: rho c (1 m/s) times the strain per pascal
                                   fmt(100 * hoop / pz[k] * ex.joukowsky(c, 1.0), 3), fmt(ex.joukowsky(c, 1.0) / 1e6, 3)};
@@ -392,7 +394,7 @@ private:
     // Per pipe case, for the README: the error against the thick form, Korteweg's and the anchored thick form [%],
     // the speed, c_rigid/c computed and by the formula, Joukowsky's and the hoop strain's errors [%], and the strain [%]
     // and pressure [MPa] of a surge stopping 1 m/s.
-    struct PipeResult { std::string thick, korteweg, anchored, c, slowing, slowingFormula, joukowsky, hoopThin, hoopLame, strain1, surge1; };
+    struct PipeResult { std::string thick, korteweg, anchored, closed, c, slowing, slowingFormula, joukowsky, hoopThin, hoopLame, strain1, surge1; };
     std::map<std::string, PipeResult> pipeResults_;
 
     // The added-mass test: a channel 0.2 m long (40 x 6 cells), water 10 mm,
@@ -566,17 +568,18 @@ private:
         // The pipe cases the README names (quick: none of them ran)
         auto pipe = [&](const char* id) {
             const auto it = pipeResults_.find(id);
-            return it == pipeResults_.end() ? PipeResult{"-", "-", "-", "-", "-", "-", "-", "-", "-", "-", "-"} : it->second;
+            return it == pipeResults_.end() ? PipeResult{"-", "-", "-", "-", "-", "-", "-", "-", "-", "-", "-", "-"} : it->second;
         };
         if (!v.count("pipe_m_e1mm")) v["pipe_m_e1mm"] = "-";
         v["pipe_b8_fine"] = pipe("b8-fine").thick, v["pipe_k_b8_fine"] = pipe("b8-fine").korteweg;
-        v["pipe_k_b8_nu0_3"] = pipe("b8-nu0.3").korteweg, v["pipe_a_b8_nu0_3"] = pipe("b8-nu0.3").anchored;
+        v["pipe_k_b8_nu0_3"] = pipe("b8-nu0.3").korteweg, v["pipe_a_b8_nu0_3"] = pipe("b8-nu0.3").anchored,
+        v["pipe_z_b8_nu0_3"] = pipe("b8-nu0.3").closed;
         v["pipe_e1mm"] = pipe("e1mm").thick, v["pipe_k_e1mm"] = pipe("e1mm").korteweg;
         v["pipe_e2_5mm"] = pipe("e2.5mm").thick, v["pipe_k_e2_5mm"] = pipe("e2.5mm").korteweg;
         for (const char* id : {"pvc", "artery"}) {
             const PipeResult r = pipe(id);
             const std::string k = id;
-            v["pipe_" + k] = r.thick, v["pipe_a_" + k] = r.anchored, v["pipe_c_" + k] = r.c, v["pipe_s_" + k] = r.slowing,
+            v["pipe_" + k] = r.thick, v["pipe_a_" + k] = r.anchored, v["pipe_z_" + k] = r.closed, v["pipe_c_" + k] = r.c, v["pipe_s_" + k] = r.slowing,
             v["pipe_sf_" + k] = r.slowingFormula;
         }
         v["pipe_k_artery"] = pipe("artery").korteweg;

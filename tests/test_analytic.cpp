@@ -308,8 +308,15 @@ TEST_CASE("compliant pipe: the thick-wall forms against Lame's tube and their th
     const CompliantPipe anchored{1000, 2.2e9, 0.01, 0.002, 2e10, 0.3, AxialRestraint::anchored};
     const LameCylinder lame3(0.01, 0.002, p, 2e10, 0.3);
     CHECK(anchored.distensibility() == Approx(2 * lame3.radialDisplacement(0.01) / (0.01 * p)).epsilon(1e-12));
-    // Thin walls: the thick forms tend to Korteweg's with psi = 1 and 1 - nu^2 (relative difference ~ e/D)
-    for (AxialRestraint r : {AxialRestraint::free, AxialRestraint::anchored}) {
+    // Closed ends: Lame's radial and hoop stresses with the end caps' axial
+    // stress p a^2/(b^2 - a^2), the hoop strain at a by Hooke's law
+    const CompliantPipe closed{1000, 2.2e9, 0.01, 0.002, 2e10, 0.3, AxialRestraint::closedEnds};
+    const double szClosed = p * 0.01 * 0.01 / (0.012 * 0.012 - 0.01 * 0.01);
+    const double hoopClosed = (lame3.sigmaTT(0.01) - 0.3 * (lame3.sigmaRR(0.01) + szClosed)) / 2e10;
+    CHECK(closed.distensibility() == Approx(2 * hoopClosed / p).epsilon(1e-12));
+    CHECK(closed.psi() == Approx(0.85));
+    // Thin walls: the thick forms tend to Korteweg's with psi = 1, 1 - nu^2 and 1 - nu/2 (relative difference ~ e/D)
+    for (AxialRestraint r : {AxialRestraint::free, AxialRestraint::anchored, AxialRestraint::closedEnds}) {
         double last = 1;
         for (double e : {1e-3, 1e-4, 1e-5}) {
             const CompliantPipe thin{1000, 2.2e9, 0.01, e, 2e10 * 1e-3 / e, 0.3, r};

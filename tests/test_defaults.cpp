@@ -155,7 +155,11 @@ TEST_CASE("the paper's 2x4 PISO at Courant number 11.6: unconverged steps and th
     const json sum = json::parse(slurp("piso-courant/summary.json"));
     CHECK(sum["outer_iterations"]["unconverged"].get<long>() >= 1);
     CHECK(sum["outer_iterations"]["worst_unconverged_residual"].get<double>() > 0.1);
-    CHECK(sum["warnings"].size() == 1);
+    // The scene's warning, and the run's splitting check (splitting_check.hpp):
+    // after 4 steps the loops are 112% of the velocity off the coupled solve.
+    REQUIRE(sum["warnings"].size() == 2);
+    CHECK_THAT(sum["warnings"][1].get<std::string>(), Contains("the loops' splitting error after the first 4 steps"));
+    CHECK(sum["strategy"]["splitting_check"]["media"][0]["splitting"].get<double>() > 1.0);
     // The coupled solve of the same equations: no warning of the loops.
     j["solver"] = {{"strategy", "coupled"}};
     j.erase("piso");

@@ -334,13 +334,13 @@ TEST_CASE("study_waves --quick: the compliant channel's wave speed within 2% of 
     // and Korteweg's within 2%, Joukowsky's p = rho c v within 2%, the surge about 3 times slower than in a rigid pipe
     const Csv p = readCsv("test-waves/pipe.csv");
     REQUIRE(p.rows.size() == 1);
-    REQUIRE(p.rows[0].size() == 17);
+    REQUIRE(p.rows[0].size() == 18);
     const auto& r = p.rows[0];
-    INFO("pipe: c " << r[7] << " m/s, vs Korteweg " << r[8] << "%, vs thick " << r[10] << "%, Joukowsky " << r[13] << "%");
+    INFO("pipe: c " << r[7] << " m/s, vs Korteweg " << r[8] << "%, vs thick " << r[10] << "%, Joukowsky " << r[14] << "%");
     CHECK(std::abs(std::stod(r[8])) < 2.0);
     CHECK(std::abs(std::stod(r[10])) < 2.0);
-    CHECK(std::abs(std::stod(r[13])) < 2.0);
-    CHECK(std::stod(r[12]) > 2.9);
+    CHECK(std::abs(std::stod(r[14])) < 2.0);
+    CHECK(std::stod(r[13]) > 2.9);
     CHECK(exists("test-waves/fig_pipe_xt.png"));
 }
 
