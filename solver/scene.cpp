@@ -1059,30 +1059,27 @@ void warnResolution(Scene& s) {
         s.warnings.push_back(load + ": a " + what + " of " + messageNumber(steps, 3) + " steps (time.dt " + messageNumber(s.time.dt, 3) + " s): a 1% peak error over 2 " +
                              what + " lengths of path needs " + messageNumber(stepsNeeded, 3) + " steps or more with time.scheme \"" + (bdf2 ? "bdf2" : "euler") +
                              "\" (measured: reports/fsi/pairs_time.md): time.dt " + messageNumber(tau / stepsNeeded, 3) + " s or shorter");
-    // Per medium: the region each cell belongs to (a later one overrides; -1: material)
+    // Per medium (buildMaterials: the cells of each, regions of one medium together)
     const Mesh mesh = buildMesh(s.mesh);
-    std::vector<double> largest(s.regions.size() + 1, 0.0);
+    const Materials media = buildMaterials(s, mesh);
+    std::vector<double> largest(media.list.size(), 0.0);
     for (int j = 0; j < mesh.ny(); ++j)
         for (int i = 0; i < mesh.nx(); ++i) {
-            const int c = mesh.cell(i, j);
-            int owner = -1;
-            for (size_t r = 0; r < s.regions.size(); ++r)
-                if (s.regions[r].contains(mesh, c)) owner = static_cast<int>(r);
             const double h = alongI ? (mesh.node(i + 1, j) - mesh.node(i, j)).norm() : (mesh.node(i, j + 1) - mesh.node(i, j)).norm();
-            double& l = largest[owner + 1];
+            double& l = largest[media.ofCell[mesh.cell(i, j)]];
             l = std::max(l, h);
         }
+    const std::vector<std::string> names = mediumNames(s, media);
     for (size_t k = 0; k < largest.size(); ++k) {
         if (!(largest[k] > 0)) continue;
-        const bool base = k == 0;
-        const RegionSpec* r = base ? nullptr : &s.regions[k - 1];
+        const RegionSpec* r = nullptr;  // the medium's first region (none: the scene's material)
+        for (size_t q = 0; q < s.regions.size() && k > 0 && !r; ++q)
+            if (media.ofRegion[q] == static_cast<int>(k)) r = &s.regions[q];
         const double c = r && r->isFluid ? r->fluid.soundSpeed() : (r ? r->material : s.material).dilatationalSpeed();
         if (!std::isfinite(c)) continue;  // incompressible: no wave
         const double n = c * tau / largest[k];
         if (n >= kCellsPerPulse) continue;
-        const std::string name = base ? std::string("material (the cells of no region)")
-                                      : "regions[" + std::to_string(k - 1) + "] (\"" + r->name + "\")";
-        s.warnings.push_back(name + ": the load's " + what + " (" + load + ") is " + messageNumber(n, 3) + " cells long at its wave speed " + messageNumber(c, 3) +
+        s.warnings.push_back(names[k] + ": the load's " + what + " (" + load + ") is " + messageNumber(n, 3) + " cells long at its wave speed " + messageNumber(c, 3) +
                              " m/s (its largest cell " + messageNumber(largest[k], 3) + " m along the loaded side's normal): a 1% peak error over 2 " + what +
                              " lengths of path needs " + messageNumber(kCellsPerPulse, 3) + " cells or more (measured: reports/fsi/pairs_space.md): cells of " +
                              messageNumber(c * tau / kCellsPerPulse, 3) + " m or smaller");
@@ -1290,6 +1287,14 @@ Materials buildMaterials(const Scene& s, const Mesh& mesh) {
             if (r.contains(mesh, i)) m.ofCell[i] = k;
     }
     return m;
+}
+
+std::vector<std::string> mediumNames(const Scene& s, const Materials& media) {
+    std::vector<std::string> names(media.list.size());
+    names[0] = "material (the cells of no region)";
+    for (size_t r = s.regions.size(); r-- > 0;)  // the first region of each medium names it
+        if (media.ofRegion[r] > 0) names[media.ofRegion[r]] = "regions[" + std::to_string(r) + "] (\"" + s.regions[r].name + "\")";
+    return names;
 }
 
 std::optional<Side> MeshSpec::axisSide() const {

@@ -138,5 +138,8 @@ void applyOverride(json& j, const std::string& assignment);
 Mesh buildMesh(const MeshSpec& spec);
 // The material of every cell: "material", and the regions' where they select cells.
 Materials buildMaterials(const Scene& s, const Mesh& mesh);
+// Each medium's name in messages: "material (the cells of no region)", or
+// its first region's, "regions[i] (\"name\")".
+std::vector<std::string> mediumNames(const Scene& s, const Materials& media);
 
 }  // namespace unifsi

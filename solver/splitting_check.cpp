@@ -60,15 +60,7 @@ SplittingReference::SplittingReference(const Scene& s, const Mesh& mesh) {
     }
     const auto start = std::chrono::steady_clock::now();
     const Materials media = buildMaterials(s, mesh);
-    for (size_t k = 0; k < media.list.size(); ++k) {
-        std::string name = "material";
-        for (size_t r = 0; r < s.regions.size(); ++r)
-            if (media.ofRegion[r] == static_cast<int>(k)) {
-                name = "regions[" + std::to_string(r) + "] \"" + s.regions[r].name + "\"";
-                break;
-            }
-        c.media.push_back({name});
-    }
+    for (const std::string& name : mediumNames(s, media)) c.media.push_back({name});
     medium_ = media.ofCell;
     volumes_ = mesh.V;
     order_ = s.time.scheme == Scheme::bdf2 ? 2.0 : 1.0;

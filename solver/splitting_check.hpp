@@ -34,7 +34,7 @@ struct SplittingCheck {
     std::string coarser;   // how the coarse answer was made
     double seconds = 0;    // the coupled solves' wall time (not in the run's)
     struct Medium {
-        std::string name;  // "material" or the region's name
+        std::string name;  // mediumNames (scene.hpp)
         double amplitude = 0;        // max |U| over the medium's cells and the K steps [m/s]
         double splitting = 0;        // max |U_segregated - U_coupled| at t_K, over the amplitude
         double discretisation = 0;   // the Richardson estimate at t_K, over the amplitude

@@ -615,7 +615,7 @@ private:
                     if (std::string(s) == "segregated") {
                         const json& sc = sum["strategy"]["splitting_check"];
                         for (const json& m : sc["media"]) {
-                            const int k = m["medium"].get<std::string>() == "material" ? 0 : 2;
+                            const int k = m["medium"].get<std::string>().rfind("material", 0) == 0 ? 0 : 2;
                             est[k] = fmt(100 * m["splitting"].get<double>(), 3);
                             est[k + 1] = fmt(100 * m["discretisation"].get<double>(), 3);
                         }
