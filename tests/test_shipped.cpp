@@ -5,9 +5,12 @@
 // transient beams in a quick form: stopped at 0.75 of the Euler-Bernoulli
 // period (the suddenly applied load's first and largest swing comes at about
 // half the period), their other settings as shipped.  Scenes whose check runs
-// elsewhere, as shipped, are named with that test; the two waves scenes
-// (2e7 cell-steps each) only in study-waves' quick form, which modifies them.
+// elsewhere, as shipped, are named with that test; the waves channel as
+// shipped, the waves pipe (2.4e7 cell-steps) with its axial cells and step
+// doubled.
 #include "beam.hpp"
+#include "compliant_channel.hpp"
+#include "compliant_pipe.hpp"
 #include "lame.hpp"
 #include "layered_beam.hpp"
 #include "references.hpp"
@@ -131,5 +134,67 @@ TEST_CASE("the layered cantilever and the sphere as shipped give their analytic 
         const double R = x.norm(), uR = D.dot(x) / R;
         CAPTURE(R, uR, e.radialDisplacement(R), uR / e.radialDisplacement(R) - 1);
         CHECK(uR / e.radialDisplacement(R) - 1 == Approx(0).margin(0.02));
+    }
+}
+
+namespace {
+// The time of a probe's largest pressure before tMax, refined by the parabola
+// through the three samples around it (as study_waves reads it).
+double peakTime(const RunResult& r, const std::string& probe, double tMax) {
+    const ProbeSeries* ps = nullptr;
+    for (const auto& p : r.probes)
+        if (p.name == probe) ps = &p;
+    REQUIRE(ps);
+    const auto col = std::find(ps->columns.begin(), ps->columns.end(), "p");
+    REQUIRE(col != ps->columns.end());
+    const std::vector<double>& p = ps->series[col - ps->columns.begin()];
+    size_t k = 1;
+    for (size_t i = 1; i + 1 < p.size() && r.t[i] <= tMax; ++i)
+        if (p[i] > p[k]) k = i;
+    const double a = p[k - 1], b = p[k], c = p[k + 1];
+    return r.t[k] + 0.5 * (a - c) / (a - 2 * b + c) * (r.t[k + 1] - r.t[k]);
+}
+// The speed between the probes "<stem>1" and "<stem>2" at z1, z2 along a pipe
+// or channel of length L, read before the far end's reflection returns.
+double speedBetween(const RunResult& r, const std::string& stem, double z1, double z2, double L, double c0) {
+    return (z2 - z1) / (peakTime(r, stem + "2", (2 * L - z2) / c0) - peakTime(r, stem + "1", (2 * L - z1) / c0));
+}
+}  // namespace
+
+// The two waves scenes' titles promise a speed: the long-wave formula's
+// (channel, K_f e/(a M) = 8: a third of the water's) and the thick-wall
+// pipe's (D/e = 20, K_f D/(E e) = 8: 3.07 times slower than in a rigid pipe).
+// Measured: the channel as shipped -0.51%; the pipe with 10 mm axial cells
+// and dt 3.375 us (its quick form) -0.63% (as shipped -0.29%, in 4 times the time).
+TEST_CASE("the waves channel as shipped and the waves pipe in a quick form give their long-wave speeds", "[shipped][waves]") {
+    {
+        const json j = shipped("waves_channel.json");
+        const json& m = j["material"];
+        const double E = m["E"], nu = m["nu"], M = E * (1 - nu) / ((1 + nu) * (1 - 2 * nu));
+        const json& w = j["regions"][0]["fluid"];
+        const double a = j["regions"][0]["cells"]["box"][1][1], e = j["mesh"]["height"].get<double>() - a;
+        const an::CompliantChannel ex{w["rho"], w["bulk_modulus"], a, e, M};
+        REQUIRE(ex.compliance() == Approx(8.0));
+        const RunResult r = runScene(parseScene(j), false);
+        REQUIRE(r.divergence.empty());
+        const double c = speedBetween(r, "x", j["probes"][0]["point"][0], j["probes"][1]["point"][0], j["mesh"]["length"], ex.speed());
+        CAPTURE(c, ex.speed(), c / ex.speed() - 1);
+        CHECK(c / ex.speed() - 1 == Approx(0).margin(0.01));
+    }
+    {
+        json j = shipped("waves_pipe.json");
+        j["mesh"]["ny"] = j["mesh"]["ny"].get<int>() / 2;
+        j["time"]["dt"] = 2 * j["time"]["dt"].get<double>();
+        const json& m = j["material"];
+        const json& w = j["regions"][0]["fluid"];
+        const double a = j["regions"][0]["cells"]["box"][1][0], e = j["mesh"]["length"].get<double>() - a;
+        const an::CompliantPipe ex{w["rho"], w["bulk_modulus"], a, e, m["E"], m["nu"]};
+        REQUIRE(2 * a / e == Approx(20.0));
+        REQUIRE(ex.rigidSpeed() / ex.thickSpeed() == Approx(3.07).margin(0.005));
+        const RunResult r = runScene(parseScene(j), false);
+        REQUIRE(r.divergence.empty());
+        const double c = speedBetween(r, "z", j["probes"][0]["point"][1], j["probes"][1]["point"][1], j["mesh"]["height"], ex.thickSpeed());
+        CAPTURE(c, ex.thickSpeed(), c / ex.thickSpeed() - 1);
+        CHECK(c / ex.thickSpeed() - 1 == Approx(0).margin(0.012));
     }
 }
