@@ -569,14 +569,11 @@ std::string animation(const Run& r, const PlotOptions& o, const std::string& tar
     return target;
 }
 
-// probes.csv: header and columns.
-struct ProbeTable {
-    std::vector<std::string> names;  // after t
-    std::vector<std::vector<double>> rows;
-};
-ProbeTable readProbeTable(const std::string& path) {
+}  // namespace
+
+ProbeTable readProbesCsv(const std::string& path) {
     std::ifstream in(path);
-    if (!in) throw InputError("plot: cannot read " + path);
+    if (!in) throw InputError("cannot read " + path);
     ProbeTable t;
     std::string line, v;
     std::getline(in, line);
@@ -592,23 +589,25 @@ ProbeTable readProbeTable(const std::string& path) {
             char* end = nullptr;
             const double x = std::strtod(v.c_str(), &end);
             if (v.empty() || end != v.c_str() + v.size())
-                throw InputError("plot: " + path + ", line " + std::to_string(n) + ": \"" + v +
+                throw InputError(path + ", line " + std::to_string(n) + ": \"" + v +
                                  "\" is not a number (a torn or edited file: rerun the scene)");
             row.push_back(x);
         }
         if (row.size() != t.names.size() + 1)
-            throw InputError("plot: " + path + ", line " + std::to_string(n) + ": " + std::to_string(row.size()) + " values for " +
+            throw InputError(path + ", line " + std::to_string(n) + ": " + std::to_string(row.size()) + " values for " +
                              std::to_string(t.names.size() + 1) + " columns (a torn or edited file: rerun the scene)");
         if (!t.rows.empty() && row[0] < t.rows.back()[0])
-            throw InputError("plot: " + path + ", line " + std::to_string(n) + ": t = " + v + " runs back in time");
+            throw InputError(path + ", line " + std::to_string(n) + ": t = " + v + " runs back in time");
         t.rows.push_back(row);
     }
     return t;
 }
 
+namespace {
+
 std::string probesFigure(const Run& r, const std::string& target, const TempDir& tmp, const std::string& format) {
     if (r.scene.probes.empty()) throw InputError("plot: " + r.dir + "'s scene has no probes");
-    const ProbeTable t = readProbeTable(r.dir + "/probes.csv");
+    const ProbeTable t = readProbesCsv(r.dir + "/probes.csv");
     if (t.rows.empty()) throw InputError("plot: " + r.dir + "/probes.csv has no rows");
     const bool steady = r.scene.time.steady || t.rows.size() == 1;
     // Panels: per probe, its displacements, then (if recorded) its stresses, velocities.

@@ -3,6 +3,7 @@
 // an animated GIF of the deformed shape -- read from the run's directory
 // (summary.json, probes.csv, fields.pvd and its .vts frames).
 //
+// Also the one reader of a run's probes.csv, which the studies share.
 // Not part of what computes a run: the studies' cache key leaves it out.
 #pragma once
 #include <string>
@@ -29,5 +30,14 @@ struct PlotOptions {
 // or a directory that is not a finished run; IoError if gnuplot fails or a
 // file cannot be written.
 std::vector<std::string> plotRuns(const PlotOptions& options);
+
+// A run's probes.csv: the column names after t, and each row (t first).
+// Strict: every row holds a number for every column and time does not run
+// back; a torn or edited file is an InputError naming the file and the line.
+struct ProbeTable {
+    std::vector<std::string> names;
+    std::vector<std::vector<double>> rows;
+};
+ProbeTable readProbesCsv(const std::string& path);
 
 }  // namespace unifsi

@@ -71,23 +71,16 @@ inline double csvNumber(const std::string& v, const std::string& path) {
     return x;
 }
 
+// probes.csv by the program's own reader (solver/plot.hpp: strict, a torn
+// or edited file refused with its line), as columns.
 inline Series readProbes(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError("cannot read " + path);
+    const ProbeTable p = readProbesCsv(path);
     Series s;
-    std::string line;
-    std::getline(in, line);
-    std::stringstream hs(line);
-    std::string name;
-    std::getline(hs, name, ',');  // t
-    while (std::getline(hs, name, ',')) s.names.push_back(name);
+    s.names = p.names;
     s.columns.resize(s.names.size());
-    while (std::getline(in, line)) {
-        std::stringstream ls(line);
-        std::string v;
-        std::getline(ls, v, ',');
-        s.t.push_back(csvNumber(v, path));
-        for (size_t i = 0; i < s.names.size() && std::getline(ls, v, ','); ++i) s.columns[i].push_back(csvNumber(v, path));
+    for (const auto& row : p.rows) {
+        s.t.push_back(row[0]);
+        for (size_t i = 0; i < s.names.size(); ++i) s.columns[i].push_back(row[i + 1]);
     }
     return s;
 }

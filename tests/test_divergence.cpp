@@ -101,3 +101,21 @@ TEST_CASE("a study's runner goes on past a failed run and names it", "[divergenc
     CHECK(runner.summary("second-runs")["verdict"] == "ok");
     CHECK(runner.summary("first-fails")["verdict"] == "failed");
 }
+
+// One reader of probes.csv (solver/plot.hpp), strict for the studies as for
+// `unifsi plot` (issue 39): a torn last row or a cell that is not a number is
+// refused with the file's line, not read as a shorter or a zero series.
+TEST_CASE("the studies read probes.csv with the program's strict reader", "[study][hostile]") {
+    std::filesystem::create_directories("probes-read");
+    auto write = [](const std::string& text) {
+        std::ofstream("probes-read/probes.csv") << text;
+        return std::string("probes-read/probes.csv");
+    };
+    using study::readProbes;
+    const study::Series s = readProbes(write("t,a_x,a_y\n0,1,2\n0.5,3,4\n"));
+    REQUIRE(s.t.size() == 2);
+    CHECK(s.column("a_y")[1] == 4);
+    CHECK_THROWS_WITH(readProbes(write("t,a_x,a_y\n0,1,2\n0.5,3\n")), Contains("line 3") && Contains("2 values for 3 columns"));
+    CHECK_THROWS_WITH(readProbes(write("t,a_x,a_y\nabc,1,2\n")), Contains("line 2") && Contains("\"abc\" is not a number"));
+    CHECK_THROWS_WITH(readProbes(write("t,a_x,a_y\n1,1,2\n0.5,3,4\n")), Contains("runs back in time"));
+}
