@@ -92,6 +92,7 @@ public:
         const std::vector<Run> pairRuns = unseen.plan();
         runs.insert(runs.end(), pairRuns.begin(), pairRuns.end());
         runner.runAll(runs, jobs);
+        for (const Run& r : runs) runNames_.push_back(r.name);
         writeWaves();
         writeCylinder();
         writeShear();
@@ -635,7 +636,23 @@ private:
         }
         t.write(out + "/shear_gels");
         summary["gel_rows"] = t.markdown();
+        // The check over every segregated transient run of the study: which it warned of
+        int checked = 0;
+        std::string warnedList;
+        for (const std::string& name : runNames_) {
+            const json sum = runner.summary(name);
+            if (!sum["strategy"].contains("splitting_check") || sum["strategy"]["splitting_check"].contains("skipped")) continue;
+            ++checked;
+            for (const json& line : sum["warnings"])
+                if (line.get<std::string>().find("splitting error") != std::string::npos) {
+                    warnedList += (warnedList.empty() ? "" : ", ") + name;
+                    break;
+                }
+        }
+        summary["splitting_checked"] = std::to_string(checked);
+        summary["splitting_warned"] = warnedList.empty() ? "none" : warnedList;
     }
+    std::vector<std::string> runNames_;
     std::map<std::string, bool> gelWarned;
     std::map<std::string, double> gelError;
 
