@@ -236,7 +236,7 @@ test: deps $(BUILD)/tests $(BUILD)/unifsi $(STUDY_BIN) $(EXERCISE_BIN)
 
 # The Slurm path of the job lists (studies/slurm_jobs.sh) on a single-node
 # Slurm started on this machine (as root; installs slurm-wlm and munge).
-test-slurm: deps deps-slurm $(BUILD)/unifsi $(BUILD)/study_cylinder
+test-slurm: deps deps-slurm $(BUILD)/unifsi $(BUILD)/study_cylinder $(BUILD)/exercises/05-stability
 	sh tests/slurm.sh $(BUILD)
 
 # The same list spread by GNU parallel's --sshlogin, over ssh to this machine

@@ -66,4 +66,16 @@ done
 skipped=$(grep -l "is up to date" "$w"/log/pass2-*.out 2>/dev/null | wc -l)
 [ "$skipped" -eq "$n" ] || fail "pass 2 redid runs: $skipped of $n tasks found theirs up to date"
 collect_and_compare test-slurm Slurm
-echo "test-slurm: passed: $n runs as a Slurm job array on $host ($(sinfo -V)), resumed (all $n skipped the second time), collected; the tables equal the study's own runs"
+
+# A folder whose name holds quotes, $(), backquotes and spaces (issue 39): the
+# array's runs land in it and nothing its name spells is executed.
+odd="$b/test-slurm-odd q'uo\"te \$(touch $w/PWNED1) \`touch $w/PWNED2\` x"
+rm -rf "$odd" "$b/test-slurm-odd.txt" "$b/test-slurm-odd.txt.d" "$w/PWNED1" "$w/PWNED2"
+ex="$b/exercises/05-stability"
+"$ex" --quick --out "$odd" --emit-jobs "$b/test-slurm-odd.txt" >/dev/null 2>&1 || fail "05-stability --emit-jobs into the odd folder"
+m=$(wc -l < "$b/test-slurm-odd.txt")
+sbatch --wait --array=1-"$m" --chdir="$top" --output="$w/log/odd-%a.out" studies/slurm_jobs.sh "$b/test-slurm-odd.txt" >/dev/null \
+    || fail "the odd folder's job array failed: $(cat "$w"/log/odd-*.out 2>/dev/null | head -5)"
+[ -e "$w/PWNED1" ] || [ -e "$w/PWNED2" ] && fail "a job line executed what the folder's name spells"
+"$ex" --quick --out "$odd" --collect >/dev/null 2>&1 || fail "--collect found the odd folder's runs missing"
+echo "test-slurm: passed: $n runs as a Slurm job array on $host ($(sinfo -V)), resumed (all $n skipped the second time), collected; the tables equal the study's own runs; $m runs into a folder named with quotes, \$(), backquotes and spaces landed there and ran nothing the name spells"
