@@ -271,7 +271,7 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
     const double size = s.mesh.extent();
     // The segregated loops' splitting error (splitting_check.hpp): the coupled
     // answers of the first steps, made before the clock starts.
-    const SplittingReference splitting(s, mesh);
+    const SplittingReference splitting(s, mesh, progress);
     r.splitting = splitting.check();
     auto start = std::chrono::steady_clock::now();
     long outerSum = 0, stepNumber = 0;

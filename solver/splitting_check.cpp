@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace unifsi {
 
@@ -32,7 +33,7 @@ bool halvable(const Scene& s, int n) {
 
 }  // namespace
 
-SplittingReference::SplittingReference(const Scene& s, const Mesh& mesh) {
+SplittingReference::SplittingReference(const Scene& s, const Mesh& mesh, bool tell) {
     SplittingCheck& c = check_;
     c.applies = s.formulation == FormulationKind::velocityPressure && !s.time.steady &&
                 s.strategy == Strategy::segregated && !s.partitioned.on;
@@ -41,7 +42,7 @@ SplittingReference::SplittingReference(const Scene& s, const Mesh& mesh) {
         c.skipped = "solver.splitting_check is false";
         return;
     }
-    const long K = std::min(s.time.steps, std::max(100L, s.time.steps / 10)) / 2 * 2;
+    const long K = std::min(s.time.steps, std::clamp(s.time.steps / 10, kMinSteps, kMaxSteps)) / 2 * 2;
     if (K < 2) {
         c.skipped = "the run has fewer than 2 steps";
         return;
@@ -58,6 +59,9 @@ SplittingReference::SplittingReference(const Scene& s, const Mesh& mesh) {
                     messageNumber(std::max(0.0, limit) / 1048576.0, 3) + " MB it may take (solver.coupled_memory_mb, --max-memory)";
         return;
     }
+    if (tell)
+        std::fprintf(stderr, "unifsi: splitting check (solver.splitting_check): the first %ld steps with the coupled solve, "
+                             "on this mesh and on a coarser one, before the run\n", K);
     const auto start = std::chrono::steady_clock::now();
     const Materials media = buildMaterials(s, mesh);
     for (const std::string& name : mediumNames(s, media)) c.media.push_back({name});

@@ -3,7 +3,7 @@
 //
 // A fixed number of PISO loops stops short of the step's equations; what is
 // left (the splitting error) adds to the discretisation error.  Over the run's
-// first K steps (K = max(100, steps/10), at most the run) three answers are
+// first K steps (K = steps/10 within [100, 5000], at most the run) three answers are
 // compared at t_K:
 //   - the segregated run itself;
 //   - the coupled solve of the same scene (the step's equations solved exactly:
@@ -49,7 +49,12 @@ struct SplittingCheck {
 // The coupled answers of a scene's first K steps, made before the run starts.
 class SplittingReference {
 public:
-    SplittingReference(const Scene& s, const Mesh& mesh);
+    // tell: say on stderr that the check runs (its steps come before the run's own).
+    SplittingReference(const Scene& s, const Mesh& mesh, bool tell = false);
+    // K = steps/10 within [kMinSteps, kMaxSteps]: long enough for the errors to
+    // build up (one period of the shear layers' 1600-step period at 240 cells
+    // and more), short enough to cost a fraction of a long run.
+    static constexpr long kMinSteps = 100, kMaxSteps = 5000;
     long step() const { return check_.steps; }  // 0: nothing to compare
     // The run's velocity at step K: the splitting and discretisation errors.
     SplittingCheck compare(const Formulation& run) const;
