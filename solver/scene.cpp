@@ -597,8 +597,12 @@ void readVelocityPressure(Reader& top, Scene& s) {
             if (top.has(k)) top.fail(k, "belongs to the \"velocity-pressure\" formulation only");
         return;
     }
+    // A side whose condition gives the traction (traction, pressure, spring:
+    // DisplacementBC::givesTraction) needs a pressure closure; asked of the
+    // condition itself, not of its name (a spring-only scene got the
+    // cell-pressure default silently, issue 41).
     bool anyTraction = false;
-    for (const auto& b : s.boundaries) anyTraction = anyTraction || b.type == "traction" || b.type == "pressure";
+    for (const auto& b : s.boundaries) anyTraction = anyTraction || boundaryType(b.type).make(b)->givesTraction();
     const PressureBC closures[] = {PressureBC::normalMomentum, PressureBC::tractionBalance, PressureBC::cellPressure};
     std::vector<std::string> names;
     for (PressureBC b : closures) names.push_back(pressureBCName(b));

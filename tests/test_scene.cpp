@@ -71,6 +71,10 @@ TEST_CASE("malformed scenes: each message names the key and the reason", "[scene
     CHECK_THAT(errorOf({"solver.max_outer=0"}), Contains("solver.max_outer: must be in [1, 100000000]"));
     // the velocity-pressure formulation's keys
     CHECK_THAT(errorOf({"formulation=\"velocity-pressure\""}), Contains("pressure_bc: is required"));
+    // a spring side gives the traction too: its closure is required, not defaulted (issue 41)
+    CHECK_THAT(errorOf({"formulation=\"velocity-pressure\"", "boundaries.right={\"type\":\"spring\",\"stiffness\":1e9}",
+                        "boundaries.top={\"type\":\"symmetry\"}", "boundaries.bottom={\"type\":\"symmetry\"}"}),
+               Contains("pressure_bc: is required"));
     CHECK_THAT(errorOf({"formulation=\"velocity-pressure\"", "pressure_bc=\"zero\""}), Contains("pressure_bc: must be one of"));
     CHECK_THAT(errorOf({"piso.outer=4"}), Contains("piso: belongs to the \"velocity-pressure\" formulation only"));
     CHECK_THAT(errorOf({"formulation=\"velocity-pressure\"", "pressure_bc=\"normal-momentum\"", "piso.correctors=0"}),
