@@ -147,6 +147,12 @@ TEST_CASE("coupled step: auto factorises, and falls back to the Krylov solve onl
     // 1.5 times the sparse factor's entries.
     CHECK_THAT(stepOf("auto", 0, error), Contains("UMFPACK"));
     CHECK(error.empty());
+#ifdef __SANITIZE_ADDRESS__
+    // Under AddressSanitizer the resident size holds its shadow memory and
+    // quarantine, which come and go between the measurement and the solve: the
+    // limits below do not mean what they say (make asan; the normal build checks them).
+    return;
+#endif
     // A limit just above what the run holds: the factor (about 20 MB) cannot fit.
     const double held = residentBytes();
     const std::string fallback = stepOf("auto", held + 4 * 1048576.0, error);
