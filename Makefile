@@ -39,8 +39,9 @@ SSH_PACKAGES := parallel openssh-server
 # run a study's job list with GNU parallel.
 TEST_PACKAGES := catch2 python3-vtk9 parallel
 
-LIB_SRC  := $(wildcard solver/*.cpp) $(wildcard analytic/*.cpp)
-LIB_SRC  := $(filter-out solver/main.cpp,$(LIB_SRC))
+# solver/ is one folder per concern (solver/README.md); app/main.cpp is the program's.
+LIB_SRC  := $(wildcard solver/*/*.cpp) $(wildcard analytic/*.cpp)
+LIB_SRC  := $(filter-out solver/app/main.cpp,$(LIB_SRC))
 LIB_OBJ  := $(LIB_SRC:%.cpp=$(BUILD)/obj/%.o) $(BUILD)/obj/version.o
 TEST_SRC := $(wildcard tests/*.cpp)
 TEST_OBJ := $(TEST_SRC:%.cpp=$(BUILD)/obj/%.o)
@@ -133,8 +134,8 @@ check-deps:
 
 # The program version (git describe; "-modified" when the code differs from
 # the commit -- regenerated reports do not count) and the hash of the library sources
-# that compute a run (solver/, analytic/, but not solver/plot.*, which only draws
-# finished runs: the studies' cache key) live in one
+# that compute a run (studies/source_hash.sh: solver/ but plot/, which only draws
+# finished runs, and analytic/: the studies' cache key) live in one
 # generated file, rewritten only when they change, so that a new commit does
 # not rebuild everything.
 # The flags that can change a run's rounding (optimisation, floating-point
@@ -143,14 +144,11 @@ check-deps:
 # not mixed in.
 BAND_LU_FLAGS  := -O3 -ffp-contract=off
 ROUNDING_FLAGS = $(filter -O% -f% -m%,$(CXXFLAGS)) (band LU: $(BAND_LU_FLAGS))
-# The hash's tool: sha1sum (GNU), else shasum (macOS), else openssl.
-SHA1 := $(or $(shell command -v sha1sum 2>/dev/null),$(if $(shell command -v shasum 2>/dev/null),shasum -a 1),$(if $(shell command -v openssl 2>/dev/null),openssl sha1 -r))
 $(BUILD)/version.cpp: FORCE
 	@mkdir -p $(BUILD)
 	@v=$$(git describe --always 2>/dev/null || echo unknown); \
 	git diff --quiet HEAD -- solver analytic studies tests Makefile 2>/dev/null || v="$$v-modified"; \
-	$(if $(SHA1),,echo "make: no sha1sum, shasum or openssl to hash the sources with: install coreutils or openssl"; exit 1;) \
-	h=$$(cat $$(ls solver/*.cpp solver/*.hpp analytic/*.cpp analytic/*.hpp | grep -v '^solver/plot\.') | $(SHA1) | cut -c1-16); \
+	h=$$(sh studies/source_hash.sh) || exit 1; \
 	c=$$($(CXX) --version 2>/dev/null | head -n 1 | tr -d '"\\'); \
 	line="const char* unifsiVersion() { return \"$$v\"; } const char* unifsiSourceHash() { return \"$$h\"; } const char* unifsiBuild() { return \"$$c; $(ROUNDING_FLAGS)\"; }"; \
 	[ -f $@ ] && [ "$$(cat $@)" = "$$line" ] || echo "$$line" > $@
@@ -166,12 +164,12 @@ $(BUILD)/obj/%.o: %.cpp | deps
 # The band LU's sweeps are plain loops of unknown length: -O3 vectorises them
 # (-O2's cost model does not), which halves the coupled step on small meshes;
 # no fused multiply-adds, so that its AVX versions round as the plain one.
-$(BUILD)/obj/solver/band_lu.o: CXXFLAGS += $(BAND_LU_FLAGS)
+$(BUILD)/obj/solver/linalg/band_lu.o: CXXFLAGS += $(BAND_LU_FLAGS)
 
 $(BUILD)/libunifsi.a: $(LIB_OBJ)
 	ar rcs $@ $^
 
-$(BUILD)/unifsi: $(BUILD)/obj/solver/main.o $(BUILD)/libunifsi.a
+$(BUILD)/unifsi: $(BUILD)/obj/solver/app/main.o $(BUILD)/libunifsi.a
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
 # Catch2: version 2 (Debian 12) or 3 (tests/catch.hpp takes whichever is

@@ -4,7 +4,7 @@
 // ratio, relative period error, and the loss in the envelope of a step
 // response over a time T.
 //   displacement formulation: d2D/dt2 as the scheme's derivative applied twice
-//     (Euler, BDF2; solver/time_scheme.hpp);
+//     (Euler, BDF2; solver/core/time_scheme.hpp);
 //   velocity-pressure formulation: dU/dt by the scheme, D by the trapezoidal
 //     rule of Eq. 8, D^{n+1} = D^n + dt/2 (U^{n+1} + U^n).
 // BDF2 is taken in its steady regime (the one-step start-up does not change the

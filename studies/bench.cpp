@@ -9,10 +9,10 @@
 // process: one pair of triangular solves with the factorised coupled system
 // of the same mesh and formulation -- the least an implicit step can cost.
 // Output: reports/bench/bench.csv and bench.md (with machine and compiler).
-#include "run.hpp"
-#include "displacement_solver.hpp"
+#include "run/run.hpp"
+#include "formulations/displacement_solver.hpp"
 #include "study.hpp"
-#include "velocity_pressure_solver.hpp"
+#include "formulations/velocity_pressure_solver.hpp"
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>

@@ -11,9 +11,9 @@
 // Each configuration runs in a child process of its own (fork), so that its
 // peak memory (VmHWM) is its own; the child writes one CSV line.
 // Output: reports/bench/factor.csv and factor.md.
-#include "coupled_step.hpp"
-#include "resources.hpp"
-#include "run.hpp"
+#include "strategies/coupled_step.hpp"
+#include "core/memory.hpp"
+#include "run/run.hpp"
 #include "study.hpp"
 #include <sys/wait.h>
 #include <unistd.h>

@@ -13,7 +13,7 @@
 // together (Courant number 0.5 in the slower medium: 2N steps per pulse; the
 // observed orders); space alone (400 steps per pulse); time alone (N = 80).
 // The space ladder's propagation errors are the measured table the scene
-// check's resolution warning takes its threshold from (solver/scene.cpp,
+// check's resolution warning takes its threshold from (solver/scene/scene.cpp,
 // "cells per pulse length").
 #pragma once
 #include "plane_wave.hpp"

@@ -2,10 +2,10 @@
 // scene's content and the program version, report progress, read the
 // results back from summary.json / probes.csv, write outputs whole.
 #pragma once
-#include "output.hpp"
-#include "plot.hpp"
-#include "run.hpp"
-#include "signal.hpp"
+#include "io/output.hpp"
+#include "plot/plot.hpp"
+#include "run/run.hpp"
+#include "io/signal.hpp"
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -71,7 +71,7 @@ inline double csvNumber(const std::string& v, const std::string& path) {
     return x;
 }
 
-// probes.csv by the program's own reader (solver/plot.hpp: strict, a torn
+// probes.csv by the program's own reader (solver/plot/plot.hpp: strict, a torn
 // or edited file refused with its line), as columns.
 inline Series readProbes(const std::string& path) {
     const ProbeTable p = readProbesCsv(path);

@@ -11,7 +11,7 @@
 // loops 35.1%; solver/README.md and the closing note of issue 3), and the
 // only way to afford 3e7 steps; the 1e-5 and 1e-6 s runs take the steps
 // between records at once (solver.propagate).
-#include "signal.hpp"
+#include "io/signal.hpp"
 #include "study.hpp"
 #include <algorithm>
 #include "time_schemes.hpp"

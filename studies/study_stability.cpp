@@ -13,12 +13,12 @@
 // All on small meshes (a dense eigen-decomposition per case).  The README's
 // prose is studies/templates/stability.md.
 #include "beam.hpp"
-#include "displacement_solver.hpp"
-#include "run.hpp"
-#include "signal.hpp"
+#include "formulations/displacement_solver.hpp"
+#include "run/run.hpp"
+#include "io/signal.hpp"
 #include "study.hpp"
 #include "time_schemes.hpp"
-#include "velocity_pressure_solver.hpp"
+#include "formulations/velocity_pressure_solver.hpp"
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>

@@ -13,7 +13,7 @@
 //
 // The prose of the reports: studies/templates/tradeoff.md (with
 // tradeoff_uncertainty.md) and tradeoff_front.md.
-#include "signal.hpp"
+#include "io/signal.hpp"
 #include "study.hpp"
 #include <cmath>
 #include <iostream>

@@ -2,9 +2,9 @@
 // studies/scenes/beam20x5.json (the tests run in build/), with the mesh, plane
 // and end time of each test.
 #pragma once
-#include "coupled_step.hpp"
-#include "run.hpp"
-#include "scene.hpp"
+#include "strategies/coupled_step.hpp"
+#include "run/run.hpp"
+#include "scene/scene.hpp"
 #include <fstream>
 
 namespace unifsi::test {

@@ -3,8 +3,8 @@
 // with the body force f = -div(sigma(D)) and the exact stress, so that a
 // solver's discretisation error can be measured on any grid.
 #pragma once
-#include "displacement_bc.hpp"
-#include "material.hpp"
+#include "conditions/displacement_bc.hpp"
+#include "media/material.hpp"
 #include <cmath>
 
 namespace unifsi::test {

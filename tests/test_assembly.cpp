@@ -6,8 +6,8 @@
 // floating-point operations in the same order: tolerance zero), on a
 // non-orthogonal mesh where the Laplacian's sources carry the deferred
 // correction.
-#include "fvmatrix.hpp"
-#include "operators.hpp"
+#include "fv/fvmatrix.hpp"
+#include "fv/operators.hpp"
 #include "catch.hpp"
 
 using namespace unifsi;

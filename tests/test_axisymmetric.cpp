@@ -3,11 +3,11 @@
 // (orthogonal and skewed grids, on the axis and off it), the thick cylinder
 // in plane strain as an r-z strip (Lame), and the thick-walled sphere under
 // internal pressure on the annulus mesh read in the r-z plane.
-#include "displacement_solver.hpp"
-#include "velocity_pressure_solver.hpp"
+#include "formulations/displacement_solver.hpp"
+#include "formulations/velocity_pressure_solver.hpp"
 #include "lame.hpp"
 #include "manufactured.hpp"
-#include "run.hpp"
+#include "run/run.hpp"
 #include "scene_message.hpp"
 #include <fstream>
 #include "catch.hpp"

@@ -1,4 +1,4 @@
-// The band (envelope) LU of the coupled strategy (solver/band_lu.hpp): its
+// The band (envelope) LU of the coupled strategy (solver/linalg/band_lu.hpp): its
 // solution against a dense pivoted LU of the same matrix, its refusal of a
 // matrix that needs pivoting, and the coupled step it serves against the
 // sparse LU on the same beam.  Tolerances: round-off of a well-conditioned
@@ -6,12 +6,12 @@
 // 20%, so its condition number is at most a few hundred: 1e-13 is ~500 eps);
 // for the beam, the difference measured between the two factorisations over
 // a run (4e-11 relative, displacement; 1e-12 velocity-pressure) with a margin.
-#include "allocations.hpp"
-#include "band_lu.hpp"
+#include "core/allocations.hpp"
+#include "linalg/band_lu.hpp"
 #include "beam_scene.hpp"
-#include "displacement_solver.hpp"
-#include "run.hpp"
-#include "velocity_pressure_solver.hpp"
+#include "formulations/displacement_solver.hpp"
+#include "run/run.hpp"
+#include "formulations/velocity_pressure_solver.hpp"
 #include <Eigen/Dense>
 #include "catch.hpp"
 #include <random>
@@ -121,7 +121,7 @@ TEST_CASE("coupled step: the band LU and the sparse direct factor give the same 
 // The time loop allocates nothing: the coupled step works in storage set up
 // with its factorisation, and the segregated loops (direct solves) assemble
 // their matrices into storage kept between loops and steps.  Counted by
-// solver/allocations.cpp over every operator new (and shown by runScene in
+// solver/core/allocations.cpp over every operator new (and shown by runScene in
 // summary.json), after the first two steps.
 TEST_CASE("no heap allocation inside the time loop", "[coupled][allocations]") {
     const long before = heapAllocations();

@@ -1,4 +1,4 @@
-// The block-coupled strategy (solver/coupled_step.hpp) against the segregated
+// The block-coupled strategy (solver/strategies/coupled_step.hpp) against the segregated
 // one on the same discretisation: with the segregated loops converged far
 // below the splitting error of interest, both must give the same answer,
 // since the coupled residual is evaluated by the same functions.  The
@@ -6,8 +6,8 @@
 // (measured differences: 2e-7 relative for the displacement formulation at
 // a residual of 1e-10, 1e-9 for the velocity-pressure one at 1e-10).
 #include "beam_scene.hpp"
-#include "displacement_solver.hpp"
-#include "run.hpp"
+#include "formulations/displacement_solver.hpp"
+#include "run/run.hpp"
 #include "catch.hpp"
 #include <cmath>
 

@@ -5,7 +5,7 @@
 // displacement formulation and 2.8e-3, 4.7e-3 for velocity-pressure with
 // traction balance), so that a regression of half the error fails.
 #include "lame.hpp"
-#include "run.hpp"
+#include "run/run.hpp"
 #include "catch.hpp"
 #include <cmath>
 #include <algorithm>

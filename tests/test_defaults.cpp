@@ -5,9 +5,9 @@
 // its segregated loops stopped unconverged (6% off, exit status 0) and damped
 // the vibration within one period.
 #include "beam.hpp"
-#include "resources.hpp"
-#include "run.hpp"
-#include "signal.hpp"
+#include "scene/resources.hpp"
+#include "run/run.hpp"
+#include "io/signal.hpp"
 #include "time_schemes.hpp"
 #include "catch.hpp"
 #include <cstdlib>

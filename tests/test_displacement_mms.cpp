@@ -1,7 +1,7 @@
 // Second-order accuracy in space of the finite-volume operators and of the
 // displacement formulation, by a manufactured solution, on an orthogonal
 // and on a skewed grid, with fixed and traction boundaries.
-#include "displacement_solver.hpp"
+#include "formulations/displacement_solver.hpp"
 #include "manufactured.hpp"
 #include "catch.hpp"
 #include <cmath>

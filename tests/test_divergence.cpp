@@ -4,7 +4,7 @@
 // correction, whose splitting error grows (measured: past 1000 domain sizes at
 // t = 0.28 s on 20x5 cells, dt = 1e-4 s).
 #include "beam_scene.hpp"
-#include "run.hpp"
+#include "run/run.hpp"
 #include "../studies/study.hpp"
 #include "catch.hpp"
 #include <cstdlib>
@@ -102,7 +102,7 @@ TEST_CASE("a study's runner goes on past a failed run and names it", "[divergenc
     CHECK(runner.summary("first-fails")["verdict"] == "failed");
 }
 
-// One reader of probes.csv (solver/plot.hpp), strict for the studies as for
+// One reader of probes.csv (solver/plot/plot.hpp), strict for the studies as for
 // `unifsi plot` (issue 39): a torn last row or a cell that is not a number is
 // refused with the file's line, not read as a shorter or a zero series.
 TEST_CASE("the studies read probes.csv with the program's strict reader", "[study][hostile]") {

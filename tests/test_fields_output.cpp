@@ -3,10 +3,10 @@
 // displacement against an exact linear field, the polar probe components
 // against Lame, probes on symmetry and fixed sides, and `unifsi plot`.
 #include "beam_scene.hpp"
-#include "fields.hpp"
+#include "io/fields.hpp"
 #include "lame.hpp"
-#include "output.hpp"
-#include "run.hpp"
+#include "io/output.hpp"
+#include "run/run.hpp"
 #include "catch.hpp"
 #include <cmath>
 #include <cstdio>

@@ -14,8 +14,8 @@
 #include "oscillating_shear.hpp"
 #include "plane_wave.hpp"
 #include "suction_couette.hpp"
-#include "run.hpp"
-#include "scene.hpp"
+#include "run/run.hpp"
+#include "scene/scene.hpp"
 #include "scene_message.hpp"
 #include "catch.hpp"
 #include <cmath>

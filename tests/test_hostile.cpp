@@ -3,7 +3,7 @@
 // checks its exit status (2 bad input, 3 cannot write) and a fragment of its
 // message -- never a crash, a hang, or a silent default.
 #include "beam_scene.hpp"
-#include "output.hpp"
+#include "io/output.hpp"
 #include "catch.hpp"
 #include <cstdlib>
 #include <fcntl.h>

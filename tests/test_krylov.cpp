@@ -1,4 +1,4 @@
-// The coupled strategy's iterative solve (solver/multigrid.hpp): BiCGSTAB with
+// The coupled strategy's iterative solve (solver/linalg/multigrid.hpp): BiCGSTAB with
 // an aggregation multigrid, the fallback of "auto" when no factor fits; and the
 // choice between the factors and it.
 //
@@ -7,11 +7,11 @@
 // solution is known for a manufactured right-hand side and whose Jacobi
 // iteration count grows like the mesh's side (a condition number ~ h^-2).
 #include "beam_scene.hpp"
-#include "coupled_step.hpp"
-#include "multigrid.hpp"
-#include "resources.hpp"
-#include "run.hpp"
-#include "scene.hpp"
+#include "strategies/coupled_step.hpp"
+#include "linalg/multigrid.hpp"
+#include "core/memory.hpp"
+#include "run/run.hpp"
+#include "scene/scene.hpp"
 #include "catch.hpp"
 #include <cmath>
 

@@ -9,7 +9,7 @@
 //  - a layered cantilever against transformed-section beam theory.
 #include "layered_beam.hpp"
 #include "layered_cylinder.hpp"
-#include "run.hpp"
+#include "run/run.hpp"
 #include "catch.hpp"
 #include <cmath>
 #include <fstream>

@@ -4,7 +4,7 @@
 // for a distributed load.
 #include "beam.hpp"
 #include "beam_scene.hpp"
-#include "run.hpp"
+#include "run/run.hpp"
 #include "catch.hpp"
 #include <cmath>
 

@@ -1,7 +1,7 @@
 // Mesh::findCells (a bucket grid, for many probes) gives findCell's answer
 // (the first cell in index order that holds the point) for every point:
 // inside, on edges and nodes, and outside, on rectangles and skewed annuli.
-#include "mesh.hpp"
+#include "core/mesh.hpp"
 #include "catch.hpp"
 #include <random>
 

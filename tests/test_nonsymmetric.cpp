@@ -3,8 +3,8 @@
 // convection-diffusion u phi' = Gamma phi'' on [0, 1], phi(0) = 0,
 // phi(1) = 1: phi = (exp(Pe x) - 1)/(exp(Pe) - 1), Pe = u/Gamma.  Upwind
 // convection is first order: the error must halve with the cell size.
-#include "fvmatrix.hpp"
-#include "operators.hpp"
+#include "fv/fvmatrix.hpp"
+#include "fv/operators.hpp"
 #include "catch.hpp"
 #include <cmath>
 

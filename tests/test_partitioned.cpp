@@ -2,9 +2,9 @@
 // the Dirichlet-Neumann iteration on the coupled step's own equations must
 // reach the coupled solve's answer, to its tolerance, with either relaxation;
 // and its scene keys are checked in one place.
-#include "partitioned_step.hpp"
-#include "run.hpp"
-#include "scene.hpp"
+#include "strategies/partitioned_step.hpp"
+#include "run/run.hpp"
+#include "scene/scene.hpp"
 #include "scene_message.hpp"
 #include "catch.hpp"
 #include <cmath>

@@ -7,13 +7,13 @@
 // surface before the colour box); on an undeformed rectangle each is an
 // axis-aligned box, and its centre's place in the mesh's bounding box gives
 // its (i, j). The expected colour is computed here from the palette the
-// figure declares (solver/plot.cpp, colours(): linear in RGB between the
+// figure declares (solver/plot/plot.cpp, colours(): linear in RGB between the
 // defined colours over the colour range), independently of gnuplot.
 #include "beam_scene.hpp"
-#include "fields.hpp"
-#include "output.hpp"
-#include "plot.hpp"
-#include "run.hpp"
+#include "io/fields.hpp"
+#include "io/output.hpp"
+#include "plot/plot.hpp"
+#include "run/run.hpp"
 #include "catch.hpp"
 #include <array>
 #include <filesystem>

@@ -6,8 +6,8 @@
 #include "beam.hpp"
 #include "lame.hpp"
 #include "plane_wave.hpp"
-#include "references.hpp"
-#include "run.hpp"
+#include "scene/references.hpp"
+#include "run/run.hpp"
 #include "catch.hpp"
 #include <cstdlib>
 #include <fstream>

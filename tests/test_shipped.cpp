@@ -1,7 +1,7 @@
 // Every shipped scene (studies/scenes/*.json), run as shipped, gives what its
 // title promises (issue 40): its headline number against its analytic
 // reference -- the same references `unifsi run`'s result block prints
-// (solver/references.cpp), or the analytic/ function of its case.  The
+// (solver/scene/references.cpp), or the analytic/ function of its case.  The
 // transient beams in a quick form: stopped at 0.75 of the Euler-Bernoulli
 // period (the suddenly applied load's first and largest swing comes at about
 // half the period), their other settings as shipped.  Scenes whose check runs
@@ -13,9 +13,9 @@
 #include "compliant_pipe.hpp"
 #include "lame.hpp"
 #include "layered_beam.hpp"
-#include "references.hpp"
-#include "run.hpp"
-#include "scene.hpp"
+#include "scene/references.hpp"
+#include "run/run.hpp"
+#include "scene/scene.hpp"
 #include "catch.hpp"
 #include <cmath>
 #include <filesystem>

@@ -1,7 +1,7 @@
 // Signal analysis on synthetic damped sinusoids with known frequency, mean
 // and decay; and the measurement behind the choice of up-crossings over the
 // FFT peak for the frequency.
-#include "signal.hpp"
+#include "io/signal.hpp"
 #include "catch.hpp"
 #include <cmath>
 

@@ -1,10 +1,10 @@
-// The sparse direct libraries (solver/sparse_direct.hpp) against a dense LU
+// The sparse direct libraries (solver/linalg/sparse_direct.hpp) against a dense LU
 // of the same matrix, and their failures: a singular matrix is an error that
 // names the library, never a solution.
-#include "sparse_direct.hpp"
-#include "coupled_step.hpp"
-#include "run.hpp"
-#include "scene.hpp"
+#include "linalg/sparse_direct.hpp"
+#include "strategies/coupled_step.hpp"
+#include "run/run.hpp"
+#include "scene/scene.hpp"
 #include <fstream>
 #include <Eigen/Dense>
 #include "catch.hpp"

@@ -1,4 +1,4 @@
-// The segregated loops' splitting check (solver/splitting_check.hpp, issue 40):
+// The segregated loops' splitting check (solver/run/splitting_check.hpp, issue 40):
 //  - its splitting error is the difference between the segregated run and a
 //    separate coupled run of the same scene, at the step it names;
 //  - on the viscous shear layer where the loops' error dominates (eta 4 Pa s,
@@ -7,8 +7,8 @@
 //    the exact solution), and not on the coarser mesh where it does not;
 //  - the shipped velocity-pressure beam is checked and not warned.
 #include "oscillating_shear.hpp"
-#include "run.hpp"
-#include "scene.hpp"
+#include "run/run.hpp"
+#include "scene/scene.hpp"
 #include "catch.hpp"
 #include <cmath>
 #include <fstream>

@@ -4,12 +4,12 @@
 // above the probes' round-off (~1e-11) and far below the growth once measured
 // with a linearly extrapolated wall pressure (5e-6 to 2e-4 per step).
 #include "beam_scene.hpp"
-#include "displacement_solver.hpp"
-#include "run.hpp"
-#include "signal.hpp"
+#include "formulations/displacement_solver.hpp"
+#include "run/run.hpp"
+#include "io/signal.hpp"
 #include "beam.hpp"
 #include "time_schemes.hpp"
-#include "velocity_pressure_solver.hpp"
+#include "formulations/velocity_pressure_solver.hpp"
 #include <Eigen/Eigenvalues>
 #include "catch.hpp"
 

@@ -1,7 +1,7 @@
 // The displacement solver on static problems with exact linear-elastic
 // solutions: a uniaxial bar (linear displacement: exact to round-off) and
 // pure bending (quadratic displacement: second order).
-#include "displacement_solver.hpp"
+#include "formulations/displacement_solver.hpp"
 #include "catch.hpp"
 #include <cmath>
 

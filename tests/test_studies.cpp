@@ -1,7 +1,7 @@
 // A shortened run of each study: the outputs exist, have the documented
 // format, and hold finite numbers in a plausible range.
 #include "time_schemes.hpp"
-#include "fields.hpp"
+#include "io/fields.hpp"
 #include "catch.hpp"
 #include <functional>
 #include <nlohmann/json.hpp>

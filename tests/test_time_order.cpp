@@ -11,7 +11,7 @@
 //   p = log2(|D(dt) - D(dt/2)| / |D(dt/2) - D(dt/4)|),
 // with the outer loops converged tightly so that the splitting error does
 // not pollute it.
-#include "displacement_solver.hpp"
+#include "formulations/displacement_solver.hpp"
 #include "manufactured.hpp"
 #include "catch.hpp"
 #include <cmath>

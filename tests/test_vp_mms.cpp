@@ -4,7 +4,7 @@
 // problem div(dev sigma) - grad p + f = 0, p = -K div D, is the same
 // equilibrium, so the same body force and tractions hold.
 #include "manufactured.hpp"
-#include "velocity_pressure_solver.hpp"
+#include "formulations/velocity_pressure_solver.hpp"
 #include "catch.hpp"
 #include <cmath>
 

@@ -1,8 +1,8 @@
 // The velocity-pressure formulation on static problems with exact answers,
 // against the displacement formulation, and incompressible without locking.
-#include "displacement_solver.hpp"
-#include "scene.hpp"
-#include "velocity_pressure_solver.hpp"
+#include "formulations/displacement_solver.hpp"
+#include "scene/scene.hpp"
+#include "formulations/velocity_pressure_solver.hpp"
 #include "catch.hpp"
 #include <cmath>
 

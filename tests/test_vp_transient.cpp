@@ -2,7 +2,7 @@
 // settings (40x10, Euler, dt = 1e-4 s, 2 PISO correctors, 4 outer loops)
 // against the displacement formulation on the same mesh.
 #include "beam_scene.hpp"
-#include "run.hpp"
+#include "run/run.hpp"
 #include "catch.hpp"
 #include <cmath>
 

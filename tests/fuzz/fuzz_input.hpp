@@ -5,7 +5,7 @@
 // when the scene is accepted, throws InputError when it is refused; anything
 // else is a finding.
 #pragma once
-#include "scene.hpp"
+#include "scene/scene.hpp"
 
 namespace unifsi::fuzz {
 

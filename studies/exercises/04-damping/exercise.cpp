@@ -3,7 +3,7 @@
 // response and predicted from the schemes' amplification factors
 // (analytic/time_schemes), and the paper's 14.7% over 30 s.
 #include "exercise.hpp"
-#include "signal.hpp"
+#include "io/signal.hpp"
 #include "time_schemes.hpp"
 #include <cmath>
 

@@ -1,0 +1,69 @@
+// The boundary conditions a scene can name (boundaries.<side>.type).  Each is
+// one file (fixed_bc.cpp, traction_bc.cpp, symmetry_bc.cpp, spring_bc.cpp, pressure_bc.cpp,
+// velocity_bc.cpp, zero_gradient_bc.cpp, axis_bc.cpp):
+// its DisplacementBC, its scene keys and how it constrains the side, gathered
+// in one BoundaryType; boundary_types.cpp lists them.  A new condition is its
+// file, its line in that list and its lines in README.md's scene keys.
+#pragma once
+#include "conditions/displacement_bc.hpp"
+#include <string>
+#include <vector>
+
+namespace unifsi {
+
+// How a side constrains the displacement at the mesh nodes (interpolation.hpp).
+enum class Constraint { none, fixed, symmetry };
+using Constraints = std::array<Constraint, 4>;  // by Side
+
+// A side of a scene: its condition's name and parameters.
+struct BoundarySpec {
+    std::string type;         // a BoundaryType's name
+    Vec2 displacement{0, 0};  // fixed: the displacement; spring: the rest position D0
+    Vec2 traction{0, 0};      // traction: t = traction - pressure n
+    double pressure = 0;
+    LoadHistory history;      // traction: how t varies in time (held by default)
+    double stiffness = 0;     // spring: k [Pa/m], the traction -k (D - D0)
+    Vec2 velocity{0, 0};      // velocity: the wall's velocity V (times the history's g(t))
+};
+
+// The keys a condition reads from its side's object.  scene.cpp implements
+// them over its validating reader (a missing required key, a wrong type or an
+// unknown key is an error naming it); the limits are the scene's scales.
+// A limit as a message gives it (6 significant digits: std::to_string's
+// fixed notation prints 5e-321 as 0.000000).
+std::string messageNumber(double x, int digits = 6);
+
+class BoundaryKeys {
+public:
+    virtual ~BoundaryKeys() = default;
+    virtual double number(const std::string& key) = 0;
+    virtual double number(const std::string& key, double fallback) = 0;
+    virtual Vec2 vec2(const std::string& key, const Vec2& fallback) = 0;
+    virtual void history(LoadHistory& h) = 0;  // the optional "history" section
+    [[noreturn]] virtual void fail(const std::string& key, const std::string& why) = 0;
+    double maxLoad = 0;          // [Pa]: 1000 E
+    double maxDisplacement = 0;  // [m]: 1000 times the domain
+};
+
+struct BoundaryType {
+    const char* name;
+    void (*read)(BoundaryKeys&, BoundarySpec&);
+    std::unique_ptr<DisplacementBC> (*make)(const BoundarySpec&);
+    Constraint constraint;
+    bool holdsBody;  // alone it prevents rigid-body motion in a static solve
+};
+
+const std::vector<BoundaryType>& boundaryTypes();
+const BoundaryType& boundaryType(const std::string& name);  // std::logic_error if unknown
+
+// Each condition file's entry
+const BoundaryType& fixedBoundary();
+const BoundaryType& tractionBoundary();
+const BoundaryType& symmetryBoundary();
+const BoundaryType& springBoundary();
+const BoundaryType& pressureBoundary();
+const BoundaryType& velocityBoundary();
+const BoundaryType& zeroGradientBoundary();
+const BoundaryType& axisBoundary();
+
+}  // namespace unifsi

@@ -1,0 +1,290 @@
+#include "formulations/displacement_solver.hpp"
+#include <cmath>
+
+namespace unifsi {
+
+
+DisplacementSolver::DisplacementSolver(const Mesh& mesh, const Materials& mat, DisplacementBCs bcs,
+                                       TimeScheme scheme, SolverControls controls, BodyForce bodyForce)
+    : mesh_(mesh), mat_(mat), rho_(mat.perCell([](const Elasticity& e) { return e.rho; })), bcs_(std::move(bcs)),
+      scheme_(scheme), controls_(controls), bodyForce_(std::move(bodyForce)),
+      divSigma_(mesh, mat.laws(false), mat.ofCell, bcs_), inertia_(mesh), divSigmaEqn_(mesh), DEqn_(mesh) {
+    const int n = mesh.nCells(), nb = mesh.nBoundaryFaces();
+    D_.cells.assign(n, Vec2::Zero());
+    D_.boundary.assign(nb, Vec2::Zero());
+    Dhist_.old = Dhist_.oldOld = D_.cells;  // at rest before t = 0
+    Vhist_.old = Vhist_.oldOld = D_.cells;
+    f_.assign(n, Vec2::Zero());
+    updateBodyForce();
+    solvers_.clear();
+    for (int c = 0; c < 2; ++c) solvers_.emplace_back(controls.linear);
+    divSigma_.correctBoundary(D_);
+}
+
+// The inertia term rho d2D/dt2 into inertia_, once per step: it depends on the
+// history only, not on the outer loop's iterate (zero for the static solve).
+// The matrices' coefficients depend on the scheme's coefficient (and whether
+// inertia enters) besides the mesh and the material: assembled whole once for
+// them, later steps and loops recompute the sources alone.  Returns which of
+// the two this step's loops assemble.
+Assemble DisplacementSolver::assembleInertia(bool transient) {
+    const SecondDerivative k = SecondDerivative::of(scheme_);
+    const AssemblyKey key{transient ? scheme_.dt : 0.0, transient ? k.accelCoeff * k.rateCoeff : 0.0, transient};
+    const Assemble what = key == assembledFor_ ? Assemble::sourcesOnly : Assemble::whole;
+    assembledFor_ = key;
+    if (transient) fvm::d2dt2(mesh_, rho_, scheme_, Dhist_, Vhist_, inertia_, what);
+    else inertia_.clear(what);
+    return what;
+}
+
+// rho d2D/dt2 = div(sigma(D)) + f into DEqn_, for the boundary values and
+// gradients of the last correctBoundary and the inertia_ of this step.
+void DisplacementSolver::assembleEquation(Assemble what) {
+    divSigma_.divSigma(D_, divSigmaEqn_, what);
+    divSigmaEqn_ += f_;
+    DEqn_.assign(inertia_, what);
+    DEqn_.add(divSigmaEqn_, -1.0, what);
+}
+
+StepInfo DisplacementSolver::iterate(bool transient, int maxOuter) {
+    if (controls_.strategy == Strategy::coupled) return solveCoupled(transient);
+    StepInfo info;
+    const Assemble what = assembleInertia(transient);
+    for (info.outer = 1; info.outer <= maxOuter; ++info.outer) {
+        assembleEquation(what);
+        info.residual = DEqn_.solve(D_.cells, solvers_);
+        if (!std::isfinite(info.residual))
+            throw DivergenceError("displacement formulation: the residual is not finite at t = " +
+                                  std::to_string(time_) + " s");
+        divSigma_.correctBoundary(D_);
+        if (info.residual < controls_.tolerance) {
+            info.converged = true;
+            break;
+        }
+    }
+    info.outer = std::min(info.outer, maxOuter);
+    for (const Vec2& d : D_.cells)
+        if (!std::isfinite(d.x()) || !std::isfinite(d.y()))
+            throw DivergenceError("displacement formulation: the displacement is not finite at t = " +
+                                  std::to_string(time_) + " s");
+    return info;
+}
+
+// The step's equations as an affine residual for the coupled strategy:
+// unknowns x = (D in the cells, D on the boundary faces), history
+// y = (D^n, D^{n-1}, V^n, V^{n-1}); the residual is the momentum equation and,
+// per boundary face and material interface, the difference between D_b and
+// the value its condition (or the interface closure) gives -- the fixed point
+// of the segregated loop.
+AffineStep DisplacementSolver::affineStep(bool transient) {
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    const int ni = static_cast<int>(divSigma_.interfaces().size());
+    AffineStep s;
+    for (int i = 0; i < n; ++i) s.xCell.insert(s.xCell.end(), {i, i});
+    for (int b = 0; b < nb; ++b) {
+        int P = mesh_.owner[mesh_.nInternalFaces() + b];
+        s.xCell.insert(s.xCell.end(), {P, P});
+    }
+    for (int f : divSigma_.interfaces()) s.xCell.insert(s.xCell.end(), {mesh_.owner[f], mesh_.owner[f]});
+    if (transient)
+        for (int k = 0; k < 4; ++k)
+            for (int i = 0; i < n; ++i) s.yCell.insert(s.yCell.end(), {i, i});
+    s.xScale.assign(s.xCell.size(), 1.0);  // metres
+    // Every unknown is a displacement component (x, y alternating): the
+    // multigrid aggregates the boundary values with their cells' (measured
+    // on 320x80: static 55 BiCGSTAB iterations, 69 with them left out).
+    s.xField.resize(s.xCell.size());
+    for (size_t u = 0; u < s.xField.size(); ++u) s.xField[u] = static_cast<int>(u % 2);
+    s.yScale.assign(s.yCell.size(), 1.0);  // metres, metres per second
+    std::vector<std::vector<Vec2>*> hist = {&Dhist_.old, &Dhist_.oldOld, &Vhist_.old, &Vhist_.oldOld};
+    s.evaluate = [this, transient, n, nb, ni, hist](const Eigen::VectorXd& x, const Eigen::VectorXd& y,
+                                                     Eigen::VectorXd& r, Eigen::VectorXd& yNew) {
+        unpackUnknowns(x);
+        if (transient)
+            for (int k = 0; k < 4; ++k)
+                for (int i = 0; i < n; ++i) (*hist[k])[i] = Vec2(y[2 * n * k + 2 * i], y[2 * n * k + 2 * i + 1]);
+        const std::vector<Vec2> Db = D_.boundary, Df = divSigma_.interfaceD();
+        divSigma_.correctBoundary(D_);
+        assembledFor_ = AssemblyKey();  // the probes assemble whole
+        assembleEquation(assembleInertia(transient));
+        const std::vector<Vec2> res = DEqn_.residual(D_.cells);  // b - A D
+        r.resize(2 * n + 2 * nb + 2 * ni);
+        for (int i = 0; i < n; ++i) r.segment<2>(2 * i) = -res[i];
+        for (int b = 0; b < nb; ++b) r.segment<2>(2 * n + 2 * b) = Db[b] - D_.boundary[b];
+        for (int k = 0; k < ni; ++k) r.segment<2>(2 * n + 2 * nb + 2 * k) = Df[k] - divSigma_.interfaceD()[k];
+        yNew.resize(y.size());
+        if (!transient) return;
+        const SecondDerivative k = SecondDerivative::of(scheme_);
+        for (int i = 0; i < n; ++i) {
+            Vec2 V = k.rateCoeff * D_.cells[i] + SecondDerivative::rateExplicit(scheme_, Dhist_, Vhist_, i);
+            yNew.segment<2>(2 * i) = D_.cells[i];
+            yNew.segment<2>(2 * n + 2 * i) = Dhist_.old[i];
+            yNew.segment<2>(4 * n + 2 * i) = V;
+            yNew.segment<2>(6 * n + 2 * i) = Vhist_.old[i];
+        }
+    };
+    return s;
+}
+
+// One step (or the static solve) of the coupled strategy.  The probes
+// disturb D and the history; both are set from the solution afterwards.
+StepInfo DisplacementSolver::solveCoupled(bool transient) {
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    const int k = CoupledSteps::index(transient, scheme_);
+    Eigen::VectorXd& x = coupledX_;
+    Eigen::VectorXd& y = coupledY_;
+    x.resize(2 * n + 2 * nb + 2 * static_cast<int>(divSigma_.interfaces().size()));
+    // After the first transient step the history lives in y alone (only this
+    // strategy reads it, and unpacking it every step costs a tenth of the step).
+    if (!transient && historyInY_) {  // a static solve uses y for nothing: keep the history in the fields
+        unpackHistory();
+        historyInY_ = false;
+    }
+    if (!(transient && historyInY_)) packHistory(transient);
+    coupled_.at(k, mesh_, [&] { return affineStep(transient); }, controls_.coupledSolve, bodyForce_ || loadsVary())
+        .advance(y, x);
+    unpackUnknowns(x);
+    historyInY_ = transient;
+    stale_ = true;
+    StepInfo info;
+    info.outer = 1;
+    info.converged = true;  // a direct solve of the step's equations (verified when probed)
+    if (!D_.cells.empty() && !std::isfinite(x.sum()))
+        throw DivergenceError("displacement formulation (coupled): the displacement is not finite at t = " +
+                              std::to_string(time_) + " s");
+    return info;
+}
+
+// The coupled step's unknowns x = (D in the cells, D_b, D on the interfaces) into the fields.
+void DisplacementSolver::unpackUnknowns(const Eigen::VectorXd& x) {
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    for (int i = 0; i < n; ++i) D_.cells[i] = x.segment<2>(2 * i);
+    for (int b = 0; b < nb; ++b) D_.boundary[b] = x.segment<2>(2 * n + 2 * b);
+    std::vector<Vec2>& Df = divSigma_.interfaceD();
+    for (size_t k = 0; k < Df.size(); ++k) Df[k] = x.segment<2>(2 * n + 2 * nb + 2 * k);
+}
+
+// The history y = (D^n, D^{n-1}, V^n, V^{n-1}) of the coupled step.
+void DisplacementSolver::packHistory(bool transient) {
+    const int n = mesh_.nCells();
+    const std::vector<Vec2>* hist[4] = {&Dhist_.old, &Dhist_.oldOld, &Vhist_.old, &Vhist_.oldOld};
+    coupledY_.resize(transient ? 8 * n : 0);
+    for (int j = 0; j < (transient ? 4 : 0); ++j)
+        for (int i = 0; i < n; ++i) coupledY_.segment<2>(2 * n * j + 2 * i) = (*hist[j])[i];
+}
+
+void DisplacementSolver::unpackHistory() {
+    const int n = mesh_.nCells();
+    std::vector<Vec2>* hist[4] = {&Dhist_.old, &Dhist_.oldOld, &Vhist_.old, &Vhist_.oldOld};
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < n; ++i) (*hist[j])[i] = coupledY_.segment<2>(2 * n * j + 2 * i);
+}
+
+// Steps whose fields nobody reads, at once with the coupled step's power
+// (constant step only: after the start, without a time-dependent load).
+void DisplacementSolver::advanceMany(long steps) {
+    if (!coupled_.canPropagate(controls_.strategy, bodyForce_ || loadsVary(), time_)) return Formulation::advanceMany(steps);
+    if (!historyInY_) packHistory(true);
+    coupled_[2].advanceMany(coupledY_, steps);
+    historyInY_ = true;
+    for (int i = 0; i < mesh_.nCells(); ++i) D_.cells[i] = coupledY_.segment<2>(2 * i);  // D^n; D_b follows at the next advance()
+    time_ += steps * scheme_.dt;
+    stale_ = true;
+}
+
+double DisplacementSolver::fundamentalFrequency() {
+    const int n = mesh_.nCells();
+    const VectorField D0 = D_;
+    CoupledStep& statics = coupled_.at(0, mesh_, [&] { return affineStep(false); }, controls_.coupledSolve, false);
+    D_ = D0;  // the probes disturbed it
+    // Start from a smooth transverse shape; the boundary unknowns carry no mass.
+    const int nx = statics.unknowns();
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(nx), b(nx), z;
+    for (int i = 0; i < n; ++i) x[2 * i + 1] = 1.0 + 1e-3 * (i % 7);
+    double omega2 = 0, previous = -1;
+    for (int it = 0; it < 200; ++it) {
+        b.setZero();
+        for (int i = 0; i < n; ++i) b.segment<2>(2 * i) = rho_[i] * mesh_.V[i] * x.segment<2>(2 * i);
+        statics.solveJacobian(b, z);
+        // At convergence z = x / omega^2 on the cells.
+        omega2 = x.head(2 * n).norm() / z.head(2 * n).norm();
+        x = z / z.head(2 * n).norm();
+        if (it > 3 && std::abs(omega2 - previous) < 1e-13 * omega2) break;
+        previous = omega2;
+    }
+    if (!(omega2 > 0) || !std::isfinite(omega2))
+        throw DivergenceError("displacement formulation: the fundamental mode did not converge");
+    return std::sqrt(omega2) / (2 * M_PI);
+}
+
+void DisplacementSolver::prepareOutput() {
+    if (!stale_) return;
+    divSigma_.correctBoundary(D_);
+    stale_ = false;
+}
+
+void DisplacementSolver::updateBodyForce() {
+    if (bodyForce_)
+        for (int i = 0; i < mesh_.nCells(); ++i) f_[i] = bodyForce_(i, time_);
+}
+
+StepInfo DisplacementSolver::advance() {
+    scheme_.start = time_ == 0.0;
+    time_ += scheme_.dt;
+    for (auto& bc : bcs_) bc->setTime(time_);  // implicit: the loads at t^{n+1}
+    updateBodyForce();  // implicit: the force at t^{n+1}
+    if (controls_.strategy == Strategy::coupled) return solveCoupled(true);  // the history is its output
+    StepInfo info = iterate(true, controls_.maxOuter);
+    // dD/dt at t^{n+1}, with the same scheme as the second derivative.
+    const SecondDerivative k = SecondDerivative::of(scheme_);
+    std::vector<Vec2>& V = rate_;
+    V.resize(mesh_.nCells());
+    for (int i = 0; i < mesh_.nCells(); ++i)
+        V[i] = k.rateCoeff * D_.cells[i] + SecondDerivative::rateExplicit(scheme_, Dhist_, Vhist_, i);
+    Dhist_.push(D_.cells);
+    Vhist_.push(V);
+    return info;
+}
+
+// The static problem: the same segregated loop without inertia.  (Anderson
+// acceleration, which the velocity-pressure static solve needs, stagnates
+// on this loop: measured on the 40x10 beam, no convergence in 300 loops
+// where the plain loop converges steadily in ~5000.)
+StepInfo DisplacementSolver::solveSteady() { return iterate(false, controls_.maxOuter); }
+
+// D^0 and V^0: the history the first step reads (its one-step start needs
+// no older level).
+void DisplacementSolver::setInitialState(const VectorField& D, const std::vector<Vec2>& V) {
+    D_ = D;
+    Dhist_.old = Dhist_.oldOld = D.cells;
+    Vhist_.old = Vhist_.oldOld = V;
+    historyInY_ = false;
+    divSigma_.correctBoundary(D_);
+    stale_ = false;
+}
+
+Vec2 DisplacementSolver::displacementAt(int cell, const Vec2& x) const {
+    return D_.cells[cell] + gradD()[cell] * (x - mesh_.C[cell]);
+}
+
+std::vector<Tensor2> DisplacementSolver::stress() const {
+    std::vector<Tensor2> s(mesh_.nCells());
+    const std::vector<double> hoop = fvc::hoopStrain(mesh_, D_);
+    for (int i = 0; i < mesh_.nCells(); ++i) s[i] = mat_.cell(i).hooke().stress(gradD()[i], hoop[i]);
+    return s;
+}
+
+std::vector<double> DisplacementSolver::pressure() const {
+    // p = -(sxx + syy + szz)/3 with szz of Hooke's law in the plane (axisymmetric: the hoop stress)
+    std::vector<double> p(mesh_.nCells());
+    const std::vector<double> hoop = fvc::hoopStrain(mesh_, D_);
+    for (int i = 0; i < mesh_.nCells(); ++i) {
+        const Hooke law = mat_.cell(i).hooke();
+        const Tensor2 s = law.stress(gradD()[i], hoop[i]);
+        const double szz = mesh_.axisymmetric() ? law.hoopStress(gradD()[i], hoop[i]) : mat_.cell(i).outOfPlaneStress(s);
+        p[i] = -(s.trace() + szz) / 3.0;
+    }
+    return p;
+}
+
+}  // namespace unifsi

@@ -1,0 +1,623 @@
+#include "run/run.hpp"
+#include "core/allocations.hpp"
+#include "formulations/displacement_solver.hpp"
+#include "formulations/velocity_pressure_solver.hpp"
+#include "strategies/partitioned_step.hpp"
+#include "io/fields.hpp"
+#include "io/interpolation.hpp"
+#include "media/materials.hpp"
+#include "scene/references.hpp"
+#include "io/output.hpp"
+#include "core/memory.hpp"
+#include "scene/resources.hpp"
+#include "io/signal.hpp"
+#include "run/splitting_check.hpp"
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <unistd.h>
+
+const char* unifsiVersion();
+const char* unifsiSourceHash();
+const char* unifsiBuild();
+
+namespace unifsi {
+
+namespace {
+
+DisplacementBCs displacementBCs(const Scene& s) {
+    DisplacementBCs bcs;
+    for (int side = 0; side < 4; ++side) bcs[side] = boundaryType(s.boundaries[side].type).make(s.boundaries[side]);
+    return bcs;
+}
+
+class Progress {
+public:
+    Progress(bool enabled, long total) : enabled_(enabled && ::isatty(2)), total_(total), start_(clock::now()), last_(start_) {}
+    void update(long step, double t) {
+        if (!enabled_) return;
+        auto now = clock::now();
+        if (now - last_ < std::chrono::milliseconds(500)) return;
+        last_ = now;
+        double el = std::chrono::duration<double>(now - start_).count();
+        if (el < 2.0) return;
+        double left = el * (total_ - step) / std::max(1L, step);
+        std::fprintf(stderr, "\r  step %ld/%ld  t = %.6g s  %5.1f%%  about %.0f s left   ", step, total_,
+                     t, 100.0 * step / total_, left);
+        shown_ = true;
+    }
+    ~Progress() {
+        if (shown_) std::fprintf(stderr, "\n");
+    }
+
+private:
+    using clock = std::chrono::steady_clock;
+    bool enabled_, shown_ = false;
+    long total_;
+    clock::time_point start_, last_;
+};
+
+Constraints constraintsOf(const Scene& s) {
+    Constraints c;
+    for (int side = 0; side < 4; ++side) c[side] = boundaryType(s.boundaries[side].type).constraint;
+    return c;
+}
+
+// The columns a probe's quantities add, in probes.csv order.
+std::vector<std::string> probeColumns(const Scene& s, const ProbeSpec& p) {
+    std::vector<std::string> c;
+    const bool polar = s.mesh.type == "annulus";
+    if (polar) c.insert(c.end(), {"Dr", "Dt"});
+    if (p.U) c.insert(c.end(), {"Ux", "Uy"});
+    if (p.sigma) {
+        c.insert(c.end(), {"sxx", "syy", "sxy", "szz", "vonmises"});
+        if (polar) c.insert(c.end(), {"srr", "stt", "srt"});
+    }
+    if (p.p) c.push_back("p");
+    return c;
+}
+
+// The VTK frames of a run, written as it goes: each .vts whole, and the
+// collection rewritten to list the frames so far (so a run stopped at any
+// moment leaves a .pvd whose every file exists).
+class FrameWriter {
+public:
+    FrameWriter(const ResultDir* dir, const Scene& s, const Mesh& mesh)
+        : dir_(dir), scene_(s), mesh_(mesh), sides_(constraintsOf(s)), media_(buildMaterials(s, mesh)) {
+        if (dir_) makeDirectories(dir_->path() + "/fields");
+    }
+    // final: the run's last frame (written, or listed if it was written just before).
+    void write(Formulation& form, long step, bool final = false) {
+        if (!dir_) return;
+        if (lastStep_ == step) {
+            if (final) dir_->write("fields.pvd", pvdText(entries_));
+            return;
+        }
+        form.prepareOutput();
+        const FieldFrame fr = fieldFrame(mesh_, scene_.material, form, sides_, scene_.mesh.type == "annulus", step, &media_);
+        char name[40];
+        std::snprintf(name, sizeof name, "fields/step_%010ld.vts", step);
+        dir_->write(name, vtsText(mesh_, fr));
+        entries_ += pvdEntry(fr.t, name);
+        ++count_;
+        lastStep_ = step;
+        // The collection at most once a second (renaming over a file makes the
+        // file system flush it: a cost per frame), and at the end.
+        const auto now = std::chrono::steady_clock::now();
+        if (final || now - listed_ > std::chrono::seconds(1)) {
+            dir_->write("fields.pvd", pvdText(entries_));
+            listed_ = now;
+        }
+    }
+    long count() const { return count_; }
+
+private:
+    const ResultDir* dir_;
+    const Scene& scene_;
+    const Mesh& mesh_;
+    Constraints sides_;
+    Materials media_;
+    std::string entries_;  // the collection's, one line per frame
+    long count_ = 0, lastStep_ = -1;
+    std::chrono::steady_clock::time_point listed_{};
+};
+
+}  // namespace
+
+std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
+    TimeScheme ts{s.time.scheme, s.time.steady ? 1.0 : s.time.dt};
+    // body_force: rho g per unit volume (none: no body-force term at all).
+    const Materials materials = buildMaterials(s, mesh);
+    BodyForce body;
+    if (s.bodyForce.norm() > 0)
+        body = [rho = materials.perCell([](const Elasticity& e) { return e.rho; }), g = s.bodyForce](int cell, double) {
+            return Vec2(rho[cell] * g);
+        };
+    SolverControls c;
+    c.tolerance = s.tolerance;
+    c.maxOuter = s.maxOuter;
+    c.linear = s.linearSolver;
+    c.strategy = s.strategy;
+    c.coupledSolve = s.coupledSolve;
+    c.coupledSolve.memoryLimitBytes = s.maxMemoryBytes;
+    c.piso = s.piso;
+    c.pressureBC = s.pressureBC;
+    c.interfacePressureBC = s.interfacePressureBC;
+    c.partitioned = s.partitioned;
+    if (s.formulation == FormulationKind::velocityPressure)
+        return std::make_unique<VelocityPressureSolver>(mesh, materials, displacementBCs(s), ts, c, body);
+    return std::make_unique<DisplacementSolver>(mesh, materials, displacementBCs(s), ts, c, body);
+}
+
+void startState(const Scene& s, const Mesh& mesh, Formulation& form) {
+    if (s.initial.atRest()) return;
+    // initial.displacement "static": the static solution of the scene's
+    // loads at full value (a second formulation, solved once).
+    VectorField D0{std::vector<Vec2>(mesh.nCells(), Vec2::Zero()), std::vector<Vec2>(mesh.nBoundaryFaces(), Vec2::Zero())};
+    const std::vector<Vec2> V0(mesh.nCells(), s.initial.velocity);
+    if (s.initial.fromStatic) {
+        Scene st = s;
+        st.time.steady = true;
+        auto statics = makeFormulation(st, mesh);
+        const StepInfo info = statics->solveSteady();
+        if (!info.converged)
+            throw DivergenceError("the static solve of initial.displacement \"static\" did not converge (residual " +
+                                  std::to_string(info.residual) + ")");
+        statics->prepareOutput();
+        D0 = statics->displacement();
+    }
+    form.setInitialState(D0, V0);
+}
+
+RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
+    const Mesh mesh = buildMesh(s.mesh);
+    auto form = makeFormulation(s, mesh);
+    RunResult r;
+    std::vector<Vec2> points;
+    for (const auto& p : s.probes) points.push_back(p.point);
+    const std::vector<int> cells = mesh.findCells(points);
+    bool needStress = false, needVelocity = false;
+    for (size_t k = 0; k < s.probes.size(); ++k) {
+        const std::vector<std::string> columns = probeColumns(s, s.probes[k]);
+        r.probes.push_back({s.probes[k].name, s.probes[k].point, cells[k], {}, columns, std::vector<std::vector<double>>(columns.size())});
+        needStress = needStress || s.probes[k].sigma || s.probes[k].p;
+        needVelocity = needVelocity || s.probes[k].U;
+    }
+    const Constraints sides = constraintsOf(s);
+    const bool polar = s.mesh.type == "annulus";
+    std::vector<double> sxx, syy, sxy, szz, vm, pr, ux, uy;  // per cell, for the probes that ask
+    // A probe on a traction side of a solid takes the stress the traction and
+    // the side's displacements give (interpolation.hpp: second order there);
+    // elsewhere the cells' stresses interpolated (first order on a fixed or a
+    // symmetry side, where the normal strain is not known from the condition).
+    const Materials media = buildMaterials(s, mesh);
+    std::vector<int> tractionFace(s.probes.size(), -1);
+    for (size_t k = 0; k < s.probes.size(); ++k) {
+        // On an annulus's circles by the radius (a point of the bore between
+        // two nodes lies off the faces' chords), else on a face's line.
+        const Vec2& x = s.probes[k].point;
+        const double tol = 1e-9 * s.mesh.extent();
+        const int f = s.mesh.type == "annulus" && std::abs(x.norm() - s.mesh.innerRadius) < tol
+                          ? boundaryFaceOn(mesh, cells[k], Side::left)
+                      : s.mesh.type == "annulus" && std::abs(x.norm() - s.mesh.innerRadius - s.mesh.thickness) < tol
+                          ? boundaryFaceOn(mesh, cells[k], Side::right)
+                          : boundaryFaceAt(mesh, cells[k], x);
+        if (f >= 0 && s.boundaries[static_cast<int>(mesh.sideOfFace(f))].type == "traction" && !media.isFluid(cells[k]) &&
+            s.mesh.geometry == Geometry::planar)
+            tractionFace[k] = f;
+    }
+    auto record = [&] {
+        form->prepareOutput();
+        r.t.push_back(form->time());
+        if (needStress) {
+            const std::vector<Tensor2> sig = form->stress();
+            pr = form->pressure();
+            const size_t n = sig.size();
+            sxx.resize(n), syy.resize(n), sxy.resize(n), szz.resize(n), vm.resize(n);
+            for (size_t i = 0; i < n; ++i) {
+                sxx[i] = sig[i](0, 0), syy[i] = sig[i](1, 1), sxy[i] = sig[i](0, 1);
+                szz[i] = outOfPlaneStress(s.material.plane, sig[i], pr[i]);
+                vm[i] = vonMises(sig[i], szz[i]);
+            }
+        }
+        if (const VectorField* U = needVelocity ? form->velocity() : nullptr) {
+            ux.resize(U->cells.size()), uy.resize(U->cells.size());
+            for (size_t i = 0; i < ux.size(); ++i) ux[i] = U->cells[i].x(), uy[i] = U->cells[i].y();
+        }
+        for (size_t k = 0; k < r.probes.size(); ++k) {
+            ProbeSeries& p = r.probes[k];
+            const Vec2 D = pointDisplacement(mesh, *form, sides, p.cell, p.point);
+            p.values.push_back(D);
+            const double th = std::atan2(p.point.y(), p.point.x());
+            Tensor2 sig;
+            double zz = 0;
+            auto has = [&](const char* c) { return std::find(p.columns.begin(), p.columns.end(), c) != p.columns.end(); };
+            if (has("sxx")) {
+                sig << pointValue(mesh, sxx, p.cell, p.point), pointValue(mesh, sxy, p.cell, p.point),
+                    pointValue(mesh, sxy, p.cell, p.point), pointValue(mesh, syy, p.cell, p.point);
+                zz = pointValue(mesh, szz, p.cell, p.point);
+            }
+            double pp = std::nan("");  // the pressure, where the traction side gives it
+            if (tractionFace[k] >= 0 && (has("sxx") || has("p"))) {
+                const BoundarySpec& b = s.boundaries[static_cast<int>(mesh.sideOfFace(tractionFace[k]))];
+                const double g = s.time.steady ? 1.0 : b.history.factor(form->time());
+                tractionSideStress(mesh, form->displacement(), media.cell(p.cell), tractionFace[k], p.point,
+                                   [&](const Vec2&, const Vec2& n) { return Vec2(g * (b.traction - b.pressure * n)); }, sig, zz);
+                pp = -(sig.trace() + zz) / 3.0;
+            }
+            for (size_t k = 0; k < p.columns.size(); ++k) {
+                const std::string& c = p.columns[k];
+                const Polar ps = c.size() == 3 && c[0] == 's' && polar ? polarStress(sig, th) : Polar{0, 0, 0};
+                const double v = c == "Dr"    ? D.x() * std::cos(th) + D.y() * std::sin(th)
+                                 : c == "Dt"  ? -D.x() * std::sin(th) + D.y() * std::cos(th)
+                                 : c == "Ux"  ? pointValue(mesh, ux, p.cell, p.point)
+                                 : c == "Uy"  ? pointValue(mesh, uy, p.cell, p.point)
+                                 : c == "sxx" ? sig(0, 0)
+                                 : c == "syy" ? sig(1, 1)
+                                 : c == "sxy" ? sig(0, 1)
+                                 : c == "szz" ? zz
+                                 : c == "vonmises" ? vonMises(sig, zz)
+                                 : c == "srr" ? ps.rr
+                                 : c == "stt" ? ps.tt
+                                 : c == "srt" ? ps.rt
+                                 : std::isfinite(pp) ? pp
+                                              : pointValue(mesh, pr, p.cell, p.point);
+                p.series[k].push_back(v);
+            }
+        }
+    };
+    FrameWriter frames(dir, s, mesh);
+    const double size = s.mesh.extent();
+    // The segregated loops' splitting error (splitting_check.hpp): the coupled
+    // answers of the first steps, made before the clock starts.
+    const SplittingReference splitting(s, mesh, progress);
+    r.splitting = splitting.check();
+    auto start = std::chrono::steady_clock::now();
+    long outerSum = 0, stepNumber = 0;
+    auto account = [&](const StepInfo& info) {
+        outerSum += info.outer;
+        r.maxOuter = std::max(r.maxOuter, info.outer);
+        r.worstResidual = std::max(r.worstResidual, info.residual);
+        if (!info.converged) {
+            if (r.unconvergedSteps++ == 0) r.firstUnconvergedStep = stepNumber;
+            r.worstUnconvergedResidual = std::max(r.worstUnconvergedResidual, info.residual);
+        }
+    };
+    if (s.time.steady) {
+        r.steps = 0;
+        try {
+            account(form->solveSteady());
+            record();
+        } catch (const IoError&) {
+            throw;
+        } catch (const InputError&) {
+            throw;
+        } catch (const std::runtime_error& e) {
+            // A factorisation or an iterative solve that failed: summary.json
+            // says so (no probe values: there is no solution to record).
+            r.divergence = std::string("the static solve failed: ") + e.what();
+            r.solverFailed = true;
+        } catch (const std::bad_alloc&) {
+            r.divergence = "the static solve failed: out of memory (lower the mesh, or see --max-memory)";
+            r.solverFailed = true;
+        }
+    } else {
+        startState(s, mesh, *form);
+        record();  // t = 0: at rest, or the initial state
+        if (s.fieldsEvery > 0) frames.write(*form, 0);
+        Progress bar(progress, s.time.steps);
+        long n = 1;
+        try {
+        for (; n <= s.time.steps; ++n) {
+            // solver.propagate: the steps up to the next recorded one but one
+            // at once (after the first two, whose systems differ for BDF2).
+            if (s.propagate && n > 2 && n % s.probeEvery == 1 && n + s.probeEvery - 1 <= s.time.steps) {
+                form->advanceMany(s.probeEvery - 1);
+                r.propagated = true;
+                for (long k = 0; k < s.probeEvery - 1; ++k) account(StepInfo{1, 0.0, true});
+                n += s.probeEvery - 1;
+            }
+            stepNumber = n;
+            const long before = heapAllocations();
+            account(form->advance());
+            if (n > 2) r.laterStepAllocations += heapAllocations() - before;
+            // The first two steps include one-off work (the coupled strategy
+            // factorises its systems then: BDF2 starts with its own).
+            if (n == 2) r.firstStepsSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            if (n == splitting.step()) {
+                r.splitting = splitting.compare(*form);
+                for (auto& w : r.splitting.warnings(s)) r.warnings.push_back(std::move(w));
+            }
+            if (n % s.probeEvery == 0 || n == s.time.steps) {
+                record();
+                for (const auto& p : r.probes)
+                    if (!(p.values.back().norm() < 1e3 * size))
+                        throw DivergenceError("the run diverged: probe \"" + p.name + "\" moved more than 1000 times the domain size at t = " +
+                                              std::to_string(form->time()) + " s");
+            }
+            if (s.fieldsEvery > 0 && n % s.fieldsEvery == 0) frames.write(*form, n);
+            bar.update(n, form->time());
+        }
+        r.steps = s.time.steps;
+        } catch (const DivergenceError& e) {
+            // Keep what was recorded: the caller reports the failure and may
+            // still plot the run up to it.
+            r.divergence = e.what();
+            r.steps = std::min(n, s.time.steps);
+        } catch (const IoError&) {
+            throw;  // the results cannot be written: exit status 3
+        } catch (const InputError&) {
+            throw;
+        } catch (const std::runtime_error& e) {
+            // Any other failure of a step (a factorisation, an iterative
+            // solve): the same, the records up to it kept.
+            r.divergence = std::string("the solver failed at step ") + std::to_string(n) + ": " + e.what();
+            r.steps = std::min(n, s.time.steps);
+            r.solverFailed = true;
+        } catch (const std::bad_alloc&) {
+            r.divergence = std::string("the solver failed at step ") + std::to_string(n) +
+                           ": out of memory (lower the mesh, or see --max-memory)";
+            r.steps = std::min(n, s.time.steps);
+            r.solverFailed = true;
+        }
+    }
+    if (s.fundamentalFrequency)
+        r.fundamentalFrequency = form->fundamentalFrequency();
+    r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.meanOuter = double(outerSum) / std::max(1L, s.time.steady ? 1L : r.steps);
+    if (const CoupledStep* c = form->coupledStep()) {
+        r.coupledSolve = c->factorisation();
+        r.krylovIterations = c->meanIterations();
+    }
+    if (const PartitionedStep* p = form->partitionedStep(); p && !p->spectrum().eigenvalues.empty()) {
+        const InterfaceSpectrum& sp = p->spectrum();
+        r.partitioned = {true, sp.size, sp.eigenvalues.front(), sp.complete, sp.relaxationLimit(),
+                         p->controls().aitken ? std::nan("") : sp.factor(p->controls().relaxation), p->firstFactor(), sp.describe()};
+    }
+    form->prepareOutput();
+    frames.write(*form, r.steps, true);  // the final fields (unless just written), and the whole collection
+    r.frames = frames.count();
+    r.fieldsCsv = fieldsCsv(mesh, fieldFrame(mesh, s.material, *form, sides, polar, r.steps, &media));
+    if (const std::vector<double> pc = form->constitutivePressure(); !pc.empty() && s.material.compressibility() > 0) {
+        const std::vector<double> p = form->pressure();
+        double drift = 0, scale = 0;
+        for (size_t i = 0; i < pc.size(); ++i) {
+            drift = std::max(drift, std::abs(p[i] - pc[i]));
+            scale = std::max(scale, std::abs(p[i]));
+        }
+        r.pressureDrift = drift;
+        r.pressureDriftRelative = scale > 0 ? drift / scale : 0.0;
+    }
+    return r;
+}
+
+nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
+    json j;
+    j["program"] = "unifsi";
+    j["version"] = unifsiVersion();
+    j["source_hash"] = unifsiSourceHash();  // of solver/ and analytic/: what computed this run
+    j["build"] = unifsiBuild();             // the compiler and the flags that change rounding
+    j["scene"] = s.resolved;
+    j["cells"] = s.mesh.nx * s.mesh.ny;
+    j["steps"] = r.steps;
+    j["wall_time_s"] = r.wallSeconds;
+    if (const double peak = peakResidentBytes(); std::isfinite(peak)) j["peak_memory_mb"] = peak / 1048576.0;
+    if (r.steps > 0) j["wall_time_per_step_us"] = 1e6 * r.wallSeconds / r.steps;
+    if (r.steps > 2) {
+        j["wall_time_first_two_steps_s"] = r.firstStepsSeconds;
+        j["wall_time_per_later_step_us"] = 1e6 * (r.wallSeconds - r.firstStepsSeconds) / (r.steps - 2);
+        if (!r.propagated) j["heap_allocations_per_later_step"] = double(r.laterStepAllocations) / (r.steps - 2);
+    }
+    j["strategy"] = {{"requested", s.strategyChoice},
+                     {"used", s.partitioned.on ? "partitioned" : s.strategy == Strategy::coupled ? "coupled" : "segregated"},
+                     {"estimated_memory_mb", s.memoryEstimateBytes / 1048576.0},
+                     {"memory_limit_mb", s.maxMemoryBytes / 1048576.0}};
+    if (!s.strategyReason.empty()) j["strategy"]["reason"] = s.strategyReason;
+    if (!r.coupledSolve.empty()) {
+        j["strategy"]["coupled_solve"] = r.coupledSolve;
+        if (r.krylovIterations > 0) j["strategy"]["krylov_iterations_per_solve"] = r.krylovIterations;
+    }
+    if (r.partitioned.on) {
+        json pj = {{"interface_unknowns", r.partitioned.interfaceUnknowns},
+                   {"dominant_eigenvalue", {r.partitioned.dominant.real(), r.partitioned.dominant.imag()}},
+                   {"spectrum", r.partitioned.complete ? "complete" : "dominant (power iteration)"},
+                   {"relaxation_limit", r.partitioned.relaxationLimit}};
+        if (std::isfinite(r.partitioned.predictedFactor)) pj["predicted_factor"] = r.partitioned.predictedFactor;
+        if (std::isfinite(r.partitioned.measuredFactor)) pj["measured_factor_first_step"] = r.partitioned.measuredFactor;
+        j["strategy"]["partitioned"] = pj;
+    }
+    j["outer_iterations"] = {{"mean", r.meanOuter}, {"max", r.maxOuter}, {"unconverged", r.unconvergedSteps},
+                             {"worst_residual", r.worstResidual}};
+    if (r.unconvergedSteps > 0) {
+        j["outer_iterations"]["first_unconverged_step"] = r.firstUnconvergedStep;
+        j["outer_iterations"]["worst_unconverged_residual"] = r.worstUnconvergedResidual;
+    }
+    j["field_frames"] = r.frames;
+    if (r.splitting.applies) {
+        json sj;
+        if (!r.splitting.skipped.empty() || !r.splitting.compared) {
+            sj["skipped"] = r.splitting.skipped.empty() ? "the run stopped before step " + std::to_string(r.splitting.steps)
+                                                        : r.splitting.skipped;
+        } else {
+            sj = {{"steps", r.splitting.steps}, {"coarser", r.splitting.coarser}, {"wall_time_s", r.splitting.seconds}};
+            json media = json::array();
+            for (const auto& m : r.splitting.media)
+                media.push_back({{"medium", m.name}, {"amplitude_ms", m.amplitude}, {"splitting", m.splitting},
+                                 {"discretisation", m.discretisation}});
+            sj["media"] = media;
+        }
+        j["strategy"]["splitting_check"] = sj;
+    }
+    json warnings = s.warnings;
+    for (const auto& w : r.warnings) warnings.push_back(w);
+    j["warnings"] = warnings;
+    j["verdict"] = verdictOf(s, r).failed ? "failed" : "ok";
+    if (std::isfinite(r.fundamentalFrequency)) j["fundamental_frequency_hz"] = r.fundamentalFrequency;
+    if (!r.divergence.empty()) j["diverged"] = r.divergence;
+    if (std::isfinite(r.pressureDrift))
+        j["pressure_drift"] = {{"max_abs_pa", r.pressureDrift}, {"relative", r.pressureDriftRelative}};
+    json probes = json::object();
+    for (const auto& p : r.probes) {
+        json pj;
+        pj["point"] = {p.point.x(), p.point.y()};
+        for (size_t c = 0; c < 2 + p.columns.size(); ++c) {
+            if (p.values.empty()) break;  // a static solve that failed: nothing recorded
+            std::vector<double> x(p.values.size());
+            for (size_t i = 0; i < x.size(); ++i) x[i] = c < 2 ? p.values[i][c] : p.series[c - 2][i];
+            SignalStats st = analyseSignal(r.t, x);
+            json cj = {{"min", st.min}, {"max", st.max}, {"mean", st.mean}, {"final", x.back()},
+                       {"periods", st.periods}};
+            cj["frequency_hz"] = std::isfinite(st.frequency) ? json(st.frequency) : json(nullptr);
+            // The envelope (the peak of each period): its first and last values
+            // measure the numerical dissipation of a run.
+            Envelope e = envelope(r.t, x, st.mean);
+            if (e.peak.size() >= 2)
+                cj["envelope"] = {{"peaks", e.peak.size()}, {"first_t", e.t.front()}, {"first", e.peak.front()},
+                                  {"last_t", e.t.back()}, {"last", e.peak.back()}};
+            pj[c == 0 ? "x" : c == 1 ? "y" : p.columns[c - 2]] = cj;
+        }
+        probes[p.name] = pj;
+    }
+    j["probes"] = probes;
+    return j;
+}
+
+void writeResults(const ResultDir& dir, const Scene& s, const RunResult& r) {
+    std::ostringstream csv;
+    csv.precision(12);
+    csv << "t";
+    for (const auto& p : r.probes) {
+        csv << ',' << p.name << "_x," << p.name << "_y";
+        for (const auto& c : p.columns) csv << ',' << p.name << '_' << c;
+    }
+    csv << '\n';
+    for (size_t i = 0; i < r.t.size(); ++i) {
+        csv << r.t[i];
+        for (const auto& p : r.probes) {
+            csv << ',' << p.values[i].x() << ',' << p.values[i].y();
+            for (const auto& c : p.series) csv << ',' << c[i];
+        }
+        csv << '\n';
+    }
+    dir.write("probes.csv", csv.str());
+    if (!r.fieldsCsv.empty()) dir.write("fields.csv", r.fieldsCsv);
+    // The summary last: its presence means the run finished and the rest is
+    // whole; it records each file's size and checksum (cache, --collect and
+    // plot check them: output.hpp).
+    json j = summaryOf(s, r);
+    json files = json::object();
+    for (const auto& [name, rec] : dir.written())
+        if (name != "summary.json") files[name] = {{"bytes", rec.bytes}, {"fnv1a64", rec.checksum}};
+    j["files"] = files;
+    j["checksum"] = fileChecksum(j.dump());  // of the summary itself, without this key
+    dir.write("summary.json", j.dump(2) + "\n");
+}
+
+Verdict verdictOf(const Scene& s, const RunResult& r) {
+    Verdict v;
+    for (const auto& w : s.warnings) v.lines.push_back("warning: " + w);
+    for (const auto& w : r.warnings) v.lines.push_back("warning: " + w);
+    if (!r.divergence.empty()) {
+        v.failed = true;
+        v.lines.push_back("run failed: " + r.divergence);
+    }
+    if (r.unconvergedSteps > 0) {
+        const bool piso = s.formulation == FormulationKind::velocityPressure && !s.time.steady;
+        std::ostringstream o;
+        o.precision(3);
+        if (s.time.steady)
+            o << "the static solve did not converge: residual " << r.worstUnconvergedResidual << " after " << r.maxOuter
+              << " outer iterations (solver.tolerance " << s.tolerance << ", solver.max_outer " << s.maxOuter << ")";
+        else if (s.partitioned.on)
+            o << r.unconvergedSteps << " of " << r.steps << " steps' partitioned iterations did not converge (first: step "
+              << r.firstUnconvergedStep << "; worst residual " << r.worstUnconvergedResidual
+              << ", against solver.partitioned_tolerance " << s.partitioned.tolerance << " within solver.partitioned_max_iterations "
+              << s.partitioned.maxIterations << ")";
+        else
+            o << r.unconvergedSteps << " of " << r.steps << " steps did not converge (first: step "
+              << r.firstUnconvergedStep << "; worst residual " << r.worstUnconvergedResidual << ", against "
+              << (piso ? (s.piso.tolerance > 0 ? "piso.tolerance " : "piso.residual_limit ") : "solver.tolerance ")
+              << (piso ? (s.piso.tolerance > 0 ? s.piso.tolerance : s.piso.residualLimit) : s.tolerance) << ")";
+        if (s.partitioned.on && !s.time.steady) {
+            o << ": the answer carries the interface iteration's error";
+            if (r.partitioned.on) {
+                o << "; " << r.partitioned.description;
+                if (std::isfinite(r.partitioned.predictedFactor))
+                    o << " (solver.relaxation " << s.partitioned.relaxation << ": a factor " << r.partitioned.predictedFactor
+                      << " per iteration)";
+            }
+        } else {
+            o << ": the answer carries the loops' splitting error";
+        }
+        if (s.allowUnconverged) {
+            o << " (solver.allow_unconverged: reported, not failed)";
+        } else {
+            v.failed = v.unconvergedRefused = true;
+            o << "; use solver.strategy \"coupled\" (the converged equations), more "
+              << (s.partitioned.on ? "solver.partitioned_max_iterations, solver.aitken" : piso ? "piso.outer" : "solver.max_outer")
+              << ", or solver.allow_unconverged to keep it";
+        }
+        v.lines.push_back((s.allowUnconverged ? "warning: " : "run failed: ") + o.str());
+    }
+    return v;
+}
+
+namespace {
+std::string withUnit(double v, const std::string& unit) {
+    char b[48];
+    std::snprintf(b, sizeof b, "%.5g %s", v, unit.c_str());
+    return b;
+}
+}  // namespace
+
+std::string resultBlock(const Scene& s, const RunResult& r) {
+    std::ostringstream o;
+    if (r.t.empty() || s.probes.empty()) return "";
+    const bool steady = s.time.steady;
+    o << "results" << (steady ? " (static)" : " (t = " + withUnit(r.t.back(), "s)"));
+    o << (r.divergence.empty() ? "" : ", up to where the run stopped") << ":\n";
+    for (size_t k = 0; k < r.probes.size() && k < s.probes.size(); ++k) {
+        const ProbeSeries& ps = r.probes[k];
+        o << "  probe " << ps.name << " at (" << ps.point.x() << ", " << ps.point.y() << ") m\n";
+        std::vector<std::pair<std::string, std::vector<double>>> cols;
+        std::vector<double> x(ps.values.size()), y(ps.values.size());
+        for (size_t i = 0; i < ps.values.size(); ++i) x[i] = ps.values[i].x(), y[i] = ps.values[i].y();
+        cols.push_back({"x", x});
+        cols.push_back({"y", y});
+        for (size_t c = 0; c < ps.columns.size(); ++c) cols.push_back({ps.columns[c], ps.series[c]});
+        for (const auto& [name, v] : cols) {
+            if (v.empty()) continue;
+            const std::string unit = probeColumnUnit(name);
+            char line[160];
+            std::snprintf(line, sizeof line, "    %-9s %s", (name == "x" || name == "y" ? "D" + name : name).c_str(),
+                          withUnit(v.back(), unit).c_str());
+            o << line;
+            if (!steady) {
+                size_t m = 0;
+                for (size_t i = 0; i < v.size(); ++i)
+                    if (std::abs(v[i]) > std::abs(v[m])) m = i;
+                o << "  (final; largest " << withUnit(v[m], unit) << " at t = " << withUnit(r.t[std::min(m, r.t.size() - 1)], "s)");
+            }
+            o << "\n";
+            for (const Reference& ref : references(s, s.probes[k], name)) {
+                const double got = comparedValue(ref, v);
+                if (!std::isfinite(got)) continue;
+                o << "              " << ref.label << ": " << withUnit(ref.value, unit);
+                if (ref.of == Reference::Of::peak) o << ", computed peak " << withUnit(got, unit);
+                if (ref.value != 0) {
+                    char d[32];
+                    std::snprintf(d, sizeof d, "%+.3g %%", 100 * (got / ref.value - 1));
+                    o << " (difference " << d << ")";
+                } else {
+                    o << " (difference " << withUnit(got, unit) << ")";
+                }
+                o << "\n";
+            }
+        }
+    }
+    return o.str();
+}
+
+}  // namespace unifsi
