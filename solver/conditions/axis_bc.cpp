@@ -13,7 +13,7 @@ namespace unifsi {
 // No scene keys.
 const BoundaryType& axisBoundary() {
     static const BoundaryType t{"axis", [](BoundaryKeys&, BoundarySpec&) {},
-                                [](const BoundarySpec&) { return symmetryBC(); }, Constraint::symmetry, false};
+                                [](const BoundarySpec&) { return symmetryBC(); }, Constraint::symmetry, false, SideMedium::any, /*axis*/ true};
     return t;
 }
 

@@ -23,4 +23,6 @@ const BoundaryType& boundaryType(const std::string& name) {
     throw std::logic_error("no boundary condition \"" + name + "\"");
 }
 
+bool loadsSide(const BoundarySpec& side) { return boundaryType(side.type).make(side)->givesTraction(); }
+
 }  // namespace unifsi

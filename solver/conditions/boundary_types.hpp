@@ -45,16 +45,36 @@ public:
     double maxDisplacement = 0;  // [m]: 1000 times the domain
 };
 
+// Which media a condition may stand on (scene.cpp checks each side by this).
+enum class SideMedium {
+    any,    // a solid's side or a fluid's
+    solid,  // a solid's condition: refused on a side that touches a fluid region
+    fluid,  // a fluid's condition (an inlet, an outlet): refused on a side that touches no fluid;
+            // the solid faces of such a side (a conduit's end) take the same traction
+};
+
+// A condition as the scene and the run see it: its keys, its DisplacementBC,
+// and its properties, which every check asks instead of its name.
 struct BoundaryType {
     const char* name;
     void (*read)(BoundaryKeys&, BoundarySpec&);
     std::unique_ptr<DisplacementBC> (*make)(const BoundarySpec&);
     Constraint constraint;
-    bool holdsBody;  // alone it prevents rigid-body motion in a static solve
+    bool holdsBody;                      // alone it prevents rigid-body motion in a static solve
+    SideMedium medium = SideMedium::any;
+    bool axis = false;                   // the condition of the axis r = 0 (which takes no other)
+    bool moves = false;                  // a moving wall: it needs a transient time scheme
+    bool givenTraction = false;          // its traction a given function of the point (not of D): a probe
+                                         // on the side takes its stress from it (tractionSideStress)
 };
 
 const std::vector<BoundaryType>& boundaryTypes();
 const BoundaryType& boundaryType(const std::string& name);  // std::logic_error if unknown
+// Whether a side is loaded by a traction (given, or from its displacement):
+// the pressure then needs a condition there (pressure_bc), and an
+// axisymmetric bore's hoop strain must be resolved.  Asked of the condition
+// itself (DisplacementBC::givesTraction).
+bool loadsSide(const BoundarySpec& side);
 
 // Each condition file's entry
 const BoundaryType& fixedBoundary();

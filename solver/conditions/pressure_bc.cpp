@@ -24,7 +24,7 @@ const BoundaryType& pressureBoundary() {
             const double p = b.pressure;
             return tractionBC([p](const Vec2&, const Vec2& n) { return Vec2(-p * n); }, b.history);
         },
-        Constraint::none, false};
+        Constraint::none, false, SideMedium::fluid};
     return t;
 }
 

@@ -70,7 +70,7 @@ const BoundaryType& springBoundary() {
                 k.fail("rest", "is more than 1000 times the domain's size (" + messageNumber(k.maxDisplacement) + " m)");
         },
         [](const BoundarySpec& b) { return springBC(b.stiffness, b.displacement); },
-        Constraint::none, true};
+        Constraint::none, true, SideMedium::solid};
     return t;
 }
 

@@ -85,7 +85,8 @@ const BoundaryType& tractionBoundary() {
             const double p = b.pressure;
             return tractionBC([t, p](const Vec2&, const Vec2& n) { return Vec2(t - p * n); }, b.history);
         },
-        Constraint::none, false};
+        Constraint::none, false, SideMedium::solid, /*axis*/ false, /*moves*/ false,
+        /*givenTraction*/ true};
     return t;
 }
 

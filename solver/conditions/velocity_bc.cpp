@@ -45,7 +45,7 @@ const BoundaryType& velocityBoundary() {
             k.history(b.history);
         },
         [](const BoundarySpec& b) { return velocityBC(b.velocity, b.history); },
-        Constraint::none, true};
+        Constraint::none, true, SideMedium::any, /*axis*/ false, /*moves*/ true};
     return t;
 }
 

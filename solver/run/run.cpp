@@ -204,7 +204,8 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
                       : s.mesh.type == "annulus" && std::abs(x.norm() - s.mesh.innerRadius - s.mesh.thickness) < tol
                           ? boundaryFaceOn(mesh, cells[k], Side::right)
                           : boundaryFaceAt(mesh, cells[k], x);
-        if (f >= 0 && s.boundaries[static_cast<int>(mesh.sideOfFace(f))].type == "traction" && !media.isFluid(cells[k]) &&
+        if (f >= 0 && boundaryType(s.boundaries[static_cast<int>(mesh.sideOfFace(f))].type).givenTraction &&
+            !media.isFluid(cells[k]) &&
             s.mesh.geometry == Geometry::planar)
             tractionFace[k] = f;
     }

@@ -454,9 +454,9 @@ void readBodyAndStart(Reader& top, Scene& s) {
         if (top.has("initial")) top.fail("initial", "is the start of a transient run: a static scene has none");
         top.markUsed("initial");
         for (int side = 0; side < 4; ++side)
-            if (s.boundaries[side].type == "velocity")
+            if (boundaryType(s.boundaries[side].type).moves)
                 top.fail(std::string("boundaries.") + sideName(static_cast<Side>(side)) + ".type",
-                         "a moving wall (\"velocity\") needs a transient time scheme: a static solve has no velocity");
+                         "a moving wall (\"" + s.boundaries[side].type + "\") needs a transient time scheme: a static solve has no velocity");
         for (int side = 0; side < 4; ++side)
             if (!s.boundaries[side].history.constant())
                 top.fail(std::string("boundaries.") + sideName(static_cast<Side>(side)) + ".history",
@@ -524,7 +524,7 @@ private:
 void checkBore(Reader& b, Scene& s) {
     if (s.mesh.geometry != Geometry::axisymmetric || s.mesh.type != "rectangle" || s.mesh.origin.x() <= 0) return;
     const std::string& type = s.boundaries[static_cast<int>(Side::left)].type;
-    if (type != "traction" && type != "spring" && type != "pressure") return;
+    if (!loadsSide(s.boundaries[static_cast<int>(Side::left)])) return;
     const double r = s.mesh.origin.x(), cell = s.mesh.length / s.mesh.nx;
     const std::string what = "the bore at r = " + show(r) + " m is loaded (boundaries.left \"" + type + "\") and the cells beside it are " +
                              show(cell) + " m wide: its hoop strain u_r/r (varying as 1/r) is not resolved";
@@ -554,13 +554,14 @@ void readBoundaries(Reader& top, Scene& s) {
         // The axis condition belongs to the axis, and the axis takes no other
         // (its faces have no area: a load or a wall there means nothing).
         const bool onAxis = s.mesh.axisSide() == static_cast<Side>(side);
-        if (bs.type == "axis" && !onAxis)
+        const bool axisCondition = boundaryType(bs.type).axis;
+        if (axisCondition && !onAxis)
             p.fail("type", s.mesh.geometry == Geometry::planar
-                               ? "\"axis\" needs mesh.geometry \"axisymmetric\""
-                               : "\"axis\" is the condition of the axis r = 0, and this side does not lie on it" +
+                               ? "\"" + bs.type + "\" needs mesh.geometry \"axisymmetric\""
+                               : "\"" + bs.type + "\" is the condition of the axis r = 0, and this side does not lie on it" +
                                      std::string(s.mesh.type == "rectangle" ? " (the axis is the left side when origin x = 0)"
                                                                              : " (the annulus meets the axis at its top side)"));
-        if (onAxis && bs.type != "axis")
+        if (onAxis && !axisCondition)
             p.fail("type", "this side lies on the axis r = 0: its condition must be \"axis\", got " + show(json(bs.type)));
         p.finish();
     }
@@ -603,7 +604,7 @@ void readVelocityPressure(Reader& top, Scene& s) {
     // condition itself, not of its name (a spring-only scene got the
     // cell-pressure default silently, issue 41).
     bool anyTraction = false;
-    for (const auto& b : s.boundaries) anyTraction = anyTraction || boundaryType(b.type).make(b)->givesTraction();
+    for (const auto& b : s.boundaries) anyTraction = anyTraction || loadsSide(b);
     const PressureBC closures[] = {PressureBC::normalMomentum, PressureBC::tractionBalance, PressureBC::cellPressure};
     std::vector<std::string> names;
     for (PressureBC b : closures) names.push_back(pressureBCName(b));
@@ -942,7 +943,7 @@ void checkFluids(Reader& top, Scene& s, const Mesh& mesh) {
         const bool fluid = media.isFluid(mesh.owner[f]);
         touchesFluid[side] = touchesFluid[side] || fluid;
         const std::string key = std::string("boundaries.") + sideName(static_cast<Side>(side)) + ".type";
-        if (fluid && (type == "traction" || type == "spring"))
+        if (fluid && boundaryType(type).medium == SideMedium::solid)
             top.fail(key, "\"" + type + "\" is a solid's condition, and this side touches a fluid region: a fluid "
                           "boundary is \"fixed\" (a no-slip wall), \"symmetry\" (a slip wall) or \"pressure\"");
     }
@@ -950,7 +951,8 @@ void checkFluids(Reader& top, Scene& s, const Mesh& mesh) {
     // crosses a solid (a conduit's end), the solid's faces take the same
     // traction -p n (the reservoir's pressure on the wall's end too).
     for (int side = 0; side < 4; ++side)
-        if (s.boundaries[side].type == "pressure" && !touchesFluid[side]) refusePressureOnSolid(top, side);
+        if (boundaryType(s.boundaries[side].type).medium == SideMedium::fluid && !touchesFluid[side])
+            refusePressureOnSolid(top, side);
     checkConvection(s, media);
     if (s.formulation != FormulationKind::velocityPressure || s.interfacePressureBC == PressureBC::cellPressure) return;
     for (int f = 0; f < mesh.nInternalFaces(); ++f) {
@@ -996,8 +998,7 @@ void checkRegions(Reader& top, Scene& s) {
         top.fail("solver.strategy", "\"partitioned\" couples a fluid and a solid: the scene has no fluid region");
     if (s.regions.empty()) {  // all solid: "pressure" is a fluid's condition
         for (int side = 0; side < 4; ++side)
-            if (s.boundaries[side].type == "pressure")
-                refusePressureOnSolid(top, side);
+            if (boundaryType(s.boundaries[side].type).medium == SideMedium::fluid) refusePressureOnSolid(top, side);
         return;
     }
     const Mesh mesh = buildMesh(s.mesh);

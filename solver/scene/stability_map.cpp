@@ -55,7 +55,7 @@ std::vector<std::string> knownGrowth(const Scene& s) {
     // carried an odd-even wave of 2 to 7.6 times the pulse on 300 to 2400 cells
     // (the other closures, and the coupled strategy: 0.5-4.4%).
     bool fluidPressureSide = false;
-    for (const auto& b : s.boundaries) fluidPressureSide = fluidPressureSide || b.type == "pressure";
+    for (const auto& b : s.boundaries) fluidPressureSide = fluidPressureSide || boundaryType(b.type).medium == SideMedium::fluid;
     if (fluidPressureSide && s.strategy == Strategy::segregated && s.pressureBC == PressureBC::tractionBalance)
         w.push_back("a fluid's pressure side with traction balance under the segregated loops: the plane pulse of "
                     "reports/fsi/waves.md carried a parasitic odd-even wave larger than the pulse itself on every mesh (the "
