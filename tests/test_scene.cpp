@@ -4,6 +4,7 @@
 #include "catch.hpp"
 #include <cstdlib>
 #include <fstream>
+#include <map>
 
 using namespace unifsi;
 
@@ -127,5 +128,64 @@ TEST_CASE("the resolved scene (summary.json's \"scene\") reads back as the same 
         const Scene b = parseScene(a.resolved);
         CHECK(b.resolved == a.resolved);
         CHECK(b.strategy == a.strategy);
+    }
+}
+
+// Every condition of the registry (boundary_types.cpp), checked by its
+// properties: the scene's checks must agree with what each BoundaryType says
+// of itself, for every condition there is (a new one is covered the day it
+// is listed), not for the names the checks were once written with.
+TEST_CASE("each condition's properties are what the scene's checks enforce", "[scene][input]") {
+    // The smallest valid keys of each condition on the right side.
+    const std::map<std::string, json> keys = {
+        {"fixed", {}}, {"traction", {}}, {"symmetry", {}}, {"spring", {{"stiffness", 1e9}}},
+        {"pressure", {{"pressure", 0.0}}}, {"velocity", {{"velocity", {0.0, 0.0}}}}, {"zero-gradient", {}}, {"axis", {}}};
+    REQUIRE(keys.size() == boundaryTypes().size());
+    for (const BoundaryType& t : boundaryTypes()) {
+        INFO("boundaries.right.type = " << t.name);
+        REQUIRE(keys.count(t.name) == 1);
+        json side = keys.at(t.name);
+        side["type"] = t.name;
+        auto errorWith = [&](json j) {
+            j["boundaries"]["right"] = side;
+            try {
+                parseScene(j);
+            } catch (const InputError& e) {
+                return std::string(e.what());
+            }
+            return std::string("(no error)");
+        };
+        const bool refusedElsewhere = t.axis;  // the axis's condition is refused off the axis whatever else
+        // The axis's own condition, on a planar mesh's right side.
+        CHECK((errorWith(validScene()).find("needs mesh.geometry \"axisymmetric\"") != std::string::npos) == t.axis);
+        if (refusedElsewhere) continue;
+        // A moving wall needs a transient scheme.
+        json steady = validScene();
+        steady["time"] = {{"scheme", "static"}};
+        CHECK((errorWith(steady).find("needs a transient time scheme") != std::string::npos) == t.moves);
+        // A loaded side needs the velocity-pressure formulation's pressure condition.
+        // (the other sides not loaded: the left fixed, top and bottom symmetry planes)
+        json vp = validScene();
+        vp["formulation"] = "velocity-pressure";
+        vp.erase("pressure_bc");
+        vp["boundaries"]["top"] = {{"type", "symmetry"}};
+        vp["boundaries"]["bottom"] = {{"type", "symmetry"}};
+        BoundarySpec spec;
+        spec.type = t.name;
+        spec.stiffness = 1e9;
+        INFO(errorWith(vp));
+        CHECK((errorWith(vp).find("pressure_bc: is required") != std::string::npos) == loadsSide(spec));
+        // A solid's condition on a side that touches a fluid; a fluid's on a side that touches none.
+        json fluid = vp;
+        fluid["pressure_bc"] = "cell-pressure";
+        fluid["plane"] = "strain";
+        fluid["regions"] = {{{"name", "water"},
+                             {"fluid", {{"rho", 1000}, {"bulk_modulus", 2.2e9}, {"viscosity", 1e-3}}},
+                             {"cells", {{"box", {{-1e3, -1e3}, {1e3, 1e3}}}}}}};
+        INFO(errorWith(fluid));
+        CHECK((errorWith(fluid).find("is a solid's condition, and this side touches a fluid region") != std::string::npos) ==
+              (t.medium == SideMedium::solid));
+        CHECK((errorWith(validScene()).find("is a fluid's condition, and this side touches no fluid") != std::string::npos) ==
+              (t.medium == SideMedium::fluid));
     }
 }
