@@ -14,6 +14,8 @@
 #pragma once
 #include "core/formulation.hpp"
 #include "strategies/coupled_step.hpp"
+#include "strategies/unknown_layout.hpp"
+#include <array>
 #include "formulations/hooke_operator.hpp"
 #include "media/materials.hpp"
 #include <memory>
@@ -76,10 +78,20 @@ private:
     void assembleEquation(Assemble what);
     StepInfo iterate(bool transient, int maxOuter);
     StepInfo solveCoupled(bool transient);
+    // The coupled step's vectors, block by block (strategies/unknown_layout.hpp):
+    // x = (D in the cells, D_b on the boundary faces, D on the material
+    // interfaces); transient, the history y = (D^n, D^{n-1}, V^n, V^{n-1}) in the cells.
+    struct CoupledLayout {
+        Block D, Db, Df;    // x
+        Block history[4];   // y, in the order of historyFields()
+        int xSize = 0, ySize = 0;
+    };
+    CoupledLayout coupledLayout(bool transient) const;
+    std::array<std::vector<Vec2>*, 4> historyFields() { return {&Dhist_.old, &Dhist_.oldOld, &Vhist_.old, &Vhist_.oldOld}; }
     AffineStep affineStep(bool transient);
-    void packHistory(bool transient);
-    void unpackUnknowns(const Eigen::VectorXd& x);
-    void unpackHistory();
+    void packHistory(const CoupledLayout& L);
+    void unpackUnknowns(const CoupledLayout& L, const Eigen::VectorXd& x);
+    void unpackHistory(const CoupledLayout& L);
 };
 
 }  // namespace unifsi

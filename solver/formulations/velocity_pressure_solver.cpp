@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <limits>
 #include "linalg/anderson.hpp"
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 
@@ -414,65 +415,88 @@ double VelocityPressureSolver::outerLoop(bool inertia) {
     return residual;
 }
 
+// The coupled step's blocks (CoupledLayout, velocity_pressure_solver.hpp).
+VelocityPressureSolver::CoupledLayout VelocityPressureSolver::coupledLayout(bool inertia) const {
+    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces(), nI = static_cast<int>(devSigma_.interfaces().size());
+    const bool rate = rateActive_ && inertia;
+    CoupledLayout L;
+    BlockPacking x;
+    L.U = x.add(n, 2);
+    L.p = x.add(n, 1);
+    L.pb = x.add(nb, 1);
+    L.Db = x.add(nb, 2);
+    L.Df = x.add(nI, 2);
+    L.Ub = x.add(rate ? nb : 0, 2);
+    L.ifCorr = x.add(interfaceGivenPressure() ? nI : 0, 2);
+    L.xSize = x.size();
+    BlockPacking y;
+    const int hn = inertia ? n : 0, hb = inertia ? nb : 0;
+    L.D = y.add(hn, 2);
+    L.Uold = y.add(hn, 2);
+    L.UoldOld = y.add(hn, 2);
+    L.PhiB = y.add(hb, 1);
+    L.phiB = y.add(hb, 1);
+    L.DstarF = y.add(rate ? nI : 0, 2);
+    L.ySize = y.size();
+    return L;
+}
+
 // The step's equations as an affine residual for the coupled strategy: the
-// fixed point of outerLoop.  Unknowns x = (U, p in the cells; p and D on the
-// boundary faces, which the loop lags), history y = (D^n, U^n, U^{n-1}, and
-// Phi_b, phi_b on the boundary faces); without inertia y is empty and D*
-// comes from the solver's state.
+// fixed point of outerLoop, over the unknowns and history of coupledLayout;
+// without inertia y is empty and D* comes from the solver's state.
 AffineStep VelocityPressureSolver::affineStep(bool inertia) {
     const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces(), ni = mesh_.nInternalFaces();
+    const CoupledLayout L = coupledLayout(inertia);
     AffineStep s;
     const double pScale = 1e-3 * mat_.maxE();  // a typical stress: the probes' amplitude
+    // Each unknown's cell, block by block.
     for (int i = 0; i < n; ++i) s.xCell.insert(s.xCell.end(), {i, i});
     for (int i = 0; i < n; ++i) s.xCell.push_back(i);
     for (int b = 0; b < nb; ++b) s.xCell.push_back(mesh_.owner[ni + b]);
     for (int b = 0; b < nb; ++b) s.xCell.insert(s.xCell.end(), {mesh_.owner[ni + b], mesh_.owner[ni + b]});
     for (int f : devSigma_.interfaces()) s.xCell.insert(s.xCell.end(), {mesh_.owner[f], mesh_.owner[f]});
-    const int nI = static_cast<int>(devSigma_.interfaces().size());
-    const bool rate = rateActive_ && inertia;  // then also U on the boundary faces (lagged by the viscous operator)
-    if (rate)
-        for (int b = 0; b < nb; ++b) s.xCell.insert(s.xCell.end(), {mesh_.owner[ni + b], mesh_.owner[ni + b]});
-    const bool nm = interfaceGivenPressure();  // then the interfaces' pressure corrections (owner's, neighbour's)
-    const size_t nmStart = s.xCell.size();
-    if (nm)
+    for (int b = 0; b < L.Ub.count; ++b) s.xCell.insert(s.xCell.end(), {mesh_.owner[ni + b], mesh_.owner[ni + b]});
+    if (L.ifCorr.count > 0)
         for (int f : devSigma_.interfaces()) s.xCell.insert(s.xCell.end(), {mesh_.owner[f], mesh_.neighbour[f]});
+    assert(static_cast<int>(s.xCell.size()) == L.xSize);
     s.xScale.assign(s.xCell.size(), 1.0);
-    std::fill(s.xScale.begin() + 2 * n, s.xScale.begin() + 3 * n + nb, pScale);
+    std::fill(s.xScale.begin() + L.p.offset, s.xScale.begin() + L.p.end(), pScale);
+    std::fill(s.xScale.begin() + L.pb.offset, s.xScale.begin() + L.pb.end(), pScale);
+    std::fill(s.xScale.begin() + L.ifCorr.offset, s.xScale.begin() + L.ifCorr.end(), pScale);
     // The multigrid aggregates the cells' velocity only: with the pressure
     // and the boundary values aggregated too its coarse correction diverged
     // (measured on the 20x5 beam's 320x80 step system).
     s.xField.assign(s.xCell.size(), -1);
-    for (int u = 0; u < 2 * n; ++u) s.xField[u] = u % 2;
+    for (int u = 0; u < L.U.size(); ++u) s.xField[L.U.offset + u] = u % 2;
     // Each unknown on its cell's side; the interfaces' D_f the solid's (the
     // partitioned coupling gives the fluid the solid's interface motion).
     if (mat_.anyFluid()) {
         s.xSolid.resize(s.xCell.size());
         for (size_t i = 0; i < s.xCell.size(); ++i) s.xSolid[i] = !mat_.isFluid(s.xCell[i]);
-        std::fill(s.xSolid.begin() + 3 * n + 3 * nb, s.xSolid.begin() + 3 * n + 3 * nb + 2 * nI, 1);
+        std::fill(s.xSolid.begin() + L.Df.offset, s.xSolid.begin() + L.Df.end(), 1);
     }
-    std::fill(s.xScale.begin() + nmStart, s.xScale.end(), pScale);
     if (inertia) {
-        for (int k = 0; k < 3; ++k)
+        for (int k = 0; k < 3; ++k)  // D^n, U^n, U^{n-1}
             for (int i = 0; i < n; ++i) s.yCell.insert(s.yCell.end(), {i, i});
-        for (int k = 0; k < 2; ++k)
+        for (int k = 0; k < 2; ++k)  // Phi_b, phi_b
             for (int b = 0; b < nb; ++b) s.yCell.push_back(mesh_.owner[ni + b]);
-        if (rate)  // D* on the interfaces
+        if (L.DstarF.count > 0)  // D* on the interfaces
             for (int f : devSigma_.interfaces()) s.yCell.insert(s.yCell.end(), {mesh_.owner[f], mesh_.owner[f]});
     }
+    assert(static_cast<int>(s.yCell.size()) == L.ySize);
     s.yScale.assign(s.yCell.size(), 1.0);
-    s.evaluate = [this, inertia, n, nb, nI, rate, nm, nmStart](const Eigen::VectorXd& x, const Eigen::VectorXd& y,
-                                                               Eigen::VectorXd& r, Eigen::VectorXd& yNew) {
+    s.evaluate = [this, inertia, n, nb, L](const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
+                                           Eigen::VectorXd& yNew) {
         assembledFor_ = AssemblyKey();  // assembled whole here, and so at the next loop
-        unpackUnknowns(x);
+        unpackUnknowns(L, x);
         if (inertia) {
             for (int i = 0; i < n; ++i) {
-                Uhist_.old[i] = y.segment<2>(2 * n + 2 * i);
-                Uhist_.oldOld[i] = y.segment<2>(4 * n + 2 * i);
-                Dstar_.cells[i] = y.segment<2>(2 * i) + half_ * Uhist_.old[i];
+                Uhist_.old[i] = y.segment<2>(L.Uold.at(i));
+                Uhist_.oldOld[i] = y.segment<2>(L.UoldOld.at(i));
+                Dstar_.cells[i] = y.segment<2>(L.D.at(i)) + half_ * Uhist_.old[i];
             }
-            for (int b = 0; b < nb; ++b) PhiStarB_[b] = y[6 * n + b] + half_ * y[6 * n + nb + b];
-            if (rate)
-                for (int k = 0; k < nI; ++k) DstarF_[k] = y.segment<2>(6 * n + 2 * nb + 2 * k);
+            for (int b = 0; b < nb; ++b) PhiStarB_[b] = y[L.PhiB.at(b)] + half_ * y[L.phiB.at(b)];
+            for (int k = 0; k < L.DstarF.count; ++k) DstarF_[k] = y.segment<2>(L.DstarF.at(k));
             updateDisplacementFluxStar();
         }
         const std::vector<double> pb = p_.boundary;
@@ -487,39 +511,38 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
         const std::vector<double> rp = pEqn_.residual(p_.cells);
         updateBoundaryVelocityFlux(work_);
         updateBoundaryPressure();
-        r.resize(static_cast<int>(nmStart) + (nm ? 2 * nI : 0));
+        r.resize(L.xSize);
         for (int i = 0; i < n; ++i) {
-            r.segment<2>(2 * i) = -rU[i];
-            r[2 * n + i] = -rp[i];
+            r.segment<2>(L.U.at(i)) = -rU[i];
+            r[L.p.at(i)] = -rp[i];
         }
         for (int b = 0; b < nb; ++b) {
-            r[3 * n + b] = pb[b] - p_.boundary[b];
-            r.segment<2>(3 * n + nb + 2 * b) = Db[b] - D_.boundary[b];
+            r[L.pb.at(b)] = pb[b] - p_.boundary[b];
+            r.segment<2>(L.Db.at(b)) = Db[b] - D_.boundary[b];
         }
         // (In the Dirichlet-Neumann form the closure leaves D_f as given and
         // returns the solid side's answer apart.)
         const std::vector<Vec2>& DfNew = devSigma_.dirichletNeumann() ? devSigma_.interfaceDFromSolid() : devSigma_.interfaceD();
-        for (int k = 0; k < nI; ++k) r.segment<2>(3 * n + 3 * nb + 2 * k) = Df[k] - DfNew[k];
-        if (rate)
-            for (int b = 0; b < nb; ++b) r.segment<2>(3 * n + 3 * nb + 2 * nI + 2 * b) = Ub[b] - U_.boundary[b];
-        if (nm)
-            for (int k = 0; k < nI; ++k) {
-                r[nmStart + 2 * k] = corrP[k] - ifCorrP_[k];
-                r[nmStart + 2 * k + 1] = corrN[k] - ifCorrN_[k];
-            }
+        for (int k = 0; k < L.Df.count; ++k) r.segment<2>(L.Df.at(k)) = Df[k] - DfNew[k];
+        for (int b = 0; b < L.Ub.count; ++b) r.segment<2>(L.Ub.at(b)) = Ub[b] - U_.boundary[b];
+        for (int k = 0; k < L.ifCorr.count; ++k) {
+            r[L.ifCorr.at(k)] = corrP[k] - ifCorrP_[k];
+            r[L.ifCorr.at(k) + 1] = corrN[k] - ifCorrN_[k];
+        }
         yNew.resize(y.size());
         if (!inertia) return;
         for (int i = 0; i < n; ++i) {
-            yNew.segment<2>(2 * i) = D_.cells[i];  // D* + h U^{n+1} (Eq. 8)
-            yNew.segment<2>(2 * n + 2 * i) = U_.cells[i];
-            yNew.segment<2>(4 * n + 2 * i) = Uhist_.old[i];
+            yNew.segment<2>(L.D.at(i)) = D_.cells[i];  // D* + h U^{n+1} (Eq. 8)
+            yNew.segment<2>(L.Uold.at(i)) = U_.cells[i];
+            yNew.segment<2>(L.UoldOld.at(i)) = Uhist_.old[i];
         }
         for (int b = 0; b < nb; ++b) {
-            yNew[6 * n + b] = PhiStarB_[b] + half_ * phiB_[b];
-            yNew[6 * n + nb + b] = phiB_[b];
+            yNew[L.PhiB.at(b)] = PhiStarB_[b] + half_ * phiB_[b];
+            yNew[L.phiB.at(b)] = phiB_[b];
         }
-        if (rate)  // the next step's D* = D_f + h U_f = 2 D_f - D* (Eq. 8 on the face)
-            for (int k = 0; k < nI; ++k) yNew.segment<2>(6 * n + 2 * nb + 2 * k) = 2.0 * devSigma_.interfaceD()[k] - DstarF_[k];
+        // the next step's D* = D_f + h U_f = 2 D_f - D* (Eq. 8 on the face)
+        for (int k = 0; k < L.DstarF.count; ++k)
+            yNew.segment<2>(L.DstarF.at(k)) = 2.0 * devSigma_.interfaceD()[k] - DstarF_[k];
     };
     return s;
 }
@@ -529,14 +552,15 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
 StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     const int n = mesh_.nCells();
     const int k = CoupledSteps::index(inertia, scheme_);
+    const CoupledLayout L = coupledLayout(inertia);
     Eigen::VectorXd& x = coupledX_;
     Eigen::VectorXd& y = coupledY_;
     // Zero when new: the partitioned iteration starts from x (its solid's
     // interface values); left uninitialised, the first step's start was
     // whatever the heap held (found by valgrind: a test that diverged or not
     // with the tests run before it).
-    if (x.size() != coupledUnknowns(inertia)) x = Eigen::VectorXd::Zero(coupledUnknowns(inertia));
-    packHistory(inertia);
+    if (x.size() != L.xSize) x = Eigen::VectorXd::Zero(L.xSize);
+    packHistory(L);
     // The probes disturb the fields; all of them are set from x and y below.
     CoupledStep& step = coupled_.at(k, mesh_, [&] { return affineStep(inertia); }, controls_.coupledSolve,
                                     bodyForce_ || loadsVary(), inertia && convection_.active());
@@ -550,9 +574,9 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     } else {
         step.advance(y, x);
     }
-    unpackUnknowns(x);
+    unpackUnknowns(L, x);
     if (inertia) {
-        unpackHistory();
+        unpackHistory(L);
     } else {
         for (int i = 0; i < n; ++i) D_.cells[i] = Dstar_.cells[i] + half_ * U_.cells[i];
     }
@@ -572,73 +596,52 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
     return info;
 }
 
-// U, p in the cells; p_b, D_b; D on the interfaces; U_b with a viscous fluid's
-// rate part; normal momentum's pressure corrections on the interfaces.
-int VelocityPressureSolver::coupledUnknowns(bool inertia) const {
-    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces(), nI = static_cast<int>(devSigma_.interfaces().size());
-    return 3 * n + 3 * nb + 2 * nI + (rateActive_ && inertia ? 2 * nb : 0) + (interfaceGivenPressure() ? 2 * nI : 0);
-}
-
-// The coupled step's unknowns x (coupledUnknowns) into the fields.
-void VelocityPressureSolver::unpackUnknowns(const Eigen::VectorXd& x) {
-    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
-    for (int i = 0; i < n; ++i) {
-        U_.cells[i] = x.segment<2>(2 * i);
-        p_.cells[i] = x[2 * n + i];
+// The coupled step's unknowns x into the fields.
+void VelocityPressureSolver::unpackUnknowns(const CoupledLayout& L, const Eigen::VectorXd& x) {
+    for (int i = 0; i < L.U.count; ++i) {
+        U_.cells[i] = x.segment<2>(L.U.at(i));
+        p_.cells[i] = x[L.p.at(i)];
     }
-    for (int b = 0; b < nb; ++b) {
-        p_.boundary[b] = x[3 * n + b];
-        D_.boundary[b] = x.segment<2>(3 * n + nb + 2 * b);
+    for (int b = 0; b < L.pb.count; ++b) {
+        p_.boundary[b] = x[L.pb.at(b)];
+        D_.boundary[b] = x.segment<2>(L.Db.at(b));
     }
     std::vector<Vec2>& Df = devSigma_.interfaceD();
-    for (size_t k = 0; k < Df.size(); ++k) Df[k] = x.segment<2>(3 * n + 3 * nb + 2 * k);
-    const int nI = static_cast<int>(Df.size());
-    const bool rate = rateActive_ && x.size() - (interfaceGivenPressure() ? 2 * nI : 0) > 3 * n + 3 * nb + 2 * nI;
-    if (rate)
-        for (int b = 0; b < nb; ++b) U_.boundary[b] = x.segment<2>(3 * n + 3 * nb + 2 * nI + 2 * b);
-    if (interfaceGivenPressure()) {
-        const int start = 3 * n + 3 * nb + 2 * nI + (rate ? 2 * nb : 0);
-        for (int k = 0; k < nI; ++k) {
-            ifCorrP_[k] = x[start + 2 * k];
-            ifCorrN_[k] = x[start + 2 * k + 1];
-        }
+    for (int k = 0; k < L.Df.count; ++k) Df[k] = x.segment<2>(L.Df.at(k));
+    for (int b = 0; b < L.Ub.count; ++b) U_.boundary[b] = x.segment<2>(L.Ub.at(b));
+    for (int k = 0; k < L.ifCorr.count; ++k) {
+        ifCorrP_[k] = x[L.ifCorr.at(k)];
+        ifCorrN_[k] = x[L.ifCorr.at(k) + 1];
     }
 }
 
-// The history y = (D^n, U^n, U^{n-1}, Phi_b^n, phi_b^n) of the coupled step.
-void VelocityPressureSolver::packHistory(bool inertia) {
-    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+// The fields into the coupled step's history y (empty without inertia).
+void VelocityPressureSolver::packHistory(const CoupledLayout& L) {
     Eigen::VectorXd& y = coupledY_;
-    const bool rate = rateActive_ && inertia;
-    const int nI = static_cast<int>(DstarNextF_.size());
-    y.resize(inertia ? 6 * n + 2 * nb + (rate ? 2 * nI : 0) : 0);
-    if (!inertia) return;
-    if (rate)  // D* of the step about to be taken
-        for (int k = 0; k < nI; ++k) y.segment<2>(6 * n + 2 * nb + 2 * k) = DstarNextF_[k];
-    for (int i = 0; i < n; ++i) {
-        y.segment<2>(2 * i) = D_.cells[i];
-        y.segment<2>(2 * n + 2 * i) = Uhist_.old[i];
-        y.segment<2>(4 * n + 2 * i) = Uhist_.oldOld[i];
+    y.resize(L.ySize);
+    for (int k = 0; k < L.DstarF.count; ++k) y.segment<2>(L.DstarF.at(k)) = DstarNextF_[k];  // D* of the step about to be taken
+    for (int i = 0; i < L.D.count; ++i) {
+        y.segment<2>(L.D.at(i)) = D_.cells[i];
+        y.segment<2>(L.Uold.at(i)) = Uhist_.old[i];
+        y.segment<2>(L.UoldOld.at(i)) = Uhist_.oldOld[i];
     }
-    for (int b = 0; b < nb; ++b) {
-        y[6 * n + b] = PhiB_[b];
-        y[6 * n + nb + b] = phiB_[b];
+    for (int b = 0; b < L.PhiB.count; ++b) {
+        y[L.PhiB.at(b)] = PhiB_[b];
+        y[L.phiB.at(b)] = phiB_[b];
     }
 }
 
-void VelocityPressureSolver::unpackHistory() {
-    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+void VelocityPressureSolver::unpackHistory(const CoupledLayout& L) {
     const Eigen::VectorXd& y = coupledY_;
-    if (y.size() > 6 * n + 2 * nb)
-        for (size_t k = 0; k < DstarNextF_.size(); ++k) DstarNextF_[k] = y.segment<2>(6 * n + 2 * nb + 2 * k);
-    for (int i = 0; i < n; ++i) {
-        D_.cells[i] = y.segment<2>(2 * i);
-        Uhist_.old[i] = y.segment<2>(2 * n + 2 * i);
-        Uhist_.oldOld[i] = y.segment<2>(4 * n + 2 * i);
+    for (int k = 0; k < L.DstarF.count; ++k) DstarNextF_[k] = y.segment<2>(L.DstarF.at(k));
+    for (int i = 0; i < L.D.count; ++i) {
+        D_.cells[i] = y.segment<2>(L.D.at(i));
+        Uhist_.old[i] = y.segment<2>(L.Uold.at(i));
+        Uhist_.oldOld[i] = y.segment<2>(L.UoldOld.at(i));
     }
-    for (int b = 0; b < nb; ++b) {
-        PhiB_[b] = y[6 * n + b];
-        phiB_[b] = y[6 * n + nb + b];
+    for (int b = 0; b < L.PhiB.count; ++b) {
+        PhiB_[b] = y[L.PhiB.at(b)];
+        phiB_[b] = y[L.phiB.at(b)];
     }
 }
 
@@ -647,9 +650,10 @@ void VelocityPressureSolver::unpackHistory() {
 void VelocityPressureSolver::advanceMany(long steps) {
     if (!coupled_.canPropagate(controls_.strategy, bodyForce_ || loadsVary() || convection_.active(), time_))
         return Formulation::advanceMany(steps);
-    packHistory(true);
+    const CoupledLayout L = coupledLayout(true);
+    packHistory(L);
     coupled_[2].advanceMany(coupledY_, steps);
-    unpackHistory();
+    unpackHistory(L);
     U_.cells = Uhist_.old;  // p and the boundary values follow at the next advance()
     time_ += steps * scheme_.dt;
     stale_ = true;
@@ -786,48 +790,45 @@ StepInfo VelocityPressureSolver::solveSteady() {
         finishSteady();
         return info;
     }
-    // The loop's state: U and p in the cells, p and D on the boundary (lagged),
+    // The loop's state: the coupled step's unknowns without inertia (U and p
+    // in the cells, p and D on the boundary (lagged), ...: coupledLayout),
     // scaled to strains so that the least squares weigh them alike.
-    const int n = mesh_.nCells(), nb = mesh_.nBoundaryFaces();
+    const CoupledLayout L = coupledLayout(false);
     const double Uscale = 1.0 / std::sqrt(mesh_.A[0]), pscale = 1.0 / mat_.maxE();
     std::vector<Vec2>& Df = devSigma_.interfaceD();
-    const int nI = static_cast<int>(Df.size());
-    const bool nm = interfaceGivenPressure();
     auto pack = [&] {
-        Eigen::VectorXd x(3 * n + 3 * nb + 2 * nI + (nm ? 2 * nI : 0));
-        for (int i = 0; i < n; ++i) {
-            x[2 * i] = U_.cells[i].x() * Uscale;
-            x[2 * i + 1] = U_.cells[i].y() * Uscale;
-            x[2 * n + i] = p_.cells[i] * pscale;
+        Eigen::VectorXd x(L.xSize);
+        for (int i = 0; i < L.U.count; ++i) {
+            x[L.U.at(i)] = U_.cells[i].x() * Uscale;
+            x[L.U.at(i) + 1] = U_.cells[i].y() * Uscale;
+            x[L.p.at(i)] = p_.cells[i] * pscale;
         }
-        for (int b = 0; b < nb; ++b) {
-            x[3 * n + b] = p_.boundary[b] * pscale;
-            x[3 * n + nb + 2 * b] = D_.boundary[b].x() * Uscale;
-            x[3 * n + nb + 2 * b + 1] = D_.boundary[b].y() * Uscale;
+        for (int b = 0; b < L.pb.count; ++b) {
+            x[L.pb.at(b)] = p_.boundary[b] * pscale;
+            x[L.Db.at(b)] = D_.boundary[b].x() * Uscale;
+            x[L.Db.at(b) + 1] = D_.boundary[b].y() * Uscale;
         }
-        for (int k = 0; k < nI; ++k) x.segment<2>(3 * n + 3 * nb + 2 * k) = Df[k] * Uscale;
-        if (nm)
-            for (int k = 0; k < nI; ++k) {
-                x[3 * n + 3 * nb + 2 * nI + 2 * k] = ifCorrP_[k] * pscale;
-                x[3 * n + 3 * nb + 2 * nI + 2 * k + 1] = ifCorrN_[k] * pscale;
-            }
+        for (int k = 0; k < L.Df.count; ++k) x.segment<2>(L.Df.at(k)) = Df[k] * Uscale;
+        for (int k = 0; k < L.ifCorr.count; ++k) {
+            x[L.ifCorr.at(k)] = ifCorrP_[k] * pscale;
+            x[L.ifCorr.at(k) + 1] = ifCorrN_[k] * pscale;
+        }
         return x;
     };
     auto unpack = [&](const Eigen::VectorXd& x) {
-        for (int i = 0; i < n; ++i) {
-            U_.cells[i] = Vec2(x[2 * i], x[2 * i + 1]) / Uscale;
-            p_.cells[i] = x[2 * n + i] / pscale;
+        for (int i = 0; i < L.U.count; ++i) {
+            U_.cells[i] = Vec2(x[L.U.at(i)], x[L.U.at(i) + 1]) / Uscale;
+            p_.cells[i] = x[L.p.at(i)] / pscale;
         }
-        for (int b = 0; b < nb; ++b) {
-            p_.boundary[b] = x[3 * n + b] / pscale;
-            D_.boundary[b] = Vec2(x[3 * n + nb + 2 * b], x[3 * n + nb + 2 * b + 1]) / Uscale;
+        for (int b = 0; b < L.pb.count; ++b) {
+            p_.boundary[b] = x[L.pb.at(b)] / pscale;
+            D_.boundary[b] = Vec2(x[L.Db.at(b)], x[L.Db.at(b) + 1]) / Uscale;
         }
-        for (int k = 0; k < nI; ++k) Df[k] = x.segment<2>(3 * n + 3 * nb + 2 * k) / Uscale;
-        if (nm)
-            for (int k = 0; k < nI; ++k) {
-                ifCorrP_[k] = x[3 * n + 3 * nb + 2 * nI + 2 * k] / pscale;
-                ifCorrN_[k] = x[3 * n + 3 * nb + 2 * nI + 2 * k + 1] / pscale;
-            }
+        for (int k = 0; k < L.Df.count; ++k) Df[k] = x.segment<2>(L.Df.at(k)) / Uscale;
+        for (int k = 0; k < L.ifCorr.count; ++k) {
+            ifCorrP_[k] = x[L.ifCorr.at(k)] / pscale;
+            ifCorrN_[k] = x[L.ifCorr.at(k) + 1] / pscale;
+        }
     };
     AndersonAccelerator anderson(50);
     StepInfo info;

@@ -23,6 +23,7 @@
 #include "core/formulation.hpp"
 #include "media/convection.hpp"
 #include "strategies/coupled_step.hpp"
+#include "strategies/unknown_layout.hpp"
 #include "strategies/partitioned_step.hpp"
 #include "formulations/hooke_operator.hpp"
 #include "media/materials.hpp"
@@ -158,10 +159,22 @@ private:
     void pressureEquation(const FvMatrix<Vec2>& UEqn, bool inertia, const std::vector<Vec2>& gradp, Assemble what,
                           PressureWork& w, FvMatrix<double>& pEqn);
     void updateBoundaryVelocityFlux(const PressureWork& w);
+    // The coupled step's vectors, block by block (strategies/unknown_layout.hpp):
+    // x = (U, p in the cells; p_b, D_b on the boundary faces, which the loop
+    // lags; D on the interfaces; U_b with a viscous fluid's rate part; the
+    // interfaces' pressure corrections (owner's, neighbour's) with a given
+    // interface pressure), and with inertia the history y = (D^n, U^n, U^{n-1}
+    // in the cells; Phi_b^n, phi_b^n; D* on the interfaces with the rate part).
+    struct CoupledLayout {
+        Block U, p, pb, Db, Df, Ub, ifCorr;          // x
+        Block D, Uold, UoldOld, PhiB, phiB, DstarF;  // y
+        int xSize = 0, ySize = 0;
+    };
+    CoupledLayout coupledLayout(bool inertia) const;
     AffineStep affineStep(bool inertia);
-    void packHistory(bool inertia);
-    void unpackUnknowns(const Eigen::VectorXd& x);
-    void unpackHistory();
+    void packHistory(const CoupledLayout& L);
+    void unpackUnknowns(const CoupledLayout& L, const Eigen::VectorXd& x);
+    void unpackHistory(const CoupledLayout& L);
     StepInfo solveCoupled(bool inertia);
     void finishSteady();
     double outerLoop(bool inertia);
@@ -187,7 +200,6 @@ private:
     std::vector<double> ifCorrP_, ifCorrN_;
     void givenInterfacePressures();
     void interfacePressureCorrections(const std::vector<Vec2>& dUdt);
-    int coupledUnknowns(bool inertia) const;
     StepInfo iterate(bool inertia, double tolerance, int maxOuter);
     void updateD();
     void updateBoundaryPressure();
