@@ -95,7 +95,7 @@ Exit status:
   3  the results cannot be written: DIR cannot be created or written, is in use
      by another run, or the disk is full
 
-Scene keys are documented in README.md, section "Scene keys".
+Scene keys are documented in solver/scene/keys.md.
 )";
 
 std::string stem(const std::string& path) {

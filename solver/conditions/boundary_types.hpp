@@ -3,7 +3,7 @@
 // velocity_bc.cpp, zero_gradient_bc.cpp, axis_bc.cpp):
 // its DisplacementBC, its scene keys and how it constrains the side, gathered
 // in one BoundaryType; boundary_types.cpp lists them.  A new condition is its
-// file, its line in that list and its lines in README.md's scene keys.
+// file, its line in that list and its lines in solver/scene/keys.md.
 #pragma once
 #include "conditions/displacement_bc.hpp"
 #include <string>

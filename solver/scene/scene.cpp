@@ -1,5 +1,5 @@
 // Scene reading and validation: the only place that knows the scene keys.
-// README.md, section "Scene keys", documents each of them.  One reader per
+// solver/scene/keys.md documents each of them.  One reader per
 // section of the scene (below the Reader class), called in order by parseScene.
 #include "scene/scene.hpp"
 #include "linalg/sparse_direct.hpp"

@@ -1,5 +1,5 @@
 // A scene: everything a run needs, read from JSON and validated in one
-// place (scene.cpp).  Every key is documented in README.md ("Scene keys");
+// place (scene.cpp).  Every key is documented in solver/scene/keys.md;
 // an unknown key, a wrong type, a value out of range or an inconsistent
 // combination is an InputError naming the key.
 #pragma once
