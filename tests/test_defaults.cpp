@@ -59,7 +59,7 @@ TEST_CASE("the teacher's static beam with defaults: coupled, within 1% of Timosh
     const json j = teacherBeam(400, 20);
     const Scene s = parseScene(j);
     CHECK(s.strategyChoice == "auto");
-    CHECK(s.strategy == Strategy::coupled);
+    CHECK(s.solver.strategy == Strategy::coupled);
     const RunResult r = runScene(s, false);
     const double tip = r.probes[0].values.back().y();
     // Eq. 19 (Timoshenko & Goodier, plane stress): 1.5275e-4 m.
@@ -170,7 +170,7 @@ TEST_CASE("auto falls back to the segregated loops above solver.coupled_memory_m
     json j = json::parse(slurp("../studies/scenes/beam20x5.json"));
     j["solver"] = {{"coupled_memory_mb", 5}};
     const Scene s = parseScene(j);
-    CHECK(s.strategy == Strategy::segregated);
+    CHECK(s.solver.strategy == Strategy::segregated);
     CHECK_THAT(s.strategyReason, Contains("over 5.0 MB (solver.coupled_memory_mb)"));
     // --max-memory below the coupled run with a factor (about 12 MB here) but
     // above it with the Krylov solve (9.5 MB): the Krylov solve, said.
@@ -178,8 +178,8 @@ TEST_CASE("auto falls back to the segregated loops above solver.coupled_memory_m
     Limits small;
     small.maxMemoryBytes = 11.0 * 1048576;
     const Scene k = parseScene(j, small);
-    CHECK(k.strategy == Strategy::coupled);
-    CHECK(k.coupledSolve.how == Factorisation::krylov);
+    CHECK(k.solver.strategy == Strategy::coupled);
+    CHECK(k.solver.coupledSolve.how == Factorisation::krylov);
     CHECK_THAT(k.strategyReason, Contains("with the Krylov solve"));
     // Below that too, but above the segregated run: the loops (on 200x50,
     // where the Krylov solve's 3 kB a cell and the loops' 2 differ by 12 MB).
@@ -191,7 +191,7 @@ TEST_CASE("auto falls back to the segregated loops above solver.coupled_memory_m
     REQUIRE(krylov > loops + 4 * 1048576);
     small.maxMemoryBytes = 0.5 * (loops + krylov);
     const Scene m = parseScene(j, small);
-    CHECK(m.strategy == Strategy::segregated);
+    CHECK(m.solver.strategy == Strategy::segregated);
     CHECK_THAT(m.strategyReason, Contains("(--max-memory)") && Contains("over"));
     CHECK(m.memoryEstimateBytes <= small.maxMemoryBytes);
     j["mesh"]["nx"] = 40;
@@ -200,7 +200,7 @@ TEST_CASE("auto falls back to the segregated loops above solver.coupled_memory_m
     // 40x10 coupled Euler, displacement, measured 7.8 MB; segregated 5.8 MB.
     j["solver"] = json::object();
     const Scene c = parseScene(j);
-    CHECK(c.strategy == Strategy::coupled);
+    CHECK(c.solver.strategy == Strategy::coupled);
     CHECK(c.memoryEstimateBytes > 7.8 * 1048576);
     CHECK(c.memoryEstimateBytes < 4 * 7.8 * 1048576);
 }

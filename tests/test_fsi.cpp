@@ -236,13 +236,13 @@ TEST_CASE("plane pulse with traction balance at the interface: both strategies",
 
 TEST_CASE("interface_pressure_bc: defaults to pressure_bc, its own choice, velocity-pressure only", "[fsi][input]") {
     json j = loadJson_("../studies/scenes/fsi_plane_wave.json");
-    CHECK(parseScene(j).interfacePressureBC == PressureBC::cellPressure);
+    CHECK(parseScene(j).solver.interfacePressureBC == PressureBC::cellPressure);
     j["pressure_bc"] = "normal-momentum";
-    CHECK(parseScene(j).interfacePressureBC == PressureBC::normalMomentum);
+    CHECK(parseScene(j).solver.interfacePressureBC == PressureBC::normalMomentum);
     j["interface_pressure_bc"] = "traction-balance";
     const Scene s = parseScene(j);
-    CHECK(s.pressureBC == PressureBC::normalMomentum);
-    CHECK(s.interfacePressureBC == PressureBC::tractionBalance);
+    CHECK(s.solver.pressureBC == PressureBC::normalMomentum);
+    CHECK(s.solver.interfacePressureBC == PressureBC::tractionBalance);
     j["interface_pressure_bc"] = "balance";
     CHECK_THROWS_WITH(parseScene(j), Contains("interface_pressure_bc"));
     json d = loadJson_("../studies/scenes/beam20x5.json");

@@ -94,8 +94,8 @@ TEST_CASE("a velocity-pressure scene accepts nu = 0.5 in plane strain", "[scene]
     applyOverride(j, "material.nu=0.5");
     Scene s = parseScene(j);
     CHECK(s.material.compressibility() == 0.0);
-    CHECK(s.piso.correctors == 2);
-    CHECK(s.piso.outer == 4);
+    CHECK(s.solver.piso.correctors == 2);
+    CHECK(s.solver.piso.outer == 4);
 }
 
 TEST_CASE("the program exits 2 with the message on bad input, 0 on a valid scene", "[scene][input][cli]") {
@@ -127,7 +127,7 @@ TEST_CASE("the resolved scene (summary.json's \"scene\") reads back as the same 
         INFO(a.resolved.dump());
         const Scene b = parseScene(a.resolved);
         CHECK(b.resolved == a.resolved);
-        CHECK(b.strategy == a.strategy);
+        CHECK(b.solver.strategy == a.solver.strategy);
     }
 }
 

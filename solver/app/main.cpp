@@ -222,8 +222,8 @@ int main(int argc, char** argv) {
         if (scenePath.empty()) throw InputError(cmd + ": no scene file given");
         Scene scene = loadScene(scenePath, sets, limits);
         const std::string choice =
-            scene.strategyReason.empty() ? std::string(scene.partitioned.on ? "partitioned"
-                                                       : scene.strategy == Strategy::coupled ? "coupled" : "segregated")
+            scene.strategyReason.empty() ? std::string(scene.solver.partitioned.on ? "partitioned"
+                                                       : scene.solver.strategy == Strategy::coupled ? "coupled" : "segregated")
                                          : "auto, " + scene.strategyReason;
         if (cmd == "check") {
             std::cout << scenePath << ": valid (" << long(scene.mesh.nx) * scene.mesh.ny << " cells, "

@@ -308,7 +308,7 @@ size_t nearestFrame(const Run& r, double t) {
 
 std::string formulationLabel(const Scene& s) {
     if (s.formulation == FormulationKind::displacement) return "displacement formulation";
-    std::string closure = pressureBCName(s.pressureBC);  // "traction-balance" -> "traction balance"
+    std::string closure = pressureBCName(s.solver.pressureBC);  // "traction-balance" -> "traction balance"
     std::replace(closure.begin(), closure.end(), '-', ' ');
     return "velocity-pressure, " + closure;
 }

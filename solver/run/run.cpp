@@ -68,7 +68,7 @@ Constraints constraintsOf(const Scene& s) {
 // The columns a probe's quantities add, in probes.csv order.
 std::vector<std::string> probeColumns(const Scene& s, const ProbeSpec& p) {
     std::vector<std::string> c;
-    const bool polar = s.mesh.type == "annulus";
+    const bool polar = s.mesh.type == MeshType::annulus;
     if (polar) c.insert(c.end(), {"Dr", "Dt"});
     if (p.U) c.insert(c.end(), {"Ux", "Uy"});
     if (p.sigma) {
@@ -96,7 +96,7 @@ public:
             return;
         }
         form.prepareOutput();
-        const FieldFrame fr = fieldFrame(mesh_, scene_.material, form, sides_, scene_.mesh.type == "annulus", step, &media_);
+        const FieldFrame fr = fieldFrame(mesh_, scene_.material, form, sides_, scene_.mesh.type == MeshType::annulus, step, &media_);
         char name[40];
         std::snprintf(name, sizeof name, "fields/step_%010ld.vts", step);
         dir_->write(name, vtsText(mesh_, fr));
@@ -135,17 +135,8 @@ std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
         body = [rho = materials.perCell([](const Elasticity& e) { return e.rho; }), g = s.bodyForce](int cell, double) {
             return Vec2(rho[cell] * g);
         };
-    SolverControls c;
-    c.tolerance = s.tolerance;
-    c.maxOuter = s.maxOuter;
-    c.linear = s.linearSolver;
-    c.strategy = s.strategy;
-    c.coupledSolve = s.coupledSolve;
-    c.coupledSolve.memoryLimitBytes = s.maxMemoryBytes;
-    c.piso = s.piso;
-    c.pressureBC = s.pressureBC;
-    c.interfacePressureBC = s.interfacePressureBC;
-    c.partitioned = s.partitioned;
+    SolverControls c = s.solver;
+    c.coupledSolve.memoryLimitBytes = s.maxMemoryBytes;  // --max-memory, which the scene was checked against
     if (s.formulation == FormulationKind::velocityPressure)
         return std::make_unique<VelocityPressureSolver>(mesh, materials, displacementBCs(s), ts, c, body);
     return std::make_unique<DisplacementSolver>(mesh, materials, displacementBCs(s), ts, c, body);
@@ -186,7 +177,7 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
         needVelocity = needVelocity || s.probes[k].U;
     }
     const Constraints sides = constraintsOf(s);
-    const bool polar = s.mesh.type == "annulus";
+    const bool polar = s.mesh.type == MeshType::annulus;
     std::vector<double> sxx, syy, sxy, szz, vm, pr, ux, uy;  // per cell, for the probes that ask
     // A probe on a traction side of a solid takes the stress the traction and
     // the side's displacements give (interpolation.hpp: second order there);
@@ -199,9 +190,9 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
         // two nodes lies off the faces' chords), else on a face's line.
         const Vec2& x = s.probes[k].point;
         const double tol = 1e-9 * s.mesh.extent();
-        const int f = s.mesh.type == "annulus" && std::abs(x.norm() - s.mesh.innerRadius) < tol
+        const int f = s.mesh.type == MeshType::annulus && std::abs(x.norm() - s.mesh.innerRadius) < tol
                           ? boundaryFaceOn(mesh, cells[k], Side::left)
-                      : s.mesh.type == "annulus" && std::abs(x.norm() - s.mesh.innerRadius - s.mesh.thickness) < tol
+                      : s.mesh.type == MeshType::annulus && std::abs(x.norm() - s.mesh.innerRadius - s.mesh.thickness) < tol
                           ? boundaryFaceOn(mesh, cells[k], Side::right)
                           : boundaryFaceAt(mesh, cells[k], x);
         if (f >= 0 && boundaryType(s.boundaries[static_cast<int>(mesh.sideOfFace(f))].type).givenTraction &&
@@ -412,7 +403,7 @@ nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
         if (!r.propagated) j["heap_allocations_per_later_step"] = double(r.laterStepAllocations) / (r.steps - 2);
     }
     j["strategy"] = {{"requested", s.strategyChoice},
-                     {"used", s.partitioned.on ? "partitioned" : s.strategy == Strategy::coupled ? "coupled" : "segregated"},
+                     {"used", s.solver.partitioned.on ? "partitioned" : s.solver.strategy == Strategy::coupled ? "coupled" : "segregated"},
                      {"estimated_memory_mb", s.memoryEstimateBytes / 1048576.0},
                      {"memory_limit_mb", s.maxMemoryBytes / 1048576.0}};
     if (!s.strategyReason.empty()) j["strategy"]["reason"] = s.strategyReason;
@@ -530,23 +521,23 @@ Verdict verdictOf(const Scene& s, const RunResult& r) {
         o.precision(3);
         if (s.time.steady)
             o << "the static solve did not converge: residual " << r.worstUnconvergedResidual << " after " << r.maxOuter
-              << " outer iterations (solver.tolerance " << s.tolerance << ", solver.max_outer " << s.maxOuter << ")";
-        else if (s.partitioned.on)
+              << " outer iterations (solver.tolerance " << s.solver.tolerance << ", solver.max_outer " << s.solver.maxOuter << ")";
+        else if (s.solver.partitioned.on)
             o << r.unconvergedSteps << " of " << r.steps << " steps' partitioned iterations did not converge (first: step "
               << r.firstUnconvergedStep << "; worst residual " << r.worstUnconvergedResidual
-              << ", against solver.partitioned_tolerance " << s.partitioned.tolerance << " within solver.partitioned_max_iterations "
-              << s.partitioned.maxIterations << ")";
+              << ", against solver.partitioned_tolerance " << s.solver.partitioned.tolerance << " within solver.partitioned_max_iterations "
+              << s.solver.partitioned.maxIterations << ")";
         else
             o << r.unconvergedSteps << " of " << r.steps << " steps did not converge (first: step "
               << r.firstUnconvergedStep << "; worst residual " << r.worstUnconvergedResidual << ", against "
-              << (piso ? (s.piso.tolerance > 0 ? "piso.tolerance " : "piso.residual_limit ") : "solver.tolerance ")
-              << (piso ? (s.piso.tolerance > 0 ? s.piso.tolerance : s.piso.residualLimit) : s.tolerance) << ")";
-        if (s.partitioned.on && !s.time.steady) {
+              << (piso ? (s.solver.piso.tolerance > 0 ? "piso.tolerance " : "piso.residual_limit ") : "solver.tolerance ")
+              << (piso ? (s.solver.piso.tolerance > 0 ? s.solver.piso.tolerance : s.solver.piso.residualLimit) : s.solver.tolerance) << ")";
+        if (s.solver.partitioned.on && !s.time.steady) {
             o << ": the answer carries the interface iteration's error";
             if (r.partitioned.on) {
                 o << "; " << r.partitioned.description;
                 if (std::isfinite(r.partitioned.predictedFactor))
-                    o << " (solver.relaxation " << s.partitioned.relaxation << ": a factor " << r.partitioned.predictedFactor
+                    o << " (solver.relaxation " << s.solver.partitioned.relaxation << ": a factor " << r.partitioned.predictedFactor
                       << " per iteration)";
             }
         } else {
@@ -557,7 +548,7 @@ Verdict verdictOf(const Scene& s, const RunResult& r) {
         } else {
             v.failed = v.unconvergedRefused = true;
             o << "; use solver.strategy \"coupled\" (the converged equations), more "
-              << (s.partitioned.on ? "solver.partitioned_max_iterations, solver.aitken" : piso ? "piso.outer" : "solver.max_outer")
+              << (s.solver.partitioned.on ? "solver.partitioned_max_iterations, solver.aitken" : piso ? "piso.outer" : "solver.max_outer")
               << ", or solver.allow_unconverged to keep it";
         }
         v.lines.push_back((s.allowUnconverged ? "warning: " : "run failed: ") + o.str());

@@ -15,8 +15,8 @@ namespace {
 // The scene solved by the coupled strategy: the step's equations exactly.
 Scene coupledOf(const Scene& s) {
     Scene c = s;
-    c.strategy = Strategy::coupled;
-    c.coupledSolve.how = Factorisation::automatic;
+    c.solver.strategy = Strategy::coupled;
+    c.solver.coupledSolve.how = Factorisation::automatic;
     c.propagate = false;
     return c;
 }
@@ -36,7 +36,7 @@ bool halvable(const Scene& s, int n) {
 SplittingReference::SplittingReference(const Scene& s, const Mesh& mesh, bool tell) {
     SplittingCheck& c = check_;
     c.applies = s.formulation == FormulationKind::velocityPressure && !s.time.steady &&
-                s.strategy == Strategy::segregated && !s.partitioned.on;
+                s.solver.strategy == Strategy::segregated && !s.solver.partitioned.on;
     if (!c.applies) return;
     if (!s.splittingCheck) {
         c.skipped = "solver.splitting_check is false";
@@ -144,7 +144,7 @@ std::vector<std::string> SplittingCheck::warnings(const Scene& s) const {
                     " times the discretisation error the mesh and step give there (" +
                     messageNumber(100 * m.discretisation, 3) + "%, from coupled solves on this mesh and with " + coarser +
                     "): the answer's error is the loops', not the mesh's; raise piso.outer (now " +
-                    std::to_string(s.piso.outer) + "), set piso.tolerance, or use solver.strategy \"coupled\"");
+                    std::to_string(s.solver.piso.outer) + "), set piso.tolerance, or use solver.strategy \"coupled\"");
     }
     return w;
 }

@@ -21,7 +21,7 @@ bool isFree(const Scene& s, Side side) {
 // right, free above and below; the probe on the loaded end.
 void cantilever(const Scene& s, const ProbeSpec& p, const std::string& c, std::vector<Reference>& out) {
     const auto& b = s.boundaries;
-    if (!(s.regions.empty() && s.mesh.type == "rectangle" && s.mesh.geometry == Geometry::planar && isType(s, Side::left, "fixed") &&
+    if (!(s.regions.empty() && s.mesh.type == MeshType::rectangle && s.mesh.geometry == Geometry::planar && isType(s, Side::left, "fixed") &&
           b[0].displacement.norm() == 0 && isType(s, Side::right, "traction") && isFree(s, Side::bottom) &&
           isFree(s, Side::top) && b[1].traction.x() == 0 && b[1].pressure == 0 && c == "y" &&
           std::abs(p.point.x() - (s.mesh.origin.x() + s.mesh.length)) < 1e-9 * s.mesh.length))
@@ -41,7 +41,7 @@ void cantilever(const Scene& s, const ProbeSpec& p, const std::string& c, std::v
 // inner side loaded, its outer side free, symmetry on the two radial cuts.
 void lame(const Scene& s, const ProbeSpec& p, const std::string& c, std::vector<Reference>& out) {
     const auto& b = s.boundaries;
-    if (!(s.regions.empty() && s.mesh.type == "annulus" && s.material.plane == Plane::strain && isType(s, Side::left, "traction") &&
+    if (!(s.regions.empty() && s.mesh.type == MeshType::annulus && s.material.plane == Plane::strain && isType(s, Side::left, "traction") &&
           b[0].traction.norm() == 0 && b[0].history.constant() && isFree(s, Side::right) && isType(s, Side::bottom, "symmetry") &&
           isType(s, Side::top, "symmetry")))
         return;
@@ -65,7 +65,7 @@ void lame(const Scene& s, const ProbeSpec& p, const std::string& c, std::vector<
 // the first reflection arrives there.
 void planeWave(const Scene& s, const ProbeSpec& p, const std::string& c, std::vector<Reference>& out) {
     const auto& b = s.boundaries;
-    if (!(s.formulation == FormulationKind::velocityPressure && s.mesh.type == "rectangle" &&
+    if (!(s.formulation == FormulationKind::velocityPressure && s.mesh.type == MeshType::rectangle &&
           s.mesh.geometry == Geometry::planar && s.mesh.skew == 0 && s.material.plane == Plane::strain && s.regions.size() == 1 &&
           s.regions[0].isFluid && s.regions[0].cells == RegionSpec::Cells::box && s.regions[0].fluid.viscosity == 0 &&
           s.regions[0].fluid.convection == Convection::none && std::isfinite(s.regions[0].fluid.bulkModulus) &&

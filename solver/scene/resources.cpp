@@ -34,7 +34,7 @@ double estimateMemoryBytes(const Scene& s, Strategy strategy, bool withRecords, 
     double perCell;
     if (strategy == Strategy::segregated) {
         perCell = (vp ? 2.7 : 2.0) * kB;
-    } else if (krylov || s.coupledSolve.iterative()) {
+    } else if (krylov || s.solver.coupledSolve.iterative()) {
         perCell = (vp ? (bdf2 ? 6 : 4) : (bdf2 ? 4.5 : 3)) * kB;
     } else if (m <= 20) {
         perCell = (vp ? (bdf2 ? 23 : 20) : (bdf2 ? 12 : 8)) * kB;

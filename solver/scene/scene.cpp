@@ -224,8 +224,8 @@ void length(Reader& r, const std::string& k, double x) {
 
 void readMesh(Reader& top, Scene& s) {
     Reader m = top.object("mesh");
-    s.mesh.type = m.choice("type", {"rectangle", "annulus"});
-    if (s.mesh.type == "rectangle") {
+    s.mesh.type = m.choice("type", {"rectangle", "annulus"}) == "annulus" ? MeshType::annulus : MeshType::rectangle;
+    if (s.mesh.type == MeshType::rectangle) {
         s.mesh.origin = m.vec2("origin", Vec2(0, 0));
         s.mesh.length = m.number("length");
         length(m, "length", s.mesh.length);
@@ -246,7 +246,7 @@ void readMesh(Reader& top, Scene& s) {
     if (s.mesh.geometry == Geometry::axisymmetric) {
         if (m.has("depth"))
             m.fail("depth", "has no meaning in axisymmetric geometry (the mesh is revolved a full turn about the axis x = 0): remove it");
-        if (s.mesh.type == "rectangle" && s.mesh.origin.x() < 0)
+        if (s.mesh.type == MeshType::rectangle && s.mesh.origin.x() < 0)
             m.fail("origin", "an axisymmetric mesh lies in the (r, z) plane with x = r >= 0, but origin x = " +
                                  show(s.mesh.origin.x()) + " crosses the axis into r < 0");
     } else {
@@ -260,7 +260,7 @@ void readMesh(Reader& top, Scene& s) {
     s.mesh.skew = m.number("skew", 0.0);
     if (s.mesh.skew < 0 || s.mesh.skew > 0.1)
         m.fail("skew", "must be in [0, 0.1] (larger values fold the cells), got " + show(s.mesh.skew));
-    if (s.mesh.type == "rectangle") {
+    if (s.mesh.type == MeshType::rectangle) {
         // The cells' size must be resolvable beside the coordinates' magnitude.
         const double cell = std::min(s.mesh.length / s.mesh.nx, s.mesh.height / s.mesh.ny);
         const double far = std::max(std::abs(s.mesh.origin.x()) + s.mesh.length, std::abs(s.mesh.origin.y()) + s.mesh.height);
@@ -522,7 +522,7 @@ private:
 // pressure inside: u_r of the wrong sign on 16 cells across, 37% off on 64, 6.9% on
 // 160, 1.8% on 320): refused below half a cell, warned below four.
 void checkBore(Reader& b, Scene& s) {
-    if (s.mesh.geometry != Geometry::axisymmetric || s.mesh.type != "rectangle" || s.mesh.origin.x() <= 0) return;
+    if (s.mesh.geometry != Geometry::axisymmetric || s.mesh.type != MeshType::rectangle || s.mesh.origin.x() <= 0) return;
     const std::string& type = s.boundaries[static_cast<int>(Side::left)].type;
     if (!loadsSide(s.boundaries[static_cast<int>(Side::left)])) return;
     const double r = s.mesh.origin.x(), cell = s.mesh.length / s.mesh.nx;
@@ -559,7 +559,7 @@ void readBoundaries(Reader& top, Scene& s) {
             p.fail("type", s.mesh.geometry == Geometry::planar
                                ? "\"" + bs.type + "\" needs mesh.geometry \"axisymmetric\""
                                : "\"" + bs.type + "\" is the condition of the axis r = 0, and this side does not lie on it" +
-                                     std::string(s.mesh.type == "rectangle" ? " (the axis is the left side when origin x = 0)"
+                                     std::string(s.mesh.type == MeshType::rectangle ? " (the axis is the left side when origin x = 0)"
                                                                              : " (the annulus meets the axis at its top side)"));
         if (onAxis && !axisCondition)
             p.fail("type", "this side lies on the axis r = 0: its condition must be \"axis\", got " + show(json(bs.type)));
@@ -611,33 +611,33 @@ void readVelocityPressure(Reader& top, Scene& s) {
     if (anyTraction || top.has("pressure_bc")) {
         const std::string pb = top.choice("pressure_bc", names);
         for (PressureBC b : closures)
-            if (pb == pressureBCName(b)) s.pressureBC = b;
+            if (pb == pressureBCName(b)) s.solver.pressureBC = b;
         // With every pressure condition of Neumann type the level of p is free
         // (pinned in one cell) and the incompressible answer is wrong.
-        if (s.pressureBC == PressureBC::normalMomentum && s.material.plane == Plane::strain && s.material.nu >= 0.5)
+        if (s.solver.pressureBC == PressureBC::normalMomentum && s.material.plane == Plane::strain && s.material.nu >= 0.5)
             top.fail("pressure_bc", "\"normal-momentum\" with nu = 0.5 in plane strain leaves the pressure level "
                                     "undetermined (every pressure condition is then of Neumann type) and its answer is "
                                     "wrong: use \"traction-balance\", or nu < 0.5");
     } else {
         // No traction side: the closure then acts on the material interfaces alone,
         // and the energy-stable one is the default there.
-        s.pressureBC = PressureBC::cellPressure;
+        s.solver.pressureBC = PressureBC::cellPressure;
         top.markUsed("pressure_bc");
     }
     // The interfaces' own choice, where it should differ from the sides' (optional)
-    s.interfacePressureBC = s.pressureBC;
+    s.solver.interfacePressureBC = s.solver.pressureBC;
     if (top.has("interface_pressure_bc")) {
         const std::string ib = top.choice("interface_pressure_bc", names);
         for (PressureBC b : closures)
-            if (ib == pressureBCName(b)) s.interfacePressureBC = b;
+            if (ib == pressureBCName(b)) s.solver.interfacePressureBC = b;
     }
     Reader c = top.section("piso");
-    s.piso.correctors = static_cast<int>(c.integer("correctors", 1, 100, 2));
-    s.piso.outer = static_cast<int>(c.integer("outer", 1, 100000, 4));
-    s.piso.tolerance = c.number("tolerance", 0.0);
-    if (s.piso.tolerance < 0 || s.piso.tolerance >= 1) c.fail("tolerance", "must be in [0, 1) (0: run every outer loop)");
-    s.piso.residualLimit = c.number("residual_limit", 0.1);
-    if (!(s.piso.residualLimit > 0 && s.piso.residualLimit <= 1)) c.fail("residual_limit", "must be in (0, 1]");
+    s.solver.piso.correctors = static_cast<int>(c.integer("correctors", 1, 100, 2));
+    s.solver.piso.outer = static_cast<int>(c.integer("outer", 1, 100000, 4));
+    s.solver.piso.tolerance = c.number("tolerance", 0.0);
+    if (s.solver.piso.tolerance < 0 || s.solver.piso.tolerance >= 1) c.fail("tolerance", "must be in [0, 1) (0: run every outer loop)");
+    s.solver.piso.residualLimit = c.number("residual_limit", 0.1);
+    if (!(s.solver.piso.residualLimit > 0 && s.solver.piso.residualLimit <= 1)) c.fail("residual_limit", "must be in (0, 1]");
     c.finish();
 }
 
@@ -653,24 +653,24 @@ void readSolver(Reader& top, Scene& s) {
             if (c.has(k)) c.fail(k, "a transient velocity-pressure run uses piso.outer and piso.tolerance");
             c.markUsed(k);
         }
-        s.tolerance = 1e-6;  // unused: the PISO loops have their own controls
-        s.maxOuter = 100;
+        s.solver.tolerance = 1e-6;  // unused: the PISO loops have their own controls
+        s.solver.maxOuter = 100;
     } else {
         // The static segregated loop converges slowly (bending): its residual
         // must go lower for the same accuracy in displacement.
-        s.tolerance = c.number("tolerance", s.time.steady ? 1e-9 : 1e-6);
-        if (!(s.tolerance > 0 && s.tolerance < 1)) c.fail("tolerance", "must be in (0, 1), got " + show(s.tolerance));
-        s.maxOuter = static_cast<int>(c.integer("max_outer", 1, 100000000, s.time.steady ? 20000 : 100));
+        s.solver.tolerance = c.number("tolerance", s.time.steady ? 1e-9 : 1e-6);
+        if (!(s.solver.tolerance > 0 && s.solver.tolerance < 1)) c.fail("tolerance", "must be in (0, 1), got " + show(s.solver.tolerance));
+        s.solver.maxOuter = static_cast<int>(c.integer("max_outer", 1, 100000000, s.time.steady ? 20000 : 100));
     }
     std::string ls = c.choice("linear_solver", {"direct", "cg"}, "direct");
-    s.linearSolver = ls == "direct" ? LinearMethod::direct : LinearMethod::cg;
+    s.solver.linear = ls == "direct" ? LinearMethod::direct : LinearMethod::cg;
     s.strategyChoice = c.choice("strategy", {"auto", "segregated", "coupled", "partitioned"}, "auto");
-    s.strategy = s.strategyChoice == "segregated" ? Strategy::segregated : Strategy::coupled;
+    s.solver.strategy = s.strategyChoice == "segregated" ? Strategy::segregated : Strategy::coupled;
     // The conventional partitioned coupling on the coupled step's equations
     // (partitioned_step.hpp): its keys only with it.
     const char* pkeys[] = {"relaxation", "aitken", "partitioned_tolerance", "partitioned_max_iterations"};
     if (s.strategyChoice == "partitioned") {
-        PartitionedControls& pc = s.partitioned;
+        PartitionedControls& pc = s.solver.partitioned;
         pc.on = true;
         pc.relaxation = c.number("relaxation", 0.5);
         if (!(pc.relaxation > 0 && pc.relaxation <= 1)) c.fail("relaxation", "must be in (0, 1], got " + show(pc.relaxation));
@@ -703,7 +703,7 @@ void readSolver(Reader& top, Scene& s) {
         }
     } else {
         std::string fa = c.choice("factorisation", {"auto", "band", "sparse", "mumps", "umfpack", "eigen", "krylov"}, "auto");
-        CoupledSolve& cs = s.coupledSolve;
+        CoupledSolve& cs = s.solver.coupledSolve;
         cs.how = fa == "band" ? Factorisation::band : fa == "sparse" ? Factorisation::sparse
                : fa == "mumps" ? Factorisation::mumps : fa == "umfpack" ? Factorisation::umfpack
                : fa == "eigen" ? Factorisation::eigen : fa == "krylov" ? Factorisation::krylov : Factorisation::automatic;
@@ -715,7 +715,7 @@ void readSolver(Reader& top, Scene& s) {
         cs.krylovMaxIterations = static_cast<int>(c.integer("krylov_max_iterations", 1, 1000000, 2000));
         s.propagate = c.boolean("propagate", false);
         if (s.propagate && s.time.steady) c.fail("propagate", "has no meaning for a static solve");
-        if (s.propagate && s.partitioned.on) c.fail("propagate", "takes steps with the coupled step's direct solve, not the partitioned iteration");
+        if (s.propagate && s.solver.partitioned.on) c.fail("propagate", "takes steps with the coupled step's direct solve, not the partitioned iteration");
         if (s.propagate && cs.iterative())
             c.fail("propagate", "takes steps at once with the step's stored matrices, which the Krylov solve (solver.factorisation "
                                 "\"krylov\") does not keep; step directly (propagate false) or use \"sparse\"");
@@ -795,13 +795,13 @@ void checkConstrained(Reader& top, const Scene& s) {
     bool anyFixed = false;
     auto sym = [&](Side side) { return boundaryType(s.boundaries[static_cast<int>(side)].type).constraint == Constraint::symmetry; };
     for (const auto& b : s.boundaries) anyFixed = anyFixed || boundaryType(b.type).holdsBody;
-    bool planes = s.mesh.type == "annulus" ? sym(Side::bottom) && sym(Side::top)
+    bool planes = s.mesh.type == MeshType::annulus ? sym(Side::bottom) && sym(Side::top)
                                             : (sym(Side::left) || sym(Side::right)) && (sym(Side::bottom) || sym(Side::top));
     // Axisymmetric: the hoop strain holds the radial motion; only the axial
     // translation is free, held by a symmetry plane z = const (the
     // rectangle's bottom or top, the annulus's bottom).
     if (s.mesh.geometry == Geometry::axisymmetric)
-        planes = s.mesh.type == "annulus" ? sym(Side::bottom) : sym(Side::bottom) || sym(Side::top);
+        planes = s.mesh.type == MeshType::annulus ? sym(Side::bottom) : sym(Side::bottom) || sym(Side::top);
     if (!anyFixed && !planes)
         top.fail("boundaries", "a static solve needs a \"fixed\" boundary, or symmetry on two sides that are not parallel, or a \"spring\" support "
                                "(rigid-body motion is otherwise free)");
@@ -832,29 +832,29 @@ void chooseStrategy(Reader& top, Scene& s, const Limits& limits) {
         bool fits = solver <= s.coupledMemoryLimitBytes, runFits = total <= s.maxMemoryBytes;
         const double factorNeed = solver;
         std::string krylovNote;
-        if (!(fits && runFits) && s.coupledSolve.how == Factorisation::automatic && !s.propagate) {
+        if (!(fits && runFits) && s.solver.coupledSolve.how == Factorisation::automatic && !s.propagate) {
             const double ks = estimateMemoryBytes(s, Strategy::coupled, false, true), kt = estimateMemoryBytes(s, Strategy::coupled, true, true);
             if (ks <= s.coupledMemoryLimitBytes && kt <= s.maxMemoryBytes) {
                 krylovNote = " with a factor; " + megabytes(ks) + " with the Krylov solve (solver.factorisation \"krylov\"), which it takes";
-                s.coupledSolve.how = Factorisation::krylov;
+                s.solver.coupledSolve.how = Factorisation::krylov;
                 solver = ks;
                 total = kt;
                 fits = runFits = true;
             }
         }
-        s.strategy = fits && runFits ? Strategy::coupled : Strategy::segregated;
-        s.strategyReason = std::string(s.strategy == Strategy::coupled ? "coupled" : "segregated") +
+        s.solver.strategy = fits && runFits ? Strategy::coupled : Strategy::segregated;
+        s.strategyReason = std::string(s.solver.strategy == Strategy::coupled ? "coupled" : "segregated") +
                            ": the coupled solve needs about " +
                            megabytes(factorNeed) + krylovNote + (fits ? ", within " : ", over ") + megabytes(s.coupledMemoryLimitBytes) +
                            " (solver.coupled_memory_mb)" +
                            (runFits ? "" : ", and the run with it " + megabytes(total) + ", over " +
                                                megabytes(s.maxMemoryBytes) + " (--max-memory)");
-        if (s.strategy == Strategy::segregated && s.propagate)
+        if (s.solver.strategy == Strategy::segregated && s.propagate)
             top.fail("solver.propagate", "needs the coupled strategy, and \"auto\" chose the segregated loops (" + s.strategyReason + ")");
         // Controls of the loops that the coupled solve does not have: say so
         // rather than ignore them silently.
         std::vector<std::string> loops;
-        if (s.strategy == Strategy::coupled) {
+        if (s.solver.strategy == Strategy::coupled) {
             if (s.input.contains("piso")) loops.push_back("piso");
             if (s.input.contains("solver"))
                 for (const char* k : {"tolerance", "max_outer", "linear_solver"})
@@ -867,10 +867,10 @@ void chooseStrategy(Reader& top, Scene& s, const Limits& limits) {
                                  "loops: they have no effect (set solver.strategy \"segregated\" for the loops)");
         }
     }
-    s.memoryEstimateBytes = estimateMemoryBytes(s, s.strategy);
+    s.memoryEstimateBytes = estimateMemoryBytes(s, s.solver.strategy);
     if (s.memoryEstimateBytes > s.maxMemoryBytes)
         top.fail("mesh", "this run needs about " + megabytes(s.memoryEstimateBytes) + " (" +
-                             (s.strategy == Strategy::coupled ? "coupled" : "segregated") + " strategy, " +
+                             (s.solver.strategy == Strategy::coupled ? "coupled" : "segregated") + " strategy, " +
                              std::to_string(long(s.mesh.nx) * s.mesh.ny) + " cells" +
                              (s.time.steady ? "" : ", " + std::to_string(s.time.steps / s.probeEvery + 1) + " recorded steps") +
                              "), more than the limit of " + megabytes(s.maxMemoryBytes) +
@@ -954,13 +954,13 @@ void checkFluids(Reader& top, Scene& s, const Mesh& mesh) {
         if (boundaryType(s.boundaries[side].type).medium == SideMedium::fluid && !touchesFluid[side])
             refusePressureOnSolid(top, side);
     checkConvection(s, media);
-    if (s.formulation != FormulationKind::velocityPressure || s.interfacePressureBC == PressureBC::cellPressure) return;
+    if (s.formulation != FormulationKind::velocityPressure || s.solver.interfacePressureBC == PressureBC::cellPressure) return;
     for (int f = 0; f < mesh.nInternalFaces(); ++f) {
         const int P = mesh.owner[f], N = mesh.neighbour[f];
         if (media.ofCell[P] == media.ofCell[N]) continue;
         // Traction balance gives each side of an interface its face pressure from
         // that side's compressibility: with none on either side both are free.
-        if (s.interfacePressureBC == PressureBC::tractionBalance && media.cell(P).compressibility() == 0 &&
+        if (s.solver.interfacePressureBC == PressureBC::tractionBalance && media.cell(P).compressibility() == 0 &&
             media.cell(N).compressibility() == 0)
             top.fail(top.has("interface_pressure_bc") ? "interface_pressure_bc" : "pressure_bc",
                      "\"traction-balance\" at an interface between two incompressible media leaves "
@@ -969,7 +969,7 @@ void checkFluids(Reader& top, Scene& s, const Mesh& mesh) {
         // with its inlet as a second water region grew without bound where that
         // interface met the wall's (to 2e12 Pa by t = 1.4 ms); cell-pressure
         // and normal-momentum held.
-        if (s.interfacePressureBC == PressureBC::tractionBalance && media.isFluid(P) && media.isFluid(N) &&
+        if (s.solver.interfacePressureBC == PressureBC::tractionBalance && media.isFluid(P) && media.isFluid(N) &&
             !s.time.steady) {
             s.warnings.push_back("interface pressure condition \"traction-balance\" between two fluid regions: measured "
                                  "growing without bound where such an interface meets a solid (solver/README.md); use "
@@ -980,8 +980,8 @@ void checkFluids(Reader& top, Scene& s, const Mesh& mesh) {
         // held there by its regularising shear modulus alone, can answer it with
         // a gain of about K/mu (solver/README.md): measured on the Lame cylinder
         // with its gas (reports/fsi/README.md), while the water column converges.
-        if (s.time.steady && s.strategy == Strategy::segregated && (media.isFluid(P) || media.isFluid(N))) {
-            s.warnings.push_back("interface pressure condition \"" + std::string(pressureBCName(s.interfacePressureBC)) +
+        if (s.time.steady && s.solver.strategy == Strategy::segregated && (media.isFluid(P) || media.isFluid(N))) {
+            s.warnings.push_back("interface pressure condition \"" + std::string(pressureBCName(s.solver.interfacePressureBC)) +
                                  "\" at a fluid-solid interface under the segregated static loop: on the Lame cylinder "
                                  "with its gas (reports/fsi/README.md) the loop diverged or did not converge for every "
                                  "wall thickness; use solver.strategy \"coupled\" or pressure_bc \"cell-pressure\"");
@@ -994,7 +994,7 @@ void checkFluids(Reader& top, Scene& s, const Mesh& mesh) {
 void checkRegions(Reader& top, Scene& s) {
     bool anyFluid = false;
     for (const auto& r : s.regions) anyFluid = anyFluid || r.isFluid;
-    if (!anyFluid && s.partitioned.on)
+    if (!anyFluid && s.solver.partitioned.on)
         top.fail("solver.strategy", "\"partitioned\" couples a fluid and a solid: the scene has no fluid region");
     if (s.regions.empty()) {  // all solid: "pressure" is a fluid's condition
         for (int side = 0; side < 4; ++side)
@@ -1008,7 +1008,7 @@ void checkRegions(Reader& top, Scene& s) {
         if (!any) top.fail("regions[" + std::to_string(r) + "].cells", "selects no cell of the mesh (a cell belongs to a "
                                                                         "region when its centre does)");
     }
-    if (s.partitioned.on) {  // the same refusal as the partitioned step's, before the run (check's too)
+    if (s.solver.partitioned.on) {  // the same refusal as the partitioned step's, before the run (check's too)
         bool anySolid = false;
         for (int i = 0; i < mesh.nCells() && !anySolid; ++i) {
             bool fluid = false;  // a later region overrides an earlier one
@@ -1305,13 +1305,13 @@ std::vector<std::string> mediumNames(const Scene& s, const Materials& media) {
 
 std::optional<Side> MeshSpec::axisSide() const {
     if (geometry != Geometry::axisymmetric) return std::nullopt;
-    if (type == "annulus") return Side::top;
+    if (type == MeshType::annulus) return Side::top;
     if (origin.x() == 0) return Side::left;
     return std::nullopt;
 }
 
 Mesh buildMesh(const MeshSpec& m) {
-    if (m.type == "annulus")
+    if (m.type == MeshType::annulus)
         return annulusMesh(m.innerRadius, m.thickness, m.nx, m.ny, m.depth, m.grading, m.skew, m.geometry);
     return rectangleMesh(m.origin.x(), m.origin.y(), m.length, m.height, m.nx, m.ny, m.depth, m.skew, m.geometry);
 }

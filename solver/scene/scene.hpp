@@ -17,8 +17,10 @@ using json = nlohmann::json;
 
 enum class FormulationKind { displacement, velocityPressure };
 
+enum class MeshType { rectangle, annulus };  // mesh.type
+
 struct MeshSpec {
-    std::string type;  // "rectangle" | "annulus"
+    MeshType type = MeshType::rectangle;
     Vec2 origin{0, 0};
     double length = 0, height = 0, depth = 1;        // rectangle
     double innerRadius = 0, thickness = 0, grading = 1;  // annulus
@@ -29,7 +31,7 @@ struct MeshSpec {
     // rectangle's left side at origin x = 0; the annulus's top, its y axis).
     std::optional<Side> axisSide() const;
     // The domain's size (for the divergence check).
-    double extent() const { return type == "annulus" ? innerRadius + thickness : std::max(length, height); }
+    double extent() const { return type == MeshType::annulus ? innerRadius + thickness : std::max(length, height); }
 };
 
 // regions[]: cells with a material of their own (the others keep "material").
@@ -89,10 +91,12 @@ struct Scene {
     Vec2 bodyForce{0, 0};  // body_force: an acceleration [m/s^2] (gravity), the force rho g per volume
     InitialSpec initial;
     TimeSpec time;
-    double tolerance;
-    int maxOuter;
-    LinearMethod linearSolver;
-    Strategy strategy = Strategy::segregated;  // as run: "auto" resolved (below)
+    // How the equations are solved (solver, piso, pressure_bc,
+    // interface_pressure_bc): the strategy as run ("auto" resolved, below),
+    // the loops, the coupled solve, the partitioned coupling, and for the
+    // velocity-pressure formulation the PISO loops and the pressure conditions
+    // (interface_pressure_bc defaults to pressure_bc's).
+    SolverControls solver;
     std::string strategyChoice;  // solver.strategy as given: "auto", "segregated", "coupled" or "partitioned"
     std::string strategyReason;  // why "auto" chose what it chose (empty otherwise)
     double coupledMemoryLimitBytes = 0;  // solver.coupled_memory_mb: auto's threshold
@@ -102,13 +106,7 @@ struct Scene {
     bool splittingCheck = true;          // solver.splitting_check (splitting_check.hpp)
     // Settings inside a region the stability map measured as growing (stability_map.hpp).
     std::vector<std::string> warnings;
-    CoupledSolve coupledSolve;  // coupled: band or sparse LU, or Krylov, and the Krylov controls
     bool propagate = false;  // coupled: the steps between recorded ones at once
-    PartitionedControls partitioned;  // solver.strategy "partitioned" (run as the coupled step's system)
-    // velocity-pressure formulation only
-    PisoControls piso;
-    PressureBC pressureBC = PressureBC::normalMomentum;
-    PressureBC interfacePressureBC = PressureBC::cellPressure;  // interface_pressure_bc (default: pressure_bc's)
     std::vector<ProbeSpec> probes;
     int probeEvery;
     long fieldsEvery = 0;  // output.fields_every: VTK frames every N steps (0: the final fields only)

@@ -9,7 +9,7 @@ double courantNumber(const Scene& s) {
     if (s.time.steady) return 0.0;
     const MeshSpec& m = s.mesh;
     double h;
-    if (m.type == "annulus") {  // the thinnest radial cell and the inner arc's cell
+    if (m.type == MeshType::annulus) {  // the thinnest radial cell and the inner arc's cell
         const double radial = m.thickness / m.nx * std::min(1.0, m.grading);
         h = std::min(radial, m.innerRadius * (M_PI / 2) / m.ny);
     } else {
@@ -32,11 +32,11 @@ std::vector<std::string> knownGrowth(const Scene& s) {
     if (s.time.steady || s.formulation != FormulationKind::velocityPressure) return w;
     const double C = courantNumber(s);
     if (!std::isfinite(C)) return w;  // incompressible: its own rules (scene.cpp)
-    const bool bdf2 = s.time.scheme == Scheme::bdf2, nm = s.pressureBC == PressureBC::normalMomentum;
+    const bool bdf2 = s.time.scheme == Scheme::bdf2, nm = s.solver.pressureBC == PressureBC::normalMomentum;
     const std::string at = "Courant number " + num(C) + ": ";
     // The fixed PISO loops' splitting error grows where their iteration does
     // not contract (stability map, section 2).
-    if (s.strategy == Strategy::segregated && s.piso.tolerance <= 0 && C >= 10)
+    if (s.solver.strategy == Strategy::segregated && s.solver.piso.tolerance <= 0 && C >= 10)
         w.push_back(at + "the stability map (reports/stability/README.md) measured every fixed PISO loop count "
                          "(1x1, the paper's 2x4, 2x20) growing or diverging at Courant numbers 10 and 100 (worst momentum "
                          "residual 0.38-0.49 at 10); use solver.strategy \"coupled\" or a smaller time.dt");
@@ -44,8 +44,8 @@ std::vector<std::string> knownGrowth(const Scene& s) {
     // 0.1 and 1 and in every sweep at dt = 1e-4 s with normal momentum, and
     // with cell pressure under BDF2 (its boundary flux lags the velocity by
     // the step); traction balance and cell pressure with Euler held there.
-    const bool cp = s.pressureBC == PressureBC::cellPressure;
-    if (s.strategy == Strategy::segregated && s.piso.outer == 1 && s.piso.tolerance <= 0 && (nm || (cp && bdf2)))
+    const bool cp = s.solver.pressureBC == PressureBC::cellPressure;
+    if (s.solver.strategy == Strategy::segregated && s.solver.piso.outer == 1 && s.solver.piso.tolerance <= 0 && (nm || (cp && bdf2)))
         w.push_back(at + "the stability map (reports/stability/README.md) measured one PISO outer loop a step (1x1) with " +
                     std::string(nm ? "normal momentum" : "cell pressure and BDF2") +
                     " diverging at Courant numbers 0.1 and 1 and across its sweeps at dt = 1e-4 s; use piso.outer >= 2 "
@@ -56,7 +56,7 @@ std::vector<std::string> knownGrowth(const Scene& s) {
     // (the other closures, and the coupled strategy: 0.5-4.4%).
     bool fluidPressureSide = false;
     for (const auto& b : s.boundaries) fluidPressureSide = fluidPressureSide || boundaryType(b.type).medium == SideMedium::fluid;
-    if (fluidPressureSide && s.strategy == Strategy::segregated && s.pressureBC == PressureBC::tractionBalance)
+    if (fluidPressureSide && s.solver.strategy == Strategy::segregated && s.solver.pressureBC == PressureBC::tractionBalance)
         w.push_back("a fluid's pressure side with traction balance under the segregated loops: the plane pulse of "
                     "reports/fsi/waves.md carried a parasitic odd-even wave larger than the pulse itself on every mesh (the "
                     "other closures: under 5%); use pressure_bc \"cell-pressure\" or solver.strategy \"coupled\"");
@@ -65,7 +65,7 @@ std::vector<std::string> knownGrowth(const Scene& s) {
     // and predicted on the 20x5 beam's 20x5 cells (dx = 1 m, c = 1927 m/s).
     // The cell-pressure closure has no such pair (energy-stable: solver/README.md).
     const double threshold = nm ? (bdf2 ? 0.29 : 0.027) : (bdf2 ? 0.11 : 0.001);
-    if (s.pressureBC != PressureBC::cellPressure && C < threshold)
+    if (s.solver.pressureBC != PressureBC::cellPressure && C < threshold)
         w.push_back(at + "the velocity-pressure operator has a slowly growing complex pair (" +
                     std::string(nm ? "normal-momentum: 3533 +- 45i" : "traction-balance: 2388 +- 0.73i") +
                     " rad/s on the 20x5 beam's 20x5 cells) that " + (bdf2 ? "BDF2" : "Euler") +
