@@ -27,12 +27,6 @@ namespace unifsi {
 
 namespace {
 
-DisplacementBCs displacementBCs(const Scene& s) {
-    DisplacementBCs bcs;
-    for (int side = 0; side < 4; ++side) bcs[side] = boundaryType(s.boundaries[side].type).make(s.boundaries[side]);
-    return bcs;
-}
-
 class Progress {
 public:
     Progress(bool enabled, long total) : enabled_(enabled && ::isatty(2)), total_(total), start_(clock::now()), last_(start_) {}
@@ -59,33 +53,13 @@ private:
     clock::time_point start_, last_;
 };
 
-Constraints constraintsOf(const Scene& s) {
-    Constraints c;
-    for (int side = 0; side < 4; ++side) c[side] = boundaryType(s.boundaries[side].type).constraint;
-    return c;
-}
-
-// The columns a probe's quantities add, in probes.csv order.
-std::vector<std::string> probeColumns(const Scene& s, const ProbeSpec& p) {
-    std::vector<std::string> c;
-    const bool polar = s.mesh.type == MeshType::annulus;
-    if (polar) c.insert(c.end(), {"Dr", "Dt"});
-    if (p.U) c.insert(c.end(), {"Ux", "Uy"});
-    if (p.sigma) {
-        c.insert(c.end(), {"sxx", "syy", "sxy", "szz", "vonmises"});
-        if (polar) c.insert(c.end(), {"srr", "stt", "srt"});
-    }
-    if (p.p) c.push_back("p");
-    return c;
-}
-
 // The VTK frames of a run, written as it goes: each .vts whole, and the
 // collection rewritten to list the frames so far (so a run stopped at any
 // moment leaves a .pvd whose every file exists).
 class FrameWriter {
 public:
-    FrameWriter(const ResultDir* dir, const Scene& s, const Mesh& mesh)
-        : dir_(dir), scene_(s), mesh_(mesh), sides_(constraintsOf(s)), media_(buildMaterials(s, mesh)) {
+    FrameWriter(const ResultDir* dir, const Scene& s, const Model& model)
+        : dir_(dir), scene_(s), mesh_(model.mesh), sides_(model.sides), media_(model.media) {
         if (dir_) makeDirectories(dir_->path() + "/fields");
     }
     // final: the run's last frame (written, or listed if it was written just before).
@@ -117,8 +91,8 @@ private:
     const ResultDir* dir_;
     const Scene& scene_;
     const Mesh& mesh_;
-    Constraints sides_;
-    Materials media_;
+    const Constraints& sides_;
+    const Materials& media_;
     std::string entries_;  // the collection's, one line per frame
     long count_ = 0, lastStep_ = -1;
     std::chrono::steady_clock::time_point listed_{};
@@ -126,161 +100,60 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Formulation> makeFormulation(const Scene& s, const Mesh& mesh) {
-    TimeScheme ts{s.time.scheme, s.time.steady ? 1.0 : s.time.dt};
-    // body_force: rho g per unit volume (none: no body-force term at all).
-    const Materials materials = buildMaterials(s, mesh);
-    BodyForce body;
-    if (s.bodyForce.norm() > 0)
-        body = [rho = materials.perCell([](const Elasticity& e) { return e.rho; }), g = s.bodyForce](int cell, double) {
-            return Vec2(rho[cell] * g);
-        };
-    SolverControls c = s.solver;
-    c.coupledSolve.memoryLimitBytes = s.maxMemoryBytes;  // --max-memory, which the scene was checked against
-    if (s.formulation == FormulationKind::velocityPressure)
-        return std::make_unique<VelocityPressureSolver>(mesh, materials, displacementBCs(s), ts, c, body);
-    return std::make_unique<DisplacementSolver>(mesh, materials, displacementBCs(s), ts, c, body);
-}
+namespace {
 
-void startState(const Scene& s, const Mesh& mesh, Formulation& form) {
-    if (s.initial.atRest()) return;
-    // initial.displacement "static": the static solution of the scene's
-    // loads at full value (a second formulation, solved once).
-    VectorField D0{std::vector<Vec2>(mesh.nCells(), Vec2::Zero()), std::vector<Vec2>(mesh.nBoundaryFaces(), Vec2::Zero())};
-    const std::vector<Vec2> V0(mesh.nCells(), s.initial.velocity);
-    if (s.initial.fromStatic) {
-        Scene st = s;
-        st.time.steady = true;
-        auto statics = makeFormulation(st, mesh);
-        const StepInfo info = statics->solveSteady();
-        if (!info.converged)
-            throw DivergenceError("the static solve of initial.displacement \"static\" did not converge (residual " +
-                                  std::to_string(info.residual) + ")");
-        statics->prepareOutput();
-        D0 = statics->displacement();
+// One run of a scene: the static solve or the time loop over the model, the
+// probes recorded as it goes, then what the run reports besides them.
+class Run {
+public:
+    Run(const Scene& s, bool progress, const ResultDir* dir)
+        : s_(s), progress_(progress), model_(s), form_(makeFormulation(s, model_)), probes_(s, model_),
+          frames_(dir, s, model_) {
+        r_.probes = probes_.series();
     }
-    form.setInitialState(D0, V0);
-}
 
-RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
-    const Mesh mesh = buildMesh(s.mesh);
-    auto form = makeFormulation(s, mesh);
-    RunResult r;
-    std::vector<Vec2> points;
-    for (const auto& p : s.probes) points.push_back(p.point);
-    const std::vector<int> cells = mesh.findCells(points);
-    bool needStress = false, needVelocity = false;
-    for (size_t k = 0; k < s.probes.size(); ++k) {
-        const std::vector<std::string> columns = probeColumns(s, s.probes[k]);
-        r.probes.push_back({s.probes[k].name, s.probes[k].point, cells[k], {}, columns, std::vector<std::vector<double>>(columns.size())});
-        needStress = needStress || s.probes[k].sigma || s.probes[k].p;
-        needVelocity = needVelocity || s.probes[k].U;
+    RunResult operator()() {
+        // The segregated loops' splitting error (splitting_check.hpp): the coupled
+        // answers of the first steps, made before the clock starts.
+        const SplittingReference splitting(s_, model_, progress_);
+        r_.splitting = splitting.check();
+        start_ = std::chrono::steady_clock::now();
+        if (s_.time.steady)
+            solveStatic();
+        else
+            march(splitting);
+        finish();
+        return std::move(r_);
     }
-    const Constraints sides = constraintsOf(s);
-    const bool polar = s.mesh.type == MeshType::annulus;
-    std::vector<double> sxx, syy, sxy, szz, vm, pr, ux, uy;  // per cell, for the probes that ask
-    // A probe on a traction side of a solid takes the stress the traction and
-    // the side's displacements give (interpolation.hpp: second order there);
-    // elsewhere the cells' stresses interpolated (first order on a fixed or a
-    // symmetry side, where the normal strain is not known from the condition).
-    const Materials media = buildMaterials(s, mesh);
-    std::vector<int> tractionFace(s.probes.size(), -1);
-    for (size_t k = 0; k < s.probes.size(); ++k) {
-        // On an annulus's circles by the radius (a point of the bore between
-        // two nodes lies off the faces' chords), else on a face's line.
-        const Vec2& x = s.probes[k].point;
-        const double tol = 1e-9 * s.mesh.extent();
-        const int f = s.mesh.type == MeshType::annulus && std::abs(x.norm() - s.mesh.innerRadius) < tol
-                          ? boundaryFaceOn(mesh, cells[k], Side::left)
-                      : s.mesh.type == MeshType::annulus && std::abs(x.norm() - s.mesh.innerRadius - s.mesh.thickness) < tol
-                          ? boundaryFaceOn(mesh, cells[k], Side::right)
-                          : boundaryFaceAt(mesh, cells[k], x);
-        if (f >= 0 && boundaryType(s.boundaries[static_cast<int>(mesh.sideOfFace(f))].type).givenTraction &&
-            !media.isFluid(cells[k]) &&
-            s.mesh.geometry == Geometry::planar)
-            tractionFace[k] = f;
-    }
-    auto record = [&] {
-        form->prepareOutput();
-        r.t.push_back(form->time());
-        if (needStress) {
-            const std::vector<Tensor2> sig = form->stress();
-            pr = form->pressure();
-            const size_t n = sig.size();
-            sxx.resize(n), syy.resize(n), sxy.resize(n), szz.resize(n), vm.resize(n);
-            for (size_t i = 0; i < n; ++i) {
-                sxx[i] = sig[i](0, 0), syy[i] = sig[i](1, 1), sxy[i] = sig[i](0, 1);
-                szz[i] = outOfPlaneStress(s.material.plane, sig[i], pr[i]);
-                vm[i] = vonMises(sig[i], szz[i]);
-            }
-        }
-        if (const VectorField* U = needVelocity ? form->velocity() : nullptr) {
-            ux.resize(U->cells.size()), uy.resize(U->cells.size());
-            for (size_t i = 0; i < ux.size(); ++i) ux[i] = U->cells[i].x(), uy[i] = U->cells[i].y();
-        }
-        for (size_t k = 0; k < r.probes.size(); ++k) {
-            ProbeSeries& p = r.probes[k];
-            const Vec2 D = pointDisplacement(mesh, *form, sides, p.cell, p.point);
-            p.values.push_back(D);
-            const double th = std::atan2(p.point.y(), p.point.x());
-            Tensor2 sig;
-            double zz = 0;
-            auto has = [&](const char* c) { return std::find(p.columns.begin(), p.columns.end(), c) != p.columns.end(); };
-            if (has("sxx")) {
-                sig << pointValue(mesh, sxx, p.cell, p.point), pointValue(mesh, sxy, p.cell, p.point),
-                    pointValue(mesh, sxy, p.cell, p.point), pointValue(mesh, syy, p.cell, p.point);
-                zz = pointValue(mesh, szz, p.cell, p.point);
-            }
-            double pp = std::nan("");  // the pressure, where the traction side gives it
-            if (tractionFace[k] >= 0 && (has("sxx") || has("p"))) {
-                const BoundarySpec& b = s.boundaries[static_cast<int>(mesh.sideOfFace(tractionFace[k]))];
-                const double g = s.time.steady ? 1.0 : b.history.factor(form->time());
-                tractionSideStress(mesh, form->displacement(), media.cell(p.cell), tractionFace[k], p.point,
-                                   [&](const Vec2&, const Vec2& n) { return Vec2(g * (b.traction - b.pressure * n)); }, sig, zz);
-                pp = -(sig.trace() + zz) / 3.0;
-            }
-            for (size_t k = 0; k < p.columns.size(); ++k) {
-                const std::string& c = p.columns[k];
-                const Polar ps = c.size() == 3 && c[0] == 's' && polar ? polarStress(sig, th) : Polar{0, 0, 0};
-                const double v = c == "Dr"    ? D.x() * std::cos(th) + D.y() * std::sin(th)
-                                 : c == "Dt"  ? -D.x() * std::sin(th) + D.y() * std::cos(th)
-                                 : c == "Ux"  ? pointValue(mesh, ux, p.cell, p.point)
-                                 : c == "Uy"  ? pointValue(mesh, uy, p.cell, p.point)
-                                 : c == "sxx" ? sig(0, 0)
-                                 : c == "syy" ? sig(1, 1)
-                                 : c == "sxy" ? sig(0, 1)
-                                 : c == "szz" ? zz
-                                 : c == "vonmises" ? vonMises(sig, zz)
-                                 : c == "srr" ? ps.rr
-                                 : c == "stt" ? ps.tt
-                                 : c == "srt" ? ps.rt
-                                 : std::isfinite(pp) ? pp
-                                              : pointValue(mesh, pr, p.cell, p.point);
-                p.series[k].push_back(v);
-            }
-        }
-    };
-    FrameWriter frames(dir, s, mesh);
-    const double size = s.mesh.extent();
-    // The segregated loops' splitting error (splitting_check.hpp): the coupled
-    // answers of the first steps, made before the clock starts.
-    const SplittingReference splitting(s, mesh, progress);
-    r.splitting = splitting.check();
-    auto start = std::chrono::steady_clock::now();
-    long outerSum = 0, stepNumber = 0;
-    auto account = [&](const StepInfo& info) {
-        outerSum += info.outer;
-        r.maxOuter = std::max(r.maxOuter, info.outer);
-        r.worstResidual = std::max(r.worstResidual, info.residual);
+
+private:
+    const Scene& s_;
+    const bool progress_;
+    const Model model_;
+    std::unique_ptr<Formulation> form_;
+    ProbeRecorder probes_;
+    FrameWriter frames_;
+    RunResult r_;
+    std::chrono::steady_clock::time_point start_;
+    long outerSum_ = 0, stepNumber_ = 0;
+
+    void record() { probes_.record(*form_, r_.t, r_.probes); }
+
+    // A step's outer iterations, and whether it converged.
+    void account(const StepInfo& info) {
+        outerSum_ += info.outer;
+        r_.maxOuter = std::max(r_.maxOuter, info.outer);
+        r_.worstResidual = std::max(r_.worstResidual, info.residual);
         if (!info.converged) {
-            if (r.unconvergedSteps++ == 0) r.firstUnconvergedStep = stepNumber;
-            r.worstUnconvergedResidual = std::max(r.worstUnconvergedResidual, info.residual);
+            if (r_.unconvergedSteps++ == 0) r_.firstUnconvergedStep = stepNumber_;
+            r_.worstUnconvergedResidual = std::max(r_.worstUnconvergedResidual, info.residual);
         }
-    };
-    if (s.time.steady) {
-        r.steps = 0;
+    }
+
+    void solveStatic() {
+        r_.steps = 0;
         try {
-            account(form->solveSteady());
+            account(form_->solveSteady());
             record();
         } catch (const IoError&) {
             throw;
@@ -289,55 +162,61 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
         } catch (const std::runtime_error& e) {
             // A factorisation or an iterative solve that failed: summary.json
             // says so (no probe values: there is no solution to record).
-            r.divergence = std::string("the static solve failed: ") + e.what();
-            r.solverFailed = true;
+            r_.divergence = std::string("the static solve failed: ") + e.what();
+            r_.solverFailed = true;
         } catch (const std::bad_alloc&) {
-            r.divergence = "the static solve failed: out of memory (lower the mesh, or see --max-memory)";
-            r.solverFailed = true;
+            r_.divergence = "the static solve failed: out of memory (lower the mesh, or see --max-memory)";
+            r_.solverFailed = true;
         }
-    } else {
-        startState(s, mesh, *form);
+    }
+
+    // The time loop.  A run that diverges or whose solve fails stops there,
+    // keeping what was recorded: the caller reports the failure and may still
+    // plot the run up to it.
+    void march(const SplittingReference& splitting) {
+        const Scene& s = s_;
+        Formulation& form = *form_;
+        startState(s, model_.mesh, form);
         record();  // t = 0: at rest, or the initial state
-        if (s.fieldsEvery > 0) frames.write(*form, 0);
-        Progress bar(progress, s.time.steps);
+        if (s.fieldsEvery > 0) frames_.write(form, 0);
+        Progress bar(progress_, s.time.steps);
+        const double size = s.mesh.extent();
         long n = 1;
         try {
-        for (; n <= s.time.steps; ++n) {
-            // solver.propagate: the steps up to the next recorded one but one
-            // at once (after the first two, whose systems differ for BDF2).
-            if (s.propagate && n > 2 && n % s.probeEvery == 1 && n + s.probeEvery - 1 <= s.time.steps) {
-                form->advanceMany(s.probeEvery - 1);
-                r.propagated = true;
-                for (long k = 0; k < s.probeEvery - 1; ++k) account(StepInfo{1, 0.0, true});
-                n += s.probeEvery - 1;
+            for (; n <= s.time.steps; ++n) {
+                // solver.propagate: the steps up to the next recorded one but one
+                // at once (after the first two, whose systems differ for BDF2).
+                if (s.propagate && n > 2 && n % s.probeEvery == 1 && n + s.probeEvery - 1 <= s.time.steps) {
+                    form.advanceMany(s.probeEvery - 1);
+                    r_.propagated = true;
+                    for (long k = 0; k < s.probeEvery - 1; ++k) account(StepInfo{1, 0.0, true});
+                    n += s.probeEvery - 1;
+                }
+                stepNumber_ = n;
+                const long before = heapAllocations();
+                account(form.advance());
+                if (n > 2) r_.laterStepAllocations += heapAllocations() - before;
+                // The first two steps include one-off work (the coupled strategy
+                // factorises its systems then: BDF2 starts with its own).
+                if (n == 2) r_.firstStepsSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+                if (n == splitting.step()) {
+                    r_.splitting = splitting.compare(form);
+                    for (auto& w : r_.splitting.warnings(s)) r_.warnings.push_back(std::move(w));
+                }
+                if (n % s.probeEvery == 0 || n == s.time.steps) {
+                    record();
+                    for (const auto& p : r_.probes)
+                        if (!(p.values.back().norm() < 1e3 * size))
+                            throw DivergenceError("the run diverged: probe \"" + p.name + "\" moved more than 1000 times the domain size at t = " +
+                                                  std::to_string(form.time()) + " s");
+                }
+                if (s.fieldsEvery > 0 && n % s.fieldsEvery == 0) frames_.write(form, n);
+                bar.update(n, form.time());
             }
-            stepNumber = n;
-            const long before = heapAllocations();
-            account(form->advance());
-            if (n > 2) r.laterStepAllocations += heapAllocations() - before;
-            // The first two steps include one-off work (the coupled strategy
-            // factorises its systems then: BDF2 starts with its own).
-            if (n == 2) r.firstStepsSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            if (n == splitting.step()) {
-                r.splitting = splitting.compare(*form);
-                for (auto& w : r.splitting.warnings(s)) r.warnings.push_back(std::move(w));
-            }
-            if (n % s.probeEvery == 0 || n == s.time.steps) {
-                record();
-                for (const auto& p : r.probes)
-                    if (!(p.values.back().norm() < 1e3 * size))
-                        throw DivergenceError("the run diverged: probe \"" + p.name + "\" moved more than 1000 times the domain size at t = " +
-                                              std::to_string(form->time()) + " s");
-            }
-            if (s.fieldsEvery > 0 && n % s.fieldsEvery == 0) frames.write(*form, n);
-            bar.update(n, form->time());
-        }
-        r.steps = s.time.steps;
+            r_.steps = s.time.steps;
         } catch (const DivergenceError& e) {
-            // Keep what was recorded: the caller reports the failure and may
-            // still plot the run up to it.
-            r.divergence = e.what();
-            r.steps = std::min(n, s.time.steps);
+            r_.divergence = e.what();
+            r_.steps = std::min(n, s.time.steps);
         } catch (const IoError&) {
             throw;  // the results cannot be written: exit status 3
         } catch (const InputError&) {
@@ -345,45 +224,56 @@ RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) {
         } catch (const std::runtime_error& e) {
             // Any other failure of a step (a factorisation, an iterative
             // solve): the same, the records up to it kept.
-            r.divergence = std::string("the solver failed at step ") + std::to_string(n) + ": " + e.what();
-            r.steps = std::min(n, s.time.steps);
-            r.solverFailed = true;
+            r_.divergence = std::string("the solver failed at step ") + std::to_string(n) + ": " + e.what();
+            r_.steps = std::min(n, s.time.steps);
+            r_.solverFailed = true;
         } catch (const std::bad_alloc&) {
-            r.divergence = std::string("the solver failed at step ") + std::to_string(n) +
-                           ": out of memory (lower the mesh, or see --max-memory)";
-            r.steps = std::min(n, s.time.steps);
-            r.solverFailed = true;
+            r_.divergence = std::string("the solver failed at step ") + std::to_string(n) +
+                            ": out of memory (lower the mesh, or see --max-memory)";
+            r_.steps = std::min(n, s.time.steps);
+            r_.solverFailed = true;
         }
     }
-    if (s.fundamentalFrequency)
-        r.fundamentalFrequency = form->fundamentalFrequency();
-    r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    r.meanOuter = double(outerSum) / std::max(1L, s.time.steady ? 1L : r.steps);
-    if (const CoupledStep* c = form->coupledStep()) {
-        r.coupledSolve = c->factorisation();
-        r.krylovIterations = c->meanIterations();
-    }
-    if (const PartitionedStep* p = form->partitionedStep(); p && !p->spectrum().eigenvalues.empty()) {
-        const InterfaceSpectrum& sp = p->spectrum();
-        r.partitioned = {true, sp.size, sp.eigenvalues.front(), sp.complete, sp.relaxationLimit(),
-                         p->controls().aitken ? std::nan("") : sp.factor(p->controls().relaxation), p->firstFactor(), sp.describe()};
-    }
-    form->prepareOutput();
-    frames.write(*form, r.steps, true);  // the final fields (unless just written), and the whole collection
-    r.frames = frames.count();
-    r.fieldsCsv = fieldsCsv(mesh, fieldFrame(mesh, s.material, *form, sides, polar, r.steps, &media));
-    if (const std::vector<double> pc = form->constitutivePressure(); !pc.empty() && s.material.compressibility() > 0) {
-        const std::vector<double> p = form->pressure();
-        double drift = 0, scale = 0;
-        for (size_t i = 0; i < pc.size(); ++i) {
-            drift = std::max(drift, std::abs(p[i] - pc[i]));
-            scale = std::max(scale, std::abs(p[i]));
+
+    // What the run reports besides its probes: the time, the solve used, the
+    // partitioned coupling's interface, the final fields, the pressure drift.
+    void finish() {
+        const Scene& s = s_;
+        Formulation& form = *form_;
+        RunResult& r = r_;
+        if (s.fundamentalFrequency) r.fundamentalFrequency = form.fundamentalFrequency();
+        r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        r.meanOuter = double(outerSum_) / std::max(1L, s.time.steady ? 1L : r.steps);
+        if (const CoupledStep* c = form.coupledStep()) {
+            r.coupledSolve = c->factorisation();
+            r.krylovIterations = c->meanIterations();
         }
-        r.pressureDrift = drift;
-        r.pressureDriftRelative = scale > 0 ? drift / scale : 0.0;
+        if (const PartitionedStep* p = form.partitionedStep(); p && !p->spectrum().eigenvalues.empty()) {
+            const InterfaceSpectrum& sp = p->spectrum();
+            r.partitioned = {true, sp.size, sp.eigenvalues.front(), sp.complete, sp.relaxationLimit(),
+                             p->controls().aitken ? std::nan("") : sp.factor(p->controls().relaxation), p->firstFactor(), sp.describe()};
+        }
+        form.prepareOutput();
+        frames_.write(form, r.steps, true);  // the final fields (unless just written), and the whole collection
+        r.frames = frames_.count();
+        r.fieldsCsv = fieldsCsv(model_.mesh, fieldFrame(model_.mesh, s.material, form, model_.sides,
+                                                        s.mesh.type == MeshType::annulus, r.steps, &model_.media));
+        if (const std::vector<double> pc = form.constitutivePressure(); !pc.empty() && s.material.compressibility() > 0) {
+            const std::vector<double> p = form.pressure();
+            double drift = 0, scale = 0;
+            for (size_t i = 0; i < pc.size(); ++i) {
+                drift = std::max(drift, std::abs(p[i] - pc[i]));
+                scale = std::max(scale, std::abs(p[i]));
+            }
+            r.pressureDrift = drift;
+            r.pressureDriftRelative = scale > 0 ? drift / scale : 0.0;
+        }
     }
-    return r;
-}
+};
+
+}  // namespace
+
+RunResult runScene(const Scene& s, bool progress, const ResultDir* dir) { return Run(s, progress, dir)(); }
 
 nlohmann::json summaryOf(const Scene& s, const RunResult& r) {
     json j;

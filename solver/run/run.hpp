@@ -5,22 +5,14 @@
 #include "core/formulation.hpp"
 #include "io/output.hpp"
 #include "scene/scene.hpp"
+#include "run/model.hpp"
+#include "run/probes.hpp"
 #include "run/splitting_check.hpp"
 #include <cmath>
 #include <complex>
 #include <memory>
 
 namespace unifsi {
-
-struct ProbeSeries {
-    std::string name;
-    Vec2 point;
-    int cell;
-    std::vector<Vec2> values;  // D
-    // What probes[].quantity adds: columns named <probe>_<column> in probes.csv.
-    std::vector<std::string> columns;
-    std::vector<std::vector<double>> series;  // per column, per recorded time
-};
 
 struct RunResult {
     std::vector<double> t;
@@ -61,10 +53,6 @@ struct RunResult {
     std::vector<std::string> warnings;  // found by the run (the scene's are Scene::warnings)
 };
 
-std::unique_ptr<Formulation> makeFormulation(const Scene& scene, const Mesh& mesh);
-// The transient's start (initial.*): nothing at rest; else the initial
-// velocity, and the static solution of the loads for "static".
-void startState(const Scene& scene, const Mesh& mesh, Formulation& form);
 // progress: print step, time, % and time left on stderr (when it is a terminal).
 // A run that diverges stops there: its result holds what was recorded until
 // then and the reason in `divergence`.  With a directory, the VTK frames

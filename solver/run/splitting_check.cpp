@@ -2,7 +2,7 @@
 #include "conditions/boundary_types.hpp"
 #include "media/materials.hpp"
 #include "scene/resources.hpp"
-#include "run/run.hpp"
+#include "run/model.hpp"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -33,7 +33,8 @@ bool halvable(const Scene& s, int n) {
 
 }  // namespace
 
-SplittingReference::SplittingReference(const Scene& s, const Mesh& mesh, bool tell) {
+SplittingReference::SplittingReference(const Scene& s, const Model& model, bool tell) {
+    const Mesh& mesh = model.mesh;
     SplittingCheck& c = check_;
     c.applies = s.formulation == FormulationKind::velocityPressure && !s.time.steady &&
                 s.solver.strategy == Strategy::segregated && !s.solver.partitioned.on;
@@ -63,13 +64,12 @@ SplittingReference::SplittingReference(const Scene& s, const Mesh& mesh, bool te
         std::fprintf(stderr, "unifsi: splitting check (solver.splitting_check): the first %ld steps with the coupled solve, "
                              "on this mesh and on a coarser one, before the run\n", K);
     const auto start = std::chrono::steady_clock::now();
-    const Materials media = buildMaterials(s, mesh);
-    for (const std::string& name : mediumNames(s, media)) c.media.push_back({name});
-    medium_ = media.ofCell;
+    for (const std::string& name : mediumNames(s, model.media)) c.media.push_back({name});
+    medium_ = model.media.ofCell;
     volumes_ = mesh.V;
     order_ = s.time.scheme == Scheme::bdf2 ? 2.0 : 1.0;
     try {
-        auto fine = makeFormulation(fineScene, mesh);
+        auto fine = makeFormulation(fineScene, model);
         startState(fineScene, mesh, *fine);
         for (long n = 1; n <= K; ++n) {
             fine->advance();

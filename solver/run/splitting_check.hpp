@@ -20,6 +20,7 @@
 // is the loops', not the mesh's.
 #pragma once
 #include "core/formulation.hpp"
+#include "run/model.hpp"
 #include "scene/scene.hpp"
 #include <string>
 #include <vector>
@@ -50,7 +51,7 @@ struct SplittingCheck {
 class SplittingReference {
 public:
     // tell: say on stderr that the check runs (its steps come before the run's own).
-    SplittingReference(const Scene& s, const Mesh& mesh, bool tell = false);
+    SplittingReference(const Scene& s, const Model& model, bool tell = false);
     // K = steps/10 within [kMinSteps, kMaxSteps]: long enough for the errors to
     // build up (one period of the shear layers' 1600-step period at 240 cells
     // and more), short enough to cost a fraction of a long run.
