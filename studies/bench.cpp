@@ -401,7 +401,7 @@ private:
         }
         // Richardson from three meshes refined by 2: order p and extrapolated value.
         auto richardson = [](double a, double b, double c, double& p) {
-            p = std::log2((a - b) / (b - c));
+            p = observedOrder(a - b, b - c);
             return c + (c - b) / (std::pow(2.0, p) - 1.0);
         };
         double pFine = 0, pCoarse = 0;

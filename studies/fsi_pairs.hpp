@@ -186,7 +186,7 @@ public:
                 auto ord = [&](double Errors::*m) {  // the observed order from the last two meshes
                     const size_t k = es.size();
                     const double a = std::abs(es[k - 2].*m), b = std::abs(es[k - 1].*m);
-                    return b > 0 && a > 0 ? fmt(std::log2(a / b), 3) : std::string("-");
+                    return b > 0 && a > 0 ? fmt(observedOrder(a, b), 3) : std::string("-");
                 };
                 const Errors& f = es.back();
                 orders << "| " << p.id << " | " << s << " | " << fmt(f.R, 3) << " | " << ord(&Errors::R) << " | " << fmt(f.Tiface, 3)

@@ -6,6 +6,7 @@
 #include "plot/plot.hpp"
 #include "run/run.hpp"
 #include "io/signal.hpp"
+#include "observed_order.hpp"
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -27,6 +28,8 @@ const char* unifsiSourceHash();
 const char* unifsiBuild();
 
 namespace unifsi::study {
+
+using analytic::observedOrder;
 
 inline std::string readFile(const std::string& path) {
     std::ifstream in(path);
@@ -472,7 +475,7 @@ inline Convergence converge(std::vector<double> v) {
     if (n < 3) return c;
     const double d1 = c.v[n - 2] - c.v[n - 3], d2 = c.v[n - 1] - c.v[n - 2];
     if (d1 == 0 || d2 / d1 <= 0 || std::abs(d2) >= std::abs(d1)) return c;
-    c.order = std::log2(d1 / d2);
+    c.order = observedOrder(d1, d2);
     c.richardson = c.v[n - 1] + d2 / (std::pow(2.0, c.order) - 1);
     return c;
 }

@@ -77,7 +77,7 @@ CellError errors(const Fields& f, const Mesh& mesh, const an::LameCylinder& c) {
 }
 
 std::string order(double coarse, double fine) {
-    return coarse > 0 && fine > 0 ? fmt(std::log2(coarse / fine), 3) : "";
+    return coarse > 0 && fine > 0 ? fmt(observedOrder(coarse, fine), 3) : "";
 }
 
 const std::vector<Variant> variants = {{"displacement", "displacement", ""},
@@ -179,7 +179,7 @@ private:
                     rows << "| " << v.id << " | " << g << " | " << m << " | " << fmt(e.l2u, 3) << " | " << fmt(e.maxu, 3) << " | "
                          << fmt(e.l2t, 3) << " | " << fmt(e.maxt, 3) << " | " << fmt(e.l2p, 3) << " | " << fmt(e.maxp, 3) << " | "
                          << ou << " | " << ot << " | " << op << " |\n";
-                    if (!first) orderU[v.id + g] = std::log2(prev.l2u / e.l2u);
+                    if (!first) orderU[v.id + g] = observedOrder(prev.l2u, e.l2u);
                     finest[v.id + g] = e;
                     prev = e;
                     first = false;

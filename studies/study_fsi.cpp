@@ -397,7 +397,7 @@ private:
                     }
                     auto ord = [](const std::vector<double>& e) {
                         const size_t n = e.size();
-                        return n >= 2 && e[n - 1] != 0 ? fmt(std::log2(std::abs(e[n - 2] / e[n - 1])), 3) : std::string("");
+                        return n >= 2 && e[n - 1] != 0 ? fmt(observedOrder(std::abs(e[n - 2]), std::abs(e[n - 1])), 3) : std::string("");
                     };
                     order << "| " << p.id << " | " << c << " | " << s << " | " << fmt(eR.back(), 3) << " | " << ord(eR) << " | "
                           << fmt(eT.back(), 3) << " | " << ord(eT) << " | " << fmt(eJ.back(), 3) << " | " << ord(eJ) << " |\n";
@@ -552,13 +552,13 @@ private:
                             prof << fmt(y, 8) << ',' << 90 * q << ',' << fmt(u, 8) << ',' << fmt(ue, 8) << '\n';
                     }
                     const double e = 100 * std::sqrt(e2 / ny) / scale;
-                    const std::string order = std::isfinite(prev[q]) ? fmt(std::log2(prev[q] / e), 3) : "";
+                    const std::string order = std::isfinite(prev[q]) ? fmt(observedOrder(prev[q], e), 3) : "";
                     t.add({std::to_string(ny), c, s, std::to_string(90 * q), fmt(e, 3), order,
                            fmt(runner.summary(name)["wall_time_s"].get<double>(), 3)});
                     if (ny == shearCells.back()) {
                         shearWorst[s] = std::max(shearWorst[s], e);
                         if (s == "coupled") shearWorstOf[c] = std::max(shearWorstOf[c], e);
-                        if (std::isfinite(prev[q])) shearOrder[s] = std::min(shearOrder.count(s) ? shearOrder[s] : 1e9, std::log2(prev[q] / e));
+                        if (std::isfinite(prev[q])) shearOrder[s] = std::min(shearOrder.count(s) ? shearOrder[s] : 1e9, observedOrder(prev[q], e));
                     }
                     prev[q] = e;
                 }
@@ -627,8 +627,8 @@ private:
                     }
                     gelError[fmt(eta) + "-" + std::to_string(ny) + "-" + s] = eGel;
                     t.add({fmt(eta), fmt(100 * ampGel / ex.V, 3), std::to_string(ny), s, fmt(eGel, 3),
-                           std::isfinite(prevGel) ? fmt(std::log2(prevGel / eGel), 3) : "", fmt(eFluid, 3),
-                           std::isfinite(prevFluid) ? fmt(std::log2(prevFluid / eFluid), 3) : "", est[0], est[1], est[2], est[3], warned,
+                           std::isfinite(prevGel) ? fmt(observedOrder(prevGel, eGel), 3) : "", fmt(eFluid, 3),
+                           std::isfinite(prevFluid) ? fmt(observedOrder(prevFluid, eFluid), 3) : "", est[0], est[1], est[2], est[3], warned,
                            fmt(sum["wall_time_s"].get<double>(), 3)});
                     prevGel = eGel, prevFluid = eFluid;
                 }
@@ -683,13 +683,13 @@ private:
                         e2 += e * e, emax = std::max(emax, e);
                     }
                     const double rms = 100 * std::sqrt(e2 / ny);
-                    const std::string order = std::isfinite(prev) ? fmt(std::log2(prev / rms), 3) : "";
+                    const std::string order = std::isfinite(prev) ? fmt(observedOrder(prev, rms), 3) : "";
                     t.add({std::to_string(ny), c, s, fmt(100 * emax, 3), fmt(rms, 3), order,
                            fmt(runner.summary(name)["wall_time_s"].get<double>(), 3)});
                     if (ny == fine) {
                         if (s == "coupled") finest[c] = u;
                         summary["suction_max_" + c + "_" + s] = fmt(100 * emax, 3);
-                        if (std::isfinite(prev)) summary["suction_order_" + c + "_" + s] = fmt(std::log2(prev / rms), 3);
+                        if (std::isfinite(prev)) summary["suction_order_" + c + "_" + s] = fmt(observedOrder(prev, rms), 3);
                     }
                     prev = rms;
                 }
@@ -730,10 +730,10 @@ private:
             const std::vector<double> u = suctionProfile(suctionTimeName(n), kSuctionTimeCells);
             double d = 0;
             for (int i = 0; i < kSuctionTimeCells; ++i) d = std::max(d, std::abs(u[i] - uref[i]) / ex.U0);
-            const std::string order = std::isfinite(prev) ? fmt(std::log2(prev / d), 3) : "";
+            const std::string order = std::isfinite(prev) ? fmt(observedOrder(prev, d), 3) : "";
             tt.add({std::to_string(n), fmt(10.0 / n, 4), fmt(100 * d, 3), order,
                     fmt(runner.summary(suctionTimeName(n))["wall_time_s"].get<double>(), 3)});
-            if (std::isfinite(prev)) summary["suction_time_order"] = fmt(std::log2(prev / d), 3);
+            if (std::isfinite(prev)) summary["suction_time_order"] = fmt(observedOrder(prev, d), 3);
             prev = d;
         }
         tt.write(out + "/suction_time");

@@ -288,11 +288,11 @@ private:
                 const Mesh mesh = buildMesh(parseScene(sceneOf.at(cylName(v, nr))).mesh);
                 const CylinderErrors e =
                     cylinderErrors(readFieldsCsv(runner.folder(cylName(v, nr)) + "/fields.csv"), mesh, exact, cyl.pIn);
-                auto order = [&](double a, double b) { return k == 0 ? std::string() : fmt(std::log2(a / b), 3); };
+                auto order = [&](double a, double b) { return k == 0 ? std::string() : fmt(observedOrder(a, b), 3); };
                 t.add({v.formulation, v.pressureBC.empty() ? "-" : v.pressureBC, std::to_string(nr) + "x" + std::to_string(2 * nr),
                        std::to_string(mesh.nCells()), fmt(e.ur, 3), fmt(e.stt, 3), fmt(e.p, 3), order(prev.ur, e.ur),
                        order(prev.stt, e.stt), order(prev.p, e.p)});
-                if (k > 0) lastOrder[v.id] = std::log2(prev.ur / e.ur);
+                if (k > 0) lastOrder[v.id] = observedOrder(prev.ur, e.ur);
                 prev = e;
             }
         }

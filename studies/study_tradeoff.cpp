@@ -97,7 +97,7 @@ struct Extrapolated {
 // The observed order of three meshes refined by 2.  Not converge(): it gives
 // NaN unless the changes shrink monotonically, and this table prints the
 // order as it comes (the envelope loss's is negative for one formulation).
-double observedOrder(double coarse, double mid, double fine) { return std::log2(std::abs((coarse - mid) / (mid - fine))); }
+double orderOfDifferences(double coarse, double mid, double fine) { return observedOrder(std::abs(coarse - mid), std::abs(mid - fine)); }
 
 std::string num(double x, int d = 6) { return std::isfinite(x) ? fmt(x, d) : std::string(); }
 std::string meshName(const std::pair<int, int>& m) { return std::to_string(m.first) + "x" + std::to_string(m.second); }
@@ -225,9 +225,9 @@ private:
                        richardson(c.envelopeLoss, f.envelopeLoss, 2), NAN, NAN, NAN, NAN, NAN, NAN};
         if (nm >= 3) {
             const Result& cc = find(v.id, "bdf2", dtRef, meshes[nm - 3].first);
-            e.pf = observedOrder(cc.frequency, c.frequency, f.frequency);
-            e.pm = observedOrder(cc.maxDeflection, c.maxDeflection, f.maxDeflection);
-            e.pe = observedOrder(cc.envelopeLoss, c.envelopeLoss, f.envelopeLoss);
+            e.pf = orderOfDifferences(cc.frequency, c.frequency, f.frequency);
+            e.pm = orderOfDifferences(cc.maxDeflection, c.maxDeflection, f.maxDeflection);
+            e.pe = orderOfDifferences(cc.envelopeLoss, c.envelopeLoss, f.envelopeLoss);
             e.fObs = richardson(c.frequency, f.frequency, e.pf);
             e.mObs = richardson(c.maxDeflection, f.maxDeflection, e.pm);
             e.eObs = richardson(c.envelopeLoss, f.envelopeLoss, e.pe);

@@ -12,8 +12,10 @@
 #include <fstream>
 #include "catch.hpp"
 #include <cmath>
+#include "observed_order.hpp"
 
 using namespace unifsi;
+using unifsi::analytic::observedOrder;
 
 namespace {
 
@@ -46,7 +48,7 @@ double axisymmetricMmsError(int n, double skew, double r0) {
 void checkOrder(double skew, double r0, int n0) {
     const double e1 = axisymmetricMmsError(n0, skew, r0), e2 = axisymmetricMmsError(2 * n0, skew, r0),
                  e3 = axisymmetricMmsError(4 * n0, skew, r0);
-    const double p1 = std::log2(e1 / e2), p2 = std::log2(e2 / e3);
+    const double p1 = observedOrder(e1, e2), p2 = observedOrder(e2, e3);
     INFO("errors " << e1 << " " << e2 << " " << e3 << "  orders " << p1 << " " << p2);
     CHECK(p1 >= 1.8);
     CHECK(p2 >= 1.8);
@@ -110,7 +112,7 @@ TEST_CASE("axisymmetric sphere under internal pressure: u_R and the stresses aga
           "[axisymmetric][sphere]") {
     for (const char* f : {"displacement", "velocity-pressure"}) {
         const SphereErrors a = sphereErrors(f, 8), b = sphereErrors(f, 16), c = sphereErrors(f, 32);
-        const double p1 = std::log2(a.ur / b.ur), p2 = std::log2(b.ur / c.ur);
+        const double p1 = observedOrder(a.ur, b.ur), p2 = observedOrder(b.ur, c.ur);
         INFO(f << ": L2 u_R " << a.ur << " " << b.ur << " " << c.ur << " (orders " << p1 << " " << p2 << "); at 32: s_tt "
                << c.stt << ", s_RR " << c.srr << ", hoop " << c.hoop << "; at 16: " << b.stt << " " << b.srr << " " << b.hoop);
         CHECK(p1 >= 1.8);
@@ -162,7 +164,7 @@ TEST_CASE("axisymmetric r-z strip of a thick cylinder in plane strain is Lame's 
     for (const char* f : {"displacement", "velocity-pressure"}) {
         const auto a = errors(f, 16), b = errors(f, 32);
         INFO(f << ": max u_r error " << a.first << " -> " << b.first << ", s_zz " << a.second << " -> " << b.second);
-        CHECK(std::log2(a.first / b.first) >= 1.8);
+        CHECK(observedOrder(a.first, b.first) >= 1.8);
         CHECK(b.first < 1e-3);
         CHECK(b.second < 0.01);
     }
@@ -267,13 +269,13 @@ TEST_CASE("axisymmetric MMS with the velocity-pressure formulation: second order
             const int n0 = skew > 0 ? 12 : 8;
             const auto a = axisymmetricVpError(n0, skew, closure), b = axisymmetricVpError(2 * n0, skew, closure),
                        c = axisymmetricVpError(4 * n0, skew, closure);
-            const double o1 = std::log2(a.first / b.first), o2 = std::log2(b.first / c.first);
+            const double o1 = observedOrder(a.first, b.first), o2 = observedOrder(b.first, c.first);
             INFO(pressureBCName(closure) << ", skew " << skew << ": D errors " << a.first << " " << b.first << " " << c.first
                                          << " orders " << o1 << " " << o2 << "; p errors " << a.second << " " << b.second << " "
-                                         << c.second << " order " << std::log2(b.second / c.second));
+                                         << c.second << " order " << observedOrder(b.second, c.second));
             CHECK(o1 >= 1.8);
             CHECK(o2 >= 1.8);
             // The pressure: first order in the boundary cells, as planar (test_vp_mms); measured 1.40-1.50 here
-            CHECK(std::log2(b.second / c.second) >= 1.3);
+            CHECK(observedOrder(b.second, c.second) >= 1.3);
         }
 }

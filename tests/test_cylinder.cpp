@@ -11,8 +11,10 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include "observed_order.hpp"
 
 using namespace unifsi;
+using unifsi::analytic::observedOrder;
 
 namespace {
 struct Errors { double ur, stt; };
@@ -50,7 +52,7 @@ Errors solve(const std::string& formulation, int nr, double grading = 1.0) {
 TEST_CASE("Lame cylinder on a quarter annulus: u_r, s_tt and second order", "[cylinder]") {
     for (const char* f : {"displacement", "velocity-pressure"}) {
         const Errors a = solve(f, 8), b = solve(f, 16);
-        const double order = std::log2(a.ur / b.ur);
+        const double order = observedOrder(a.ur, b.ur);
         INFO(f << ": L2 u_r " << a.ur << " -> " << b.ur << " (order " << order << "), L2 s_tt " << a.stt << " -> " << b.stt);
         CHECK(a.ur < 1.5 * 2.8e-3);
         CHECK(a.stt < 1.5 * 5.0e-3);
@@ -112,7 +114,7 @@ TEST_CASE("Lame cylinder: probe stresses on the bore and the outer side converge
             }
         }
         for (const auto& [what, e] : err) {
-            const double o1 = std::log2(e[0] / e[1]), o2 = std::log2(e[1] / e[2]);
+            const double o1 = observedOrder(e[0], e[1]), o2 = observedOrder(e[1], e[2]);
             INFO(f << " " << what << ": errors " << e[0] << ", " << e[1] << ", " << e[2] << " Pa (orders " << o1 << ", " << o2 << ")");
             CHECK(o1 >= 1.8);
             CHECK(o2 >= 1.8);

@@ -5,8 +5,10 @@
 #include "manufactured.hpp"
 #include "catch.hpp"
 #include <cmath>
+#include "observed_order.hpp"
 
 using namespace unifsi;
+using unifsi::analytic::observedOrder;
 
 namespace {
 
@@ -35,7 +37,7 @@ double mmsError(int n, double skew, bool withTraction) {
 void checkOrder(double skew, bool withTraction, int n0) {
     double e1 = mmsError(n0, skew, withTraction), e2 = mmsError(2 * n0, skew, withTraction),
            e3 = mmsError(4 * n0, skew, withTraction);
-    double p1 = std::log2(e1 / e2), p2 = std::log2(e2 / e3);
+    double p1 = observedOrder(e1, e2), p2 = observedOrder(e2, e3);
     INFO("errors " << e1 << " " << e2 << " " << e3 << "  orders " << p1 << " " << p2);
     CHECK(p1 >= 1.8);
     CHECK(p2 >= 1.8);

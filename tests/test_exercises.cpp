@@ -10,6 +10,9 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "observed_order.hpp"
+
+using unifsi::analytic::observedOrder;
 
 namespace {
 
@@ -59,7 +62,7 @@ TEST_CASE("exercise 01: the observed order and Richardson's value against Eq. 19
     const Table t = readTable(dir + "/deflection.csv");
     REQUIRE(t.rows.size() == 3);  // ny = 8, 16, 32
     const double d1 = t.number(0, "tip_deflection_m"), d2 = t.number(1, "tip_deflection_m"), d3 = t.number(2, "tip_deflection_m");
-    const double p = std::log2((d2 - d1) / (d3 - d2)), richardson = d3 + (d3 - d2) / (std::pow(2.0, p) - 1);
+    const double p = observedOrder(d2 - d1, d3 - d2), richardson = d3 + (d3 - d2) / (std::pow(2.0, p) - 1);
     // Eq. 19 for this beam (plane stress, L = 10, h = 1, E = 4e9, nu = 0.3, tau = 1e5):
     // 4 tau L^3/(E h^2) [1 + 3/4 (1 + nu)(h/L)^2].
     const double timoshenko = 4 * 1e5 * 1000 / 4e9 * (1 + 0.75 * 1.3 * 0.01);
@@ -78,7 +81,7 @@ TEST_CASE("exercise 01, task 4 as the worksheet runs it (SET='mesh.length=20'): 
     const Table t = readTable(dir + "/deflection.csv");
     REQUIRE(t.rows.size() == 3);
     const double d1 = t.number(0, "tip_deflection_m"), d2 = t.number(1, "tip_deflection_m"), d3 = t.number(2, "tip_deflection_m");
-    const double p = std::log2((d2 - d1) / (d3 - d2)), richardson = d3 + (d3 - d2) / (std::pow(2.0, p) - 1);
+    const double p = observedOrder(d2 - d1, d3 - d2), richardson = d3 + (d3 - d2) / (std::pow(2.0, p) - 1);
     // Eq. 19 at L = 20 m: 4 tau L^3/(E h^2) [1 + 3/4 (1 + nu)(h/L)^2] = 0.801950 m (the midpoint's
     // deflection, which a probe left at x = 10 m reads, is 0.251 m).
     const double timoshenko = 4 * 1e5 * 8000 / 4e9 * (1 + 0.75 * 1.3 / 400);
@@ -281,7 +284,7 @@ double eq19(double tau, double L, double h, double E, double nu, bool strain) {
 }
 double richardsonOf(const Table& t, const char* column) {
     const double d1 = t.number(0, column), d2 = t.number(1, column), d3 = t.number(2, column);
-    const double p = std::log2((d2 - d1) / (d3 - d2));
+    const double p = observedOrder(d2 - d1, d3 - d2);
     return d3 + (d3 - d2) / (std::pow(2.0, p) - 1);
 }
 }  // namespace

@@ -13,8 +13,10 @@
 #include "catch.hpp"
 #include <cmath>
 #include <fstream>
+#include "observed_order.hpp"
 
 using namespace unifsi;
+using unifsi::analytic::observedOrder;
 namespace an = unifsi::analytic;
 
 namespace {
@@ -119,7 +121,7 @@ TEST_CASE("compound Lame cylinder (two layers, E 1:10): u_r and p against the ex
           "[layered][cylinder]") {
     for (const char* form : {"displacement", "velocity-pressure"}) {
         const CylinderErrors a = cylinderErrors(form, 8), b = cylinderErrors(form, 16);
-        const double order = std::log2(a.ur / b.ur);
+        const double order = observedOrder(a.ur, b.ur);
         INFO(form << ": L2 u_r " << a.ur << " -> " << b.ur << " (order " << order << "), L2 p/p_in " << a.p << " -> " << b.p);
         CHECK(order >= 1.8);
         CHECK(b.ur < 2e-3);

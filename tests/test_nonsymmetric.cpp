@@ -7,8 +7,10 @@
 #include "fv/operators.hpp"
 #include "catch.hpp"
 #include <cmath>
+#include "observed_order.hpp"
 
 using namespace unifsi;
+using unifsi::analytic::observedOrder;
 
 namespace {
 struct Solved { double maxError, residual; std::vector<double> phi; };
@@ -55,7 +57,7 @@ TEST_CASE("non-symmetric matrices: upwind convection-diffusion, sparse LU and Bi
     const double Pe = 10;
     const Solved a = convectionDiffusion(40, Pe, LinearMethod::direct), b = convectionDiffusion(80, Pe, LinearMethod::direct),
                  c = convectionDiffusion(160, Pe, LinearMethod::direct);
-    const double order = std::log2(b.maxError / c.maxError);
+    const double order = observedOrder(b.maxError, c.maxError);
     INFO("max error " << a.maxError << " " << b.maxError << " " << c.maxError << " (order " << order << "), residual " << c.residual);
     CHECK(order == Approx(1.0).margin(0.15));  // upwind: first order
     CHECK(c.maxError < 0.02);

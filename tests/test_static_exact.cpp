@@ -4,8 +4,10 @@
 #include "formulations/displacement_solver.hpp"
 #include "catch.hpp"
 #include <cmath>
+#include "observed_order.hpp"
 
 using namespace unifsi;
+using unifsi::analytic::observedOrder;
 
 TEST_CASE("uniaxial bar under end traction: exact to round-off, plane stress and plane strain", "[static][exact]") {
     for (Plane plane : {Plane::stress, Plane::strain}) {
@@ -75,7 +77,7 @@ double bendingError(int nx, int ny) {
 
 TEST_CASE("pure bending: second-order convergence to the exact solution", "[static][exact][order]") {
     double e1 = bendingError(16, 4), e2 = bendingError(32, 8), e3 = bendingError(64, 16);
-    double p1 = std::log2(e1 / e2), p2 = std::log2(e2 / e3);
+    double p1 = observedOrder(e1, e2), p2 = observedOrder(e2, e3);
     INFO("relative L2 errors " << e1 << " " << e2 << " " << e3 << ", orders " << p1 << " " << p2);
     CHECK(e1 < 0.1);  // 4 cells through the thickness
     CHECK(p1 >= 1.8);

@@ -15,8 +15,10 @@
 #include "manufactured.hpp"
 #include "catch.hpp"
 #include <cmath>
+#include "observed_order.hpp"
 
 using namespace unifsi;
+using unifsi::analytic::observedOrder;
 
 namespace {
 const double w = 2.0;
@@ -50,22 +52,22 @@ double valueAt(Scheme scheme, double dt, double T) {
     return s.displacementAt(mesh.findCell(p), p).x();
 }
 
-double observedOrder(Scheme scheme, double dt, double T) {
+double observedTimeOrder(Scheme scheme, double dt, double T) {
     double a = valueAt(scheme, dt, T), b = valueAt(scheme, dt / 2, T), c = valueAt(scheme, dt / 4, T);
     INFO("values " << a << " " << b << " " << c);
-    return std::log2(std::abs(a - b) / std::abs(b - c));
+    return observedOrder(std::abs(a - b), std::abs(b - c));
 }
 }  // namespace
 
 TEST_CASE("Euler implicit is first order in time", "[time][order]") {
-    double p = observedOrder(Scheme::euler, 0.0025, 1.0);
+    double p = observedTimeOrder(Scheme::euler, 0.0025, 1.0);
     INFO("observed order " << p);
     CHECK(p > 0.9);
     CHECK(p < 1.1);
 }
 
 TEST_CASE("BDF2 is second order in time", "[time][order]") {
-    double p = observedOrder(Scheme::bdf2, 0.0025, 1.0);
+    double p = observedTimeOrder(Scheme::bdf2, 0.0025, 1.0);
     INFO("observed order " << p);
     CHECK(p > 1.9);
     CHECK(p < 2.1);

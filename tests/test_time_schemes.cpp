@@ -4,6 +4,7 @@
 #include "catch.hpp"
 #include <cmath>
 #include <vector>
+#include "observed_order.hpp"
 
 using namespace unifsi::analytic;
 
@@ -115,7 +116,7 @@ TEST_CASE("period error of each scheme: theory against step-by-step integration,
     // All four schemes are second-order accurate in phase: the period error
     // falls by 4 per halving of omega dt (Euler is first order only in amplitude).
     for (SchemeKind s : all) {
-        const double p = std::log2(schemeProperties(s, 0.02).periodError / schemeProperties(s, 0.01).periodError);
+        const double p = observedOrder(schemeProperties(s, 0.02).periodError, schemeProperties(s, 0.01).periodError);
         INFO("scheme " << static_cast<int>(s) << ": period error order " << p);
         CHECK(p == Approx(2.0).margin(0.05));
     }

@@ -7,8 +7,10 @@
 #include "formulations/velocity_pressure_solver.hpp"
 #include "catch.hpp"
 #include <cmath>
+#include "observed_order.hpp"
 
 using namespace unifsi;
+using unifsi::analytic::observedOrder;
 
 namespace {
 
@@ -43,15 +45,15 @@ TEST_CASE("velocity-pressure MMS with traction boundaries: second order in D for
             const int n0 = skew > 0 ? 12 : 8;
             const Errors a = vpMmsError(n0, skew, closure), b = vpMmsError(2 * n0, skew, closure),
                          c = vpMmsError(4 * n0, skew, closure);
-            const double o1 = std::log2(a.D / b.D), o2 = std::log2(b.D / c.D);
+            const double o1 = observedOrder(a.D, b.D), o2 = observedOrder(b.D, c.D);
             INFO(pressureBCName(closure) << ", skew " << skew << ": D errors " << a.D << " " << b.D << " " << c.D << " orders " << o1
                                          << " " << o2 << "; p errors " << a.p << " " << b.p << " " << c.p << " orders "
-                                         << std::log2(a.p / b.p) << " " << std::log2(b.p / c.p));
+                                         << observedOrder(a.p, b.p) << " " << observedOrder(b.p, c.p));
             CHECK(o1 >= 1.8);  // measured 1.91-2.06
             CHECK(o2 >= 1.8);  // measured 1.97-2.04
             // The pressure: first order in the boundary cells (their p carries
             // the closure's O(h) boundary error), so 1.5 in L2 over the layer
             // they form; measured 1.54-1.84.
-            CHECK(std::log2(b.p / c.p) >= 1.4);
+            CHECK(observedOrder(b.p, c.p) >= 1.4);
         }
 }

@@ -5,8 +5,10 @@
 #include "formulations/velocity_pressure_solver.hpp"
 #include "catch.hpp"
 #include <cmath>
+#include "observed_order.hpp"
 
 using namespace unifsi;
+using unifsi::analytic::observedOrder;
 
 namespace {
 // The static velocity-pressure solve's controls: its pressure condition, tolerance and loops.
@@ -158,8 +160,8 @@ Errors incompressibleError(int n) {
 
 TEST_CASE("incompressible (nu = 0.5, plane strain): second-order convergence, no locking", "[vp][static][order]") {
     Errors a = incompressibleError(16), b = incompressibleError(32), c = incompressibleError(64);
-    double pD1 = std::log2(a.D / b.D), pD2 = std::log2(b.D / c.D);
-    double pp1 = std::log2(a.p / b.p), pp2 = std::log2(b.p / c.p);
+    double pD1 = observedOrder(a.D, b.D), pD2 = observedOrder(b.D, c.D);
+    double pp1 = observedOrder(a.p, b.p), pp2 = observedOrder(b.p, c.p);
     INFO("D errors " << a.D << " " << b.D << " " << c.D << " orders " << pD1 << " " << pD2);
     INFO("p errors " << a.p << " " << b.p << " " << c.p << " orders " << pp1 << " " << pp2);
     CHECK(pD1 >= 1.8);

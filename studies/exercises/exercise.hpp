@@ -14,6 +14,7 @@ namespace unifsi::exercise {
 using study::Run;
 using study::Runner;
 using study::fmt;
+using study::observedOrder;
 
 struct Args {
     std::string out;                 // reports/exercises/NN-name

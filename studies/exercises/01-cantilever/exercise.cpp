@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
             dx.push_back(h / r.scene["mesh"]["ny"].get<int>());
         }
         const size_t n = d.size();
-        const double order = std::log2((d[n - 2] - d[n - 3]) / (d[n - 1] - d[n - 2]));
+        const double order = observedOrder(d[n - 2] - d[n - 3], d[n - 1] - d[n - 2]);
         const double richardson = d[n - 1] + (d[n - 1] - d[n - 2]) / (std::pow(2.0, order) - 1);
         std::ostringstream csv, md, data;
         csv << "ny,nx,cells,dx_m,tip_deflection_m,change_pct,observed_order,error_vs_richardson_pct\n";
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
             const std::string change = k ? fmt(100 * (d[k] - d[k - 1]) / d[k], 3) : "";
             // Changes of opposite sign: not yet in the asymptotic range (no order).
             const bool monotone = k >= 2 && (d[k - 1] - d[k - 2]) * (d[k] - d[k - 1]) > 0;
-            const std::string p = k < 2 ? "" : monotone ? fmt(std::log2((d[k - 1] - d[k - 2]) / (d[k] - d[k - 1])), 3) : "(changes of opposite sign)";
+            const std::string p = k < 2 ? "" : monotone ? fmt(observedOrder(d[k - 1] - d[k - 2], d[k] - d[k - 1]), 3) : "(changes of opposite sign)";
             csv << ny << ',' << nx << ',' << nx * ny << ',' << dx[k] << ',' << fmt(d[k], 8) << ',' << change << ',' << p << ','
                 << fmt(100 * (d[k] - richardson) / richardson, 4) << '\n';
             md << "| " << ny << " | " << nx << " | " << nx * ny << " | " << dx[k] << " | " << fmt(d[k], 6) << " | " << change
