@@ -81,7 +81,7 @@ help:
 	@echo "make test-sshlogin the job lists by GNU parallel --sshlogin over ssh to this machine (as root; installs openssh-server)"
 	@echo "make test-slurm   the job lists as a Slurm job array on a single-node Slurm started here (as root; installs slurm-wlm)"
 	@echo "make asan         build everything with AddressSanitizer and UBSan into build-asan/ and run the tests"
-	@echo "make fuzz         fuzz the scene reader with libFuzzer (FUZZ_SECONDS=600); corpus in tests/fuzz/corpus"
+	@echo "make fuzz         fuzz the scene reader with libFuzzer (FUZZ_SECONDS=600) from tests/fuzz/seeds and regressions; corpus in build-fuzz/corpus"
 	@echo "make faults       kill -9 runs and a study at random moments (FAULT_TRIALS=20 each) and check the results"
 	@echo "make deps         install missing Debian packages ($(PACKAGES); make test also $(TEST_PACKAGES))"
 	@echo "make largest-runs    the largest static and transient run of every study (a transient one for 5 steps; CI)"
@@ -329,17 +329,17 @@ asan: deps
 	$(MAKE) BUILD=build-asan CXXFLAGS="$(ASAN_CXXFLAGS)" build-asan/tests build-asan/unifsi $(STUDY_BIN:$(BUILD)/%=build-asan/%) $(EXERCISE_BIN:$(BUILD)/%=build-asan/%)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 ./tests
 
-# libFuzzer on the scene reader (tests/fuzz/fuzz_scene.cpp) for FUZZ_SECONDS;
-# the corpus it grows is merged (minimised) into tests/fuzz/corpus, which
-# `make test` replays (tests/test_fuzz_corpus.cpp).
+# libFuzzer on the scene reader (tests/fuzz/fuzz_scene.cpp) for FUZZ_SECONDS,
+# from the named seeds and regressions (tests/fuzz/README.md) and the shipped
+# scenes; the corpus it grows stays in build-fuzz/corpus (not kept), a
+# finding in build-fuzz/crash-*.  `make test` replays the seeds and regressions.
 FUZZ_SECONDS ?= 600
 FUZZ_CXXFLAGS := -O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
 fuzz: deps deps-fuzz
 	$(MAKE) BUILD=build-fuzz CXX=clang++ CXXFLAGS="$(FUZZ_CXXFLAGS)" build-fuzz/fuzz_scene
 	mkdir -p build-fuzz/corpus
 	build-fuzz/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
-	  -dict=tests/fuzz/scene.dict -artifact_prefix=build-fuzz/ build-fuzz/corpus tests/fuzz/corpus
-	build-fuzz/fuzz_scene -merge=1 tests/fuzz/corpus build-fuzz/corpus
+	  -dict=tests/fuzz/scene.dict -artifact_prefix=build-fuzz/ build-fuzz/corpus tests/fuzz/seeds tests/fuzz/regressions studies/scenes
 
 $(BUILD)/fuzz_scene: $(BUILD)/obj/tests/fuzz/fuzz_scene.o $(BUILD)/libunifsi.a
 	$(CXX) $(CXXFLAGS) -fsanitize=fuzzer $^ -o $@ $(LDLIBS)
