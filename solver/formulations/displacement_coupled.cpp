@@ -13,12 +13,12 @@ DisplacementSolver::CoupledLayout DisplacementSolver::coupledLayout(bool transie
     const int n = mesh_.nCells();
     CoupledLayout L;
     BlockPacking x;
-    L.D = x.add(n, 2);
-    L.Db = x.add(mesh_.nBoundaryFaces(), 2);
-    L.Df = x.add(static_cast<int>(divSigma_.interfaces().size()), 2);
+    L.D = x.add<2>(n);
+    L.Db = x.add<2>(mesh_.nBoundaryFaces());
+    L.Df = x.add<2>(static_cast<int>(divSigma_.interfaces().size()));
     L.xSize = x.size();
     BlockPacking y;
-    for (Block& h : L.history) h = y.add(transient ? n : 0, 2);
+    for (VectorBlock& h : L.history) h = y.add<2>(transient ? n : 0);
     L.ySize = y.size();
     return L;
 }
@@ -38,7 +38,7 @@ AffineStep DisplacementSolver::affineStep(bool transient) {
         s.xCell.insert(s.xCell.end(), {P, P});
     }
     for (int f : divSigma_.interfaces()) s.xCell.insert(s.xCell.end(), {mesh_.owner[f], mesh_.owner[f]});
-    for (const Block& h : L.history)
+    for (const VectorBlock& h : L.history)
         for (int i = 0; i < h.count; ++i) s.yCell.insert(s.yCell.end(), {i, i});
     s.xScale.assign(s.xCell.size(), 1.0);  // metres
     // Every unknown is a displacement component (x, y alternating): the
@@ -48,8 +48,9 @@ AffineStep DisplacementSolver::affineStep(bool transient) {
     for (size_t u = 0; u < s.xField.size(); ++u) s.xField[u] = static_cast<int>(u % 2);
     s.yScale.assign(s.yCell.size(), 1.0);  // metres, metres per second
     const std::array<std::vector<Vec2>*, 4> hist = historyFields();
-    s.evaluate = [this, transient, n, L, hist](const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
+    s.evaluate = [this, transient, n, layout = L, hist](const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
                                                Eigen::VectorXd& yNew) {
+        const CoupledLayout L = layout;  // a local copy (see unpackUnknowns)
         unpackUnknowns(L, x);
         for (int k = 0; k < 4; ++k)
             for (int i = 0; i < L.history[k].count; ++i)
@@ -107,7 +108,8 @@ StepInfo DisplacementSolver::solveCoupled(bool transient) {
 }
 
 // The coupled step's unknowns x into the fields.
-void DisplacementSolver::unpackUnknowns(const CoupledLayout& L, const Eigen::VectorXd& x) {
+void DisplacementSolver::unpackUnknowns(const CoupledLayout& layout, const Eigen::VectorXd& x) {
+    const CoupledLayout L = layout;  // a local copy: no store through the fields can alias it
     for (int i = 0; i < L.D.count; ++i) D_.cells[i] = x.segment<2>(L.D.at(i));
     for (int b = 0; b < L.Db.count; ++b) D_.boundary[b] = x.segment<2>(L.Db.at(b));
     std::vector<Vec2>& Df = divSigma_.interfaceD();
@@ -115,14 +117,16 @@ void DisplacementSolver::unpackUnknowns(const CoupledLayout& L, const Eigen::Vec
 }
 
 // The history fields into the coupled step's y (empty for a static solve).
-void DisplacementSolver::packHistory(const CoupledLayout& L) {
+void DisplacementSolver::packHistory(const CoupledLayout& layout) {
+    const CoupledLayout L = layout;  // a local copy: no store through the fields can alias it
     const std::array<std::vector<Vec2>*, 4> hist = historyFields();
     coupledY_.resize(L.ySize);
     for (int j = 0; j < 4; ++j)
         for (int i = 0; i < L.history[j].count; ++i) coupledY_.segment<2>(L.history[j].at(i)) = (*hist[j])[i];
 }
 
-void DisplacementSolver::unpackHistory(const CoupledLayout& L) {
+void DisplacementSolver::unpackHistory(const CoupledLayout& layout) {
+    const CoupledLayout L = layout;  // a local copy: no store through the fields can alias it
     const std::array<std::vector<Vec2>*, 4> hist = historyFields();
     for (int j = 0; j < 4; ++j)
         for (int i = 0; i < L.history[j].count; ++i) (*hist[j])[i] = coupledY_.segment<2>(L.history[j].at(i));

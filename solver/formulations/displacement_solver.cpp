@@ -78,7 +78,7 @@ double DisplacementSolver::fundamentalFrequency() {
     // Start from a smooth transverse shape; the boundary unknowns carry no mass.
     const int nx = statics.unknowns();
     Eigen::VectorXd x = Eigen::VectorXd::Zero(nx), b(nx), z;
-    const Block cells = coupledLayout(false).D;
+    const VectorBlock cells = coupledLayout(false).D;
     for (int i = 0; i < n; ++i) x[cells.at(i) + 1] = 1.0 + 1e-3 * (i % 7);
     double omega2 = 0, previous = -1;
     for (int it = 0; it < 200; ++it) {

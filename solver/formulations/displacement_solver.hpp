@@ -82,8 +82,8 @@ private:
     // x = (D in the cells, D_b on the boundary faces, D on the material
     // interfaces); transient, the history y = (D^n, D^{n-1}, V^n, V^{n-1}) in the cells.
     struct CoupledLayout {
-        Block D, Db, Df;    // x
-        Block history[4];   // y, in the order of historyFields()
+        VectorBlock D, Db, Df;    // x
+        VectorBlock history[4];   // y, in the order of historyFields()
         int xSize = 0, ySize = 0;
     };
     CoupledLayout coupledLayout(bool transient) const;

@@ -15,22 +15,22 @@ VelocityPressureSolver::CoupledLayout VelocityPressureSolver::coupledLayout(bool
     const bool rate = rateActive_ && inertia;
     CoupledLayout L;
     BlockPacking x;
-    L.U = x.add(n, 2);
-    L.p = x.add(n, 1);
-    L.pb = x.add(nb, 1);
-    L.Db = x.add(nb, 2);
-    L.Df = x.add(nI, 2);
-    L.Ub = x.add(rate ? nb : 0, 2);
-    L.ifCorr = x.add(interfaceGivenPressure() ? nI : 0, 2);
+    L.U = x.add<2>(n);
+    L.p = x.add<1>(n);
+    L.pb = x.add<1>(nb);
+    L.Db = x.add<2>(nb);
+    L.Df = x.add<2>(nI);
+    L.Ub = x.add<2>(rate ? nb : 0);
+    L.ifCorr = x.add<2>(interfaceGivenPressure() ? nI : 0);
     L.xSize = x.size();
     BlockPacking y;
     const int hn = inertia ? n : 0, hb = inertia ? nb : 0;
-    L.D = y.add(hn, 2);
-    L.Uold = y.add(hn, 2);
-    L.UoldOld = y.add(hn, 2);
-    L.PhiB = y.add(hb, 1);
-    L.phiB = y.add(hb, 1);
-    L.DstarF = y.add(rate ? nI : 0, 2);
+    L.D = y.add<2>(hn);
+    L.Uold = y.add<2>(hn);
+    L.UoldOld = y.add<2>(hn);
+    L.PhiB = y.add<1>(hb);
+    L.phiB = y.add<1>(hb);
+    L.DstarF = y.add<2>(rate ? nI : 0);
     L.ySize = y.size();
     return L;
 }
@@ -79,8 +79,9 @@ AffineStep VelocityPressureSolver::affineStep(bool inertia) {
     }
     assert(static_cast<int>(s.yCell.size()) == L.ySize);
     s.yScale.assign(s.yCell.size(), 1.0);
-    s.evaluate = [this, inertia, n, nb, L](const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
+    s.evaluate = [this, inertia, n, nb, layout = L](const Eigen::VectorXd& x, const Eigen::VectorXd& y, Eigen::VectorXd& r,
                                            Eigen::VectorXd& yNew) {
+        const CoupledLayout L = layout;  // a local copy (see unpackUnknowns)
         assembledFor_ = AssemblyKey();  // assembled whole here, and so at the next loop
         unpackUnknowns(L, x);
         if (inertia) {
@@ -191,7 +192,8 @@ StepInfo VelocityPressureSolver::solveCoupled(bool inertia) {
 }
 
 // The coupled step's unknowns x into the fields.
-void VelocityPressureSolver::unpackUnknowns(const CoupledLayout& L, const Eigen::VectorXd& x) {
+void VelocityPressureSolver::unpackUnknowns(const CoupledLayout& layout, const Eigen::VectorXd& x) {
+    const CoupledLayout L = layout;  // a local copy: no store through the fields can alias it
     for (int i = 0; i < L.U.count; ++i) {
         U_.cells[i] = x.segment<2>(L.U.at(i));
         p_.cells[i] = x[L.p.at(i)];
@@ -210,7 +212,8 @@ void VelocityPressureSolver::unpackUnknowns(const CoupledLayout& L, const Eigen:
 }
 
 // The fields into the coupled step's history y (empty without inertia).
-void VelocityPressureSolver::packHistory(const CoupledLayout& L) {
+void VelocityPressureSolver::packHistory(const CoupledLayout& layout) {
+    const CoupledLayout L = layout;  // a local copy: no store through the fields can alias it
     Eigen::VectorXd& y = coupledY_;
     y.resize(L.ySize);
     for (int k = 0; k < L.DstarF.count; ++k) y.segment<2>(L.DstarF.at(k)) = DstarNextF_[k];  // D* of the step about to be taken
@@ -225,7 +228,8 @@ void VelocityPressureSolver::packHistory(const CoupledLayout& L) {
     }
 }
 
-void VelocityPressureSolver::unpackHistory(const CoupledLayout& L) {
+void VelocityPressureSolver::unpackHistory(const CoupledLayout& layout) {
+    const CoupledLayout L = layout;  // a local copy: no store through the fields can alias it
     const Eigen::VectorXd& y = coupledY_;
     for (int k = 0; k < L.DstarF.count; ++k) DstarNextF_[k] = y.segment<2>(L.DstarF.at(k));
     for (int i = 0; i < L.D.count; ++i) {

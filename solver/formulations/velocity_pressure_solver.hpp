@@ -166,8 +166,12 @@ private:
     // interface pressure), and with inertia the history y = (D^n, U^n, U^{n-1}
     // in the cells; Phi_b^n, phi_b^n; D* on the interfaces with the rate part).
     struct CoupledLayout {
-        Block U, p, pb, Db, Df, Ub, ifCorr;          // x
-        Block D, Uold, UoldOld, PhiB, phiB, DstarF;  // y
+        VectorBlock U;                              // x
+        ScalarBlock p, pb;
+        VectorBlock Db, Df, Ub, ifCorr;
+        VectorBlock D, Uold, UoldOld;               // y
+        ScalarBlock PhiB, phiB;
+        VectorBlock DstarF;
         int xSize = 0, ySize = 0;
     };
     CoupledLayout coupledLayout(bool inertia) const;
