@@ -25,11 +25,8 @@ VelocityPressureSolver::CoupledLayout VelocityPressureSolver::coupledLayout(bool
     L.xSize = x.size();
     BlockPacking y;
     const int hn = inertia ? n : 0, hb = inertia ? nb : 0;
-    L.D = y.add<2>(hn);
-    L.Uold = y.add<2>(hn);
-    L.UoldOld = y.add<2>(hn);
-    L.PhiB = y.add<1>(hb);
-    L.phiB = y.add<1>(hb);
+    for (VectorBlock* cells : {&L.D, &L.Uold, &L.UoldOld}) *cells = y.add<2>(hn);
+    for (ScalarBlock* faces : {&L.PhiB, &L.phiB}) *faces = y.add<1>(hb);
     L.DstarF = y.add<2>(rate ? nI : 0);
     L.ySize = y.size();
     return L;
