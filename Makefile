@@ -45,8 +45,11 @@ LIB_SRC  := $(filter-out solver/app/main.cpp,$(LIB_SRC))
 LIB_OBJ  := $(LIB_SRC:%.cpp=$(BUILD)/obj/%.o) $(BUILD)/obj/version.o
 TEST_SRC := $(wildcard tests/*.cpp)
 TEST_OBJ := $(TEST_SRC:%.cpp=$(BUILD)/obj/%.o)
-STUDY_SRC:= $(wildcard studies/*.cpp)
+# studies/study.cpp: the studies' shared library (study.hpp), compiled once;
+# every other studies/*.cpp is a driver of its own.
+STUDY_SRC:= $(filter-out studies/study.cpp,$(wildcard studies/*.cpp))
 STUDY_BIN:= $(STUDY_SRC:studies/%.cpp=$(BUILD)/%)
+STUDY_LIB:= $(BUILD)/obj/studies/study.o
 # The classroom exercises: studies/exercises/NN-name/exercise.cpp -> build/exercises/NN-name.
 EXERCISE_SRC   := $(wildcard studies/exercises/*/exercise.cpp)
 EXERCISE_NAMES := $(patsubst studies/exercises/%/exercise.cpp,%,$(EXERCISE_SRC))
@@ -185,14 +188,14 @@ $(BUILD)/obj/catch_amalgamated.o: $(CATCH2_AMALGAMATED)/catch_amalgamated.cpp | 
 	@mkdir -p $(dir $@)
 	$(CXX) $(CXXFLAGS) -c $< -o $@
 
-$(BUILD)/tests: $(TEST_OBJ) $(TEST_EXTRA) $(BUILD)/libunifsi.a
+$(BUILD)/tests: $(TEST_OBJ) $(TEST_EXTRA) $(STUDY_LIB) $(BUILD)/libunifsi.a
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS) $(TEST_LDLIBS)
 
-$(BUILD)/%: $(BUILD)/obj/studies/%.o $(BUILD)/libunifsi.a
+$(BUILD)/%: $(BUILD)/obj/studies/%.o $(STUDY_LIB) $(BUILD)/libunifsi.a
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
 $(BUILD)/obj/studies/exercises/%: CXXFLAGS += -Istudies -Istudies/exercises
-$(BUILD)/exercises/%: $(BUILD)/obj/studies/exercises/%/exercise.o $(BUILD)/libunifsi.a
+$(BUILD)/exercises/%: $(BUILD)/obj/studies/exercises/%/exercise.o $(STUDY_LIB) $(BUILD)/libunifsi.a
 	@mkdir -p $(dir $@)
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 
