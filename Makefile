@@ -191,6 +191,9 @@ $(BUILD)/obj/catch_amalgamated.o: $(CATCH2_AMALGAMATED)/catch_amalgamated.cpp | 
 $(BUILD)/tests: $(TEST_OBJ) $(TEST_EXTRA) $(STUDY_LIB) $(BUILD)/libunifsi.a
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS) $(TEST_LDLIBS)
 
+# A study whose cases are files of their own: studies/fsi/*.cpp, linked into build/study_fsi.
+$(BUILD)/study_fsi: $(BUILD)/obj/studies/study_fsi.o $(patsubst %.cpp,$(BUILD)/obj/%.o,$(wildcard studies/fsi/*.cpp)) $(STUDY_LIB) $(BUILD)/libunifsi.a
+	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 $(BUILD)/%: $(BUILD)/obj/studies/%.o $(STUDY_LIB) $(BUILD)/libunifsi.a
 	$(CXX) $(CXXFLAGS) $^ -o $@ $(LDLIBS)
 

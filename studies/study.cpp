@@ -429,9 +429,12 @@ std::vector<std::string> studyInputs(const std::string& study) {
     const std::string driver = study == "exercises" ? "" : study == "bench" ? "studies/bench.cpp"
                                : study == "output" ? "studies/bench_output.cpp" : "studies/study_" + study + ".cpp";
     if (!driver.empty()) {
-        std::ifstream in(driver);
+        // The driver's text, and its cases' (studies/<study>/*.cpp) where it has them.
         std::stringstream text;
-        text << in.rdbuf();
+        text << readFile(driver);
+        std::error_code caseError;
+        for (const auto& e : fs::directory_iterator("studies/" + study, caseError))
+            if (e.is_regular_file()) text << readFile(e.path().string());
         const std::string t = text.str(), mark = "\"studies/scenes/";
         std::vector<std::string> prefixes;
         for (size_t at = t.find(mark); at != std::string::npos; at = t.find(mark, at + 1)) {
@@ -460,6 +463,8 @@ std::vector<std::string> studyInputs(const std::string& study) {
     if (study == "exercises") add("studies/exercises", true);
     else if (study == "bench" || study == "output") files.push_back(study == "bench" ? "studies/bench.cpp" : "studies/bench_output.cpp");
     else files.push_back("studies/study_" + study + ".cpp");
+    // A study's cases in files of their own (studies/<study>/, e.g. fsi).
+    if (study != "exercises") add("studies/" + study, false);
     std::sort(files.begin(), files.end());
     return files;
 }
